@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.16)
+project(ezlift VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Collision geometry and planning around dynamic engagement zones")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(EZLIFT_BUILD_TESTS "Build the test suite" ON)
+option(EZLIFT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+include(GNUInstallDirs)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)
+
+include(cmake/ezliftDependencies.cmake)
+
+set(EZLIFT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
+
+add_subdirectory(geometry)
+add_subdirectory(meshes)
+add_subdirectory(planner)
+add_subdirectory(tools)
+
+if(EZLIFT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# ---- install and package config -----------------------------------------------------------
+include(CMakePackageConfigHelpers)
+install(EXPORT ezliftTargets NAMESPACE ezlift:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ezlift)
+configure_package_config_file(cmake/ezliftConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/ezliftConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ezlift)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/ezliftConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/ezliftConfig.cmake ${PROJECT_BINARY_DIR}/ezliftConfigVersion.cmake
+  cmake/ezliftDependencies.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ezlift)

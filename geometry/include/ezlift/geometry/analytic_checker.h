@@ -1,0 +1,53 @@
+#pragma once
+/// \file analytic_checker.h
+/// The analytic collision checker: exact state checks and certified piece checks against a set
+/// of engagement zones and the operating domain.
+
+#include <vector>
+
+#include "ezlift/geometry/analytic_piece_check.h"
+#include "ezlift/geometry/collision_result.h"
+#include "ezlift/geometry/domain.h"
+#include "ezlift/geometry/engagement_zone.h"
+#include "ezlift/geometry/lifted_state.h"
+#include "ezlift/geometry/motion_piece.h"
+
+namespace ezlift::geometry {
+
+/// Answers "is this state / this piece free?" exactly (states) or certifiably (pieces; see
+/// analytic_piece_check.h). Zones are indexed in the order given. A uniform grid over the zones'
+/// conservative discs keeps the cost per query near-constant in the number of zones.
+/// Immutable after construction; all queries are const and thread-safe.
+class AnalyticChecker {
+ public:
+  AnalyticChecker(std::vector<EngagementZone> zones, Domain domain,
+                  AnalyticCheckOptions options = {});
+
+  const std::vector<EngagementZone>& zones() const { return zones_; }
+  const Domain& domain() const { return domain_; }
+  const AnalyticCheckOptions& options() const { return options_; }
+
+  /// Index of the first zone (lowest index) whose closed solid contains the state, or −1.
+  /// Does not look at the domain.
+  int zoneContaining(const LiftedState& state) const;
+  /// Free = finite, inside the domain and in no zone.
+  CollisionResult checkState(const LiftedState& state) const;
+  /// Free = the whole piece is inside the domain and threatened by no zone. On a hit, reports
+  /// the zone whose threat begins earliest along the piece (domain exits take part in the same
+  /// ordering).
+  CollisionResult checkPiece(const MotionPiece& piece) const;
+
+ private:
+  template <typename Visitor>
+  void forCandidates(double x_min, double x_max, double y_min, double y_max, Visitor&& visit) const;
+
+  std::vector<EngagementZone> zones_;
+  Domain domain_;
+  AnalyticCheckOptions options_;
+  // Uniform grid of zone indices over the zones' disc bounding boxes.
+  double grid_x0_ = 0.0, grid_y0_ = 0.0, cell_ = 1.0;
+  int grid_nx_ = 0, grid_ny_ = 0;
+  std::vector<std::vector<int>> cells_;
+};
+
+}  // namespace ezlift::geometry

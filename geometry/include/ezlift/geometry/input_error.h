@@ -1,0 +1,35 @@
+#pragma once
+/// \file input_error.h
+/// The error type for bad user input, and ezlift's documented process exit codes.
+
+#include <stdexcept>
+#include <string>
+
+namespace ezlift {
+
+/// Process exit codes of the `ezlift` command (documented in the README).
+enum ExitCode : int {
+  kExitOk = 0,           ///< success (`plan`: solved)
+  kExitInternal = 1,     ///< internal error (a bug; please report)
+  kExitBadInput = 2,     ///< bad input or usage error
+  kExitNoSolution = 3,   ///< `plan`: no solution within the budget
+  kExitDisagreement = 4  ///< `compare`: the mesh missed a collision the analytic check found
+};
+
+/// Bad input: names the file (or "<default>", "<argument>"), the field (JSON-pointer-like path,
+/// e.g. "zones[3].r_max") and the reason. what() is the one-line message
+/// "FILE: FIELD: REASON" shown to the user.
+class InputError : public std::runtime_error {
+ public:
+  InputError(std::string file, std::string field, std::string reason);
+  const std::string& file() const { return file_; }
+  const std::string& field() const { return field_; }
+  const std::string& reason() const { return reason_; }
+
+ private:
+  std::string file_;
+  std::string field_;
+  std::string reason_;
+};
+
+}  // namespace ezlift

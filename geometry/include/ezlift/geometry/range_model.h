@@ -1,0 +1,38 @@
+#pragma once
+/// \file range_model.h
+/// Interface of a heading-dependent engagement-zone range.
+
+#include <memory>
+#include <string>
+
+namespace ezlift::geometry {
+
+/// The threat range of an engagement zone as a function of the relative angle α = ψ − λ, where
+/// ψ is the aircraft heading and λ the line-of-sight angle from the zone centre to the aircraft
+/// (both rad). An aircraft at distance d from the centre is threatened when d ≤ ρ(α).
+///
+/// Requirements on implementations (relied upon by the certified checks and the mesher):
+/// - ρ is 2π-periodic, even (ρ(α) = ρ(−α)), continuous, and 0 ≤ minRange() ≤ ρ ≤ maxRange();
+/// - slopeBound() ≥ sup |ρ'(α)| and curvatureBound() ≥ sup |ρ''(α)|.
+/// Implementations are immutable; all methods are thread-safe.
+class RangeModel {
+ public:
+  virtual ~RangeModel() = default;
+
+  /// ρ(α) in LU for a relative angle α in rad (any real value).
+  virtual double range(double relative_angle_rad) const = 0;
+  /// dρ/dα in LU/rad.
+  virtual double rangeDerivative(double relative_angle_rad) const = 0;
+  /// sup ρ (LU): the radius of the zone's conservative disc.
+  virtual double maxRange() const = 0;
+  /// inf ρ (LU).
+  virtual double minRange() const = 0;
+  /// An upper bound on |dρ/dα| (LU/rad).
+  virtual double slopeBound() const = 0;
+  /// An upper bound on |d²ρ/dα²| (LU/rad²).
+  virtual double curvatureBound() const = 0;
+  /// Short name of the model family, e.g. "cardioid".
+  virtual std::string name() const = 0;
+};
+
+}  // namespace ezlift::geometry

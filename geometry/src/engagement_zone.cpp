@@ -1,0 +1,52 @@
+#include "ezlift/geometry/engagement_zone.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "ezlift/geometry/cardioid_range.h"
+
+namespace ezlift::geometry {
+
+EngagementZone::EngagementZone(Eigen::Vector2d center, std::shared_ptr<const RangeModel> range)
+    : center_(std::move(center)), range_(std::move(range)) {
+  if (!range_) throw std::invalid_argument("EngagementZone: null range model");
+  if (!center_.allFinite()) throw std::invalid_argument("EngagementZone: non-finite centre");
+}
+
+EngagementZone EngagementZone::cardioid(Eigen::Vector2d center, double r_max, double r_min) {
+  return EngagementZone(std::move(center), std::make_shared<CardioidRange>(r_max, r_min));
+}
+
+double EngagementZone::distance(const LiftedState& state) const {
+  return std::hypot(state.x - center_.x(), state.y - center_.y());
+}
+
+double EngagementZone::lineOfSightAngle(const LiftedState& state) const {
+  const double dx = state.x - center_.x();
+  const double dy = state.y - center_.y();
+  if (dx == 0.0 && dy == 0.0) return 0.0;
+  return std::atan2(dy, dx);
+}
+
+double EngagementZone::threatRange(const LiftedState& state) const {
+  return range_->range(state.psi - lineOfSightAngle(state));
+}
+
+double EngagementZone::constraint(const LiftedState& state) const {
+  return threatRange(state) - distance(state);
+}
+
+double EngagementZone::scaledClearance(const LiftedState& state) const {
+  const double d = distance(state);
+  if (d == 0.0) return 0.0;
+  return d * (d - threatRange(state));
+}
+
+bool EngagementZone::contains(const LiftedState& state) const {
+  const double d = distance(state);
+  if (d > range_->maxRange()) return false;  // outside the conservative disc
+  return d <= threatRange(state);
+}
+
+}  // namespace ezlift::geometry

@@ -1,0 +1,1 @@
+# ezlift::planner — OMPL integration (see the planner issue). Not built yet.

@@ -1,0 +1,34 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# ezlift_add_test(NAME SOURCES... LIBS ...): one GoogleTest executable, its tests registered
+# with ctest. Test data lives in tests/data (EZLIFT_TEST_DATA_DIR).
+function(ezlift_add_test name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main Threads::Threads)
+  target_compile_options(${name} PRIVATE ${EZLIFT_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    EZLIFT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    EZLIFT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+# ---- geometry ----
+ezlift_add_test(test_angle geometry/test_angle.cpp LIBS ezlift::geometry)
+ezlift_add_test(test_engagement_zone geometry/test_engagement_zone.cpp LIBS ezlift::geometry)
+ezlift_add_test(test_analytic_checker geometry/test_analytic_checker.cpp LIBS ezlift::geometry)
+# (helpers add geometry tests above this line)
+
+# ---- meshes ----
+# (helpers add mesh tests above this line)
+
+# ---- planner ----
+
+# ---- command line ----
+# (CLI tests above this line)
+
+if(EZLIFT_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

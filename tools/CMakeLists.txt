@@ -1,0 +1,1 @@
+# The ezlift command line (added with the CLI).
