@@ -1,0 +1,120 @@
+#include "ezlift/geometry/analytic_piece_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "ezlift/geometry/angle.h"
+
+namespace ezlift::geometry {
+namespace {
+
+bool validPiece(const MotionPiece& piece) {
+  return isFinite(piece.start) && std::isfinite(piece.length) && piece.length >= 0.0 &&
+         (piece.turn == Turn::Straight || (std::isfinite(piece.turn_radius) && piece.turn_radius > 0.0));
+}
+
+// Angle of the position on the turning circle, measured from the circle's centre.
+double circleAngleAtStart(const MotionPiece& piece) {
+  return piece.turn == Turn::Left ? piece.start.psi - 0.5 * kPi : piece.start.psi + 0.5 * kPi;
+}
+
+// First s in [0, length] at which β(s) = beta0 + kappa·s satisfies cos β > a, or −1 if never.
+double firstEntryCosAbove(double beta0, double kappa, double length, double a) {
+  if (a >= 1.0) return -1.0;
+  if (a < -1.0) return 0.0;
+  const double h = std::acos(a);  // set: |wrap(β)| < h
+  if (std::abs(wrapToPi(beta0)) < h) return 0.0;
+  const double delta = kappa > 0.0 ? wrapToTwoPi(-h - beta0) : wrapToTwoPi(beta0 - h);
+  const double s = delta / std::abs(kappa);
+  return s <= length ? s : -1.0;
+}
+
+}  // namespace
+
+double minDistanceToPoint(const MotionPiece& piece, const Eigen::Vector2d& point) {
+  const Eigen::Vector2d p0 = piece.start.position();
+  if (piece.turn == Turn::Straight) {
+    const Eigen::Vector2d h = piece.start.headingVector();
+    const double t = std::clamp((point - p0).dot(h), 0.0, piece.length);
+    return (p0 + t * h - point).norm();
+  }
+  const Eigen::Vector2d c = piece.turnCenter();
+  const double radius = piece.turn_radius;
+  const Eigen::Vector2d rel = point - c;
+  const double rho = rel.norm();
+  const double sweep = piece.length / radius;  // rad, ≥ 0
+  if (sweep >= kTwoPi || rho == 0.0) return std::abs(rho - radius);
+  const double phi0 = circleAngleAtStart(piece);
+  const double phi_p = std::atan2(rel.y(), rel.x());
+  // Angle travelled from the start to reach the point's direction.
+  const double travel = piece.turn == Turn::Left ? wrapToTwoPi(phi_p - phi0) : wrapToTwoPi(phi0 - phi_p);
+  if (travel <= sweep) return std::abs(rho - radius);
+  const LiftedState e = piece.end();
+  return std::min((p0 - point).norm(), (Eigen::Vector2d(e.x, e.y) - point).norm());
+}
+
+double firstDomainExitArcLength(const MotionPiece& piece, const Domain& domain) {
+  if (!validPiece(piece)) return 0.0;
+  if (!domain.contains(piece.start.x, piece.start.y)) return 0.0;
+  double best = -1.0;
+  const auto consider = [&best](double s) {
+    if (s >= 0.0 && (best < 0.0 || s < best)) best = s;
+  };
+  if (piece.turn == Turn::Straight) {
+    const double cx = std::cos(piece.start.psi);
+    const double cy = std::sin(piece.start.psi);
+    const LiftedState e = piece.end();
+    if (domain.contains(e.x, e.y)) return -1.0;  // convex domain, convex segment
+    if (cx > 0.0) consider((domain.x_max - piece.start.x) / cx);
+    if (cx < 0.0) consider((domain.x_min - piece.start.x) / cx);
+    if (cy > 0.0) consider((domain.y_max - piece.start.y) / cy);
+    if (cy < 0.0) consider((domain.y_min - piece.start.y) / cy);
+    return best < 0.0 ? 0.0 : std::min(best, piece.length);
+  }
+  const Eigen::Vector2d c = piece.turnCenter();
+  const double radius = piece.turn_radius;
+  const double kappa = piece.curvature();
+  const double phi0 = circleAngleAtStart(piece);
+  // Position = c + R(cos φ, sin φ), φ(s) = φ0 + κ s. Leaving through a side is cos(φ − θ) > a.
+  consider(firstEntryCosAbove(phi0, kappa, piece.length, (domain.x_max - c.x()) / radius));
+  consider(firstEntryCosAbove(phi0 - kPi, kappa, piece.length, (c.x() - domain.x_min) / radius));
+  consider(firstEntryCosAbove(phi0 - 0.5 * kPi, kappa, piece.length, (domain.y_max - c.y()) / radius));
+  consider(firstEntryCosAbove(phi0 + 0.5 * kPi, kappa, piece.length, (c.y() - domain.y_min) / radius));
+  if (best < 0.0) {
+    // Guard against rounding: the exact end point must be inside too.
+    const LiftedState e = piece.end();
+    if (!domain.contains(e.x, e.y)) return piece.length;
+  }
+  return best;
+}
+
+double firstThreatArcLength(const MotionPiece& piece, const EngagementZone& zone,
+                            const AnalyticCheckOptions& options) {
+  if (!validPiece(piece)) return 0.0;
+  const double r_max = zone.maxRange();
+  if (minDistanceToPoint(piece, zone.center()) > r_max) return -1.0;
+
+  const double slope = zone.range().slopeBound();
+  const double kappa_abs = std::abs(piece.curvature());
+  const double a = 2.0 + kappa_abs * slope;  // coefficient of σ² in the Lipschitz bound
+  const double tol = std::max(options.tolerance, 0.0);
+  const double length = piece.length;
+
+  double s = 0.0;
+  for (int evaluations = 0; evaluations < options.max_evaluations; ++evaluations) {
+    const LiftedState st = piece.stateAt(s);
+    const double d = zone.distance(st);
+    const double clearance = d - zone.threatRange(st);  // d − ρ
+    if (!(clearance > tol)) return s;                   // threatened, or within tolerance (or NaN)
+    if (s >= length) return -1.0;
+    const double g = d * clearance;  // G > 0
+    const double b = 2.0 * d + r_max + slope + kappa_abs * d * slope;
+    double sigma = 2.0 * g / (b + std::sqrt(b * b + 4.0 * a * g));
+    sigma = std::max(sigma, d - r_max);  // cannot reach the conservative disc sooner
+    s = std::min(length, s + sigma);
+  }
+  return s;  // evaluation cap reached: report a (conservative) hit
+}
+
+}  // namespace ezlift::geometry
