@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ezlift/geometry/analytic_piece_check.h"
+#include "ezlift/geometry/collision_checker.h"
 #include "ezlift/geometry/collision_result.h"
 #include "ezlift/geometry/domain.h"
 #include "ezlift/geometry/engagement_zone.h"
@@ -18,7 +19,7 @@ namespace ezlift::geometry {
 /// analytic_piece_check.h). Zones are indexed in the order given. A uniform grid over the zones'
 /// conservative discs keeps the cost per query near-constant in the number of zones.
 /// Immutable after construction; all queries are const and thread-safe.
-class AnalyticChecker {
+class AnalyticChecker final : public CollisionChecker {
  public:
   AnalyticChecker(std::vector<EngagementZone> zones, Domain domain,
                   AnalyticCheckOptions options = {});
@@ -31,11 +32,12 @@ class AnalyticChecker {
   /// Does not look at the domain.
   int zoneContaining(const LiftedState& state) const;
   /// Free = finite, inside the domain and in no zone.
-  CollisionResult checkState(const LiftedState& state) const;
+  CollisionResult checkState(const LiftedState& state) const override;
   /// Free = the whole piece is inside the domain and threatened by no zone. On a hit, reports
   /// the zone whose threat begins earliest along the piece (domain exits take part in the same
   /// ordering).
-  CollisionResult checkPiece(const MotionPiece& piece) const;
+  CollisionResult checkPiece(const MotionPiece& piece) const override;
+  std::string name() const override { return "analytic"; }
 
  private:
   template <typename Visitor>
