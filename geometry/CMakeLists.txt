@@ -9,6 +9,7 @@ add_library(ezlift_geometry
   src/motion_piece.cpp
   src/analytic_piece_check.cpp
   src/analytic_checker.cpp
+  src/dubins.cpp
   # (helpers add their sources above this line)
 )
 add_library(ezlift::geometry ALIAS ezlift_geometry)

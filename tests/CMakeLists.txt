@@ -19,6 +19,7 @@ endfunction()
 ezlift_add_test(test_angle geometry/test_angle.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_engagement_zone geometry/test_engagement_zone.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_analytic_checker geometry/test_analytic_checker.cpp LIBS ezlift::geometry)
+ezlift_add_test(test_dubins geometry/test_dubins.cpp LIBS ezlift::geometry)
 # (helpers add geometry tests above this line)
 
 # ---- meshes ----

@@ -1,0 +1,67 @@
+// Google Benchmark timings of the robust Dubins solver on random pairs (positions in [−2, 2]²,
+// R = 0.1, the scale of the paper's scenarios).
+
+#include <random>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "ezlift/geometry/angle.h"
+#include "ezlift/geometry/dubins.h"
+
+namespace {
+
+using ezlift::geometry::LiftedState;
+
+std::vector<LiftedState> randomStates(std::size_t n) {
+  std::mt19937_64 rng(42);
+  std::uniform_real_distribution<double> pos(-2.0, 2.0);
+  std::uniform_real_distribution<double> head(0.0, ezlift::geometry::kTwoPi);
+  std::vector<LiftedState> out(n);
+  for (auto& s : out) s = {pos(rng), pos(rng), head(rng)};
+  return out;
+}
+
+void BM_ShortestDubinsPath(benchmark::State& state) {
+  const std::vector<LiftedState> states = randomStates(1024);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& a = states[i % states.size()];
+    const auto& b = states[(i * 7 + 3) % states.size()];
+    benchmark::DoNotOptimize(ezlift::geometry::shortestDubinsPath(a, b, 0.1).length());
+    ++i;
+  }
+}
+BENCHMARK(BM_ShortestDubinsPath);
+
+void BM_ShortestDubinsPathToPoint(benchmark::State& state) {
+  const std::vector<LiftedState> states = randomStates(1024);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& a = states[i % states.size()];
+    const auto& b = states[(i * 7 + 3) % states.size()];
+    benchmark::DoNotOptimize(
+        ezlift::geometry::shortestDubinsPathToPoint(a, b.position(), 0.1).length());
+    ++i;
+  }
+}
+BENCHMARK(BM_ShortestDubinsPathToPoint);
+
+void BM_DubinsPathEnd(benchmark::State& state) {
+  const std::vector<LiftedState> states = randomStates(1024);
+  std::vector<ezlift::geometry::DubinsPath> paths;
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const auto& b = states[(i * 7 + 3) % states.size()];
+    paths.push_back(ezlift::geometry::shortestDubinsPath(states[i], b, 0.1));
+  }
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(paths[i % paths.size()].end().x);
+    ++i;
+  }
+}
+BENCHMARK(BM_DubinsPathEnd);
+
+}  // namespace
+
+BENCHMARK_MAIN();
