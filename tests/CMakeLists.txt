@@ -23,6 +23,8 @@ ezlift_add_test(test_dubins geometry/test_dubins.cpp LIBS ezlift::geometry)
 # (helpers add geometry tests above this line)
 
 # ---- meshes ----
+ezlift_add_test(test_cardioid_mesher meshes/test_cardioid_mesher.cpp LIBS ezlift::meshes)
+ezlift_add_test(test_point_in_mesh meshes/test_point_in_mesh.cpp LIBS ezlift::meshes)
 # (helpers add mesh tests above this line)
 
 # ---- planner ----

@@ -1,0 +1,367 @@
+#include "ezlift/meshes/point_in_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+// Point-in-solid by ray parity along +x.
+//
+// Exactness. The query point p is perturbed symbolically to p' = p + (0, ε, ε²) (0 < ε ≪ 1), so
+// the ray never passes through an edge or a vertex of the (y, ψ) projection: the side of p' with
+// respect to a projected edge a → b is the sign of orient(a, b, p) when that is non-zero, else of
+// (a_ψ − b_ψ), else of (b_y − a_y). Every sign is computed exactly (a floating-point filter with
+// a proven error bound, falling back to exact integer arithmetic on the doubles' mantissas), and
+// each edge is evaluated with its endpoints in a canonical order (smaller vertex index first) so
+// the two triangles sharing it get bit-identical answers. A triangle is crossed iff p' lies on
+// the same side of its three edges (that side is the sign of its projected area, so triangles
+// parallel to the ray never count) and the plane of the triangle is ahead of p along +x. For a
+// closed mesh the parity of the crossings of the perturbed ray is the exact inside/outside
+// answer for every point not on the surface.
+
+namespace ezlift::meshes {
+namespace {
+
+__extension__ typedef unsigned __int128 U128;  // GCC/Clang 128-bit integer
+
+constexpr double kU = 0x1p-53;             // unit roundoff
+constexpr double kMaxCoordinate = 0x1p200;  // keeps every product below overflow
+// Filter bounds (see the comments at the use): relative parts well above the worst case 4u (2D)
+// and 8u (3D), absolute parts above the worst underflow error of the products involved.
+constexpr double kErr2 = 8.0 * kU;
+constexpr double kErr3 = 16.0 * kU;
+constexpr double kTiny2 = 0x1p-1060;
+constexpr double kTiny3 = 0x1p-800;
+
+// ---- exact sign of a sum of products of doubles -------------------------------------------
+// Each double is m·2^k with an integer mantissa m < 2^53 and k ∈ [−1074, 971]. A product of
+// three has a mantissa below 2^159 and an exponent in [−3222, 2913]; it is added at bit offset
+// k + 3222 into one of two wide unsigned accumulators (positive and negative terms), compared
+// at the end. 104 limbs of 64 bits hold offsets up to 6135 plus 192 bits plus carries.
+class ExactSum {
+ public:
+  static constexpr int kLimbs = 104;
+  static constexpr int kExpBias = 3222;
+
+  ExactSum() {
+    std::memset(pos_, 0, sizeof pos_);
+    std::memset(neg_, 0, sizeof neg_);
+  }
+
+  /// Adds sign·x·y·z (sign ±1).
+  void add(int sign, double x, double y, double z) {
+    std::uint64_t mx, my, mz;
+    int ex, ey, ez;
+    bool nx, ny, nz;
+    if (!split(x, mx, ex, nx) || !split(y, my, ey, ny) || !split(z, mz, ez, nz)) return;  // a zero
+    if (nx != ny) sign = -sign;
+    if (nz) sign = -sign;
+    const U128 p = static_cast<U128>(mx) * my;  // < 2^106
+    const std::uint64_t p_lo = static_cast<std::uint64_t>(p);
+    const std::uint64_t p_hi = static_cast<std::uint64_t>(p >> 64);
+    const U128 a = static_cast<U128>(p_lo) * mz;
+    const U128 b = static_cast<U128>(p_hi) * mz;  // < 2^95
+    const U128 mid = (a >> 64) + static_cast<std::uint64_t>(b);
+    const std::uint64_t r[3] = {static_cast<std::uint64_t>(a), static_cast<std::uint64_t>(mid),
+                                static_cast<std::uint64_t>(mid >> 64) + static_cast<std::uint64_t>(b >> 64)};
+    addShifted(sign > 0 ? pos_ : neg_, r, ex + ey + ez + kExpBias);
+  }
+  /// Adds sign·x·y.
+  void add(int sign, double x, double y) { add(sign, x, y, 1.0); }
+
+  int sign() const {
+    for (int i = kLimbs - 1; i >= 0; --i) {
+      if (pos_[i] != neg_[i]) return pos_[i] > neg_[i] ? 1 : -1;
+    }
+    return 0;
+  }
+
+ private:
+  static bool split(double v, std::uint64_t& m, int& e, bool& negative) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &v, sizeof bits);
+    negative = (bits >> 63) != 0;
+    const int biased = static_cast<int>((bits >> 52) & 0x7ff);
+    const std::uint64_t frac = bits & ((std::uint64_t{1} << 52) - 1);
+    if (biased == 0) {
+      if (frac == 0) return false;
+      m = frac;
+      e = -1074;
+    } else {
+      m = frac | (std::uint64_t{1} << 52);
+      e = biased - 1075;
+    }
+    return true;
+  }
+
+  static void addShifted(std::uint64_t* acc, const std::uint64_t r[3], int offset) {
+    const int q = offset / 64;
+    const int s = offset % 64;
+    std::uint64_t w[4];
+    if (s == 0) {
+      w[0] = r[0];
+      w[1] = r[1];
+      w[2] = r[2];
+      w[3] = 0;
+    } else {
+      w[0] = r[0] << s;
+      w[1] = (r[1] << s) | (r[0] >> (64 - s));
+      w[2] = (r[2] << s) | (r[1] >> (64 - s));
+      w[3] = r[2] >> (64 - s);
+    }
+    unsigned carry = 0;
+    int i = 0;
+    for (; i < 4; ++i) {
+      const std::uint64_t before = acc[q + i];
+      const std::uint64_t sum = before + w[i];
+      const unsigned c1 = sum < before;
+      const std::uint64_t sum2 = sum + carry;
+      const unsigned c2 = sum2 < sum;
+      acc[q + i] = sum2;
+      carry = c1 | c2;
+    }
+    for (int k = q + i; carry != 0 && k < kLimbs; ++k) {
+      acc[k] += 1;
+      carry = acc[k] == 0;
+    }
+  }
+
+  std::uint64_t pos_[kLimbs];
+  std::uint64_t neg_[kLimbs];
+};
+
+inline int signOf(double v) { return (v > 0.0) - (v < 0.0); }
+
+/// Exact sign of orient(a, b, p) = (b_y − a_y)(p_z − a_z) − (b_z − a_z)(p_y − a_y) in the
+/// (y, z = ψ) projection.
+int orient2dSign(double ay, double az, double by, double bz, double py, double pz) {
+  const double dby = by - ay;
+  const double dbz = bz - az;
+  const double dpy = py - ay;
+  const double dpz = pz - az;
+  const double t1 = dby * dpz;
+  const double t2 = dbz * dpy;
+  const double det = t1 - t2;
+  // Each rounded difference, product and the final subtraction contribute at most u relative
+  // (4u in all, second-order terms aside) plus an absolute 2^-1074 per underflowing product.
+  const double bound = kErr2 * (std::abs(t1) + std::abs(t2)) + kTiny2;
+  if (det > bound) return 1;
+  if (det < -bound) return -1;
+  // A rounded difference is zero iff the operands are equal, and its sign is always exact, so
+  // a product with a zero factor is exactly zero and otherwise has an exact sign.
+  const bool z1 = dby == 0.0 || dpz == 0.0;
+  const bool z2 = dbz == 0.0 || dpy == 0.0;
+  if (z1 && z2) return 0;
+  if (z1) return -signOf(dbz) * signOf(dpy);
+  if (z2) return signOf(dby) * signOf(dpz);
+  // Exact: by·pz − by·az − ay·pz − bz·py + bz·ay + az·py (the ay·az terms cancel).
+  ExactSum s;
+  s.add(1, by, pz);
+  s.add(-1, by, az);
+  s.add(-1, ay, pz);
+  s.add(-1, bz, py);
+  s.add(1, bz, ay);
+  s.add(1, az, py);
+  return s.sign();
+}
+
+void addDet3(ExactSum& s, int sign, const Eigen::Vector3d& x, const Eigen::Vector3d& y, const Eigen::Vector3d& z) {
+  // det[x; y; z] = x0(y1 z2 − y2 z1) − x1(y0 z2 − y2 z0) + x2(y0 z1 − y1 z0)
+  s.add(sign, x[0], y[1], z[2]);
+  s.add(-sign, x[0], y[2], z[1]);
+  s.add(-sign, x[1], y[0], z[2]);
+  s.add(sign, x[1], y[2], z[0]);
+  s.add(sign, x[2], y[0], z[1]);
+  s.add(-sign, x[2], y[1], z[0]);
+}
+
+/// Exact sign of (p − a)·((b − a) × (c − a)).
+int orient3dSign(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                 const Eigen::Vector3d& p) {
+  const double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
+  const double vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];
+  const double wx = p[0] - a[0], wy = p[1] - a[1], wz = p[2] - a[2];
+  const double m1 = uy * vz, m2 = uz * vy, m3 = uz * vx, m4 = ux * vz, m5 = ux * vy, m6 = uy * vx;
+  const double det = wx * (m1 - m2) + wy * (m3 - m4) + wz * (m5 - m6);
+  // Each of the six monomials passes through 3 rounded differences, 2 products, 1 subtraction
+  // and 2 additions: at most ~8u relative of the permanent, plus underflow of the products
+  // (at most 2^-1074 each, times a factor below 2^201 when it is multiplied again).
+  const double perm = std::abs(wx) * (std::abs(m1) + std::abs(m2)) + std::abs(wy) * (std::abs(m3) + std::abs(m4)) +
+                      std::abs(wz) * (std::abs(m5) + std::abs(m6));
+  const double bound = kErr3 * perm + kTiny3;
+  if (det > bound) return 1;
+  if (det < -bound) return -1;
+  // Exact: det[b−a; c−a; p−a] = det[b; c; p] − det[a; c; p] − det[b; a; p] − det[b; c; a].
+  ExactSum s;
+  addDet3(s, 1, b, c, p);
+  addDet3(s, -1, a, c, p);
+  addDet3(s, -1, b, a, p);
+  addDet3(s, -1, b, c, a);
+  return s.sign();
+}
+
+struct Tri {
+  double ymin, ymax, zmin, zmax;  // projected bounding box
+  double xmin, xmax;
+  Eigen::Vector3d v[3];           // vertices in the mesh's order (counter-clockwise from outside)
+  unsigned reversed;              // bit k: edge v[k] → v[k+1] runs against its canonical order
+};
+
+/// Side of p' (the perturbed query) of the directed edge P → Q, in canonical order.
+inline int edgeSide(const Eigen::Vector3d& P, const Eigen::Vector3d& Q, double py, double pz) {
+  const int o = orient2dSign(P[1], P[2], Q[1], Q[2], py, pz);
+  if (o != 0) return o;
+  // orient(P, Q, p') = orient(P, Q, p) − ε (Q_z − P_z) + ε² (Q_y − P_y).
+  if (P[2] != Q[2]) return P[2] > Q[2] ? 1 : -1;
+  return signOf(Q[1] - P[1]);  // 0 only for an edge parallel to the ray
+}
+
+}  // namespace
+
+struct PointInMesh::Impl {
+  std::vector<Tri> tris;
+  std::vector<std::uint32_t> cell_start;  // CSR over cells, size ny·nz + 1
+  std::vector<std::uint32_t> cell_tris;
+  double xmin = 0, xmax = 0, ymin = 0, ymax = 0, zmin = 0, zmax = 0;
+  int ny = 1, nz = 1;
+  double sy = 0, sz = 0;  // cells per unit
+
+  // Monotone non-decreasing in its argument, so a point inside a triangle's projected bounding
+  // box always falls in one of the cells that box was registered in.
+  int cellY(double y) const {
+    const double t = (y - ymin) * sy;
+    const int k = t > 0.0 ? static_cast<int>(t) : 0;
+    return k < ny ? k : ny - 1;
+  }
+  int cellZ(double z) const {
+    const double t = (z - zmin) * sz;
+    const int k = t > 0.0 ? static_cast<int>(t) : 0;
+    return k < nz ? k : nz - 1;
+  }
+};
+
+PointInMesh::PointInMesh(const TriangleMesh& mesh, const std::string& name) : impl_(std::make_unique<Impl>()) {
+  validateClosedMesh(mesh, name);
+  for (const auto& v : mesh.vertices) {
+    if (!(v.cwiseAbs().maxCoeff() <= kMaxCoordinate)) {
+      throw MeshError("mesh '" + name + "': vertex coordinate beyond 2^200 (exact predicates would overflow)");
+    }
+  }
+  Impl& m = *impl_;
+  m.xmin = m.xmax = mesh.vertices.front().x();
+  m.ymin = m.ymax = mesh.vertices.front().y();
+  m.zmin = m.zmax = mesh.vertices.front().z();
+  for (const auto& v : mesh.vertices) {
+    m.xmin = std::min(m.xmin, v.x());
+    m.xmax = std::max(m.xmax, v.x());
+    m.ymin = std::min(m.ymin, v.y());
+    m.ymax = std::max(m.ymax, v.y());
+    m.zmin = std::min(m.zmin, v.z());
+    m.zmax = std::max(m.zmax, v.z());
+  }
+
+  // Triangles with a non-empty projected interior could ever be crossed; skip the others
+  // (their projected bounding box has no interior or their projected area is exactly zero).
+  m.tris.reserve(mesh.triangles.size());
+  double sum_wy = 0.0, sum_wz = 0.0;
+  for (const auto& t : mesh.triangles) {
+    Tri r;
+    for (int k = 0; k < 3; ++k) r.v[k] = mesh.vertices[static_cast<std::size_t>(t[k])];
+    if (orient2dSign(r.v[0][1], r.v[0][2], r.v[1][1], r.v[1][2], r.v[2][1], r.v[2][2]) == 0) continue;
+    r.ymin = std::min({r.v[0][1], r.v[1][1], r.v[2][1]});
+    r.ymax = std::max({r.v[0][1], r.v[1][1], r.v[2][1]});
+    r.zmin = std::min({r.v[0][2], r.v[1][2], r.v[2][2]});
+    r.zmax = std::max({r.v[0][2], r.v[1][2], r.v[2][2]});
+    r.xmin = std::min({r.v[0][0], r.v[1][0], r.v[2][0]});
+    r.xmax = std::max({r.v[0][0], r.v[1][0], r.v[2][0]});
+    r.reversed = 0;
+    for (int k = 0; k < 3; ++k) {
+      if (t[k] > t[(k + 1) % 3]) r.reversed |= 1u << k;
+    }
+    sum_wy += r.ymax - r.ymin;
+    sum_wz += r.zmax - r.zmin;
+    m.tris.push_back(r);
+  }
+
+  // Grid over the (y, ψ) box: cells about the size of an average projected triangle, about two
+  // cells per triangle in all.
+  const double wy = m.ymax - m.ymin;
+  const double wz = m.zmax - m.zmin;
+  const std::size_t nt = m.tris.size();
+  if (nt > 0 && wy > 0.0 && wz > 0.0) {
+    const double ay = std::max(sum_wy / nt, wy * 1e-6);
+    const double az = std::max(sum_wz / nt, wz * 1e-6);
+    const double target = 2.0 * static_cast<double>(nt);
+    const double f = std::sqrt(target * ay * az / (wy * wz));
+    m.ny = static_cast<int>(std::clamp(std::round(wy / ay * f), 1.0, 2048.0));
+    m.nz = static_cast<int>(std::clamp(std::round(wz / az * f), 1.0, 2048.0));
+    m.sy = m.ny / wy;
+    m.sz = m.nz / wz;
+  }
+  const std::size_t cells = static_cast<std::size_t>(m.ny) * static_cast<std::size_t>(m.nz);
+  std::vector<std::uint32_t> count(cells + 1, 0);
+  for (const Tri& r : m.tris) {
+    for (int cz = m.cellZ(r.zmin); cz <= m.cellZ(r.zmax); ++cz) {
+      for (int cy = m.cellY(r.ymin); cy <= m.cellY(r.ymax); ++cy) ++count[static_cast<std::size_t>(cz) * m.ny + cy];
+    }
+  }
+  m.cell_start.assign(cells + 1, 0);
+  for (std::size_t c = 0; c < cells; ++c) m.cell_start[c + 1] = m.cell_start[c] + count[c];
+  m.cell_tris.resize(m.cell_start[cells]);
+  std::vector<std::uint32_t> fill(m.cell_start.begin(), m.cell_start.end() - 1);
+  for (std::size_t i = 0; i < m.tris.size(); ++i) {
+    const Tri& r = m.tris[i];
+    for (int cz = m.cellZ(r.zmin); cz <= m.cellZ(r.zmax); ++cz) {
+      for (int cy = m.cellY(r.ymin); cy <= m.cellY(r.ymax); ++cy) {
+        m.cell_tris[fill[static_cast<std::size_t>(cz) * m.ny + cy]++] = static_cast<std::uint32_t>(i);
+      }
+    }
+  }
+}
+
+PointInMesh::~PointInMesh() = default;
+PointInMesh::PointInMesh(PointInMesh&&) noexcept = default;
+PointInMesh& PointInMesh::operator=(PointInMesh&&) noexcept = default;
+
+bool PointInMesh::contains(const Eigen::Vector3d& p) const {
+  const Impl& m = *impl_;
+  const double px = p.x(), py = p.y(), pz = p.z();
+  // Outside the box (or NaN): outside. A point before the box in x sees every crossing of the
+  // closed surface, an even number; the other sides see none.
+  if (!(px >= m.xmin && px <= m.xmax && py >= m.ymin && py <= m.ymax && pz >= m.zmin && pz <= m.zmax)) {
+    return false;
+  }
+  const std::size_t cell = static_cast<std::size_t>(m.cellZ(pz)) * m.ny + m.cellY(py);
+  const std::uint32_t* it = m.cell_tris.data() + m.cell_start[cell];
+  const std::uint32_t* const end = m.cell_tris.data() + m.cell_start[cell + 1];
+  bool inside = false;
+  for (; it != end; ++it) {
+    const Tri& r = m.tris[*it];
+    // p' = p + (0, ε, ε²) lies in the closed box iff these hold.
+    if (py < r.ymin || py >= r.ymax || pz < r.zmin || pz >= r.zmax) continue;
+    if (px > r.xmax) continue;  // the triangle is behind p whatever the crossing point
+    int side = 0;
+    bool crossed = true;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d& a = r.v[k];
+      const Eigen::Vector3d& b = r.v[k == 2 ? 0 : k + 1];
+      const int s = (r.reversed >> k) & 1u ? -edgeSide(b, a, py, pz) : edgeSide(a, b, py, pz);
+      if (s == 0 || (side != 0 && s != side)) {
+        crossed = false;
+        break;
+      }
+      side = s;
+    }
+    if (!crossed) continue;
+    // p' is inside the projection, whose orientation is `side` (the x-component of the
+    // triangle's normal). The plane meets the ray at p + s·e_x with s = −orient3d/n_x: ahead
+    // iff orient3d and n_x have opposite signs. p.x < xmin: certainly ahead.
+    if (px < r.xmin || orient3dSign(r.v[0], r.v[1], r.v[2], p) * side < 0) inside = !inside;
+  }
+  return inside;
+}
+
+}  // namespace ezlift::meshes
