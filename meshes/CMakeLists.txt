@@ -3,6 +3,7 @@ add_library(ezlift_meshes
   src/triangle_mesh.cpp
   src/cardioid_mesher.cpp
   src/point_in_mesh.cpp
+  src/mesh_io.cpp
   # (helpers add their sources above this line)
 )
 add_library(ezlift::meshes ALIAS ezlift_meshes)

@@ -25,6 +25,7 @@ ezlift_add_test(test_dubins geometry/test_dubins.cpp LIBS ezlift::geometry)
 # ---- meshes ----
 ezlift_add_test(test_cardioid_mesher meshes/test_cardioid_mesher.cpp LIBS ezlift::meshes)
 ezlift_add_test(test_point_in_mesh meshes/test_point_in_mesh.cpp LIBS ezlift::meshes)
+ezlift_add_test(test_mesh_io meshes/test_mesh_io.cpp LIBS ezlift::meshes assimp::assimp)
 # (helpers add mesh tests above this line)
 
 # ---- planner ----

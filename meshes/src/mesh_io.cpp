@@ -1,0 +1,544 @@
+#include "ezlift/meshes/mesh_io.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <system_error>
+#include <unordered_map>
+#include <utility>
+
+#include <Eigen/Geometry>
+#include <assimp/Exporter.hpp>
+#include <assimp/Importer.hpp>
+#include <assimp/material.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include "ezlift/geometry/input_error.h"
+
+namespace ezlift::meshes {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kOutputField = "--output";
+constexpr const char* kFileField = "<file>";
+constexpr double kPi = 3.14159265358979323846;
+
+/// assimp export format id for each format.
+const char* exportId(MeshFormat format) {
+  switch (format) {
+    case MeshFormat::Obj: return "objnomtl";   // single file: no .mtl beside it
+    case MeshFormat::StlBinary: return "stlb";
+    case MeshFormat::Ply: return "plyb";
+    case MeshFormat::Gltf2: return "gltf2";    // "gltf" would be glTF 1.0
+    case MeshFormat::Glb2: return "glb2";
+  }
+  return "";
+}
+
+bool formatHasLines(MeshFormat format) {
+  return format == MeshFormat::Obj || format == MeshFormat::Gltf2 || format == MeshFormat::Glb2;
+}
+
+std::string oneLine(std::string s) {
+  for (char& c : s) {
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+  }
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+std::string errnoText(int err) { return std::error_code(err, std::generic_category()).message(); }
+
+/// Checks the points are finite and drops consecutive near-duplicates (closer than 1e-12 × the
+/// polyline's extent); throws MeshError naming `what` unless two distinct points remain.
+std::vector<Eigen::Vector3d> dropDuplicatePoints(const std::vector<Eigen::Vector3d>& points,
+                                                 const std::string& what) {
+  for (const auto& p : points) {
+    if (!p.allFinite()) throw MeshError("mesh '" + what + "': non-finite point");
+  }
+  double extent = 0.0;
+  for (const auto& p : points) extent = std::max(extent, (p - points.front()).norm());
+  const double tol = 1e-12 * extent;
+  std::vector<Eigen::Vector3d> out;
+  for (const auto& p : points) {
+    if (out.empty() || (p - out.back()).norm() > tol) out.push_back(p);
+  }
+  if (out.size() < 2 || extent == 0.0) {
+    throw MeshError("mesh '" + what + "': a polyline needs at least two distinct points");
+  }
+  return out;
+}
+
+/// Any unit vector perpendicular to unit n.
+Eigen::Vector3d anyPerpendicular(const Eigen::Vector3d& n) {
+  Eigen::Index axis = 0;
+  n.cwiseAbs().minCoeff(&axis);
+  return n.cross(Eigen::Vector3d::Unit(axis)).normalized();
+}
+
+// ---- scene building --------------------------------------------------------------------
+
+aiVector3D toAi(const Eigen::Vector3d& v) {
+  return aiVector3D(static_cast<ai_real>(v.x()), static_cast<ai_real>(v.y()),
+                    static_cast<ai_real>(v.z()));
+}
+
+aiMesh* newTriangleMesh(const TriangleMesh& m, const std::string& name, unsigned material) {
+  auto mesh = std::make_unique<aiMesh>();
+  mesh->mName = aiString(name);
+  mesh->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+  mesh->mMaterialIndex = material;
+  mesh->mNumVertices = static_cast<unsigned>(m.vertices.size());
+  mesh->mVertices = new aiVector3D[m.vertices.size()];
+  for (std::size_t i = 0; i < m.vertices.size(); ++i) mesh->mVertices[i] = toAi(m.vertices[i]);
+  mesh->mNumFaces = static_cast<unsigned>(m.triangles.size());
+  mesh->mFaces = new aiFace[m.triangles.size()];
+  for (std::size_t i = 0; i < m.triangles.size(); ++i) {
+    aiFace& f = mesh->mFaces[i];
+    f.mNumIndices = 3;
+    f.mIndices = new unsigned[3];
+    for (int k = 0; k < 3; ++k) f.mIndices[k] = static_cast<unsigned>(m.triangles[i][k]);
+  }
+  return mesh.release();
+}
+
+aiMesh* newLineMesh(const std::vector<Eigen::Vector3d>& points, const std::string& name,
+                    unsigned material) {
+  auto mesh = std::make_unique<aiMesh>();
+  mesh->mName = aiString(name);
+  mesh->mPrimitiveTypes = aiPrimitiveType_LINE;
+  mesh->mMaterialIndex = material;
+  mesh->mNumVertices = static_cast<unsigned>(points.size());
+  mesh->mVertices = new aiVector3D[points.size()];
+  for (std::size_t i = 0; i < points.size(); ++i) mesh->mVertices[i] = toAi(points[i]);
+  mesh->mNumFaces = static_cast<unsigned>(points.size() - 1);
+  mesh->mFaces = new aiFace[points.size() - 1];
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) {
+    aiFace& f = mesh->mFaces[i];
+    f.mNumIndices = 2;
+    f.mIndices = new unsigned[2]{static_cast<unsigned>(i), static_cast<unsigned>(i + 1)};
+  }
+  return mesh.release();
+}
+
+aiMaterial* newMaterial(const char* name, float r, float g, float b) {
+  auto* mat = new aiMaterial;
+  const aiString n(name);
+  mat->AddProperty(&n, AI_MATKEY_NAME);
+  const aiColor3D c(r, g, b);
+  mat->AddProperty(&c, 1, AI_MATKEY_COLOR_DIFFUSE);
+  return mat;
+}
+
+/// One scene: materials 0 (zones) and 1 (path), a root with one child node per mesh.
+std::unique_ptr<aiScene> buildScene(std::vector<std::unique_ptr<aiMesh>> meshes) {
+  auto scene = std::make_unique<aiScene>();
+  // The meshes share no vertices between faces' corners only by index: assimp's STL exporter
+  // writes wrong facet normals for indexed meshes unless the scene says it is non-verbose.
+  scene->mFlags = AI_SCENE_FLAGS_NON_VERBOSE_FORMAT;
+  // At least one material is required (the OBJ exporter crashes without one).
+  scene->mNumMaterials = 2;
+  scene->mMaterials = new aiMaterial*[2];
+  scene->mMaterials[0] = newMaterial("ezlift_zone", 0.8f, 0.2f, 0.2f);
+  scene->mMaterials[1] = newMaterial("ezlift_path", 0.1f, 0.3f, 0.9f);
+  scene->mNumMeshes = static_cast<unsigned>(meshes.size());
+  scene->mMeshes = new aiMesh*[meshes.size()];
+  for (std::size_t i = 0; i < meshes.size(); ++i) scene->mMeshes[i] = meshes[i].release();
+  scene->mRootNode = new aiNode("ezlift");
+  scene->mRootNode->mNumChildren = static_cast<unsigned>(meshes.size());
+  scene->mRootNode->mChildren = new aiNode*[meshes.size()];
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    auto* node = new aiNode(scene->mMeshes[i]->mName.C_Str());
+    node->mParent = scene->mRootNode;
+    node->mNumMeshes = 1;
+    node->mMeshes = new unsigned[1]{static_cast<unsigned>(i)};
+    scene->mRootNode->mChildren[i] = node;
+  }
+  return scene;
+}
+
+/// x rounded to float. The volatile keeps GCC 12 at -O2 from dropping the rounding: its SLP
+/// vectoriser turned (double)(float)x on a vector's components into x (seen with Eigen's
+/// v.cast<float>().cast<double>() and with a plain loop).
+double roundToFloat(double x) {
+  volatile float f = static_cast<float>(x);
+  return static_cast<double>(f);
+}
+
+/// A mesh rounded to float, as every format stores it.
+TriangleMesh roundedToFloat(const TriangleMesh& m) {
+  TriangleMesh r = m;
+  for (auto& v : r.vertices) {
+    for (int k = 0; k < 3; ++k) v[k] = roundToFloat(v[k]);
+  }
+  return r;
+}
+
+/// Throws MeshError unless `m` is valid both as given and after rounding to float.
+void validateForExport(const TriangleMesh& m, const std::string& name) {
+  validateClosedMesh(m, name);
+  for (const auto& v : m.vertices) {
+    if (v.cwiseAbs().maxCoeff() > static_cast<double>(std::numeric_limits<float>::max())) {
+      throw MeshError("mesh '" + name + "': coordinate beyond float range");
+    }
+  }
+  try {
+    validateClosedMesh(roundedToFloat(m), name);
+  } catch (const MeshError& e) {
+    throw MeshError(std::string(e.what()) + " (after rounding to float precision)");
+  }
+}
+
+void extendBox(Eigen::AlignedBox3d& box, const std::vector<Eigen::Vector3d>& points) {
+  for (const auto& p : points) box.extend(p);
+}
+
+/// Removes a temporary directory and everything in it unless released.
+class TempDirGuard {
+ public:
+  explicit TempDirGuard(fs::path dir) : dir_(std::move(dir)) {}
+  TempDirGuard(const TempDirGuard&) = delete;
+  TempDirGuard& operator=(const TempDirGuard&) = delete;
+  ~TempDirGuard() {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  const fs::path& dir() const { return dir_; }
+
+ private:
+  fs::path dir_;
+};
+
+// ---- import helpers ----------------------------------------------------------------------
+
+Eigen::Matrix4d toEigen(const aiMatrix4x4& m) {
+  Eigen::Matrix4d e;
+  e << m.a1, m.a2, m.a3, m.a4, m.b1, m.b2, m.b3, m.b4, m.c1, m.c2, m.c3, m.c4, m.d1, m.d2, m.d3,
+      m.d4;
+  return e;
+}
+
+struct MeshInstance {
+  unsigned mesh = 0;
+  Eigen::Matrix4d transform = Eigen::Matrix4d::Identity();
+  std::string node_name;
+};
+
+void collectInstances(const aiNode* node, const Eigen::Matrix4d& parent,
+                      std::vector<MeshInstance>& out) {
+  const Eigen::Matrix4d global = parent * toEigen(node->mTransformation);
+  for (unsigned i = 0; i < node->mNumMeshes; ++i) {
+    out.push_back({node->mMeshes[i], global, node->mName.C_Str()});
+  }
+  for (unsigned i = 0; i < node->mNumChildren; ++i) collectInstances(node->mChildren[i], global, out);
+}
+
+}  // namespace
+
+// ---- public API ------------------------------------------------------------------------------
+
+MeshFormat meshFormatForPath(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".obj") return MeshFormat::Obj;
+  if (ext == ".stl") return MeshFormat::StlBinary;
+  if (ext == ".ply") return MeshFormat::Ply;
+  if (ext == ".gltf") return MeshFormat::Gltf2;
+  if (ext == ".glb") return MeshFormat::Glb2;
+  throw InputError(path, kOutputField,
+                   "unsupported extension '" + ext +
+                       "' (expected .obj, .stl, .ply, .gltf or .glb)");
+}
+
+TriangleMesh tubeAroundPolyline(const std::vector<Eigen::Vector3d>& points, double radius,
+                                int sides) {
+  if (!(radius > 0.0) || !std::isfinite(radius)) {
+    throw MeshError("mesh 'tube': radius must be positive and finite");
+  }
+  if (sides < 3) throw MeshError("mesh 'tube': needs at least 3 sides");
+  const std::vector<Eigen::Vector3d> p = dropDuplicatePoints(points, "tube");
+  const std::size_t n = p.size();
+  const auto s = static_cast<std::size_t>(sides);
+
+  std::vector<Eigen::Vector3d> tangent(n - 1);
+  for (std::size_t i = 0; i + 1 < n; ++i) tangent[i] = (p[i + 1] - p[i]).normalized();
+
+  TriangleMesh mesh;
+  mesh.vertices.reserve(n * s + 2);
+  Eigen::Vector3d normal_prev = tangent[0];
+  Eigen::Vector3d u = anyPerpendicular(tangent[0]);
+  for (std::size_t k = 0; k < n; ++k) {
+    // Ring plane normal: the bisector of the adjacent segments (the segment itself at the ends).
+    Eigen::Vector3d normal;
+    Eigen::Vector3d turn = Eigen::Vector3d::Zero();  // in-plane direction of the bend
+    double miter = 1.0;                              // stretch along `turn`
+    if (k == 0) {
+      normal = tangent.front();
+    } else if (k == n - 1) {
+      normal = tangent.back();
+    } else {
+      const Eigen::Vector3d bis = tangent[k - 1] + tangent[k];
+      if (bis.norm() < 1e-6) {
+        normal = tangent[k - 1];  // the polyline doubles back: no well-defined bisector
+      } else {
+        normal = bis.normalized();
+        const Eigen::Vector3d d = tangent[k] - tangent[k - 1];
+        if (d.norm() > 1e-12) {
+          turn = d.normalized();
+          // The joint section of two cylinders of radius r is an ellipse with semi-axis
+          // r / cos(θ/2) along the bend; cap the stretch at 2 for very sharp bends.
+          miter = 1.0 / std::max(normal.dot(tangent[k]), 0.5);
+        }
+      }
+    }
+    // Carry the frame along with the minimal rotation (no twist).
+    u = Eigen::Quaterniond::FromTwoVectors(normal_prev, normal) * u;
+    u = (u - u.dot(normal) * normal);
+    u = u.norm() < 1e-9 ? anyPerpendicular(normal) : u.normalized();
+    const Eigen::Vector3d v = normal.cross(u);
+    normal_prev = normal;
+    for (std::size_t j = 0; j < s; ++j) {
+      const double a = 2.0 * kPi * static_cast<double>(j) / static_cast<double>(s);
+      Eigen::Vector3d c = std::cos(a) * u + std::sin(a) * v;
+      c += (miter - 1.0) * c.dot(turn) * turn;
+      mesh.vertices.push_back(p[k] + radius * c);
+    }
+  }
+  const int start_cap = static_cast<int>(n * s);
+  const int end_cap = start_cap + 1;
+  mesh.vertices.push_back(p.front());
+  mesh.vertices.push_back(p.back());
+
+  const auto idx = [s](std::size_t ring, std::size_t j) { return static_cast<int>(ring * s + j % s); };
+  mesh.triangles.reserve(2 * s * (n - 1) + 2 * s);
+  for (std::size_t k = 0; k + 1 < n; ++k) {
+    for (std::size_t j = 0; j < s; ++j) {
+      // Rings go counter-clockwise about the direction of travel: these face outwards.
+      mesh.triangles.push_back({idx(k, j), idx(k, j + 1), idx(k + 1, j + 1)});
+      mesh.triangles.push_back({idx(k, j), idx(k + 1, j + 1), idx(k + 1, j)});
+    }
+  }
+  for (std::size_t j = 0; j < s; ++j) {
+    mesh.triangles.push_back({start_cap, idx(0, j + 1), idx(0, j)});
+    mesh.triangles.push_back({end_cap, idx(n - 1, j), idx(n - 1, j + 1)});
+  }
+  validateClosedMesh(mesh, "tube");
+  return mesh;
+}
+
+void exportMeshes(const std::string& path, const std::vector<NamedMesh>& meshes,
+                  const std::optional<PathGeometry>& path_geometry) {
+  const MeshFormat format = meshFormatForPath(path);
+
+  // ---- where to write
+  const fs::path target(path);
+  const fs::path file_name = target.filename();
+  std::error_code ec;
+  if (file_name.empty() || file_name == "." || file_name == ".." || fs::is_directory(target, ec)) {
+    throw InputError(path, kOutputField, "is a directory");
+  }
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  const fs::file_status dir_status = fs::status(dir, ec);
+  if (!fs::exists(dir_status)) {
+    throw InputError(path, kOutputField, "directory '" + dir.string() + "' does not exist");
+  }
+  if (!fs::is_directory(dir_status)) {
+    throw InputError(path, kOutputField, "'" + dir.string() + "' is not a directory");
+  }
+
+  // ---- what to write
+  if (meshes.empty() && !path_geometry) throw MeshError("nothing to export: no meshes and no path");
+  std::vector<std::string> names;
+  Eigen::AlignedBox3d box;
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    const std::string name = meshes[i].name.empty() ? "ez_" + std::to_string(i) : meshes[i].name;
+    if (path_geometry && name == kPathMeshName) {
+      throw MeshError("mesh 'path': the name is reserved for the path");
+    }
+    validateForExport(meshes[i].mesh, name);
+    names.push_back(name);
+    extendBox(box, meshes[i].mesh.vertices);
+  }
+
+  std::vector<std::unique_ptr<aiMesh>> ai_meshes;
+  for (std::size_t i = 0; i < meshes.size(); ++i) {
+    ai_meshes.emplace_back(newTriangleMesh(meshes[i].mesh, names[i], 0));
+  }
+  if (path_geometry) {
+    const double r = path_geometry->tube_radius;
+    if (!(r >= 0.0) || !std::isfinite(r)) {
+      throw MeshError("mesh 'path': tube radius must be finite and non-negative");
+    }
+    const std::vector<Eigen::Vector3d> pts = dropDuplicatePoints(path_geometry->points, kPathMeshName);
+    extendBox(box, pts);
+    if (r == 0.0 && formatHasLines(format)) {
+      for (const auto& q : pts) {
+        if (q.cwiseAbs().maxCoeff() > static_cast<double>(std::numeric_limits<float>::max())) {
+          throw MeshError("mesh 'path': coordinate beyond float range");
+        }
+      }
+      ai_meshes.emplace_back(newLineMesh(pts, kPathMeshName, 1));
+    } else {
+      const double radius = r > 0.0 ? r : 1e-3 * box.diagonal().norm();
+      TriangleMesh tube;
+      try {
+        tube = tubeAroundPolyline(pts, radius);
+      } catch (const MeshError& e) {
+        throw MeshError(std::string("mesh 'path': cannot build its tube: ") + e.what());
+      }
+      validateForExport(tube, kPathMeshName);
+      ai_meshes.emplace_back(newTriangleMesh(tube, kPathMeshName, 1));
+    }
+  }
+  const std::unique_ptr<aiScene> scene = buildScene(std::move(ai_meshes));
+
+  // ---- write into a fresh directory beside the target, then rename into place
+  std::string templ = (dir / ("." + file_name.string() + ".tmp-XXXXXX")).string();
+  std::vector<char> buf(templ.begin(), templ.end());
+  buf.push_back('\0');
+  if (::mkdtemp(buf.data()) == nullptr) {
+    const int err = errno;
+    throw InputError(path, kOutputField,
+                     "cannot write in directory '" + dir.string() + "': " + errnoText(err));
+  }
+  const TempDirGuard tmp{fs::path(buf.data())};
+  const fs::path tmp_file = tmp.dir() / file_name;
+
+  Assimp::Exporter exporter;
+  if (exporter.Export(scene.get(), exportId(format), tmp_file.string()) != AI_SUCCESS) {
+    throw InputError(path, kOutputField, "cannot write: " + oneLine(exporter.GetErrorString()));
+  }
+  if (!fs::is_regular_file(tmp_file, ec)) {
+    throw InputError(path, kOutputField, "cannot write: the exporter produced no file");
+  }
+  // Side files (glTF's .bin) first, the main file last: a main file never refers to a missing
+  // side file.
+  std::vector<fs::path> files;
+  for (const auto& entry : fs::directory_iterator(tmp.dir(), ec)) {
+    if (entry.path().filename() != file_name) files.push_back(entry.path());
+  }
+  if (ec) throw InputError(path, kOutputField, "cannot write: " + ec.message());
+  std::sort(files.begin(), files.end());
+  files.push_back(tmp_file);
+  for (const auto& f : files) {
+    const fs::path dest = dir / f.filename();
+    if (std::rename(f.c_str(), dest.c_str()) != 0) {
+      const int err = errno;
+      throw InputError(path, kOutputField,
+                       "cannot write '" + dest.string() + "': " + errnoText(err));
+    }
+  }
+}
+
+std::vector<NamedMesh> importMeshes(const std::string& path) {
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st)) throw InputError(path, kFileField, "no such file");
+  if (fs::is_directory(st)) throw InputError(path, kFileField, "is a directory");
+  if (!fs::is_regular_file(st)) throw InputError(path, kFileField, "not a regular file");
+  {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+      const int err = errno;
+      throw InputError(path, kFileField, "cannot read: " + errnoText(err));
+    }
+    if (in.peek() == std::ifstream::traits_type::eof()) {
+      throw InputError(path, kFileField, "empty file");
+    }
+  }
+
+  Assimp::Importer importer;
+  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
+                              aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
+                                  aiComponent_COLORS | aiComponent_TEXCOORDS);
+  const unsigned flags = aiProcess_RemoveComponent | aiProcess_JoinIdenticalVertices |
+                         aiProcess_Triangulate | aiProcess_SortByPType |
+                         aiProcess_ValidateDataStructure;
+  const aiScene* scene = importer.ReadFile(path, flags);
+  if (scene == nullptr) {
+    throw InputError(path, kFileField, "cannot parse: " + oneLine(importer.GetErrorString()));
+  }
+
+  std::vector<MeshInstance> instances;
+  if (scene->mRootNode != nullptr) {
+    collectInstances(scene->mRootNode, Eigen::Matrix4d::Identity(), instances);
+  }
+  std::vector<int> uses(scene->mNumMeshes, 0);
+  for (const auto& inst : instances) {
+    if (inst.mesh < scene->mNumMeshes) ++uses[inst.mesh];
+  }
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
+    if (uses[i] == 0) instances.push_back({i, Eigen::Matrix4d::Identity(), ""});  // not in a node
+  }
+
+  std::vector<NamedMesh> result;
+  std::vector<int> seen(scene->mNumMeshes, 0);
+  for (const auto& inst : instances) {
+    if (inst.mesh >= scene->mNumMeshes) continue;
+    const aiMesh* am = scene->mMeshes[inst.mesh];
+    // SortByPType leaves one primitive type per mesh (plus flags such as the n-gon encoding
+    // flag); points and lines are not obstacles.
+    constexpr unsigned kTypes = aiPrimitiveType_POINT | aiPrimitiveType_LINE |
+                                aiPrimitiveType_TRIANGLE | aiPrimitiveType_POLYGON;
+    if (am == nullptr || (am->mPrimitiveTypes & kTypes) != aiPrimitiveType_TRIANGLE) continue;
+    std::string name = am->mName.length > 0 ? am->mName.C_Str() : inst.node_name;
+    if (name.empty()) name = "mesh_" + std::to_string(inst.mesh);
+    if (name == kPathMeshName) continue;  // an exported path, not an obstacle
+    if (seen[inst.mesh]++ > 0) name += "#" + std::to_string(seen[inst.mesh] - 1);
+
+    NamedMesh nm{name, {}};
+    TriangleMesh& m = nm.mesh;
+    const Eigen::Matrix4d& tf = inst.transform;
+    m.vertices.reserve(am->mNumVertices);
+    for (unsigned v = 0; v < am->mNumVertices; ++v) {
+      const aiVector3D& a = am->mVertices[v];
+      m.vertices.push_back(tf.topLeftCorner<3, 3>() * Eigen::Vector3d(a.x, a.y, a.z) +
+                           tf.topRightCorner<3, 1>());
+    }
+    const bool mirrored = tf.topLeftCorner<3, 3>().determinant() < 0.0;
+    m.triangles.reserve(am->mNumFaces);
+    for (unsigned f = 0; f < am->mNumFaces; ++f) {
+      const aiFace& face = am->mFaces[f];
+      if (face.mNumIndices != 3) {
+        throw MeshError(path + ": mesh '" + name + "': face " + std::to_string(f) +
+                        " is not a triangle");
+      }
+      for (unsigned k = 0; k < 3; ++k) {
+        if (face.mIndices[k] >= am->mNumVertices) {
+          throw MeshError(path + ": mesh '" + name + "': triangle " + std::to_string(f) +
+                          " has an index out of range");
+        }
+      }
+      std::array<int, 3> t{static_cast<int>(face.mIndices[0]), static_cast<int>(face.mIndices[1]),
+                           static_cast<int>(face.mIndices[2])};
+      if (mirrored) std::swap(t[1], t[2]);
+      m.triangles.push_back(t);
+    }
+    // Accept an inward-oriented closed solid by flipping it; validation rejects everything else
+    // (flipping changes neither watertightness, consistency nor degeneracy).
+    if (signedVolume(m) < 0.0) {
+      for (auto& t : m.triangles) std::swap(t[1], t[2]);
+    }
+    try {
+      validateClosedMesh(m, name);
+    } catch (const MeshError& e) {
+      throw MeshError(path + ": " + e.what());
+    }
+    result.push_back(std::move(nm));
+  }
+  if (result.empty()) throw InputError(path, kFileField, "no triangle meshes");
+  return result;
+}
+
+}  // namespace ezlift::meshes
