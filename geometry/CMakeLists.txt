@@ -10,6 +10,9 @@ add_library(ezlift_geometry
   src/analytic_piece_check.cpp
   src/analytic_checker.cpp
   src/dubins.cpp
+  src/scenario_io.cpp
+  src/scenario_generator.cpp
+  src/default_scenario.cpp
   # (helpers add their sources above this line)
 )
 add_library(ezlift::geometry ALIAS ezlift_geometry)

@@ -1,0 +1,69 @@
+#pragma once
+/// \file scenario_generator.h
+/// Random scenarios following the Monte Carlo protocol of Wolek et al. (2024), Section 4.
+///
+/// ## Protocol
+/// Of the N zones, ceil(N/2) are placed uniformly at random in the domain and floor(N/2) are
+/// drawn from an isotropic 2-D Gaussian centred at the domain centre with standard deviation
+/// gaussian_sigma · width (LU; the paper's 1/5 on the unit square), redrawn until the centre lies
+/// in the (closed) domain. The zones vector holds the uniform zones first, then the Gaussian
+/// ones. Every zone is a cardioid with the given r_max, r_min. The domain, vehicle, start and
+/// goal are copied from the options (defaults: the paper's unit square, v = 1, R = 0.1,
+/// start (0, 0, 0), goal (1, 1, 0)).
+///
+/// With reject_start_goal_inside, a zone placement whose solid threatens the start or the goal
+/// is redrawn (from the same distribution):
+/// - start, and goal with a fixed heading: EngagementZone::contains(state);
+/// - goal with a free heading (std::nullopt): the zone is rejected when the goal *position* is
+///   threatened for *some* arrival heading, i.e. its distance to the centre is <= maxRange()
+///   (r_max): the planner may arrive with any heading, so the conservative disc must be clear.
+/// Each zone gets at most kMaxPlacementAttempts draws; when they are exhausted an InputError
+/// names the option to change (gaussian_sigma when Gaussian draws keep leaving the domain,
+/// otherwise r_max).
+///
+/// ## Determinism
+/// The output depends only on the options: it is bit-for-bit identical across machines,
+/// compilers and standard libraries. The generator is SplitMix64 (Steele, Lea & Flood 2014),
+/// written out; a uniform double in [0, 1) is the top 53 bits of a 64-bit output times 2^-53;
+/// Gaussian pairs come from Marsaglia's polar form of the Box–Muller transform, with a logarithm
+/// implemented here from IEEE-754 basic operations and fma only (no std::log/std::cos, whose
+/// last bits differ between libms); every multiply-add is an explicit std::fma so that compiler
+/// FMA contraction cannot change results. Requires IEEE-754 doubles evaluated in double
+/// precision (FLT_EVAL_METHOD == 0; checked at compile time) and no -ffast-math.
+/// Caveat: the rejection test uses EngagementZone::contains (std::hypot, std::atan2,
+/// std::cos); a draw within rounding error of a start/goal zone boundary could be accepted on one
+/// platform and redrawn on another. This has probability ~1e-16 per draw.
+/// Draw order: zone by zone; a uniform zone consumes two uniforms (x then y) per attempt, a
+/// Gaussian zone one accepted polar pair (z_x, z_y) per attempt.
+
+#include <cstdint>
+
+#include "ezlift/geometry/domain.h"
+#include "ezlift/geometry/lifted_state.h"
+#include "ezlift/geometry/scenario.h"
+
+namespace ezlift::geometry {
+
+struct GeneratorOptions {
+  int zones = 16;              ///< N, 0 <= N <= kMaxScenarioZones
+  std::uint64_t seed = 1;      ///< any value
+  double r_max = 0.15;         ///< LU, finite, > 0 (as in the parser, r_max = 0 is rejected)
+  double r_min = 0.0;          ///< LU, 0 <= r_min <= r_max
+  double gaussian_sigma = 0.2; ///< standard deviation in units of the domain width, finite, >= 0
+  Domain domain;               ///< validated like a scenario's domain
+  Vehicle vehicle;             ///< validated like a scenario's vehicle
+  LiftedState start{0, 0, 0};  ///< finite, in the domain
+  Goal goal;                   ///< finite, in the domain; heading may be free
+  bool reject_start_goal_inside = true;
+};
+
+/// Draws attempted per zone before giving up.
+inline constexpr int kMaxPlacementAttempts = 100000;
+
+/// Generates a scenario (see the protocol above). Throws ezlift::InputError with file
+/// "<argument>" and the option name as field ("zones", "r_max", "r_min", "gaussian_sigma",
+/// "domain.x", "vehicle.speed", "start", "goal", ...) on invalid options or when a zone cannot
+/// be placed.
+Scenario generateScenario(const GeneratorOptions& options);
+
+}  // namespace ezlift::geometry

@@ -1,0 +1,645 @@
+#include "ezlift/geometry/scenario_io.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <initializer_list>
+#include <set>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "ezlift/geometry/cardioid_range.h"
+
+namespace ezlift::geometry {
+namespace {
+
+using Json = nlohmann::json;
+
+/// Deepest nesting accepted while parsing. A valid scenario nests 3 levels deep; the limit only
+/// stops pathological input early.
+constexpr std::size_t kMaxDepth = 64;
+
+/// Makes any text safe for a one-line message: control characters become escapes.
+std::string oneLine(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c < 0x20 || c == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned>(c));
+      out += buf;
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
+/// Escapes every byte outside printable ASCII as \xNN.
+std::string asciiOnly(const std::string& s) {
+  std::string out;
+  for (const char ch : s) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c >= 0x20 && c < 0x7f) {
+      out += ch;
+    } else {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned>(c));
+      out += buf;
+    }
+  }
+  return out;
+}
+
+/// Longest parser detail quoted in a message (nlohmann quotes the whole last token).
+constexpr std::size_t kMaxDetail = 200;
+
+[[noreturn]] void fail(const std::string& file, const std::string& field, const std::string& reason) {
+  throw InputError(oneLine(file), oneLine(field), oneLine(reason));
+}
+
+std::string errnoMessage(int err) { return std::error_code(err, std::generic_category()).message(); }
+
+std::string childKey(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+std::string childIndex(const std::string& path, std::size_t i) {
+  return path + "[" + std::to_string(i) + "]";
+}
+std::string displayPath(const std::string& path) { return path.empty() ? "(root)" : path; }
+
+/// Shortest text that reads back as the same double (nlohmann's number output); "nan"/"inf"
+/// for non-finite values, which JSON cannot represent.
+std::string formatNumber(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return Json(v).dump();
+}
+
+std::string formatInterval(double a, double b) {
+  return "[" + formatNumber(a) + ", " + formatNumber(b) + "]";
+}
+
+std::string describeDomain(const Domain& d) {
+  return formatInterval(d.x_min, d.x_max) + " x " + formatInterval(d.y_min, d.y_max);
+}
+
+// ---- parsing: a SAX handler that builds the DOM and rejects duplicate keys ----------------
+
+class StrictSax final : public nlohmann::json_sax<Json> {
+ public:
+  StrictSax(const std::string& source, const std::string& text) : source_(source), text_(text) {}
+
+  bool null() override { return put(Json(nullptr)); }
+  bool boolean(bool v) override { return put(Json(v)); }
+  bool number_integer(number_integer_t v) override { return put(Json(v)); }
+  bool number_unsigned(number_unsigned_t v) override { return put(Json(v)); }
+  bool number_float(number_float_t v, const string_t& /*text*/) override {
+    if (!std::isfinite(v)) fail(source_, displayPath(valuePath()), "number is not finite");
+    return put(Json(v));
+  }
+  bool string(string_t& v) override { return put(Json(std::move(v))); }
+  bool binary(binary_t& /*v*/) override {
+    fail(source_, displayPath(valuePath()), "binary values are not allowed");
+  }
+  bool start_object(std::size_t /*size*/) override { return open(Json::object()); }
+  bool key(string_t& k) override {
+    Frame& f = stack_.back();
+    if (!f.keys.insert(k).second) fail(source_, childKey(f.path, k), "duplicate key");
+    f.pending_key = k;
+    return true;
+  }
+  bool end_object() override {
+    stack_.pop_back();
+    return true;
+  }
+  bool start_array(std::size_t /*size*/) override { return open(Json::array()); }
+  bool end_array() override {
+    stack_.pop_back();
+    return true;
+  }
+  bool parse_error(std::size_t position, const std::string& /*last_token*/,
+                   const nlohmann::detail::exception& ex) override {
+    std::string detail = ex.what();
+    // Drop nlohmann's "[json.exception.parse_error.101] " tag and its own position prefix
+    // ("parse error at line 1, column 2: "): the position is reported uniformly below.
+    if (!detail.empty() && detail.front() == '[') {
+      const auto p = detail.find("] ");
+      if (p != std::string::npos) detail.erase(0, p + 2);
+    }
+    if (detail.rfind("parse error", 0) == 0) {
+      const auto p = detail.find(": ");
+      if (p != std::string::npos) detail.erase(0, p + 2);
+    }
+    detail = asciiOnly(detail);  // "last read: '...'" may hold invalid UTF-8 from the input
+    if (detail.size() > kMaxDetail) detail = detail.substr(0, kMaxDetail) + "...";
+    const std::string where = "line " + std::to_string(lineColumn(position).first) +
+                              ", column " + std::to_string(lineColumn(position).second);
+    if (ex.id == 406) {  // out_of_range: number overflow, e.g. 1e400
+      fail(source_, displayPath(valuePath()), "number out of range of a double at " + where);
+    }
+    fail(source_, "(json)", "invalid JSON at " + where + ": " + detail);
+  }
+
+  Json take() { return std::move(root_); }
+
+ private:
+  struct Frame {
+    Json* value;
+    std::string path;
+    std::set<std::string> keys;
+    std::string pending_key;
+  };
+
+  /// The path of the value about to be stored.
+  std::string valuePath() const {
+    if (stack_.empty()) return "";
+    const Frame& f = stack_.back();
+    return f.value->is_object() ? childKey(f.path, f.pending_key)
+                                : childIndex(f.path, f.value->size());
+  }
+
+  Json* insert(Json v) {
+    if (stack_.empty()) {
+      root_ = std::move(v);
+      return &root_;
+    }
+    Frame& f = stack_.back();
+    if (f.value->is_object()) {
+      Json& slot = (*f.value)[f.pending_key];
+      slot = std::move(v);
+      return &slot;
+    }
+    f.value->push_back(std::move(v));
+    return &f.value->back();
+  }
+
+  bool put(Json v) {
+    insert(std::move(v));
+    return true;
+  }
+
+  bool open(Json v) {
+    std::string path = valuePath();
+    if (stack_.size() >= kMaxDepth) {
+      fail(source_, displayPath(path),
+           "nesting deeper than " + std::to_string(kMaxDepth) + " levels");
+    }
+    Json* p = insert(std::move(v));
+    stack_.push_back(Frame{p, std::move(path), {}, {}});
+    return true;
+  }
+
+  /// nlohmann's position: `position` characters were read, the last one being the offending
+  /// one (one past the end at end of input). Line and column are 1-based as in its messages.
+  std::pair<std::size_t, std::size_t> lineColumn(std::size_t position) const {
+    std::size_t line = 1;
+    std::size_t column = 0;
+    for (std::size_t i = 0; i < position; ++i) {
+      ++column;
+      if (i < text_.size() && text_[i] == '\n') {
+        ++line;
+        column = 0;
+      }
+    }
+    return {line, column};
+  }
+
+  const std::string& source_;
+  const std::string& text_;
+  Json root_;
+  std::vector<Frame> stack_;
+};
+
+Json parseJson(const std::string& text, const std::string& source) {
+  StrictSax sax(source, text);
+  const bool ok = Json::sax_parse(text, &sax, Json::input_format_t::json, /*strict=*/true,
+                                  /*ignore_comments=*/false);
+  if (!ok) fail(source, "(json)", "invalid JSON");  // not reached: every failure throws
+  return sax.take();
+}
+
+// ---- typed access with field names -------------------------------------------------------
+
+std::string typeName(const Json& j) {
+  switch (j.type()) {
+    case Json::value_t::null: return "null";
+    case Json::value_t::boolean: return "a boolean";
+    case Json::value_t::string: return "a string";
+    case Json::value_t::array: return "an array";
+    case Json::value_t::object: return "an object";
+    default: return "a number";
+  }
+}
+
+class Reader {
+ public:
+  explicit Reader(const std::string& source) : source_(source) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& reason) const {
+    geometry::fail(source_, displayPath(path), reason);
+  }
+
+  /// Checks that `j` is an object with all of `required`, and no key outside required ∪
+  /// optional.
+  void object(const Json& j, const std::string& path, std::initializer_list<const char*> required,
+              std::initializer_list<const char*> optional = {}) const {
+    if (!j.is_object()) fail(path, "expected an object, got " + typeName(j));
+    auto allowed = [&](const std::string& k) {
+      for (const char* r : required) {
+        if (k == r) return true;
+      }
+      for (const char* o : optional) {
+        if (k == o) return true;
+      }
+      return false;
+    };
+    for (auto it = j.begin(); it != j.end(); ++it) {
+      if (!allowed(it.key())) {
+        std::string list;
+        for (const char* r : required) list += (list.empty() ? "" : ", ") + std::string(r);
+        for (const char* o : optional) list += (list.empty() ? "" : ", ") + std::string(o);
+        fail(childKey(path, it.key()), "unknown key (allowed: " + list + ")");
+      }
+    }
+    for (const char* r : required) {
+      if (!j.contains(r)) fail(childKey(path, r), "missing required key");
+    }
+  }
+
+  double number(const Json& j, const std::string& path) const {
+    if (!j.is_number()) fail(path, "expected a number, got " + typeName(j));
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) fail(path, "number is not finite");
+    return v;
+  }
+
+  /// A fixed-length array; element i goes through number() (null allowed for the last element
+  /// when `last_nullable`: returned as NaN).
+  std::vector<double> numbers(const Json& j, const std::string& path, std::size_t n,
+                              bool last_nullable = false) const {
+    const std::string what = "expected an array of " + std::to_string(n) + " numbers";
+    if (!j.is_array()) fail(path, what + ", got " + typeName(j));
+    if (j.size() != n) {
+      fail(path, what + ", got " + std::to_string(j.size()) +
+                     (j.size() == 1 ? " element" : " elements"));
+    }
+    std::vector<double> out(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (last_nullable && i + 1 == n && j[i].is_null()) {
+        out[i] = std::nan("");
+      } else {
+        out[i] = number(j[i], childIndex(path, i));
+      }
+    }
+    return out;
+  }
+
+  const std::string& source() const { return source_; }
+
+ private:
+  const std::string& source_;
+};
+
+// ---- semantic checks shared by the parser and validateScenario ---------------------------
+
+void checkDomain(const Domain& d, const std::string& src) {
+  auto axis = [&](const char* field, double lo, double hi, double extent, double mid) {
+    if (!std::isfinite(lo) || !std::isfinite(hi)) {
+      fail(src, field, "bounds must be finite, got " + formatInterval(lo, hi));
+    }
+    if (!(lo < hi)) {
+      fail(src, field,
+           "lower bound must be less than upper bound, got " + formatInterval(lo, hi) +
+               " (the domain needs a positive area)");
+    }
+    if (!std::isfinite(extent) || !std::isfinite(mid)) {
+      fail(src, field, "extent of " + formatInterval(lo, hi) + " overflows a double");
+    }
+  };
+  axis("domain.x", d.x_min, d.x_max, d.width(), d.center().x());
+  axis("domain.y", d.y_min, d.y_max, d.height(), d.center().y());
+}
+
+void checkPositive(double v, const std::string& src, const char* field) {
+  if (!std::isfinite(v)) fail(src, field, "must be finite, got " + formatNumber(v));
+  if (!(v > 0.0)) fail(src, field, "must be > 0, got " + formatNumber(v));
+}
+
+void checkVehicle(const Vehicle& v, const std::string& src) {
+  checkPositive(v.speed, src, "vehicle.speed");
+  checkPositive(v.turn_radius, src, "vehicle.turn_radius");
+}
+
+void checkInDomain(double x, double y, const Domain& d, const std::string& src,
+                   const char* field) {
+  if (!d.contains(x, y)) {
+    fail(src, field,
+         "position (" + formatNumber(x) + ", " + formatNumber(y) + ") is outside the domain " +
+             describeDomain(d));
+  }
+}
+
+void checkStart(const LiftedState& s, const Domain& d, const std::string& src) {
+  const double c[3] = {s.x, s.y, s.psi};
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!std::isfinite(c[i])) fail(src, childIndex("start", i), "must be finite");
+  }
+  checkInDomain(s.x, s.y, d, src, "start");
+}
+
+void checkGoal(const Goal& g, const Domain& d, const std::string& src) {
+  if (!std::isfinite(g.position.x())) fail(src, "goal[0]", "must be finite");
+  if (!std::isfinite(g.position.y())) fail(src, "goal[1]", "must be finite");
+  if (g.heading && !std::isfinite(*g.heading)) {
+    fail(src, "goal[2]", "must be finite (use null for a free terminal heading)");
+  }
+  checkInDomain(g.position.x(), g.position.y(), d, src, "goal");
+}
+
+void checkZoneCount(std::size_t n, const std::string& src) {
+  if (n > kMaxScenarioZones) {
+    fail(src, "zones",
+         "too many zones: " + std::to_string(n) + " (limit " + std::to_string(kMaxScenarioZones) +
+             ")");
+  }
+}
+
+/// r_max / r_min of zone `i` (the cardioid's parameters, or a general model's max/min range).
+void checkZoneRanges(std::size_t i, double r_max, double r_min, const std::string& src) {
+  const std::string base = childIndex("zones", i);
+  const std::string f_max = base + ".r_max";
+  const std::string f_min = base + ".r_min";
+  if (!std::isfinite(r_max)) fail(src, f_max, "must be finite, got " + formatNumber(r_max));
+  if (r_max == 0.0) {
+    fail(src, f_max, "must be > 0, got 0 (a zero-range zone is degenerate; omit the zone)");
+  }
+  if (!(r_max > 0.0)) fail(src, f_max, "must be > 0, got " + formatNumber(r_max));
+  if (!std::isfinite(r_min)) fail(src, f_min, "must be finite, got " + formatNumber(r_min));
+  if (r_min < 0.0) fail(src, f_min, "must be >= 0, got " + formatNumber(r_min));
+  if (r_min > r_max) {
+    fail(src, f_min,
+         "must not exceed r_max, got r_min = " + formatNumber(r_min) +
+             " > r_max = " + formatNumber(r_max));
+  }
+}
+
+void checkZoneCenter(std::size_t i, const Eigen::Vector2d& c, const std::string& src) {
+  if (!c.allFinite()) fail(src, childIndex("zones", i) + ".center", "must be finite");
+}
+
+// ---- JSON sections --------------------------------------------------------------------------
+
+Domain readDomain(const Reader& r, const Json& j) {
+  r.object(j, "domain", {"x", "y"});
+  const auto x = r.numbers(j["x"], "domain.x", 2);
+  const auto y = r.numbers(j["y"], "domain.y", 2);
+  Domain d;
+  d.x_min = x[0];
+  d.x_max = x[1];
+  d.y_min = y[0];
+  d.y_max = y[1];
+  checkDomain(d, r.source());
+  return d;
+}
+
+Vehicle readVehicle(const Reader& r, const Json& j) {
+  r.object(j, "vehicle", {"speed", "turn_radius"});
+  Vehicle v;
+  v.speed = r.number(j["speed"], "vehicle.speed");
+  v.turn_radius = r.number(j["turn_radius"], "vehicle.turn_radius");
+  checkVehicle(v, r.source());
+  return v;
+}
+
+EngagementZone readZone(const Reader& r, const Json& j, std::size_t i) {
+  const std::string path = childIndex("zones", i);
+  r.object(j, path, {"center", "r_max"}, {"r_min", "model"});
+  if (j.contains("model")) {
+    const Json& m = j["model"];
+    const std::string field = path + ".model";
+    if (!m.is_string()) r.fail(field, "expected a string, got " + typeName(m));
+    if (m.get<std::string>() != "cardioid") {
+      r.fail(field, "unknown model \"" + m.get<std::string>() + "\" (supported: cardioid)");
+    }
+  }
+  const auto c = r.numbers(j["center"], path + ".center", 2);
+  const double r_max = r.number(j["r_max"], path + ".r_max");
+  const double r_min = j.contains("r_min") ? r.number(j["r_min"], path + ".r_min") : 0.0;
+  const Eigen::Vector2d center(c[0], c[1]);
+  checkZoneCenter(i, center, r.source());
+  checkZoneRanges(i, r_max, r_min, r.source());
+  return EngagementZone::cardioid(center, r_max, r_min);
+}
+
+// ---- writing --------------------------------------------------------------------------------
+
+std::string arrayText(std::initializer_list<double> values) {
+  std::string out = "[";
+  bool first = true;
+  for (const double v : values) {
+    if (!first) out += ", ";
+    out += Json(v).dump();
+    first = false;
+  }
+  return out + "]";
+}
+
+/// Closes a file descriptor on scope exit unless released.
+class FdGuard {
+ public:
+  explicit FdGuard(int fd) : fd_(fd) {}
+  ~FdGuard() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  FdGuard(const FdGuard&) = delete;
+  FdGuard& operator=(const FdGuard&) = delete;
+  int get() const { return fd_; }
+  /// Closes now; returns close()'s result.
+  int close() {
+    const int rc = ::close(fd_);
+    fd_ = -1;
+    return rc;
+  }
+
+ private:
+  int fd_;
+};
+
+}  // namespace
+
+Scenario parseScenario(const std::string& json_text, const std::string& source_name) {
+  const Json root = parseJson(json_text, source_name);
+  const Reader r(source_name);
+  r.object(root, "", {"domain", "vehicle", "start", "goal", "zones"});
+
+  Scenario s;
+  s.domain = readDomain(r, root["domain"]);
+  s.vehicle = readVehicle(r, root["vehicle"]);
+
+  const auto start = r.numbers(root["start"], "start", 3);
+  s.start = LiftedState{start[0], start[1], start[2]};
+  checkStart(s.start, s.domain, source_name);
+
+  const auto goal = r.numbers(root["goal"], "goal", 3, /*last_nullable=*/true);
+  s.goal.position = Eigen::Vector2d(goal[0], goal[1]);
+  if (root["goal"][2].is_null()) {
+    s.goal.heading = std::nullopt;
+  } else {
+    s.goal.heading = goal[2];
+  }
+  checkGoal(s.goal, s.domain, source_name);
+
+  const Json& zones = root["zones"];
+  if (!zones.is_array()) r.fail("zones", "expected an array of zones, got " + typeName(zones));
+  checkZoneCount(zones.size(), source_name);
+  s.zones.reserve(zones.size());
+  for (std::size_t i = 0; i < zones.size(); ++i) s.zones.push_back(readZone(r, zones[i], i));
+  return s;
+}
+
+Scenario loadScenario(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) fail(path, "(file)", "cannot open for reading: " + errnoMessage(errno));
+  FdGuard guard(fd);
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
+    fail(path, "(file)", "is a directory, not a scenario file");
+  }
+  std::string text;
+  std::vector<char> buf(1 << 16);
+  for (;;) {
+    const ssize_t n = ::read(fd, buf.data(), buf.size());
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail(path, "(file)", "read failed: " + errnoMessage(errno));
+    }
+    if (n == 0) break;
+    if (text.size() + static_cast<std::size_t>(n) > kMaxScenarioFileBytes) {
+      fail(path, "(file)",
+           "file is larger than " + std::to_string(kMaxScenarioFileBytes >> 20) + " MiB");
+    }
+    text.append(buf.data(), static_cast<std::size_t>(n));
+  }
+  if (text.empty()) fail(path, "(file)", "file is empty");
+  return parseScenario(text, path);
+}
+
+void validateScenario(const Scenario& s, const std::string& source_name) {
+  checkDomain(s.domain, source_name);
+  checkVehicle(s.vehicle, source_name);
+  checkStart(s.start, s.domain, source_name);
+  checkGoal(s.goal, s.domain, source_name);
+  checkZoneCount(s.zones.size(), source_name);
+  for (std::size_t i = 0; i < s.zones.size(); ++i) {
+    const EngagementZone& z = s.zones[i];
+    checkZoneCenter(i, z.center(), source_name);
+    checkZoneRanges(i, z.range().maxRange(), z.range().minRange(), source_name);
+  }
+}
+
+std::string scenarioToJson(const Scenario& s) {
+  const std::string src = "<scenario>";
+  validateScenario(s, src);
+  std::string out = "{\n";
+  out += "  \"domain\": {\"x\": " + arrayText({s.domain.x_min, s.domain.x_max}) +
+         ", \"y\": " + arrayText({s.domain.y_min, s.domain.y_max}) + "},\n";
+  out += "  \"vehicle\": {\"speed\": " + Json(s.vehicle.speed).dump() +
+         ", \"turn_radius\": " + Json(s.vehicle.turn_radius).dump() + "},\n";
+  out += "  \"start\": " + arrayText({s.start.x, s.start.y, s.start.psi}) + ",\n";
+  out += "  \"goal\": [" + Json(s.goal.position.x()).dump() + ", " +
+         Json(s.goal.position.y()).dump() + ", " +
+         (s.goal.heading ? Json(*s.goal.heading).dump() : std::string("null")) + "],\n";
+  if (s.zones.empty()) {
+    out += "  \"zones\": []\n";
+  } else {
+    out += "  \"zones\": [\n";
+    for (std::size_t i = 0; i < s.zones.size(); ++i) {
+      const EngagementZone& z = s.zones[i];
+      const auto* cardioid = dynamic_cast<const CardioidRange*>(&z.range());
+      if (cardioid == nullptr) {
+        fail(src, childIndex("zones", i) + ".model",
+             "range model \"" + z.range().name() + "\" cannot be written (only cardioid)");
+      }
+      out += "    {\"center\": " + arrayText({z.center().x(), z.center().y()}) +
+             ", \"r_max\": " + Json(cardioid->rMax()).dump() +
+             ", \"r_min\": " + Json(cardioid->rMin()).dump() + ", \"model\": \"cardioid\"}";
+      out += (i + 1 < s.zones.size()) ? ",\n" : "\n";
+    }
+    out += "  ]\n";
+  }
+  out += "}\n";
+  return out;
+}
+
+void saveScenario(const Scenario& scenario, const std::string& path) {
+  namespace fs = std::filesystem;
+  const std::string text = scenarioToJson(scenario);  // may throw before touching the disk
+
+  const fs::path target(path);
+  if (path.empty() || !target.has_filename()) fail(path, "(file)", "not a file name");
+  std::error_code ec;
+  if (fs::is_directory(target, ec)) fail(path, "(file)", "is a directory");
+  const fs::path dir = target.parent_path();
+  const std::string dir_text = dir.empty() ? std::string(".") : dir.string();
+
+  // A fresh, exclusively created temporary in the same directory (so rename() is atomic).
+  static std::atomic<unsigned long> counter{0};
+  std::string tmp;
+  int fd = -1;
+  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
+    tmp = (dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
+                  std::to_string(counter.fetch_add(1))))
+              .string();
+    fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0 && errno != EEXIST) {
+      fail(path, "(file)", "cannot create a file in " + dir_text + ": " + errnoMessage(errno));
+    }
+  }
+  if (fd < 0) fail(path, "(file)", "cannot create a temporary file in " + dir_text);
+  FdGuard guard(fd);
+
+  auto abandon = [&](const std::string& what, int err) {
+    if (guard.get() >= 0) guard.close();
+    ::unlink(tmp.c_str());
+    fail(path, "(file)", what + ": " + errnoMessage(err));
+  };
+
+  std::size_t written = 0;
+  while (written < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      abandon("write failed", errno);
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) abandon("fsync failed", errno);
+  if (guard.close() != 0) abandon("close failed", errno);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) abandon("cannot replace the file", errno);
+
+  // Best effort: make the rename itself durable.
+  const int dfd = ::open(dir_text.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
+}
+
+}  // namespace ezlift::geometry
