@@ -1,6 +1,7 @@
 #include "ezlift/meshes/point_in_mesh.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -15,8 +16,8 @@
 // respect to a projected edge a → b is the sign of orient(a, b, p) when that is non-zero, else of
 // (a_ψ − b_ψ), else of (b_y − a_y). Every sign is computed exactly (a floating-point filter with
 // a proven error bound, falling back to exact integer arithmetic on the doubles' mantissas), and
-// each edge is evaluated with its endpoints in a canonical order (smaller vertex index first) so
-// the two triangles sharing it get bit-identical answers. A triangle is crossed iff p' lies on
+// each edge is evaluated with its endpoints in a canonical order (lexicographic in (y, ψ)) so the
+// two triangles sharing it get bit-identical answers. A triangle is crossed iff p' lies on
 // the same side of its three edges (that side is the sign of its projected area, so triangles
 // parallel to the ray never count) and the plane of the triangle is ahead of p along +x. For a
 // closed mesh the parity of the crossings of the perturbed ray is the exact inside/outside
@@ -35,6 +36,7 @@ constexpr double kErr2 = 8.0 * kU;
 constexpr double kErr3 = 16.0 * kU;
 constexpr double kTiny2 = 0x1p-1060;
 constexpr double kTiny3 = 0x1p-800;
+constexpr double kCellsPerTriangle = 2.0;  // grid density
 
 // ---- exact sign of a sum of products of doubles -------------------------------------------
 // Each double is m·2^k with an integer mantissa m < 2^53 and k ∈ [−1074, 971]. A product of
@@ -135,21 +137,12 @@ class ExactSum {
 
 inline int signOf(double v) { return (v > 0.0) - (v < 0.0); }
 
-/// Exact sign of orient(a, b, p) = (b_y − a_y)(p_z − a_z) − (b_z − a_z)(p_y − a_y) in the
-/// (y, z = ψ) projection.
-int orient2dSign(double ay, double az, double by, double bz, double py, double pz) {
+/// Exact sign of orient(a, b, p) when the filter could not decide (rare: out of line).
+[[gnu::noinline]] int orient2dSlow(double ay, double az, double by, double bz, double py, double pz) {
   const double dby = by - ay;
   const double dbz = bz - az;
   const double dpy = py - ay;
   const double dpz = pz - az;
-  const double t1 = dby * dpz;
-  const double t2 = dbz * dpy;
-  const double det = t1 - t2;
-  // Each rounded difference, product and the final subtraction contribute at most u relative
-  // (4u in all, second-order terms aside) plus an absolute 2^-1074 per underflowing product.
-  const double bound = kErr2 * (std::abs(t1) + std::abs(t2)) + kTiny2;
-  if (det > bound) return 1;
-  if (det < -bound) return -1;
   // A rounded difference is zero iff the operands are equal, and its sign is always exact, so
   // a product with a zero factor is exactly zero and otherwise has an exact sign.
   const bool z1 = dby == 0.0 || dpz == 0.0;
@@ -168,6 +161,20 @@ int orient2dSign(double ay, double az, double by, double bz, double py, double p
   return s.sign();
 }
 
+/// Exact sign of orient(a, b, p) = (b_y − a_y)(p_z − a_z) − (b_z − a_z)(p_y − a_y) in the
+/// (y, z = ψ) projection.
+inline int orient2dSign(double ay, double az, double by, double bz, double py, double pz) {
+  const double t1 = (by - ay) * (pz - az);
+  const double t2 = (bz - az) * (py - ay);
+  const double det = t1 - t2;
+  // Each rounded difference, product and the final subtraction contribute at most u relative
+  // (4u in all, second-order terms aside) plus an absolute 2^-1074 per underflowing product.
+  const double bound = kErr2 * (std::abs(t1) + std::abs(t2)) + kTiny2;
+  if (det > bound) return 1;
+  if (det < -bound) return -1;
+  return orient2dSlow(ay, az, by, bz, py, pz);
+}
+
 void addDet3(ExactSum& s, int sign, const Eigen::Vector3d& x, const Eigen::Vector3d& y, const Eigen::Vector3d& z) {
   // det[x; y; z] = x0(y1 z2 − y2 z1) − x1(y0 z2 − y2 z0) + x2(y0 z1 − y1 z0)
   s.add(sign, x[0], y[1], z[2]);
@@ -178,8 +185,11 @@ void addDet3(ExactSum& s, int sign, const Eigen::Vector3d& x, const Eigen::Vecto
   s.add(-sign, x[2], y[1], z[0]);
 }
 
+int orient3dSlow(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                 const Eigen::Vector3d& p);
+
 /// Exact sign of (p − a)·((b − a) × (c − a)).
-int orient3dSign(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+inline int orient3dSign(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
                  const Eigen::Vector3d& p) {
   const double ux = b[0] - a[0], uy = b[1] - a[1], uz = b[2] - a[2];
   const double vx = c[0] - a[0], vy = c[1] - a[1], vz = c[2] - a[2];
@@ -194,7 +204,12 @@ int orient3dSign(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen
   const double bound = kErr3 * perm + kTiny3;
   if (det > bound) return 1;
   if (det < -bound) return -1;
-  // Exact: det[b−a; c−a; p−a] = det[b; c; p] − det[a; c; p] − det[b; a; p] − det[b; c; a].
+  return orient3dSlow(a, b, c, p);
+}
+
+/// Exact: det[b−a; c−a; p−a] = det[b; c; p] − det[a; c; p] − det[b; a; p] − det[b; c; a].
+[[gnu::noinline]] int orient3dSlow(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                                   const Eigen::Vector3d& p) {
   ExactSum s;
   addDet3(s, 1, b, c, p);
   addDet3(s, -1, a, c, p);
@@ -203,28 +218,46 @@ int orient3dSign(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen
   return s.sign();
 }
 
-struct Tri {
-  double ymin, ymax, zmin, zmax;  // projected bounding box
-  double xmin, xmax;
-  Eigen::Vector3d v[3];           // vertices in the mesh's order (counter-clockwise from outside)
-  unsigned reversed;              // bit k: edge v[k] → v[k+1] runs against its canonical order
+// The data a query reads for one candidate triangle, one cache line: its projected vertices and
+// its x-range.
+struct alignas(64) CellTri {
+  double y[3], z[3];   // vertices in the mesh's order (counter-clockwise from outside)
+  float xmin, xmax;    // x-range rounded outward
+  std::uint32_t id;    // index of its x-coordinates in Impl::xs
 };
+static_assert(sizeof(CellTri) == 64, "one cache line");
+
+float floatBelow(double v) {
+  if (!(v > -3e38)) return -HUGE_VALF;
+  if (v > 3e38) return 3e38f;
+  float f = static_cast<float>(v);
+  if (static_cast<double>(f) > v) f = std::nextafter(f, -HUGE_VALF);
+  return f;
+}
+float floatAbove(double v) {
+  if (!(v < 3e38)) return HUGE_VALF;
+  if (v < -3e38) return -3e38f;
+  float f = static_cast<float>(v);
+  if (static_cast<double>(f) < v) f = std::nextafter(f, HUGE_VALF);
+  return f;
+}
 
 /// Side of p' (the perturbed query) of the directed edge P → Q, in canonical order.
-inline int edgeSide(const Eigen::Vector3d& P, const Eigen::Vector3d& Q, double py, double pz) {
-  const int o = orient2dSign(P[1], P[2], Q[1], Q[2], py, pz);
+inline int edgeSide(double Py, double Pz, double Qy, double Qz, double py, double pz) {
+  const int o = orient2dSign(Py, Pz, Qy, Qz, py, pz);
   if (o != 0) return o;
   // orient(P, Q, p') = orient(P, Q, p) − ε (Q_z − P_z) + ε² (Q_y − P_y).
-  if (P[2] != Q[2]) return P[2] > Q[2] ? 1 : -1;
-  return signOf(Q[1] - P[1]);  // 0 only for an edge parallel to the ray
+  if (Pz != Qz) return Pz > Qz ? 1 : -1;
+  return signOf(Qy - Py);  // 0 only for an edge parallel to the ray
 }
 
 }  // namespace
 
 struct PointInMesh::Impl {
-  std::vector<Tri> tris;
-  std::vector<std::uint32_t> cell_start;  // CSR over cells, size ny·nz + 1
-  std::vector<std::uint32_t> cell_tris;
+  std::vector<CellTri> tris;                 // triangles with a non-zero projected area
+  std::vector<std::array<double, 3>> xs;     // their vertices' x, for orient3d
+  std::vector<std::uint32_t> cell_start;     // CSR over cells, size ny·nz + 1
+  std::vector<std::uint32_t> cell_tris;      // indices into tris, cell by cell
   double xmin = 0, xmax = 0, ymin = 0, ymax = 0, zmin = 0, zmax = 0;
   int ny = 1, nz = 1;
   double sy = 0, sz = 0;  // cells per unit
@@ -241,7 +274,36 @@ struct PointInMesh::Impl {
     const int k = t > 0.0 ? static_cast<int>(t) : 0;
     return k < nz ? k : nz - 1;
   }
+  // A rectangle containing every point whose cell is (cy, cz), generously inflated against the
+  // rounding of cellY/cellZ.
+  void cellRect(int cy, int cz, double& y0, double& y1, double& z0, double& z1) const {
+    const double gy = 1e-6 / sy + 16.0 * kU * (std::abs(ymin) + std::abs(ymax));
+    const double gz = 1e-6 / sz + 16.0 * kU * (std::abs(zmin) + std::abs(zmax));
+    y0 = cy == 0 ? -HUGE_VAL : ymin + cy / sy - gy;
+    y1 = cy == ny - 1 ? HUGE_VAL : ymin + (cy + 1) / sy + gy;
+    z0 = cz == 0 ? -HUGE_VAL : zmin + cz / sz - gz;
+    z1 = cz == nz - 1 ? HUGE_VAL : zmin + (cz + 1) / sz + gz;
+  }
 };
+
+namespace {
+
+// True if a line of an edge of the projected triangle (orientation `side`) strictly separates
+// it from the rectangle (exact predicates; infinite rectangle sides are clamped to the box).
+bool separated(const CellTri& t, int side, double y0, double y1, double z0, double z1) {
+  const double cy[4] = {y0, y1, y1, y0}, cz[4] = {z0, z0, z1, z1};
+  for (int k = 0; k < 3; ++k) {
+    const int k1 = k == 2 ? 0 : k + 1;
+    bool all_out = true;
+    for (int c = 0; c < 4 && all_out; ++c) {
+      all_out = orient2dSign(t.y[k], t.z[k], t.y[k1], t.z[k1], cy[c], cz[c]) * side < 0;
+    }
+    if (all_out) return true;
+  }
+  return false;
+}
+
+}  // namespace
 
 PointInMesh::PointInMesh(const TriangleMesh& mesh, const std::string& name) : impl_(std::make_unique<Impl>()) {
   validateClosedMesh(mesh, name);
@@ -263,63 +325,79 @@ PointInMesh::PointInMesh(const TriangleMesh& mesh, const std::string& name) : im
     m.zmax = std::max(m.zmax, v.z());
   }
 
-  // Triangles with a non-empty projected interior could ever be crossed; skip the others
-  // (their projected bounding box has no interior or their projected area is exactly zero).
-  m.tris.reserve(mesh.triangles.size());
+  // Only triangles with a non-zero projected area can ever be crossed (for the others the three
+  // edge sides of p' are never all equal): skip them.
+  std::vector<CellTri>& tris = m.tris;
+  std::vector<int> sides;
+  tris.reserve(mesh.triangles.size());
+  m.xs.reserve(mesh.triangles.size());
   double sum_wy = 0.0, sum_wz = 0.0;
   for (const auto& t : mesh.triangles) {
-    Tri r;
-    for (int k = 0; k < 3; ++k) r.v[k] = mesh.vertices[static_cast<std::size_t>(t[k])];
-    if (orient2dSign(r.v[0][1], r.v[0][2], r.v[1][1], r.v[1][2], r.v[2][1], r.v[2][2]) == 0) continue;
-    r.ymin = std::min({r.v[0][1], r.v[1][1], r.v[2][1]});
-    r.ymax = std::max({r.v[0][1], r.v[1][1], r.v[2][1]});
-    r.zmin = std::min({r.v[0][2], r.v[1][2], r.v[2][2]});
-    r.zmax = std::max({r.v[0][2], r.v[1][2], r.v[2][2]});
-    r.xmin = std::min({r.v[0][0], r.v[1][0], r.v[2][0]});
-    r.xmax = std::max({r.v[0][0], r.v[1][0], r.v[2][0]});
-    r.reversed = 0;
+    CellTri h;
+    const Eigen::Vector3d* v[3];
     for (int k = 0; k < 3; ++k) {
-      if (t[k] > t[(k + 1) % 3]) r.reversed |= 1u << k;
+      v[k] = &mesh.vertices[static_cast<std::size_t>(t[k])];
+      h.y[k] = v[k]->y();
+      h.z[k] = v[k]->z();
     }
-    sum_wy += r.ymax - r.ymin;
-    sum_wz += r.zmax - r.zmin;
-    m.tris.push_back(r);
+    const int side = orient2dSign(h.y[0], h.z[0], h.y[1], h.z[1], h.y[2], h.z[2]);
+    if (side == 0) continue;
+    h.xmin = floatBelow(std::min({v[0]->x(), v[1]->x(), v[2]->x()}));
+    h.xmax = floatAbove(std::max({v[0]->x(), v[1]->x(), v[2]->x()}));
+    h.id = static_cast<std::uint32_t>(tris.size());
+    m.xs.push_back({v[0]->x(), v[1]->x(), v[2]->x()});
+    sum_wy += std::max({h.y[0], h.y[1], h.y[2]}) - std::min({h.y[0], h.y[1], h.y[2]});
+    sum_wz += std::max({h.z[0], h.z[1], h.z[2]}) - std::min({h.z[0], h.z[1], h.z[2]});
+    tris.push_back(h);
+    sides.push_back(side);
   }
 
-  // Grid over the (y, ψ) box: cells about the size of an average projected triangle, about two
-  // cells per triangle in all.
+  // Grid over the (y, ψ) box: cells about the size of an average projected triangle, about
+  // kCellsPerTriangle cells per triangle in all.
   const double wy = m.ymax - m.ymin;
   const double wz = m.zmax - m.zmin;
-  const std::size_t nt = m.tris.size();
+  const std::size_t nt = tris.size();
   if (nt > 0 && wy > 0.0 && wz > 0.0) {
     const double ay = std::max(sum_wy / nt, wy * 1e-6);
     const double az = std::max(sum_wz / nt, wz * 1e-6);
-    const double target = 2.0 * static_cast<double>(nt);
+    const double target = kCellsPerTriangle * static_cast<double>(nt);
     const double f = std::sqrt(target * ay * az / (wy * wz));
     m.ny = static_cast<int>(std::clamp(std::round(wy / ay * f), 1.0, 2048.0));
     m.nz = static_cast<int>(std::clamp(std::round(wz / az * f), 1.0, 2048.0));
     m.sy = m.ny / wy;
     m.sz = m.nz / wz;
   }
+  // Register each triangle in the cells its projection may touch: the cells of its bounding box
+  // (cellY/cellZ of its extreme coordinates) minus those an edge line separates from it.
   const std::size_t cells = static_cast<std::size_t>(m.ny) * static_cast<std::size_t>(m.nz);
-  std::vector<std::uint32_t> count(cells + 1, 0);
-  for (const Tri& r : m.tris) {
-    for (int cz = m.cellZ(r.zmin); cz <= m.cellZ(r.zmax); ++cz) {
-      for (int cy = m.cellY(r.ymin); cy <= m.cellY(r.ymax); ++cy) ++count[static_cast<std::size_t>(cz) * m.ny + cy];
+  std::vector<std::uint32_t> count(cells, 0);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> entries;  // (cell, triangle)
+  for (std::size_t i = 0; i < nt; ++i) {
+    const CellTri& h = tris[i];
+    const double ylo = std::min({h.y[0], h.y[1], h.y[2]}), yhi = std::max({h.y[0], h.y[1], h.y[2]});
+    const double zlo = std::min({h.z[0], h.z[1], h.z[2]}), zhi = std::max({h.z[0], h.z[1], h.z[2]});
+    const int cy0 = m.cellY(ylo), cy1 = m.cellY(yhi), cz0 = m.cellZ(zlo), cz1 = m.cellZ(zhi);
+    const bool single = cy0 == cy1 && cz0 == cz1;
+    for (int cz = cz0; cz <= cz1; ++cz) {
+      for (int cy = cy0; cy <= cy1; ++cy) {
+        if (!single) {
+          double y0, y1, z0, z1;
+          m.cellRect(cy, cz, y0, y1, z0, z1);
+          if (separated(h, sides[i], std::max(y0, ylo), std::min(y1, yhi), std::max(z0, zlo), std::min(z1, zhi))) {
+            continue;
+          }
+        }
+        const auto cell = static_cast<std::uint32_t>(static_cast<std::size_t>(cz) * m.ny + cy);
+        entries.emplace_back(cell, static_cast<std::uint32_t>(i));
+        ++count[cell];
+      }
     }
   }
   m.cell_start.assign(cells + 1, 0);
   for (std::size_t c = 0; c < cells; ++c) m.cell_start[c + 1] = m.cell_start[c] + count[c];
-  m.cell_tris.resize(m.cell_start[cells]);
+  m.cell_tris.resize(entries.size());
   std::vector<std::uint32_t> fill(m.cell_start.begin(), m.cell_start.end() - 1);
-  for (std::size_t i = 0; i < m.tris.size(); ++i) {
-    const Tri& r = m.tris[i];
-    for (int cz = m.cellZ(r.zmin); cz <= m.cellZ(r.zmax); ++cz) {
-      for (int cy = m.cellY(r.ymin); cy <= m.cellY(r.ymax); ++cy) {
-        m.cell_tris[fill[static_cast<std::size_t>(cz) * m.ny + cy]++] = static_cast<std::uint32_t>(i);
-      }
-    }
-  }
+  for (const auto& [cell, tri] : entries) m.cell_tris[fill[cell]++] = tri;
 }
 
 PointInMesh::~PointInMesh() = default;
@@ -339,16 +417,17 @@ bool PointInMesh::contains(const Eigen::Vector3d& p) const {
   const std::uint32_t* const end = m.cell_tris.data() + m.cell_start[cell + 1];
   bool inside = false;
   for (; it != end; ++it) {
-    const Tri& r = m.tris[*it];
-    // p' = p + (0, ε, ε²) lies in the closed box iff these hold.
-    if (py < r.ymin || py >= r.ymax || pz < r.zmin || pz >= r.zmax) continue;
-    if (px > r.xmax) continue;  // the triangle is behind p whatever the crossing point
+    const CellTri& h = m.tris[*it];
+    if (px > h.xmax) continue;  // the triangle is behind p whatever the crossing point
     int side = 0;
     bool crossed = true;
     for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d& a = r.v[k];
-      const Eigen::Vector3d& b = r.v[k == 2 ? 0 : k + 1];
-      const int s = (r.reversed >> k) & 1u ? -edgeSide(b, a, py, pz) : edgeSide(a, b, py, pz);
+      const int k1 = k == 2 ? 0 : k + 1;
+      // Canonical endpoint order (lexicographic in (y, ψ)) so both triangles sharing the edge
+      // compute bit-identical results.
+      const bool forward = h.y[k] < h.y[k1] || (h.y[k] == h.y[k1] && h.z[k] < h.z[k1]);
+      const int s = forward ? edgeSide(h.y[k], h.z[k], h.y[k1], h.z[k1], py, pz)
+                            : -edgeSide(h.y[k1], h.z[k1], h.y[k], h.z[k], py, pz);
       if (s == 0 || (side != 0 && s != side)) {
         crossed = false;
         break;
@@ -356,10 +435,16 @@ bool PointInMesh::contains(const Eigen::Vector3d& p) const {
       side = s;
     }
     if (!crossed) continue;
-    // p' is inside the projection, whose orientation is `side` (the x-component of the
-    // triangle's normal). The plane meets the ray at p + s·e_x with s = −orient3d/n_x: ahead
-    // iff orient3d and n_x have opposite signs. p.x < xmin: certainly ahead.
-    if (px < r.xmin || orient3dSign(r.v[0], r.v[1], r.v[2], p) * side < 0) inside = !inside;
+    // p' is inside the projection, whose orientation is `side` (the sign of the x-component of
+    // the triangle's normal). The plane meets the ray at p + s·e_x with s = −orient3d/n_x: ahead
+    // iff orient3d and n_x have opposite signs; certainly ahead if p.x < xmin.
+    if (px < h.xmin) {
+      inside = !inside;
+    } else {
+      const std::array<double, 3>& x = m.xs[h.id];
+      const Eigen::Vector3d a(x[0], h.y[0], h.z[0]), b(x[1], h.y[1], h.z[1]), c(x[2], h.y[2], h.z[2]);
+      if (orient3dSign(a, b, c, p) * side < 0) inside = !inside;
+    }
   }
   return inside;
 }
