@@ -146,7 +146,8 @@ SliceStats sliceSweep(const ZoneMesh& zm, const EngagementZone& zone, int planes
 }
 
 // Random states around the zone: uniform in the conservative box, near the boundary, near the
-// cusp direction (body angle ≈ 0), and near the seam ψ ≈ 0 and ψ ≈ 2π.
+// cusp direction (body angle ≈ 0), near the seam ψ ≈ 0 and ψ ≈ 2π, and exactly on the analytic
+// boundary (d = ρ), half of those on ring planes or half-way between.
 struct OracleStats {
   long states = 0;
   long missed = 0;      // analytic inside, mesh outside: must be 0
@@ -163,11 +164,15 @@ OracleStats oracle(const ZoneMesh& zm, const EngagementZone& zone, long n, std::
   OracleStats st;
   for (long i = 0; i < n; ++i) {
     double x, y, psi;
-    const int kind = static_cast<int>(i % 5);
+    const int kind = static_cast<int>(i % 6);
     psi = kTwoPi * u01(rng);
+    if (kind == 5 && (i / 6) % 2 == 0) {  // on a ring plane (ring i at (i − 1)Δ) or half-way
+      const int ring = static_cast<int>(u01(rng) * zm.angular_steps);
+      psi = (ring + ((i / 12) % 2 == 0 ? 0.0 : 0.5)) * zm.step_rad;
+    }
     if (kind == 3) {  // seam
       const double w = 1e-3 * u01(rng);
-      const int side = static_cast<int>(i / 5) % 4;
+      const int side = static_cast<int>(i / 6) % 4;
       psi = side == 0 ? w : side == 1 ? kTwoPi - w : side == 2 ? 0.0 : kTwoPi;
     }
     if (kind == 0) {
@@ -183,8 +188,10 @@ OracleStats oracle(const ZoneMesh& zm, const EngagementZone& zone, long n, std::
       }
       const double rho = zone.range().range(-body);
       double d;
-      if (kind == 2 && (i / 5) % 2 == 0) {
+      if (kind == 2 && (i / 6) % 2 == 0) {
         d = (rho + 3.0 * eb) * u01(rng);
+      } else if (kind == 5) {
+        d = rho;  // exactly on the analytic boundary: inside (closed solid)
       } else {
         d = std::max(0.0, rho + 3.0 * eb * (2.0 * u01(rng) - 1.0));
       }
@@ -270,7 +277,7 @@ void checkZone(const EngagementZone& zone, double max_error, long oracle_states,
 
 TEST(CardioidMesher, PaperZoneAtDefaultTolerance) {
   const auto zone = EngagementZone::cardioid({0.5, 0.4}, 0.15);
-  checkZone(zone, 1e-3, 200000, "cardioid r_max 0.15");
+  checkZone(zone, 1e-3, 1000000, "cardioid r_max 0.15");
   const ZoneMesh zm = meshZone(zone);
   // About 60 vertices per ring and well under 10k triangles; a first-order construction would
   // need ~100× more.
@@ -320,7 +327,7 @@ TEST(CardioidMesher, TheBoundFollowsTheProof) {
 
 TEST(CardioidMesher, RejectsBadTolerances) {
   const auto zone = EngagementZone::cardioid({0.5, 0.5}, 0.15);
-  for (double bad : {0.0, -1e-3, std::nan(""), HUGE_VAL, -HUGE_VAL, 1e-7}) {
+  for (double bad : {0.0, -1e-3, std::nan(""), HUGE_VAL, -HUGE_VAL, 1e-6, 1e-7}) {
     try {
       (void)meshZone(zone, ZoneMeshOptions{bad});
       ADD_FAILURE() << "accepted max_error " << bad;
