@@ -160,8 +160,8 @@ ZoneMesh meshZone(const geometry::EngagementZone& zone, const ZoneMeshOptions& o
   // zone of non-trivial size (there e is of the order of max_error).
   const double e_floor = 1e-3 * max_error;
 
-  // Smallest N whose proven bound meets the tolerance. The bound decreases with N (all terms are
-  // increasing in Δ); a scan is cheap next to building the mesh.
+  // Smallest N whose proven bound meets the tolerance. The bound decreases with N (its terms grow
+  // with Δ; the node values only shift it slightly), so: jump near the answer, then walk.
   int n = kMinSteps;
   ZoneMeshBound bound = computeBound(bounds, nodeRanges(range, bounds, n), center_magnitude, e_floor);
   while (bound.error_bound > max_error) {

@@ -62,6 +62,18 @@ class TrigRange final : public RangeModel {
   std::string name() const override { return "trig"; }
 };
 
+// ρ(α) = 0.1 + 0.05 cos 5α: five lobes, large curvature for its size. |ρ'| ≤ 0.25, |ρ''| ≤ 1.25.
+class LobedRange final : public RangeModel {
+ public:
+  double range(double a) const override { return 0.1 + 0.05 * std::cos(5.0 * a); }
+  double rangeDerivative(double a) const override { return -0.25 * std::sin(5.0 * a); }
+  double maxRange() const override { return 0.15; }
+  double minRange() const override { return 0.05; }
+  double slopeBound() const override { return 0.25; }
+  double curvatureBound() const override { return 1.25; }
+  std::string name() const override { return "lobed"; }
+};
+
 // A model that lies about its bounds.
 class BrokenRange final : public RangeModel {
  public:
@@ -310,6 +322,7 @@ TEST(CardioidMesher, OtherRangeModels) {
   checkZone(EngagementZone({0.3, 0.3}, std::make_shared<Sin4Range>(0.15)), 1e-3, 100000, "sin^4");
   checkZone(EngagementZone({0.3, 0.3}, std::make_shared<TrigRange>()), 1e-3, 100000, "trig");
   checkZone(EngagementZone({0.3, 0.3}, std::make_shared<TrigRange>()), 1e-4, 100000, "trig");
+  checkZone(EngagementZone({-1.0, 2.0}, std::make_shared<LobedRange>()), 1e-3, 100000, "lobed");
 }
 
 TEST(CardioidMesher, TheBoundFollowsTheProof) {

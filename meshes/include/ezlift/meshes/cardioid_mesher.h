@@ -63,8 +63,10 @@ ZoneMesh meshZone(const geometry::EngagementZone& zone, const ZoneMeshOptions& o
 inline constexpr int kMaxZoneMeshSteps = 1024;
 
 /// The proven quantities of the construction for a ring size N (N ≥ 8): the radial offset e that
-/// makes the mesh conservative and the resulting error bound (both LU), as meshZone would use
-/// them. Exposed for tests and for choosing resolutions; see docs/mesh_error_bound.md.
+/// makes the mesh conservative and the resulting error bound (both LU), as meshZone uses them
+/// (meshZone also floors e at max_error/1000, which only matters for a zone of zero range).
+/// Evaluates ρ at the N ring nodes. Exposed for tests and for choosing resolutions; see
+/// docs/mesh_error_bound.md.
 struct ZoneMeshBound {
   double radial_offset = 0.0;
   double error_bound = 0.0;
