@@ -314,6 +314,27 @@ TEST(PointInMesh, TetrahedronRaysAlongEdgesAndThroughVertices) {
   compareWithOracle(tet, degeneratePoints(tet, 3000, 6), "tetrahedron degenerate");
 }
 
+TEST(PointInMesh, ExactNearTheSurfaceAndWithSubnormalCoordinates) {
+  // The predicates are exact, so points a subnormal distance from a face are still classified
+  // correctly (the tetrahedron is x, y, ψ ≥ 0, x + y + ψ ≤ 1).
+  PointInMesh pim(tetrahedron());
+  const double tiny = 1e-310;  // subnormal
+  EXPECT_TRUE(pim.contains({tiny, tiny, tiny}));
+  EXPECT_TRUE(pim.contains({tiny, 0.2, 0.2}));
+  EXPECT_FALSE(pim.contains({-tiny, 0.2, 0.2}));
+  EXPECT_TRUE(pim.contains({0.2, tiny, 0.2}));
+  EXPECT_FALSE(pim.contains({0.2, -tiny, 0.2}));
+  EXPECT_TRUE(pim.contains({0.2, 0.2, tiny}));
+  EXPECT_FALSE(pim.contains({0.2, 0.2, -tiny}));
+  // Next to the slanted face x + y + ψ = 1 (0.25 + 0.25 + 0.5 is exact).
+  EXPECT_TRUE(pim.contains({std::nextafter(0.25, 0.0), 0.25, 0.5}));
+  EXPECT_FALSE(pim.contains({std::nextafter(0.25, 1.0), 0.25, 0.5}));
+  // Coordinates beyond 2^200 are refused (exact products would overflow).
+  TriangleMesh huge = tetrahedron();
+  for (auto& v : huge.vertices) v *= 0x1p210;
+  EXPECT_THROW(PointInMesh(huge, "huge"), MeshError);
+}
+
 TEST(PointInMesh, NonConvexTorus) {
   const TriangleMesh t = torus(1.0, 0.4, 24, 12);
   ASSERT_NO_THROW(ezlift::meshes::validateClosedMesh(t, "torus"));
@@ -361,7 +382,8 @@ TEST(PointInMesh, RejectsOpenMeshesAndAnswersFalseForNonFinitePoints) {
 
 TEST(PointInMesh, FastAndThreadSafeOnAZoneMesh) {
   const auto zone = ezlift::geometry::EngagementZone::cardioid({0.5, 0.4}, 0.15);
-  const auto zm = ezlift::meshes::meshZone(zone);  // max_error 1e-3
+  const auto zm = ezlift::meshes::meshZone(zone, {5.5e-4});  // about 10k triangles
+  EXPECT_GT(zm.mesh.triangles.size(), 9000u);
   PointInMesh pim(zm.mesh, "zone");
   std::mt19937_64 rng(12);
   std::uniform_real_distribution<double> u(-0.16, 0.16), h(0.0, kTwoPi);
