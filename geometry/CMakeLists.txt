@@ -9,6 +9,9 @@ add_library(ezlift_geometry
   src/motion_piece.cpp
   src/analytic_piece_check.cpp
   src/analytic_checker.cpp
+  src/control_path.cpp
+  src/path_verifier.cpp
+  src/text_file.cpp
   src/dubins.cpp
   src/scenario_io.cpp
   src/scenario_generator.cpp

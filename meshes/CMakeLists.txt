@@ -1,9 +1,11 @@
 # ezlift::meshes — twisted-cardioid meshing, FCL BVH world, assimp import/export.
 add_library(ezlift_meshes
   src/triangle_mesh.cpp
+  src/mesh_io.cpp
   src/cardioid_mesher.cpp
   src/point_in_mesh.cpp
-  src/mesh_io.cpp
+  src/mesh_world.cpp
+  src/zone_meshes.cpp
   # (helpers add their sources above this line)
 )
 add_library(ezlift::meshes ALIAS ezlift_meshes)

@@ -25,14 +25,18 @@ ezlift_add_test(test_scenario_generator geometry/test_scenario_generator.cpp LIB
 # (helpers add geometry tests above this line)
 
 # ---- meshes ----
+ezlift_add_test(test_mesh_io meshes/test_mesh_io.cpp LIBS ezlift::meshes assimp::assimp)
 ezlift_add_test(test_cardioid_mesher meshes/test_cardioid_mesher.cpp LIBS ezlift::meshes)
 ezlift_add_test(test_point_in_mesh meshes/test_point_in_mesh.cpp LIBS ezlift::meshes)
-ezlift_add_test(test_mesh_io meshes/test_mesh_io.cpp LIBS ezlift::meshes assimp::assimp)
+ezlift_add_test(test_mesh_world meshes/test_mesh_world.cpp LIBS ezlift::meshes)
 # (helpers add mesh tests above this line)
 
 # ---- planner ----
+ezlift_add_test(test_plan planner/test_plan.cpp LIBS ezlift::planner ezlift::meshes)
 
 # ---- command line ----
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(cli PROPERTIES TIMEOUT 600)
 # (CLI tests above this line)
 
 if(EZLIFT_BUILD_BENCHMARKS)

@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# Sets up, builds and runs ezlift's main job on the embedded default scenario; results in out/.
+# Sets up, builds and runs ezlift's main job on the embedded default scenario: plans a path
+# (RRT*, analytic checker, 1 s), verifies it, and writes the path, the meshes and the path in the
+# lifted space into out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/build.sh
 mkdir -p out
+build/bin/ezlift plan --output out/default_path.json --mesh-output out/default_lifted.obj
+build/bin/ezlift verify --path out/default_path.json
 build/bin/ezlift mesh --output out/default_zones.obj
-echo "wrote out/default_zones.obj" >&2
+echo "ezlift: wrote out/default_path.json, out/default_lifted.obj, out/default_zones.obj" >&2

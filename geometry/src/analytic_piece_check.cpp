@@ -93,26 +93,33 @@ double firstThreatArcLength(const MotionPiece& piece, const EngagementZone& zone
                             const AnalyticCheckOptions& options) {
   if (!validPiece(piece)) return 0.0;
   const double r_max = zone.maxRange();
-  if (minDistanceToPoint(piece, zone.center()) > r_max) return -1.0;
+  const double tol = std::max(options.tolerance, 0.0);
+  if (minDistanceToPoint(piece, zone.center()) > r_max + tol) return -1.0;
 
   const double slope = zone.range().slopeBound();
   const double kappa_abs = std::abs(piece.curvature());
   const double a = 2.0 + kappa_abs * slope;  // coefficient of σ² in the Lipschitz bound
-  const double tol = std::max(options.tolerance, 0.0);
+  // Certified floor on G along a free piece: G ≥ floor ⇒ clearance d − ρ ≥ floor/d ≥ tol for
+  // d ≤ r_max, and d − ρ ≥ d − r_max > tol beyond the disc grown by tol.
+  const double floor = tol * r_max;
   const double length = piece.length;
 
   double s = 0.0;
   for (int evaluations = 0; evaluations < options.max_evaluations; ++evaluations) {
     const LiftedState st = piece.stateAt(s);
     const double d = zone.distance(st);
-    const double clearance = d - zone.threatRange(st);  // d − ρ
-    if (!(clearance > tol)) return s;                   // threatened, or within tolerance (or NaN)
+    const double g = d * (d - zone.threatRange(st));  // G
+    if (!(g > floor)) return s;                      // threatened, within tolerance, or NaN
     if (s >= length) return -1.0;
-    const double g = d * clearance;  // G > 0
+    const double margin = g - floor;
     const double b = 2.0 * d + r_max + slope + kappa_abs * d * slope;
-    double sigma = 2.0 * g / (b + std::sqrt(b * b + 4.0 * a * g));
-    sigma = std::max(sigma, d - r_max);  // cannot reach the conservative disc sooner
-    s = std::min(length, s + sigma);
+    double sigma = 2.0 * margin / (b + std::sqrt(b * b + 4.0 * margin * a));
+    sigma = std::max(sigma, d - r_max - tol);  // cannot come within tol of the disc sooner
+    const double next = std::min(length, s + sigma);
+    // The certified step fell below the spacing of doubles: G sits within rounding of the floor,
+    // the piece grazes the tolerance band here. Report it (conservative) instead of spinning.
+    if (!(next > s)) return s;
+    s = next;
   }
   return s;  // evaluation cap reached: report a (conservative) hit
 }

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <unordered_map>
 
+#include <Eigen/Geometry>
+
 namespace ezlift::meshes {
 
 double signedVolume(const TriangleMesh& mesh) {

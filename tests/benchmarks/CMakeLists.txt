@@ -1,4 +1,8 @@
 find_package(benchmark REQUIRED)
+# Benchmarks print figures; they are built with the suite but run by hand (see README):
+#   build/bin/bench_collision
+add_executable(bench_collision bench_collision.cpp)
+target_link_libraries(bench_collision PRIVATE ezlift::meshes ezlift::geometry benchmark::benchmark)
 add_executable(bench_dubins bench_dubins.cpp)
 target_link_libraries(bench_dubins PRIVATE ezlift::geometry benchmark::benchmark)
 # (benchmarks added here)

@@ -53,9 +53,9 @@ TEST(AnalyticPieceCheck, NeverMissesWhatDenseSamplingFinds) {
       ++frees;
     }
     if (certified >= 0.0) {
-      // A reported hit is at a point of (near-)zero clearance.
+      // A reported hit is at a point where G = d(d − ρ) is at most tolerance·r_max.
       const LiftedState st = p.stateAt(certified);
-      EXPECT_LE(z.distance(st) - z.threatRange(st), AnalyticCheckOptions{}.tolerance + 1e-12);
+      EXPECT_LE(z.scaledClearance(st), AnalyticCheckOptions{}.tolerance * z.maxRange() + 1e-15);
     }
   }
   EXPECT_GT(hits, 3000);

@@ -12,12 +12,14 @@
 /// the position moves at unit speed and ψ at |κ| rad/LU, so over an advance σ from a point at
 /// distance d:
 ///   G(s + σ) ≥ G(s) − σ·(2(d + σ) + ρ_max + L₁ + |κ|(d + σ)L₁).
-/// The check advances by the largest σ for which that bound stays above the hit threshold
-/// (a quadratic in σ, solved in closed form), and never less than the exact distance to the
-/// conservative disc d − ρ_max when outside it. It declares a hit as soon as G ≤ threshold at a
-/// visited point, so it never misses a collision: a reported "free" piece has G > 0 everywhere.
-/// It may report a hit for a piece that comes within `tolerance` (LU of clearance, roughly
-/// G/d) of a zone without entering it. The number of evaluations is bounded by `max_evaluations`;
+/// With the floor F = tolerance·ρ_max, the check advances by the largest σ for which that bound
+/// stays above F (a quadratic in σ, solved in closed form), and never less than the exact
+/// distance to the conservative disc grown by the tolerance, d − ρ_max − tolerance, when outside
+/// it. It declares a hit as soon as G ≤ F at a visited point. So a reported "free" piece has
+/// G ≥ F everywhere, i.e. a clearance d − ρ of at least `tolerance` wherever d ≤ ρ_max (and
+/// beyond ρ_max + tolerance trivially): it never misses a collision, and its answers are robust
+/// to rounding of that size. It may report a hit for a piece that comes within about
+/// `tolerance` of a zone without entering it. The number of evaluations is bounded by `max_evaluations`;
 /// past it the piece is reported hit (conservative), so the check never hangs.
 
 #include "ezlift/geometry/collision_result.h"

@@ -13,7 +13,8 @@ enum ExitCode : int {
   kExitInternal = 1,     ///< internal error (a bug; please report)
   kExitBadInput = 2,     ///< bad input or usage error
   kExitNoSolution = 3,   ///< `plan`: no solution within the budget
-  kExitDisagreement = 4  ///< `compare`: the mesh missed a collision the analytic check found
+  kExitDisagreement = 4,  ///< `compare`: the mesh missed a collision the analytic check found
+  kExitInvalidPath = 5    ///< `verify`: the path fails verification
 };
 
 /// Bad input: names the file (or "<default>", "<argument>"), the field (JSON-pointer-like path,

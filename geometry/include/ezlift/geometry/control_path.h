@@ -1,0 +1,44 @@
+#pragma once
+/// \file control_path.h
+/// A planned path as a control sequence: turn left / straight / turn right, each for an arc
+/// length, flown forward from a start state at the maximum turn rate.
+
+#include <vector>
+
+#include "ezlift/geometry/lifted_state.h"
+#include "ezlift/geometry/motion_piece.h"
+
+namespace ezlift::geometry {
+
+/// One control: `turn` held for `length` LU of arc (L and R at the maximum rate v/R).
+struct ControlSegment {
+  Turn turn = Turn::Straight;
+  double length = 0.0;  ///< LU, ≥ 0
+};
+
+/// A path from `start`: the segments alone reproduce it (exact integration, piece by piece).
+/// At speed v the flight time of a segment is length / v.
+struct ControlPath {
+  LiftedState start;
+  double turn_radius = 0.1;  ///< LU, > 0
+  std::vector<ControlSegment> segments;
+
+  /// Total arc length (LU).
+  double length() const;
+  /// The segments as motion pieces, each starting where the previous one ends (ψ unwrapped).
+  std::vector<MotionPiece> pieces() const;
+  /// The state after arc length s (clamped to [0, length()]); ψ unwrapped.
+  LiftedState stateAt(double s) const;
+  LiftedState end() const { return stateAt(length()); }
+  /// States every ≤ `max_step` LU of arc, including every segment junction and both ends.
+  /// Precondition: max_step > 0.
+  std::vector<LiftedState> sample(double max_step) const;
+  /// Appends a segment, merging it into the last one when the turn is the same; zero-length
+  /// segments are dropped.
+  void append(Turn turn, double length);
+  /// Appends every piece of `pieces` (their start states are ignored: integration from the
+  /// current end is what defines the path).
+  void append(const std::vector<MotionPiece>& pieces);
+};
+
+}  // namespace ezlift::geometry

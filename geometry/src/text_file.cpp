@@ -1,0 +1,114 @@
+#include "ezlift/geometry/text_file.h"
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <filesystem>
+#include <system_error>
+#include <vector>
+
+#include "ezlift/geometry/input_error.h"
+
+namespace ezlift::geometry {
+namespace {
+
+std::string errnoText(int err) { return std::error_code(err, std::generic_category()).message(); }
+
+[[noreturn]] void fail(const std::string& path, const std::string& reason) {
+  throw InputError(path, "(file)", reason);
+}
+
+class Fd {
+ public:
+  explicit Fd(int fd) : fd_(fd) {}
+  ~Fd() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  Fd(const Fd&) = delete;
+  Fd& operator=(const Fd&) = delete;
+  int get() const { return fd_; }
+  int close() {
+    const int r = ::close(fd_);
+    fd_ = -1;
+    return r;
+  }
+
+ private:
+  int fd_;
+};
+
+}  // namespace
+
+std::string readTextFile(const std::string& path, std::size_t max_bytes) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) fail(path, "cannot open for reading: " + errnoText(errno));
+  Fd guard(fd);
+  struct stat st {};
+  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) fail(path, "is a directory, not a file");
+  std::string text;
+  std::vector<char> buf(1 << 16);
+  for (;;) {
+    const ssize_t n = ::read(fd, buf.data(), buf.size());
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail(path, "read failed: " + errnoText(errno));
+    }
+    if (n == 0) break;
+    if (text.size() + static_cast<std::size_t>(n) > max_bytes) {
+      fail(path, "file is larger than " + std::to_string(max_bytes) + " bytes");
+    }
+    text.append(buf.data(), static_cast<std::size_t>(n));
+  }
+  if (text.empty()) fail(path, "file is empty");
+  return text;
+}
+
+void writeTextFileAtomically(const std::string& path, const std::string& text) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  if (path.empty() || !target.has_filename()) fail(path, "not a file name");
+  std::error_code ec;
+  if (fs::is_directory(target, ec)) fail(path, "is a directory");
+  const fs::path dir = target.parent_path();
+  const std::string dir_text = dir.empty() ? std::string(".") : dir.string();
+
+  static std::atomic<unsigned long> counter{0};
+  std::string tmp;
+  int fd = -1;
+  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
+    tmp = (dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
+                  std::to_string(counter.fetch_add(1))))
+              .string();
+    fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0 && errno != EEXIST) fail(path, "cannot create a file in " + dir_text + ": " + errnoText(errno));
+  }
+  if (fd < 0) fail(path, "cannot create a temporary file in " + dir_text);
+  Fd guard(fd);
+  const auto abandon = [&](const std::string& what, int err) {
+    if (guard.get() >= 0) guard.close();
+    ::unlink(tmp.c_str());
+    fail(path, what + ": " + errnoText(err));
+  };
+  std::size_t written = 0;
+  while (written < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      abandon("write failed", errno);
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (::fsync(fd) != 0) abandon("fsync failed", errno);
+  if (guard.close() != 0) abandon("close failed", errno);
+  if (::rename(tmp.c_str(), path.c_str()) != 0) abandon("cannot replace the file", errno);
+  const int dfd = ::open(dir_text.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
+}
+
+}  // namespace ezlift::geometry

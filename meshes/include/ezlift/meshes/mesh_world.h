@@ -1,0 +1,83 @@
+#pragma once
+/// \file mesh_world.h
+/// The mesh collision world: every obstacle as a triangle mesh in an FCL BVH behind an FCL
+/// broadphase manager, with point-in-solid and swept-piece queries.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ezlift/geometry/collision_checker.h"
+#include "ezlift/geometry/collision_result.h"
+#include "ezlift/geometry/domain.h"
+#include "ezlift/geometry/engagement_zone.h"
+#include "ezlift/geometry/lifted_state.h"
+#include "ezlift/geometry/motion_piece.h"
+#include "ezlift/meshes/triangle_mesh.h"
+
+namespace ezlift::meshes {
+
+/// Options of the mesh world.
+struct MeshWorldOptions {
+  /// Mesher tolerance (LU): each zone mesh contains its solid and lies within this of it on
+  /// every heading plane (see cardioid_mesher.h).
+  double max_error = 1e-3;
+  /// Radius (LU) of the capsule swept along a helix chord. A helix of radius R is covered by
+  /// chords of turning angle δ with R(1 − cos(δ/2)) ≤ this, so the helix lies inside the union
+  /// of the capsules: the query is conservative. Also the ceiling on false hits near a surface.
+  double helix_chord_error = 2.5e-4;
+  /// Capsule radius (LU) for straight pieces (a zero radius is not robust in FCL's GJK).
+  double min_capsule_radius = 1e-6;
+};
+
+/// Query-time statistics are not kept: all queries are const and safe to call concurrently from
+/// several threads on a shared world (each call uses its own FCL request/result objects).
+///
+/// Frames: the lifted frame (x LU, y LU, ψ rad). Zone meshes cover ψ beyond [0, 2π] on both
+/// sides; queries are wrapped into [0, 2π) (pieces are split at the seam ψ = 0 ≡ 2π), so a
+/// query across the seam is answered on both sides. External obstacles are treated as periodic
+/// in ψ too: a state is inside if any of its 2π-shifts lies inside the mesh.
+class MeshWorld final : public geometry::CollisionChecker {
+ public:
+  /// Meshes every zone (obstacle index i = zone i) and builds the BVHs and the broadphase.
+  /// Throws MeshError if a mesh is degenerate, a BVH build fails, or FCL does not support the
+  /// query pair this world relies on (checked by a self-test); std::invalid_argument for bad
+  /// options.
+  MeshWorld(const std::vector<geometry::EngagementZone>& zones, const geometry::Domain& domain,
+            const MeshWorldOptions& options = {});
+  ~MeshWorld();
+  MeshWorld(const MeshWorld&) = delete;
+  MeshWorld& operator=(const MeshWorld&) = delete;
+
+  /// Adds a closed external mesh (lifted frame) as one more obstacle with the next index.
+  /// Validated with validateClosedMesh (MeshError naming `name` otherwise). Not thread-safe:
+  /// call before any concurrent query.
+  void addObstacle(const std::string& name, const TriangleMesh& mesh);
+
+  std::size_t obstacleCount() const;
+  const std::string& obstacleName(std::size_t index) const;
+  const TriangleMesh& obstacleMesh(std::size_t index) const;
+  std::size_t triangleCount() const;
+  /// Wall-clock seconds spent meshing and building BVHs in the constructor.
+  double buildSeconds() const;
+  const geometry::Domain& domain() const;
+  const MeshWorldOptions& options() const;
+
+  /// Index of the lowest-indexed obstacle whose solid contains the state, or −1 (ignores the
+  /// domain).
+  int obstacleContaining(const geometry::LiftedState& state) const;
+  /// Free = finite, inside the domain and inside no obstacle.
+  geometry::CollisionResult checkState(const geometry::LiftedState& state) const override;
+  /// Free = the piece stays in the domain (exact) and its conservative cover (capsules along the
+  /// segment, or along chords of the helix) touches no obstacle surface and starts inside none.
+  /// On a hit, `zone` is the obstacle hit by the earliest cover element (lowest index on ties)
+  /// and `arc_length` that element's start.
+  geometry::CollisionResult checkPiece(const geometry::MotionPiece& piece) const override;
+  std::string name() const override { return "mesh"; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ezlift::meshes

@@ -1,0 +1,346 @@
+#include "ezlift/meshes/mesh_world.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/math/bv/OBB.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+
+#include "ezlift/geometry/analytic_piece_check.h"
+#include "ezlift/geometry/angle.h"
+#include "ezlift/meshes/cardioid_mesher.h"
+#include "ezlift/meshes/point_in_mesh.h"
+#include "ezlift/meshes/zone_meshes.h"
+
+namespace ezlift::meshes {
+
+using geometry::CollisionResult;
+using geometry::kTwoPi;
+using geometry::LiftedState;
+using geometry::MotionPiece;
+using geometry::Turn;
+
+namespace {
+
+using Bvh = fcl::BVHModel<fcl::OBB<double>>;
+
+
+// A broadphase object whose AABB is set directly: for queries (no geometry work per query; its
+// geometry is a per-thread box never used for narrowphase) and for obstacles (whose boxes span
+// every heading, see addObstacle).
+class QueryObject : public fcl::CollisionObject<double> {
+ public:
+  explicit QueryObject(const std::shared_ptr<fcl::CollisionGeometry<double>>& geometry)
+      : fcl::CollisionObject<double>(geometry) {}
+  void setBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    aabb = fcl::AABB<double>(lo, hi);
+  }
+};
+
+struct Obstacle {
+  std::string name;
+  TriangleMesh mesh;
+  std::shared_ptr<Bvh> bvh;
+  std::unique_ptr<QueryObject> object;
+  PointInMesh inside;
+  double psi_lo = 0.0, psi_hi = kTwoPi;  // ψ extent of the mesh
+  bool periodic_zone = false;            // a zone mesh: covers [0, 2π] itself, no shifts needed
+};
+
+QueryObject& threadQueryObject() {
+  thread_local auto box = std::make_shared<fcl::Box<double>>(1.0, 1.0, 1.0);
+  thread_local QueryObject query(box);
+  return query;
+}
+
+std::shared_ptr<Bvh> buildBvh(const TriangleMesh& mesh, const std::string& name) {
+  auto bvh = std::make_shared<Bvh>();
+  std::vector<fcl::Triangle> tris;
+  tris.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles) tris.emplace_back(t[0], t[1], t[2]);
+  const auto check = [&](int status, const char* step) {
+    if (status != fcl::BVH_OK) {
+      throw MeshError("mesh '" + name + "': FCL BVH " + step + " failed with status " + std::to_string(status));
+    }
+  };
+  check(bvh->beginModel(static_cast<int>(tris.size()), static_cast<int>(mesh.vertices.size())), "beginModel");
+  check(bvh->addSubModel(mesh.vertices, tris), "addSubModel");
+  check(bvh->endModel(), "endModel");
+  bvh->computeLocalAABB();
+  return bvh;
+}
+
+struct Segment {
+  Eigen::Vector3d a, b;  // lifted-frame end points, ψ within [0, 2π]
+  double radius;         // capsule radius
+  double s0;             // arc length at a
+};
+
+// Covers a piece by capsules whose union contains it, each within one heading period.
+template <typename Emit>
+void coverPiece(const MotionPiece& piece, const MeshWorldOptions& opt, Emit&& emit) {
+  if (piece.turn == Turn::Straight) {
+    const LiftedState e = piece.end();
+    const double psi = geometry::wrapToTwoPi(piece.start.psi);
+    emit(Segment{{piece.start.x, piece.start.y, psi}, {e.x, e.y, psi}, opt.min_capsule_radius, 0.0});
+    return;
+  }
+  const double radius = piece.turn_radius;
+  // Largest turning angle δ per chord with sagitta R(1 − cos(δ/2)) ≤ helix_chord_error.
+  const double ratio = std::min(opt.helix_chord_error / radius, 1.0);
+  const double delta_max = std::min(2.0 * std::acos(1.0 - ratio), 0.5);
+  const double sweep = piece.length / radius;
+  const int chords = std::max(1, static_cast<int>(std::ceil(sweep / delta_max)));
+  const double delta = sweep / chords;
+  const double cap = std::max(radius * (1.0 - std::cos(0.5 * delta)) * (1.0 + 1e-9) + 1e-12,
+                              opt.min_capsule_radius);
+  for (int i = 0; i < chords; ++i) {
+    const double s0 = piece.length * i / chords;
+    const double s1 = (i + 1 == chords) ? piece.length : piece.length * (i + 1) / chords;
+    const LiftedState p0 = piece.stateAt(s0), p1 = piece.stateAt(s1);
+    // Shift the chord into the period of its start, split at the seam if it crosses it.
+    const double shift = std::floor(p0.psi / kTwoPi) * kTwoPi;
+    double psi0 = p0.psi - shift, psi1 = p1.psi - shift;
+    if (psi0 >= kTwoPi) psi0 -= kTwoPi, psi1 -= kTwoPi;  // rounding
+    const Eigen::Vector3d a(p0.x, p0.y, psi0), b(p1.x, p1.y, psi1);
+    const double seam = (psi1 > kTwoPi) ? kTwoPi : (psi1 < 0.0 ? 0.0 : NAN);
+    if (std::isnan(seam)) {
+      emit(Segment{a, b, cap, s0});
+      continue;
+    }
+    // Linear in ψ along the chord: split where ψ = seam; the second half moves one period.
+    const double t = (seam - psi0) / (psi1 - psi0);
+    const Eigen::Vector3d m = a + t * (b - a);
+    emit(Segment{a, m, cap, s0});
+    const double wrap = (seam == kTwoPi) ? -kTwoPi : kTwoPi;
+    emit(Segment{m + Eigen::Vector3d(0, 0, wrap), b + Eigen::Vector3d(0, 0, wrap), cap,
+                 s0 + t * (s1 - s0)});
+  }
+}
+
+bool capsuleHitsMesh(const Segment& seg, const Bvh& bvh, double psi_shift) {
+  const Eigen::Vector3d a = seg.a + Eigen::Vector3d(0, 0, psi_shift);
+  const Eigen::Vector3d b = seg.b + Eigen::Vector3d(0, 0, psi_shift);
+  const Eigen::Vector3d axis = b - a;
+  const double len = axis.norm();
+  fcl::Transform3d tf = fcl::Transform3d::Identity();
+  tf.translation() = 0.5 * (a + b);
+  if (len > 0.0) tf.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis / len).toRotationMatrix();
+  const fcl::Capsule<double> capsule(seg.radius, len);
+  fcl::CollisionRequest<double> request(1, false);
+  request.gjk_solver_type = fcl::GST_INDEP;
+  fcl::CollisionResult<double> result;
+  fcl::collide(&bvh, fcl::Transform3d::Identity(), &capsule, tf, request, result);
+  return result.isCollision();
+}
+
+}  // namespace
+
+struct MeshWorld::Impl {
+  geometry::Domain domain;
+  MeshWorldOptions options;
+  std::vector<Obstacle> obstacles;
+  fcl::DynamicAABBTreeCollisionManager<double> manager;
+  std::size_t triangles = 0;
+  double build_seconds = 0.0;
+
+  // Candidate obstacles whose broadphase boxes overlap [lo, hi], in index order.
+  template <typename Visit>
+  void candidates(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Visit&& visit) const {
+    struct Data {
+      std::vector<int>* out;
+      const fcl::CollisionObject<double>* query;
+    };
+    thread_local std::vector<int> found;
+    found.clear();
+    QueryObject& q = threadQueryObject();
+    q.setBox(lo, hi);
+    Data data{&found, &q};
+    manager.collide(&q, &data, [](fcl::CollisionObject<double>* o1, fcl::CollisionObject<double>* o2, void* d) {
+      auto* dd = static_cast<Data*>(d);
+      const auto* other = (o1 == dd->query) ? o2 : o1;
+      dd->out->push_back(static_cast<int>(reinterpret_cast<std::intptr_t>(other->getUserData())));
+      return false;  // keep collecting
+    });
+    std::sort(found.begin(), found.end());
+    for (int i : found) {  // `visit` must not issue queries itself (it would reuse `found`)
+      if (!visit(i)) return;
+    }
+  }
+
+  // ψ shifts (multiples of 2π) under which obstacle i may contain points with ψ ∈ [0, 2π].
+  template <typename Visit>
+  static void forShifts(const Obstacle& o, Visit&& visit) {
+    if (o.periodic_zone) {
+      visit(0.0);
+      return;
+    }
+    const int m0 = static_cast<int>(std::floor(o.psi_lo / kTwoPi)) - 1;
+    const int m1 = static_cast<int>(std::ceil(o.psi_hi / kTwoPi)) + 1;
+    for (int m = m0; m <= m1; ++m) {
+      // mesh point ψ_mesh = ψ_query + 2πm must be in [psi_lo, psi_hi] for some ψ_query ∈ [0, 2π].
+      if (kTwoPi * m + kTwoPi < o.psi_lo || kTwoPi * m > o.psi_hi) continue;
+      visit(kTwoPi * m);
+    }
+  }
+
+  bool pointInside(const Obstacle& o, const Eigen::Vector3d& p) const {
+    bool inside = false;
+    forShifts(o, [&](double shift) {
+      if (!inside && o.inside.contains(p + Eigen::Vector3d(0, 0, shift))) inside = true;
+    });
+    return inside;
+  }
+};
+
+MeshWorld::MeshWorld(const std::vector<geometry::EngagementZone>& zones, const geometry::Domain& domain,
+                     const MeshWorldOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  if (!(options.max_error > 0.0) || !std::isfinite(options.max_error)) {
+    throw std::invalid_argument("MeshWorld: max_error must be finite and > 0");
+  }
+  if (!(options.helix_chord_error > 0.0) || !(options.min_capsule_radius > 0.0) ||
+      !std::isfinite(options.helix_chord_error) || !std::isfinite(options.min_capsule_radius)) {
+    throw std::invalid_argument("MeshWorld: helix_chord_error and min_capsule_radius must be finite and > 0");
+  }
+  impl_->domain = domain;
+  impl_->options = options;
+  const auto t0 = std::chrono::steady_clock::now();
+  impl_->obstacles.reserve(zones.size());
+  for (std::size_t i = 0; i < zones.size(); ++i) {
+    ZoneMesh zm = meshZone(zones[i], ZoneMeshOptions{options.max_error});
+    const std::string name = zoneMeshName(i);
+    addObstacle(name, zm.mesh);
+    Obstacle& o = impl_->obstacles.back();
+    o.periodic_zone = true;
+    if (!(zm.psi_min < 0.0 && zm.psi_max > kTwoPi)) {
+      throw MeshError("mesh '" + name + "': does not cover the heading range [0, 2π] strictly");
+    }
+  }
+  impl_->build_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // Self-test of the FCL pair this world relies on: a capsule crossing a mesh surface must be
+  // reported. FCL prints a warning and answers "no collision" for unsupported pairs.
+  {
+    TriangleMesh tet{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}};
+    const auto bvh = buildBvh(tet, "self-test");
+    const Segment through{{0.2, 0.2, -0.5}, {0.2, 0.2, 0.5}, options.min_capsule_radius, 0.0};
+    const Segment away{{2.0, 2.0, -0.5}, {2.0, 2.0, 0.5}, options.min_capsule_radius, 0.0};
+    if (!capsuleHitsMesh(through, *bvh, 0.0) || capsuleHitsMesh(away, *bvh, 0.0)) {
+      throw MeshError("FCL self-test failed: capsule vs BVHModel<OBB> collision is not supported as expected");
+    }
+  }
+}
+
+MeshWorld::~MeshWorld() = default;
+
+void MeshWorld::addObstacle(const std::string& name, const TriangleMesh& mesh) {
+  validateClosedMesh(mesh, name);
+  Obstacle o{name, mesh, buildBvh(mesh, name), nullptr, PointInMesh(mesh, name), 0.0, 0.0, false};
+  o.psi_lo = o.psi_hi = mesh.vertices.front().z();
+  for (const auto& v : mesh.vertices) {
+    o.psi_lo = std::min(o.psi_lo, v.z());
+    o.psi_hi = std::max(o.psi_hi, v.z());
+  }
+  o.object = std::make_unique<QueryObject>(o.bvh);
+  {
+    const fcl::AABB<double>& box = o.bvh->aabb_local;
+    // The planar footprint over all headings: queries live in ψ ∈ [0, 2π] and obstacles given
+    // at any 2π-shift must still be found.
+    o.object->setBox({box.min_.x(), box.min_.y(), std::min(o.psi_lo, 0.0) - 1.0},
+                     {box.max_.x(), box.max_.y(), std::max(o.psi_hi, kTwoPi) + 1.0});
+  }
+  o.object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(impl_->obstacles.size())));
+  impl_->triangles += mesh.triangles.size();
+  impl_->obstacles.push_back(std::move(o));
+  impl_->manager.clear();
+  std::vector<fcl::CollisionObject<double>*> objects;
+  for (auto& ob : impl_->obstacles) objects.push_back(ob.object.get());
+  impl_->manager.registerObjects(objects);
+  impl_->manager.setup();
+}
+
+std::size_t MeshWorld::obstacleCount() const { return impl_->obstacles.size(); }
+const std::string& MeshWorld::obstacleName(std::size_t i) const { return impl_->obstacles.at(i).name; }
+const TriangleMesh& MeshWorld::obstacleMesh(std::size_t i) const { return impl_->obstacles.at(i).mesh; }
+std::size_t MeshWorld::triangleCount() const { return impl_->triangles; }
+double MeshWorld::buildSeconds() const { return impl_->build_seconds; }
+const geometry::Domain& MeshWorld::domain() const { return impl_->domain; }
+const MeshWorldOptions& MeshWorld::options() const { return impl_->options; }
+
+int MeshWorld::obstacleContaining(const LiftedState& state) const {
+  if (!geometry::isFinite(state)) return -1;
+  const Eigen::Vector3d p(state.x, state.y, geometry::wrapToTwoPi(state.psi));
+  int hit = -1;
+  impl_->candidates(p, p, [&](int i) {
+    if (impl_->pointInside(impl_->obstacles[i], p)) {
+      hit = i;
+      return false;
+    }
+    return true;
+  });
+  return hit;
+}
+
+CollisionResult MeshWorld::checkState(const LiftedState& state) const {
+  if (!geometry::isFinite(state)) return CollisionResult::invalidInput();
+  if (!impl_->domain.contains(state.x, state.y)) return CollisionResult::domainExit(0.0);
+  const int i = obstacleContaining(state);
+  return i >= 0 ? CollisionResult::zoneHit(i, 0.0) : CollisionResult::clear();
+}
+
+CollisionResult MeshWorld::checkPiece(const MotionPiece& piece) const {
+  if (!geometry::isFinite(piece.start) || !std::isfinite(piece.length) || piece.length < 0.0 ||
+      (piece.turn != Turn::Straight && !(piece.turn_radius > 0.0 && std::isfinite(piece.turn_radius)))) {
+    return CollisionResult::invalidInput();
+  }
+  CollisionResult result = CollisionResult::clear();
+  const double exit_s = geometry::firstDomainExitArcLength(piece, impl_->domain);
+  if (exit_s >= 0.0) result = CollisionResult::domainExit(exit_s);
+
+  thread_local std::vector<Segment> segments;
+  segments.clear();
+  coverPiece(piece, impl_->options, [](const Segment& s) { segments.push_back(s); });
+  const std::vector<Segment>& cover = segments;
+  Eigen::Vector3d lo = cover.front().a, hi = lo;
+  double pad = 0.0;
+  for (const auto& s : cover) {
+    lo = lo.cwiseMin(s.a).cwiseMin(s.b);
+    hi = hi.cwiseMax(s.a).cwiseMax(s.b);
+    pad = std::max(pad, s.radius);
+  }
+  lo -= Eigen::Vector3d::Constant(pad);
+  hi += Eigen::Vector3d::Constant(pad);
+
+  impl_->candidates(lo, hi, [&](int i) {
+    const Obstacle& o = impl_->obstacles[i];
+    for (const Segment& seg : cover) {
+      if (!result.free && seg.s0 >= result.arc_length) break;  // cannot be earlier
+      bool hit = impl_->pointInside(o, seg.a);
+      if (!hit) {
+        Impl::forShifts(o, [&](double shift) {
+          if (!hit && capsuleHitsMesh(seg, *o.bvh, shift)) hit = true;
+        });
+      }
+      if (hit) {
+        if (result.free || seg.s0 < result.arc_length ||
+            (seg.s0 == result.arc_length && result.reason == CollisionResult::Reason::kZone && i < result.zone)) {
+          result = CollisionResult::zoneHit(i, seg.s0);
+        }
+        break;
+      }
+    }
+    return true;
+  });
+  return result;
+}
+
+}  // namespace ezlift::meshes

@@ -1,0 +1,18 @@
+#pragma once
+/// \file check_counters.h
+/// Counts of collision queries made on behalf of a planner.
+
+#include <atomic>
+#include <cstdint>
+
+namespace ezlift::planner {
+
+/// Thread-safe counters. `states`: state validity queries; `motions`: motion (edge) checks
+/// between two states; `pieces`: straight/helical pieces checked inside motions.
+struct CheckCounters {
+  std::atomic<std::uint64_t> states{0};
+  std::atomic<std::uint64_t> motions{0};
+  std::atomic<std::uint64_t> pieces{0};
+};
+
+}  // namespace ezlift::planner

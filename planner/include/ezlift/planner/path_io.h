@@ -1,0 +1,57 @@
+#pragma once
+/// \file path_io.h
+/// The path file: a plan's control sequence and its provenance, as JSON.
+///
+/// {"status": "solved", "length": 1.62, "start": [0,0,0], "goal": [1,1,0], "turn_radius": 0.1,
+///  "segments": [{"turn": "L", "length": 0.05}, ...], "waypoints": [[x, y, psi], ...],
+///  "planner": "rrtstar", "checker": "mesh", "seed": 1, "time_budget_s": 1.0,
+///  "first_solution_s": 0.02, "cost_history": [[t, length], ...],
+///  "collision_checks": {"states": 1234, "motions": 567}}
+/// Angles in rad, lengths in LU, times in s. `segments` alone reproduce the path from `start`;
+/// `waypoints` are the states at the segment junctions (start and end included), for reading.
+/// The goal's heading is null for a free terminal heading.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ezlift/geometry/control_path.h"
+#include "ezlift/geometry/scenario.h"
+#include "ezlift/planner/plan.h"
+
+namespace ezlift::planner {
+
+/// The contents of a path file.
+struct PathRecord {
+  std::string status = "no_solution";  ///< "solved" or "no_solution"
+  geometry::ControlPath path;          ///< start, turn radius, segments (empty when not solved)
+  geometry::Goal goal;
+  std::string planner;
+  std::string checker;
+  std::uint64_t seed = 0;
+  std::optional<double> time_budget_s;
+  std::optional<std::uint64_t> iterations;
+  std::optional<double> first_solution_s;
+  std::vector<CostSample> cost_history;
+  std::uint64_t state_checks = 0;
+  std::uint64_t motion_checks = 0;
+};
+
+/// A record of a planning result.
+PathRecord makePathRecord(const PlanResult& result, const geometry::Scenario& scenario, const PlanOptions& options);
+
+/// JSON text of a record (numbers written exactly: reading it back gives the same doubles).
+std::string pathRecordToJson(const PathRecord& record);
+
+/// Parses a path file strictly (unknown keys, wrong types, non-finite numbers, bad turn letters,
+/// negative lengths: ezlift::InputError naming `source_name`, the field and the reason).
+PathRecord parsePathRecord(const std::string& json_text, const std::string& source_name);
+
+/// Reads and parses a path file (InputError for missing/unreadable/empty files).
+PathRecord loadPathRecord(const std::string& path);
+
+/// Writes atomically (temporary file + rename).
+void savePathRecord(const PathRecord& record, const std::string& path);
+
+}  // namespace ezlift::planner

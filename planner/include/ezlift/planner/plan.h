@@ -1,0 +1,81 @@
+#pragma once
+/// \file plan.h
+/// Planning a minimum-time path through the engagement zones: the OMPL problem (state space,
+/// validity, motion validation, exact goal), the anytime budget, and the verified result.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ezlift/geometry/collision_checker.h"
+#include "ezlift/geometry/control_path.h"
+#include "ezlift/geometry/path_verifier.h"
+#include "ezlift/geometry/scenario.h"
+#include "ezlift/planner/planner_factory.h"
+
+namespace ezlift::planner {
+
+/// How motions are validated.
+enum class MotionValidation {
+  kPieces,   ///< ezlift: each straight/helical piece of the Dubins path checked whole (sound)
+  kDiscrete  ///< OMPL's DiscreteMotionValidator at its default resolution (the paper's set-up; not sound)
+};
+
+struct PlanOptions {
+  std::string planner = "rrtstar";
+  std::vector<PlannerParam> params;
+  /// Computation budget (s of wall-clock time). Ignored when `iterations` is set.
+  double time_budget_s = 1.0;
+  /// Bound by planner iterations instead of time: the same seed then gives the same path.
+  std::optional<std::uint64_t> iterations;
+  /// Seed of OMPL's random number generators. OMPL seeds its generators once per process: only
+  /// the first plan of a process is reproducible from the seed.
+  std::uint32_t seed = 1;
+  MotionValidation motion_validation = MotionValidation::kPieces;
+  /// Keep every improving solution as a path (needed to verify the cost history).
+  bool keep_intermediate_paths = false;
+};
+
+/// One point of the anytime cost history.
+struct CostSample {
+  double time_s = 0.0;  ///< since the start of planning
+  double length = 0.0;  ///< LU
+};
+
+struct PlanResult {
+  bool solved = false;
+  /// The path when solved; when a candidate path was found but rejected by the final re-check
+  /// or the verifier, that candidate (for diagnosis); otherwise empty.
+  geometry::ControlPath path;
+  double length = 0.0;          ///< LU (= flight time at v = 1)
+  std::optional<double> first_solution_s;
+  std::vector<CostSample> cost_history;
+  std::vector<geometry::ControlPath> intermediate_paths;  ///< with keep_intermediate_paths
+  std::uint64_t state_checks = 0;
+  std::uint64_t motion_checks = 0;
+  std::uint64_t piece_checks = 0;
+  double planning_s = 0.0;       ///< wall-clock time spent in the planner
+  geometry::VerificationReport verification;  ///< of the returned path (when one was found)
+  std::string planner;
+  std::string checker;
+  /// Why the result is not solved (empty when solved).
+  std::string message;
+};
+
+/// Throws ezlift::InputError when the scenario's start state, or its goal (for a free goal
+/// heading: every heading at the goal position), lies inside an engagement zone.
+void requireFreeEndpoints(const geometry::Scenario& scenario, const std::string& source_name);
+
+/// Plans from the scenario's start to *exactly* its goal (position and heading; heading free
+/// when the goal heading is null) with the chosen planner, validating states and motions with
+/// `checker`. The returned path is re-checked piece by piece in its own direction and passes the
+/// independent verifier (verifyPath) or the result is not solved. Throws InputError for bad
+/// options (planner, parameters, budget) and for endpoints inside a zone.
+PlanResult planPath(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
+                    const PlanOptions& options = {});
+
+/// The forward Dubins paths between consecutive states, as one control path from states[0].
+geometry::ControlPath controlPathThrough(const std::vector<geometry::LiftedState>& states, double turn_radius);
+
+}  // namespace ezlift::planner

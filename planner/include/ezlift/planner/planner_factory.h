@@ -1,0 +1,32 @@
+#pragma once
+/// \file planner_factory.h
+/// OMPL planners by name, with their parameters set the way OMPL names them.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+
+namespace ezlift::planner {
+
+/// A parameter assignment "name=value", named as OMPL names it (e.g. range, goal_bias, rewire_factor).
+using PlannerParam = std::pair<std::string, std::string>;
+
+/// The planner names ezlift offers: rrtstar (default; the paper's), informed-rrtstar, sorrtstar,
+/// bitstar, abitstar, aitstar, fmtstar, prmstar (asymptotically optimal) and rrtconnect (fast first
+/// feasible path).
+const std::vector<std::string>& plannerNames();
+
+/// True if the planner keeps improving its solution until the budget is spent.
+bool isAnytimePlanner(const std::string& name);
+
+/// Creates the named planner on `si` and applies `params` (after ezlift's defaults for this
+/// problem). Throws ezlift::InputError (field "--planner" or "--param") for an unknown planner,
+/// an unknown parameter, a value OMPL rejects, or a setting that is unsound on the forward-only
+/// Dubins space (RRT*'s delay_collision_checking=0 reuses a neighbour → new validity result for
+/// the new → neighbour edge when rewiring).
+ompl::base::PlannerPtr makePlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si,
+                                   const std::vector<PlannerParam>& params = {});
+
+}  // namespace ezlift::planner

@@ -1,0 +1,192 @@
+#include "ezlift/planner/path_io.h"
+
+#include <cmath>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "ezlift/geometry/input_error.h"
+#include "ezlift/geometry/text_file.h"
+
+namespace ezlift::planner {
+
+using Json = nlohmann::json;
+using geometry::LiftedState;
+using geometry::Turn;
+
+namespace {
+
+Json stateJson(const LiftedState& s) { return Json::array({s.x, s.y, s.psi}); }
+
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+  [[noreturn]] void fail(const std::string& field, const std::string& reason) const {
+    throw InputError(source_, field, reason);
+  }
+  double number(const Json& j, const std::string& field) const {
+    if (!j.is_number()) fail(field, "expected a number, got " + std::string(j.type_name()));
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) fail(field, "not a finite number");
+    return v;
+  }
+  std::uint64_t count(const Json& j, const std::string& field) const {
+    if (!j.is_number_unsigned()) fail(field, "expected a non-negative integer");
+    return j.get<std::uint64_t>();
+  }
+  std::string text(const Json& j, const std::string& field) const {
+    if (!j.is_string()) fail(field, "expected a string, got " + std::string(j.type_name()));
+    return j.get<std::string>();
+  }
+  LiftedState state(const Json& j, const std::string& field) const {
+    if (!j.is_array() || j.size() != 3) fail(field, "expected [x, y, psi]");
+    return {number(j[0], field + "[0]"), number(j[1], field + "[1]"), number(j[2], field + "[2]")};
+  }
+  void onlyKeys(const Json& j, const std::string& field, const std::set<std::string>& keys) const {
+    if (!j.is_object()) fail(field.empty() ? "(root)" : field, "expected an object");
+    for (const auto& [k, v] : j.items()) {
+      (void)v;
+      if (!keys.count(k)) fail(field.empty() ? k : field + "." + k, "unknown key");
+    }
+  }
+
+ private:
+  std::string source_;
+};
+
+}  // namespace
+
+PathRecord makePathRecord(const PlanResult& result, const geometry::Scenario& scenario, const PlanOptions& options) {
+  PathRecord r;
+  r.status = result.solved ? "solved" : "no_solution";
+  if (result.solved) {
+    r.path = result.path;
+  } else {
+    r.path.start = scenario.start;
+    r.path.turn_radius = scenario.vehicle.turn_radius;
+  }
+  r.goal = scenario.goal;
+  r.planner = result.planner;
+  r.checker = result.checker;
+  r.seed = options.seed;
+  if (options.iterations) {
+    r.iterations = options.iterations;
+  } else {
+    r.time_budget_s = options.time_budget_s;
+  }
+  r.first_solution_s = result.solved ? result.first_solution_s : std::nullopt;
+  r.cost_history = result.cost_history;
+  r.state_checks = result.state_checks;
+  r.motion_checks = result.motion_checks;
+  return r;
+}
+
+std::string pathRecordToJson(const PathRecord& r) {
+  Json j;
+  j["status"] = r.status;
+  if (r.status == "solved") j["length"] = r.path.length(); else j["length"] = nullptr;
+  j["start"] = stateJson(r.path.start);
+  j["goal"] = Json::array({r.goal.position.x(), r.goal.position.y()});
+  if (r.goal.heading) j["goal"].push_back(*r.goal.heading); else j["goal"].push_back(nullptr);
+  j["turn_radius"] = r.path.turn_radius;
+  j["segments"] = Json::array();
+  for (const auto& s : r.path.segments) {
+    j["segments"].push_back({{"turn", std::string(1, geometry::turnLetter(s.turn))}, {"length", s.length}});
+  }
+  j["waypoints"] = Json::array();
+  j["waypoints"].push_back(stateJson(r.path.start));
+  for (const auto& p : r.path.pieces()) j["waypoints"].push_back(stateJson(p.end()));
+  j["planner"] = r.planner;
+  j["checker"] = r.checker;
+  j["seed"] = r.seed;
+  if (r.time_budget_s) j["time_budget_s"] = *r.time_budget_s;
+  if (r.iterations) j["iterations"] = *r.iterations;
+  if (r.first_solution_s) j["first_solution_s"] = *r.first_solution_s; else j["first_solution_s"] = nullptr;
+  j["cost_history"] = Json::array();
+  for (const auto& c : r.cost_history) j["cost_history"].push_back(Json::array({c.time_s, c.length}));
+  j["collision_checks"] = {{"states", r.state_checks}, {"motions", r.motion_checks}};
+  return j.dump(1) + "\n";
+}
+
+PathRecord parsePathRecord(const std::string& text, const std::string& source) {
+  const Reader rd(source);
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    rd.fail("(json)", std::string("invalid JSON at byte ") + std::to_string(e.byte));
+  }
+  rd.onlyKeys(j, "", {"status", "length", "start", "goal", "turn_radius", "segments", "waypoints", "planner", "checker",
+                      "seed", "time_budget_s", "iterations", "first_solution_s", "cost_history", "collision_checks"});
+  for (const char* key : {"status", "start", "turn_radius", "segments"}) {
+    if (!j.contains(key)) rd.fail(key, "missing");
+  }
+  PathRecord r;
+  r.status = rd.text(j["status"], "status");
+  if (r.status != "solved" && r.status != "no_solution") rd.fail("status", "must be \"solved\" or \"no_solution\"");
+  r.path.start = rd.state(j["start"], "start");
+  r.path.turn_radius = rd.number(j["turn_radius"], "turn_radius");
+  if (!(r.path.turn_radius > 0.0)) rd.fail("turn_radius", "must be > 0");
+  const Json& segs = j["segments"];
+  if (!segs.is_array()) rd.fail("segments", "expected an array");
+  for (std::size_t i = 0; i < segs.size(); ++i) {
+    const std::string f = "segments[" + std::to_string(i) + "]";
+    rd.onlyKeys(segs[i], f, {"turn", "length"});
+    if (!segs[i].contains("turn") || !segs[i].contains("length")) rd.fail(f, "needs \"turn\" and \"length\"");
+    const std::string t = rd.text(segs[i]["turn"], f + ".turn");
+    const double len = rd.number(segs[i]["length"], f + ".length");
+    if (len < 0.0) rd.fail(f + ".length", "must be >= 0");
+    Turn turn;
+    if (t == "L") turn = Turn::Left;
+    else if (t == "S") turn = Turn::Straight;
+    else if (t == "R") turn = Turn::Right;
+    else rd.fail(f + ".turn", "must be \"L\", \"S\" or \"R\"");
+    r.path.segments.push_back({turn, len});
+  }
+  if (j.contains("goal")) {
+    const Json& g = j["goal"];
+    if (!g.is_array() || g.size() != 3) rd.fail("goal", "expected [x, y, psi or null]");
+    r.goal.position = {rd.number(g[0], "goal[0]"), rd.number(g[1], "goal[1]")};
+    if (g[2].is_null()) r.goal.heading.reset(); else r.goal.heading = rd.number(g[2], "goal[2]");
+  }
+  if (j.contains("planner")) r.planner = rd.text(j["planner"], "planner");
+  if (j.contains("checker")) r.checker = rd.text(j["checker"], "checker");
+  if (j.contains("seed")) r.seed = rd.count(j["seed"], "seed");
+  if (j.contains("time_budget_s")) r.time_budget_s = rd.number(j["time_budget_s"], "time_budget_s");
+  if (j.contains("iterations")) r.iterations = rd.count(j["iterations"], "iterations");
+  if (j.contains("first_solution_s") && !j["first_solution_s"].is_null()) {
+    r.first_solution_s = rd.number(j["first_solution_s"], "first_solution_s");
+  }
+  if (j.contains("length") && !j["length"].is_null()) (void)rd.number(j["length"], "length");
+  if (j.contains("waypoints")) {
+    const Json& w = j["waypoints"];
+    if (!w.is_array()) rd.fail("waypoints", "expected an array");
+    for (std::size_t i = 0; i < w.size(); ++i) (void)rd.state(w[i], "waypoints[" + std::to_string(i) + "]");
+  }
+  if (j.contains("cost_history")) {
+    const Json& h = j["cost_history"];
+    if (!h.is_array()) rd.fail("cost_history", "expected an array");
+    for (std::size_t i = 0; i < h.size(); ++i) {
+      const std::string f = "cost_history[" + std::to_string(i) + "]";
+      if (!h[i].is_array() || h[i].size() != 2) rd.fail(f, "expected [time_s, length]");
+      r.cost_history.push_back({rd.number(h[i][0], f + "[0]"), rd.number(h[i][1], f + "[1]")});
+    }
+  }
+  if (j.contains("collision_checks")) {
+    const Json& c = j["collision_checks"];
+    rd.onlyKeys(c, "collision_checks", {"states", "motions"});
+    if (c.contains("states")) r.state_checks = rd.count(c["states"], "collision_checks.states");
+    if (c.contains("motions")) r.motion_checks = rd.count(c["motions"], "collision_checks.motions");
+  }
+  return r;
+}
+
+PathRecord loadPathRecord(const std::string& path) {
+  return parsePathRecord(geometry::readTextFile(path), path);
+}
+
+void savePathRecord(const PathRecord& record, const std::string& path) {
+  geometry::writeTextFileAtomically(path, pathRecordToJson(record));
+}
+
+}  // namespace ezlift::planner

@@ -1,0 +1,243 @@
+#include "ezlift/planner/plan.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <mutex>
+
+#include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "ezlift/geometry/angle.h"
+#include "ezlift/geometry/dubins.h"
+#include "ezlift/geometry/input_error.h"
+#include "ezlift/planner/dubins_motion_validator.h"
+#include "ezlift/planner/robust_dubins_state_space.h"
+#include "ezlift/planner/zone_validity_checker.h"
+
+namespace ezlift::planner {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using geometry::ControlPath;
+using geometry::LiftedState;
+
+namespace {
+
+// Goal = the goal position with any heading. Satisfied only at the exact position.
+class FreeHeadingGoal : public ob::GoalSampleableRegion {
+ public:
+  FreeHeadingGoal(const ob::SpaceInformationPtr& si, Eigen::Vector2d position)
+      : ob::GoalSampleableRegion(si), position_(std::move(position)) {
+    setThreshold(1e-9);
+  }
+  double distanceGoal(const ob::State* st) const override {
+    const LiftedState s = RobustDubinsStateSpace::toLifted(st);
+    return std::hypot(s.x - position_.x(), s.y - position_.y());
+  }
+  void sampleGoal(ob::State* st) const override {
+    RobustDubinsStateSpace::fromLifted({position_.x(), position_.y(), rng_.uniformReal(-geometry::kPi, geometry::kPi)}, st);
+  }
+  unsigned int maxSampleCount() const override { return std::numeric_limits<unsigned int>::max(); }
+
+ private:
+  Eigen::Vector2d position_;
+  mutable ompl::RNG rng_;
+};
+
+double seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+std::vector<LiftedState> toLifted(const std::vector<const ob::State*>& states) {
+  std::vector<LiftedState> out;
+  out.reserve(states.size());
+  for (const auto* s : states) out.push_back(RobustDubinsStateSpace::toLifted(s));
+  return out;
+}
+
+}  // namespace
+
+void requireFreeEndpoints(const geometry::Scenario& scenario, const std::string& source_name) {
+  for (std::size_t i = 0; i < scenario.zones.size(); ++i) {
+    const auto& z = scenario.zones[i];
+    if (z.contains(scenario.start)) {
+      throw InputError(source_name, "start", "the start state lies inside engagement zone " + std::to_string(i));
+    }
+    if (scenario.goal.heading) {
+      if (z.contains(scenario.goal.state())) {
+        throw InputError(source_name, "goal", "the goal state lies inside engagement zone " + std::to_string(i));
+      }
+    } else {
+      // Free heading: some heading is free iff d > min over headings of ρ = minRange().
+      const double d = (scenario.goal.position - z.center()).norm();
+      if (d <= z.range().minRange()) {
+        throw InputError(source_name, "goal",
+                         "the goal position is threatened by engagement zone " + std::to_string(i) + " at every heading");
+      }
+    }
+  }
+}
+
+ControlPath controlPathThrough(const std::vector<LiftedState>& states, double turn_radius) {
+  ControlPath path;
+  path.turn_radius = turn_radius;
+  if (states.empty()) return path;
+  path.start = states.front();
+  for (std::size_t i = 1; i < states.size(); ++i) {
+    path.append(geometry::shortestDubinsPath(states[i - 1], states[i], turn_radius).pieces());
+  }
+  return path;
+}
+
+PlanResult planPath(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
+                    const PlanOptions& options) {
+  if (!options.iterations && !(std::isfinite(options.time_budget_s) && options.time_budget_s > 0.0)) {
+    throw InputError("<argument>", "--time", "the budget must be a finite number of seconds > 0");
+  }
+  if (options.iterations && *options.iterations == 0) {
+    throw InputError("<argument>", "--iterations", "must be at least 1");
+  }
+  requireFreeEndpoints(scenario, "<scenario>");
+
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  ompl::RNG::setSeed(options.seed);
+
+  PlanResult result;
+  result.planner = options.planner;
+  result.checker = checker.name();
+  const double radius = scenario.vehicle.turn_radius;
+
+  auto space = std::make_shared<RobustDubinsStateSpace>(radius);
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0, scenario.domain.x_min);
+  bounds.setHigh(0, scenario.domain.x_max);
+  bounds.setLow(1, scenario.domain.y_min);
+  bounds.setHigh(1, scenario.domain.y_max);
+  space->setBounds(bounds);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  auto counters = std::make_shared<CheckCounters>();
+  si->setStateValidityChecker(std::make_shared<ZoneValidityChecker>(si, checker, counters));
+  if (options.motion_validation == MotionValidation::kPieces) {
+    si->setMotionValidator(std::make_shared<DubinsMotionValidator>(si, checker, counters));
+  } else {
+    si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
+  }
+  si->setup();
+
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> start(space), goal(space);
+  RobustDubinsStateSpace::fromLifted(scenario.start, start.get());
+  pdef->addStartState(start);
+  if (scenario.goal.heading) {
+    RobustDubinsStateSpace::fromLifted(scenario.goal.state(), goal.get());
+    auto g = std::make_shared<ob::GoalState>(si);
+    g->setState(goal);
+    g->setThreshold(1e-9);
+    pdef->setGoal(g);
+  } else {
+    pdef->setGoal(std::make_shared<FreeHeadingGoal>(si, scenario.goal.position));
+  }
+  pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+
+  const auto t0 = std::chrono::steady_clock::now();
+  std::mutex history_mutex;
+  pdef->setIntermediateSolutionCallback(
+      [&](const ob::Planner*, const std::vector<const ob::State*>& states, const ob::Cost cost) {
+        std::lock_guard<std::mutex> lock(history_mutex);
+        const double t = seconds(t0);
+        if (!result.first_solution_s) result.first_solution_s = t;
+        result.cost_history.push_back({t, cost.value()});
+        if (options.keep_intermediate_paths) {
+          // Planners hand over the states start → goal or (RRT*) goal → start.
+          std::vector<LiftedState> lifted = toLifted(states);
+          if (!lifted.empty() && std::hypot(lifted.back().x - scenario.start.x, lifted.back().y - scenario.start.y) <
+                                     std::hypot(lifted.front().x - scenario.start.x, lifted.front().y - scenario.start.y)) {
+            std::reverse(lifted.begin(), lifted.end());
+          }
+          result.intermediate_paths.push_back(controlPathThrough(lifted, radius));
+        }
+      });
+
+  ob::PlannerPtr planner = makePlanner(options.planner, si, options.params);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+
+  ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(options.time_budget_s);
+  if (options.iterations) {
+    auto count = std::make_shared<std::uint64_t>(0);
+    const std::uint64_t limit = *options.iterations;
+    ptc = ob::PlannerTerminationCondition([count, limit] { return ++*count > limit; });
+  }
+  const ob::PlannerStatus status = planner->solve(ptc);
+  result.planning_s = seconds(t0);
+  result.state_checks = counters->states.load();
+  result.motion_checks = counters->motions.load();
+  result.piece_checks = counters->pieces.load();
+
+  if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
+    result.message = "no exact solution within the budget";
+    return result;
+  }
+  auto* geometric = pdef->getSolutionPath()->as<og::PathGeometric>();
+  std::vector<LiftedState> states;
+  for (const ob::State* s : geometric->getStates()) states.push_back(RobustDubinsStateSpace::toLifted(s));
+  states.front() = scenario.start;  // exact
+  // The motions between the planner's states, forward, plus an exact connection to the goal
+  // when the planner's last state is not exactly on it (OMPL's goal test has a tolerance).
+  std::vector<geometry::MotionPiece> pieces;
+  for (std::size_t i = 1; i < states.size(); ++i) {
+    for (const auto& p : geometry::shortestDubinsPath(states[i - 1], states[i], radius).pieces()) pieces.push_back(p);
+  }
+  const LiftedState last = states.back();
+  const bool at_goal = std::hypot(last.x - scenario.goal.position.x(), last.y - scenario.goal.position.y()) == 0.0 &&
+                       (!scenario.goal.heading || geometry::angleDifference(last.psi, *scenario.goal.heading) == 0.0);
+  if (!at_goal) {
+    const geometry::DubinsPath tail = scenario.goal.heading
+                                          ? geometry::shortestDubinsPath(last, scenario.goal.state(), radius)
+                                          : geometry::shortestDubinsPathToPoint(last, scenario.goal.position, radius);
+    for (const auto& p : tail.pieces()) pieces.push_back(p);
+  }
+  ControlPath path;
+  path.start = scenario.start;
+  path.turn_radius = radius;
+  path.append(pieces);
+  // Every piece in its own (forward) direction with the planner's checker: whatever the planner
+  // did (PRM* connects in one direction and travels either), no edge goes unchecked.
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    ++result.piece_checks;
+    const geometry::CollisionResult r = checker.checkPiece(pieces[i]);
+    if (!r.free) {
+      result.message = "the planner's path failed the forward re-check of its piece " + std::to_string(i) + " (" +
+                       (r.reason == geometry::CollisionResult::Reason::kDomain ? std::string("leaves the domain")
+                                                                               : "zone " + std::to_string(r.zone)) +
+                       " at s = " + std::to_string(r.arc_length) + ")";
+      result.path = std::move(path);  // kept for diagnosis
+      return result;
+    }
+  }
+  result.verification = geometry::verifyPath(path, scenario);
+  if (!result.verification.valid) {
+    result.message = "the planner's path failed verification: " + result.verification.problems.front();
+    result.path = std::move(path);  // kept for diagnosis
+    return result;
+  }
+  result.path = std::move(path);
+  result.length = result.path.length();
+  result.solved = true;
+  if (!result.first_solution_s) result.first_solution_s = result.planning_s;
+  if (result.cost_history.empty() || std::abs(result.cost_history.back().length - result.length) > 1e-9) {
+    result.cost_history.push_back({result.planning_s, result.length});
+  }
+  return result;
+}
+
+}  // namespace ezlift::planner

@@ -1,0 +1,96 @@
+#include "ezlift/planner/planner_factory.h"
+
+#include <algorithm>
+#include <functional>
+#include <map>
+
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/informedtrees/ABITstar.h>
+#include <ompl/geometric/planners/informedtrees/AITstar.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/geometric/planners/rrt/SORRTstar.h>
+
+#include "ezlift/geometry/input_error.h"
+
+namespace ezlift::planner {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+using Maker = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
+
+const std::map<std::string, Maker>& makers() {
+  static const std::map<std::string, Maker> m = {
+      {"rrtstar", [](const auto& si) { return std::make_shared<og::RRTstar>(si); }},
+      {"informed-rrtstar", [](const auto& si) { return std::make_shared<og::InformedRRTstar>(si); }},
+      {"sorrtstar", [](const auto& si) { return std::make_shared<og::SORRTstar>(si); }},
+      {"bitstar", [](const auto& si) { return std::make_shared<og::BITstar>(si); }},
+      {"abitstar", [](const auto& si) { return std::make_shared<og::ABITstar>(si); }},
+      {"aitstar", [](const auto& si) { return std::make_shared<og::AITstar>(si); }},
+      {"fmtstar", [](const auto& si) { return std::make_shared<og::FMT>(si); }},
+      {"prmstar", [](const auto& si) { return std::make_shared<og::PRMstar>(si); }},
+      {"rrtconnect", [](const auto& si) { return std::make_shared<og::RRTConnect>(si); }},
+  };
+  return m;
+}
+
+// ezlift's defaults for the Dubins problem (applied before the user's parameters).
+std::vector<PlannerParam> defaultsFor(const std::string& name) {
+  if (name == "rrtstar" || name == "informed-rrtstar" || name == "sorrtstar") {
+    return {{"range", "0.3"}, {"goal_bias", "0.05"}, {"delay_collision_checking", "1"}};
+  }
+  if (name == "rrtconnect") return {{"range", "0.3"}};
+  return {};
+}
+
+bool isFalseValue(const std::string& v) { return v == "0" || v == "false" || v == "False" || v == "FALSE"; }
+
+}  // namespace
+
+const std::vector<std::string>& plannerNames() {
+  static const std::vector<std::string> names = {"rrtstar", "informed-rrtstar", "sorrtstar", "bitstar", "abitstar",
+                                                 "aitstar", "fmtstar",          "prmstar",   "rrtconnect"};
+  return names;
+}
+
+bool isAnytimePlanner(const std::string& name) { return name != "rrtconnect" && name != "fmtstar"; }
+
+ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si,
+                           const std::vector<PlannerParam>& params) {
+  const auto it = makers().find(name);
+  if (it == makers().end()) {
+    std::string known;
+    for (const auto& n : plannerNames()) known += (known.empty() ? "" : ", ") + n;
+    throw InputError("<argument>", "--planner", "unknown planner '" + name + "' (known: " + known + ")");
+  }
+  ob::PlannerPtr planner = it->second(si);
+  std::vector<PlannerParam> all = defaultsFor(name);
+  all.insert(all.end(), params.begin(), params.end());
+  for (const auto& [key, value] : all) {
+    if (key == "delay_collision_checking" && isFalseValue(value)) {
+      throw InputError("<argument>", "--param",
+                       "delay_collision_checking=" + value +
+                           " is unsound on the forward-only Dubins space (RRT* would accept rewired edges "
+                           "checked only in the opposite direction)");
+    }
+    if (!planner->params().hasParam(key)) {
+      std::string known;
+      std::vector<std::string> keys;
+      planner->params().getParamNames(keys);
+      for (const auto& k : keys) known += (known.empty() ? "" : ", ") + k;
+      throw InputError("<argument>", "--param", "planner '" + name + "' has no parameter '" + key + "' (has: " + known + ")");
+    }
+    if (!planner->params().setParam(key, value)) {
+      throw InputError("<argument>", "--param", "planner '" + name + "' rejected " + key + "=" + value);
+    }
+  }
+  return planner;
+}
+
+}  // namespace ezlift::planner

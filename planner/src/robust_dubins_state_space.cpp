@@ -1,0 +1,54 @@
+#include "ezlift/planner/robust_dubins_state_space.h"
+
+#include <algorithm>
+
+#include "ezlift/geometry/angle.h"
+
+namespace ezlift::planner {
+
+namespace ob = ompl::base;
+
+RobustDubinsStateSpace::RobustDubinsStateSpace(double turn_radius)
+    : ob::DubinsStateSpace(turn_radius, /*isSymmetric=*/false) {
+  setName("RobustDubins" + getName());
+}
+
+geometry::LiftedState RobustDubinsStateSpace::toLifted(const ob::State* state) {
+  const auto* s = state->as<ob::SE2StateSpace::StateType>();
+  return {s->getX(), s->getY(), s->getYaw()};
+}
+
+void RobustDubinsStateSpace::fromLifted(const geometry::LiftedState& lifted, ob::State* state) {
+  auto* s = state->as<ob::SE2StateSpace::StateType>();
+  s->setXY(lifted.x, lifted.y);
+  // OMPL's SO(2) convention is (−π, π].
+  s->setYaw(geometry::wrapToPi(lifted.psi));
+}
+
+geometry::DubinsPath RobustDubinsStateSpace::path(const ob::State* from, const ob::State* to) const {
+  return geometry::shortestDubinsPath(toLifted(from), toLifted(to), rho_);
+}
+
+double RobustDubinsStateSpace::distance(const ob::State* from, const ob::State* to) const {
+  return path(from, to).length();
+}
+
+void RobustDubinsStateSpace::interpolate(const ob::State* from, const ob::State* to, double t,
+                                         ob::State* state) const {
+  if (t <= 0.0) {
+    copyState(state, from);
+    return;
+  }
+  if (t >= 1.0) {
+    copyState(state, to);  // exact end point
+    return;
+  }
+  const geometry::DubinsPath p = path(from, to);
+  fromLifted(p.stateAt(t * p.length()), state);
+}
+
+unsigned int RobustDubinsStateSpace::validSegmentCount(const ob::State* from, const ob::State* to) const {
+  return ob::StateSpace::validSegmentCount(from, to);  // uses distance(): the Dubins arc length
+}
+
+}  // namespace ezlift::planner

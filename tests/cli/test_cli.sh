@@ -1,0 +1,133 @@
+#!/usr/bin/env bash
+# End-to-end tests of the ezlift command line: exit codes, one-line errors, no partial outputs,
+# determinism with --iterations, and plan -> verify.
+# Usage: test_cli.sh EZLIFT_BINARY TEST_DATA_DIR
+set -uo pipefail
+EZ="$1"
+DATA="$2"
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+pass=0
+fail=0
+
+check() {  # check NAME EXPECTED_CODE COMMAND...
+  local name="$1" want="$2"
+  shift 2
+  "$@" >"$TMP/out" 2>"$TMP/err"
+  local got=$?
+  if [ "$got" -ne "$want" ]; then
+    echo "FAIL $name: exit $got, expected $want"; sed 's/^/  | /' "$TMP/err" | head -5
+    fail=$((fail + 1))
+    return 1
+  fi
+  if [ "$want" -eq 2 ]; then
+    local lines
+    lines=$(wc -l <"$TMP/err")
+    if [ "$lines" -ne 1 ]; then
+      echo "FAIL $name: error message is $lines lines, expected one"; sed 's/^/  | /' "$TMP/err" | head -5
+      fail=$((fail + 1))
+      return 1
+    fi
+  fi
+  pass=$((pass + 1))
+  return 0
+}
+
+expect_in_err() {  # expect_in_err NAME TEXT
+  if grep -qF -- "$2" "$TMP/err"; then pass=$((pass + 1)); else
+    echo "FAIL $1: stderr lacks '$2'"; sed 's/^/  | /' "$TMP/err" | head -5; fail=$((fail + 1)); fi
+}
+
+# --help / --version everywhere
+check help 0 "$EZ" --help
+check version 0 "$EZ" --version
+for sub in plan verify mesh generate; do
+  check "$sub-help" 0 "$EZ" "$sub" --help
+  check "$sub-version" 0 "$EZ" "$sub" --version
+done
+check no-subcommand 2 "$EZ"
+check unknown-subcommand 2 "$EZ" fly
+check unknown-option 2 "$EZ" plan --bogus
+
+# generate
+check generate 0 "$EZ" generate --zones 8 --seed 3 --output "$TMP/s8.json"
+check generate-stdout 0 "$EZ" generate --zones 4 --seed 3
+check generate-negative 2 "$EZ" generate --zones -1
+check generate-huge 2 "$EZ" generate --zones 1000000000
+check generate-missing-dir 2 "$EZ" generate --zones 4 --output "$TMP/no/such/dir/s.json"
+
+# mesh
+check mesh-default 0 "$EZ" mesh --output "$TMP/zones.obj" --max-error 1e-2
+[ -s "$TMP/zones.obj" ] && pass=$((pass + 1)) || { echo "FAIL mesh output missing"; fail=$((fail + 1)); }
+check mesh-bad-ext 2 "$EZ" mesh --output "$TMP/zones.xyz"
+check mesh-bad-error 2 "$EZ" mesh --output "$TMP/z.obj" --max-error -1
+check mesh-nan-error 2 "$EZ" mesh --output "$TMP/z.obj" --max-error nan
+check mesh-missing-scenario 2 "$EZ" mesh --scenario "$TMP/nope.json" --output "$TMP/z.obj"
+expect_in_err mesh-missing-scenario "nope.json"
+check mesh-dir-scenario 2 "$EZ" mesh --scenario "$TMP" --output "$TMP/z.obj"
+[ ! -e "$TMP/z.obj" ] && pass=$((pass + 1)) || { echo "FAIL partial mesh output left"; fail=$((fail + 1)); }
+
+# bad scenarios: every fixture fails with exit 2 and one line naming the file
+for f in "$DATA"/bad/*.json; do
+  [ -e "$f" ] || continue
+  check "bad-scenario-$(basename "$f")" 2 "$EZ" plan --scenario "$f" --time 0.05 --output "$TMP/bad.json"
+  expect_in_err "bad-scenario-$(basename "$f")" "$(basename "$f")"
+done
+[ ! -e "$TMP/bad.json" ] && pass=$((pass + 1)) || { echo "FAIL path written for a bad scenario"; fail=$((fail + 1)); }
+
+# plan: bad options
+check plan-bad-planner 2 "$EZ" plan --planner nosuch --time 0.05
+check plan-bad-checker 2 "$EZ" plan --checker magic --time 0.05
+check plan-bad-param 2 "$EZ" plan --param range --time 0.05
+check plan-unsound-param 2 "$EZ" plan --param delay_collision_checking=0 --time 0.05
+check plan-zero-time 2 "$EZ" plan --time 0
+check plan-negative-time 2 "$EZ" plan --time -1
+check plan-huge-time 2 "$EZ" plan --time 1e9
+check plan-zero-iterations 2 "$EZ" plan --iterations 0
+
+# start inside a zone is bad input for plan
+cat >"$TMP/start_inside.json" <<'JSON'
+{"domain": {"x": [0, 1], "y": [0, 1]}, "vehicle": {"speed": 1.0, "turn_radius": 0.1},
+ "start": [0, 0, 0], "goal": [1, 1, 0], "zones": [{"center": [0.05, 0.0], "r_max": 0.15}]}
+JSON
+check plan-start-inside 2 "$EZ" plan --scenario "$TMP/start_inside.json" --time 0.05
+expect_in_err plan-start-inside "start"
+
+# plan -> verify, both checkers; determinism with --iterations
+check plan-analytic 0 "$EZ" plan --time 0.5 --output "$TMP/p1.json"
+check verify-analytic 0 "$EZ" verify --path "$TMP/p1.json"
+check plan-mesh 0 "$EZ" plan --checker mesh --time 0.5 --output "$TMP/p2.json" --mesh-output "$TMP/lifted.glb"
+check verify-mesh 0 "$EZ" verify --path "$TMP/p2.json"
+check plan-iter-a 0 "$EZ" plan --iterations 3000 --seed 5 --output "$TMP/a.json"
+check plan-iter-b 0 "$EZ" plan --iterations 3000 --seed 5 --output "$TMP/b.json"
+if cmp -s <(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(json.dumps(d["segments"]))' "$TMP/a.json") \
+          <(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(json.dumps(d["segments"]))' "$TMP/b.json"); then
+  pass=$((pass + 1)); else echo "FAIL --iterations not deterministic"; fail=$((fail + 1)); fi
+
+# verify: a tampered path fails with exit 5; a no_solution file and garbage are bad input
+python3 - "$TMP/p1.json" "$TMP/tampered.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+d["segments"][0]["length"] += 0.05
+json.dump(d, open(sys.argv[2], "w"))
+PY
+check verify-tampered 5 "$EZ" verify --path "$TMP/tampered.json"
+echo 'not json' >"$TMP/garbage.json"
+check verify-garbage 2 "$EZ" verify --path "$TMP/garbage.json"
+: >"$TMP/empty.json"
+check verify-empty 2 "$EZ" verify --path "$TMP/empty.json"
+check verify-missing 2 "$EZ" verify --path "$TMP/missing.json"
+
+# boxed-in start: no_solution, exit 3, and the file says so
+python3 - "$TMP/boxed.json" <<'PY'
+import json, math, sys
+zones = [{"center": [0.35 * math.cos(i * math.pi / 24), 0.35 * math.sin(i * math.pi / 24)], "r_max": 0.15, "r_min": 0.149}
+         for i in range(13)]
+json.dump({"domain": {"x": [0, 1], "y": [0, 1]}, "vehicle": {"speed": 1.0, "turn_radius": 0.1},
+           "start": [0, 0, 0], "goal": [1, 1, 0], "zones": zones}, open(sys.argv[1], "w"))
+PY
+check plan-boxed 3 "$EZ" plan --scenario "$TMP/boxed.json" --time 0.2 --output "$TMP/boxed_path.json"
+grep -q '"no_solution"' "$TMP/boxed_path.json" && pass=$((pass + 1)) || { echo "FAIL boxed path file"; fail=$((fail + 1)); }
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -1,0 +1,188 @@
+// The mesh world checked against its exact shape: the analytic checker is the oracle.
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <random>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "ezlift/geometry/analytic_checker.h"
+#include "ezlift/geometry/angle.h"
+#include "ezlift/geometry/cardioid_range.h"
+#include "ezlift/meshes/mesh_world.h"
+
+using namespace ezlift;
+using namespace ezlift::geometry;
+using ezlift::meshes::MeshWorld;
+using ezlift::meshes::MeshWorldOptions;
+
+namespace {
+
+// ρ + margin: the analytic solid grown by the largest amount a conservative mesh query may add.
+class InflatedRange final : public RangeModel {
+ public:
+  InflatedRange(std::shared_ptr<const RangeModel> base, double margin) : base_(std::move(base)), m_(margin) {}
+  double range(double a) const override { return base_->range(a) + m_; }
+  double rangeDerivative(double a) const override { return base_->rangeDerivative(a); }
+  double maxRange() const override { return base_->maxRange() + m_; }
+  double minRange() const override { return base_->minRange() + m_; }
+  double slopeBound() const override { return base_->slopeBound(); }
+  double curvatureBound() const override { return base_->curvatureBound(); }
+  std::string name() const override { return "inflated"; }
+
+ private:
+  std::shared_ptr<const RangeModel> base_;
+  double m_;
+};
+
+std::vector<EngagementZone> inflate(const std::vector<EngagementZone>& zones, double margin) {
+  std::vector<EngagementZone> out;
+  for (const auto& z : zones) out.emplace_back(z.center(), std::make_shared<InflatedRange>(z.rangePtr(), margin));
+  return out;
+}
+
+std::vector<EngagementZone> testZones() {
+  return {EngagementZone::cardioid({0.3, 0.4}, 0.15), EngagementZone::cardioid({0.5, 0.5}, 0.15),
+          EngagementZone::cardioid({0.62, 0.45}, 0.15, 0.03), EngagementZone::cardioid({0.8, 0.75}, 0.2)};
+}
+
+LiftedState randomStateNear(std::mt19937_64& rng, const std::vector<EngagementZone>& zones) {
+  std::uniform_int_distribution<int> pick(0, static_cast<int>(zones.size()) - 1);
+  std::uniform_real_distribution<double> u(-0.22, 0.22), h(-0.2, kTwoPi + 0.2);
+  const auto& z = zones[pick(rng)];
+  return {std::clamp(z.center().x() + u(rng), 0.0, 1.0), std::clamp(z.center().y() + u(rng), 0.0, 1.0), h(rng)};
+}
+
+}  // namespace
+
+TEST(MeshWorld, StatesAgreeWithAnalyticWithinTheErrorBand) {
+  const auto zones = testZones();
+  const Domain domain;
+  MeshWorldOptions opt;
+  const MeshWorld world(zones, domain, opt);
+  const AnalyticChecker exact(zones, domain);
+  const AnalyticChecker band(inflate(zones, opt.max_error + 1e-12), domain);
+  std::mt19937_64 rng(1);
+  int both_hit = 0, mesh_only = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const LiftedState s = randomStateNear(rng, zones);
+    const bool analytic_hit = !exact.checkState(s).free;
+    const bool mesh_hit = !world.checkState(s).free;
+    ASSERT_FALSE(analytic_hit && !mesh_hit) << "mesh missed a state inside a zone: " << s.x << " " << s.y << " " << s.psi;
+    if (mesh_hit && !analytic_hit) {
+      ++mesh_only;
+      ASSERT_FALSE(band.checkState(s).free) << "mesh-only hit outside the error band";
+    }
+    both_hit += analytic_hit && mesh_hit;
+  }
+  EXPECT_GT(both_hit, 10000);
+  EXPECT_LT(mesh_only, 2000);
+}
+
+TEST(MeshWorld, PiecesAgreeWithAnalyticWithinTheErrorBand) {
+  const auto zones = testZones();
+  const Domain domain;
+  MeshWorldOptions opt;
+  const MeshWorld world(zones, domain, opt);
+  const AnalyticChecker exact(zones, domain);
+  // A capsule of radius c may reach mesh points c away in (x, y) and c rad away in ψ, where the
+  // mesh is rotated by up to c: radial growth ≤ c + slope·c + r_max·c.
+  const double c = std::max(opt.helix_chord_error, opt.min_capsule_radius);
+  const AnalyticChecker band(inflate(zones, opt.max_error + c * (1.0 + 0.1 + 0.2) + 1e-9), domain);
+  std::mt19937_64 rng(2);
+  std::uniform_real_distribution<double> len(0.0, 0.3);
+  std::uniform_int_distribution<int> turn(0, 2);
+  int both_hit = 0, both_free = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const MotionPiece p{randomStateNear(rng, zones), static_cast<Turn>(turn(rng)), len(rng), 0.1};
+    const CollisionResult a = exact.checkPiece(p), m = world.checkPiece(p);
+    ASSERT_FALSE(!a.free && m.free) << "mesh missed a piece: " << p.start.x << " " << p.start.y << " "
+                                    << p.start.psi << " " << turnLetter(p.turn) << " " << p.length;
+    if (!m.free && a.free) ASSERT_FALSE(band.checkPiece(p).free) << "mesh-only hit outside the band";
+    both_hit += !a.free && !m.free;
+    both_free += a.free && m.free;
+  }
+  EXPECT_GT(both_hit, 10000);
+  EXPECT_GT(both_free, 10000);
+}
+
+TEST(MeshWorld, SeamCrossingHelixIsAnsweredOnBothSides) {
+  const auto zones = testZones();
+  const MeshWorld world(zones, Domain{});
+  const AnalyticChecker exact(zones, Domain{});
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> off(0.0, 0.3);
+  int hits = 0;
+  for (int i = 0; i < 20000; ++i) {
+    LiftedState s = randomStateNear(rng, zones);
+    const bool left = i % 2;
+    s.psi = left ? kTwoPi - off(rng) : off(rng);  // heading towards the seam
+    const MotionPiece p{s, left ? Turn::Left : Turn::Right, 0.1, 0.1};  // turns 1 rad: crosses ψ = 0 ≡ 2π
+    const bool a = !exact.checkPiece(p).free, m = !world.checkPiece(p).free;
+    ASSERT_FALSE(a && !m);
+    hits += a;
+    // Unwrapped start heading gives the same answer.
+    MotionPiece shifted = p;
+    shifted.start.psi += left ? -kTwoPi : kTwoPi;
+    ASSERT_EQ(m, !world.checkPiece(shifted).free);
+  }
+  EXPECT_GT(hits, 1000);
+}
+
+TEST(MeshWorld, ConcurrentQueriesEqualSingleThreaded) {
+  const auto zones = testZones();
+  const MeshWorld world(zones, Domain{});
+  std::mt19937_64 rng(4);
+  std::vector<MotionPiece> pieces;
+  for (int i = 0; i < 4000; ++i) pieces.push_back({randomStateNear(rng, zones), static_cast<Turn>(i % 3), 0.2, 0.1});
+  std::vector<char> expected;
+  for (const auto& p : pieces) expected.push_back(world.checkPiece(p).free ? 1 : 0);
+  std::atomic<int> mismatches{0};
+  std::vector<std::thread> threads;
+  for (int t = 0; t < 4; ++t) {
+    threads.emplace_back([&, t] {
+      for (int k = 0; k < 3; ++k) {
+        for (std::size_t i = t; i < pieces.size(); i += 1) {
+          if ((world.checkPiece(pieces[i]).free ? 1 : 0) != expected[i]) ++mismatches;
+          if ((world.checkState(pieces[i].start).free) == (world.obstacleContaining(pieces[i].start) >= 0 &&
+                                                            Domain{}.contains(pieces[i].start.x, pieces[i].start.y))) {
+            ++mismatches;
+          }
+        }
+      }
+    });
+  }
+  for (auto& th : threads) th.join();
+  EXPECT_EQ(mismatches.load(), 0);
+}
+
+TEST(MeshWorld, ExternalObstacleAndBadInput) {
+  MeshWorld world({}, Domain{});
+  // A box obstacle (x, y) ∈ [0.4, 0.6]², ψ ∈ [1, 2].
+  meshes::TriangleMesh box;
+  for (int i = 0; i < 8; ++i) box.vertices.emplace_back(i & 1 ? 0.6 : 0.4, i & 2 ? 0.6 : 0.4, i & 4 ? 2.0 : 1.0);
+  box.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                   {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  world.addObstacle("box", box);
+  EXPECT_EQ(world.obstacleCount(), 1u);
+  EXPECT_EQ(world.obstacleContaining({0.5, 0.5, 1.5}), 0);
+  EXPECT_EQ(world.obstacleContaining({0.5, 0.5, 1.5 + kTwoPi}), 0);  // periodic heading
+  EXPECT_EQ(world.obstacleContaining({0.5, 0.5, 2.5}), -1);
+  EXPECT_TRUE(world.checkPiece({{0.1, 0.5, 0.0}, Turn::Straight, 0.8, 0.1}).free);
+  EXPECT_FALSE(world.checkPiece({{0.1, 0.5, 1.5}, Turn::Straight, 0.8, 0.1}).free);
+  // A piece that stays inside the box without touching its surface is still a hit.
+  EXPECT_FALSE(world.checkPiece({{0.45, 0.5, 1.5}, Turn::Straight, 0.1, 0.1}).free);
+  // Open mesh: rejected, naming it.
+  meshes::TriangleMesh open = box;
+  open.triangles.pop_back();
+  try {
+    world.addObstacle("lid-less", open);
+    FAIL() << "open mesh accepted";
+  } catch (const meshes::MeshError& e) {
+    EXPECT_NE(std::string(e.what()).find("lid-less"), std::string::npos);
+  }
+  EXPECT_THROW(MeshWorld({}, Domain{}, MeshWorldOptions{-1.0}), std::invalid_argument);
+  EXPECT_EQ(world.checkState({NAN, 0, 0}).reason, CollisionResult::Reason::kInvalidInput);
+}

@@ -1,0 +1,201 @@
+// Planning end to end with the real OMPL and both checkers; every result passes the verifier.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "ezlift/geometry/analytic_checker.h"
+#include "ezlift/geometry/angle.h"
+#include "ezlift/geometry/input_error.h"
+#include "ezlift/geometry/path_verifier.h"
+#include "ezlift/meshes/mesh_world.h"
+#include "ezlift/planner/path_io.h"
+#include "ezlift/planner/plan.h"
+
+using namespace ezlift;
+using namespace ezlift::geometry;
+using namespace ezlift::planner;
+
+namespace {
+
+Scenario smallScenario() {
+  Scenario s;
+  s.zones = {EngagementZone::cardioid({0.5, 0.5}, 0.15), EngagementZone::cardioid({0.3, 0.7}, 0.15),
+             EngagementZone::cardioid({0.7, 0.3}, 0.15)};
+  return s;
+}
+
+}  // namespace
+
+TEST(Plan, AnalyticCheckerSolvesAndVerifies) {
+  const Scenario s = smallScenario();
+  const AnalyticChecker checker(s.zones, s.domain);
+  PlanOptions opt;
+  opt.time_budget_s = 0.5;
+  const PlanResult r = planPath(s, checker, opt);
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_TRUE(verifyPath(r.path, s).valid);
+  EXPECT_GE(r.length, 1.4312 - 1e-4);  // the obstacle-free Dubins distance
+  EXPECT_LT(r.length, 2.0);
+  EXPECT_GT(r.state_checks, 0u);
+  EXPECT_GT(r.motion_checks, 0u);
+  ASSERT_TRUE(r.first_solution_s.has_value());
+  EXPECT_LE(*r.first_solution_s, r.planning_s + 1e-9);
+  // The path ends exactly at the goal.
+  const LiftedState e = r.path.end();
+  EXPECT_NEAR(e.x, 1.0, 1e-9);
+  EXPECT_NEAR(e.y, 1.0, 1e-9);
+  EXPECT_NEAR(std::abs(angleDifference(e.psi, 0.0)), 0.0, 1e-9);
+  // Cost history is non-increasing.
+  for (std::size_t i = 1; i < r.cost_history.size(); ++i) EXPECT_LE(r.cost_history[i].length, r.cost_history[i - 1].length + 1e-12);
+}
+
+TEST(Plan, MeshCheckerSolvesAndVerifies) {
+  const Scenario s = smallScenario();
+  const meshes::MeshWorld world(s.zones, s.domain);
+  PlanOptions opt;
+  opt.time_budget_s = 0.5;
+  const PlanResult r = planPath(s, world, opt);
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_EQ(r.checker, "mesh");
+  EXPECT_TRUE(verifyPath(r.path, s).valid);
+}
+
+TEST(Plan, EveryPlannerGivesVerifiedPathsOrNothing) {
+  const Scenario s = smallScenario();
+  const AnalyticChecker checker(s.zones, s.domain);
+  int solved = 0;
+  for (const auto& name : plannerNames()) {
+    PlanOptions opt;
+    opt.planner = name;
+    opt.time_budget_s = 0.3;
+    const PlanResult r = planPath(s, checker, opt);
+    if (r.solved) {
+      ++solved;
+      EXPECT_TRUE(verifyPath(r.path, s).valid) << name;
+    }
+  }
+  EXPECT_GE(solved, 5);
+}
+
+TEST(Plan, FreeGoalHeading) {
+  Scenario s = smallScenario();
+  s.goal.heading.reset();
+  const AnalyticChecker checker(s.zones, s.domain);
+  PlanOptions opt;
+  opt.time_budget_s = 0.3;
+  const PlanResult r = planPath(s, checker, opt);
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_TRUE(verifyPath(r.path, s).valid);
+}
+
+TEST(Plan, SeamCrossingGoalHeading) {
+  Scenario s = smallScenario();
+  s.start = {0.1, 0.1, kTwoPi - 0.2};
+  s.goal.position = {0.9, 0.9};
+  s.goal.heading = 0.2;  // the path must cross ψ = 0 ≡ 2π somewhere
+  const meshes::MeshWorld world(s.zones, s.domain);
+  PlanOptions opt;
+  opt.time_budget_s = 0.3;
+  const PlanResult r = planPath(s, world, opt);
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_TRUE(verifyPath(r.path, s).valid);
+}
+
+TEST(Plan, BoxedInStartGivesNoSolution) {
+  Scenario s;
+  // The start corner is walled off by overlapping discs swept around it (every heading blocked
+  // at some point of every way out).
+  for (int i = 0; i <= 12; ++i) {
+    const double a = i * kPi / 24;
+    s.zones.push_back(EngagementZone::cardioid({0.35 * std::cos(a), 0.35 * std::sin(a)}, 0.15, 0.149));
+  }
+  const AnalyticChecker checker(s.zones, s.domain);
+  PlanOptions opt;
+  opt.time_budget_s = 0.3;
+  const PlanResult r = planPath(s, checker, opt);
+  EXPECT_FALSE(r.solved);
+  EXPECT_FALSE(r.message.empty());
+}
+
+TEST(Plan, EndpointsInsideAZoneAreBadInput) {
+  Scenario s;
+  s.zones = {EngagementZone::cardioid({0.05, 0.0}, 0.15)};  // the start flies straight at it
+  const AnalyticChecker checker(s.zones, s.domain);
+  EXPECT_THROW(planPath(s, checker, {}), InputError);
+  Scenario g;
+  g.zones = {EngagementZone::cardioid({1.0, 1.0}, 0.15)};
+  EXPECT_THROW(planPath(g, AnalyticChecker(g.zones, g.domain), {}), InputError);
+}
+
+TEST(Plan, BadOptions) {
+  const Scenario s = smallScenario();
+  const AnalyticChecker checker(s.zones, s.domain);
+  PlanOptions opt;
+  opt.planner = "nosuch";
+  EXPECT_THROW(planPath(s, checker, opt), InputError);
+  opt.planner = "rrtstar";
+  opt.params = {{"delay_collision_checking", "0"}};
+  EXPECT_THROW(planPath(s, checker, opt), InputError);
+  opt.params = {{"no_such_param", "1"}};
+  EXPECT_THROW(planPath(s, checker, opt), InputError);
+  opt.params = {};
+  opt.time_budget_s = -1;
+  EXPECT_THROW(planPath(s, checker, opt), InputError);
+}
+
+TEST(Verifier, RejectsHandMadeBadPaths) {
+  const Scenario s = smallScenario();
+  ControlPath straight;  // (0,0,0) straight: along the bottom edge, misses the goal
+  straight.turn_radius = 0.1;
+  straight.append(Turn::Straight, 1.0);
+  auto r = verifyPath(straight, s);
+  EXPECT_FALSE(r.valid);
+  ASSERT_FALSE(r.problems.empty());
+  EXPECT_NE(r.problems.front().find("goal"), std::string::npos);
+
+  ControlPath out = straight;  // a right turn leaves the domain at once
+  out.segments = {{Turn::Right, 0.1}};
+  r = verifyPath(out, s);
+  EXPECT_FALSE(r.valid);
+  EXPECT_NE(r.problems.front().find("domain"), std::string::npos);
+
+  // Through the middle zone: the diagonal from a state in the middle.
+  Scenario through = s;
+  through.start = {0.2, 0.2, kPi / 4};
+  ControlPath diag;
+  diag.start = through.start;
+  diag.turn_radius = 0.1;
+  diag.append(Turn::Straight, std::sqrt(2.0) * 0.8);
+  through.goal.position = {1.0, 1.0};
+  through.goal.heading = kPi / 4;
+  r = verifyPath(diag, through);
+  EXPECT_FALSE(r.valid);
+  bool zone = false;
+  for (const auto& p : r.problems) zone |= p.find("enters zone 0") != std::string::npos;
+  EXPECT_TRUE(zone);
+  // Turning tighter than the vehicle can.
+  ControlPath tight = diag;
+  tight.turn_radius = 0.05;
+  EXPECT_FALSE(verifyPath(tight, through).valid);
+}
+
+TEST(PathIo, RoundTripAndStrictness) {
+  const Scenario s = smallScenario();
+  const AnalyticChecker checker(s.zones, s.domain);
+  PlanOptions opt;
+  opt.time_budget_s = 0.2;
+  const PlanResult r = planPath(s, checker, opt);
+  ASSERT_TRUE(r.solved);
+  const PathRecord rec = makePathRecord(r, s, opt);
+  const PathRecord back = parsePathRecord(pathRecordToJson(rec), "mem");
+  ASSERT_EQ(back.path.segments.size(), rec.path.segments.size());
+  for (std::size_t i = 0; i < rec.path.segments.size(); ++i) {
+    EXPECT_EQ(back.path.segments[i].length, rec.path.segments[i].length);
+    EXPECT_EQ(back.path.segments[i].turn, rec.path.segments[i].turn);
+  }
+  EXPECT_TRUE(verifyPath(back.path, s).valid);
+  EXPECT_THROW(parsePathRecord("{}", "mem"), InputError);
+  EXPECT_THROW(parsePathRecord("{\"status\":\"solved\",\"start\":[0,0,0],\"turn_radius\":0.1,\"segments\":[{\"turn\":\"X\",\"length\":1}]}", "mem"), InputError);
+  EXPECT_THROW(parsePathRecord("{\"status\":\"solved\",\"start\":[0,0,0],\"turn_radius\":0.1,\"segments\":[],\"bogus\":1}", "mem"), InputError);
+  EXPECT_THROW(parsePathRecord("not json", "mem"), InputError);
+}

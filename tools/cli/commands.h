@@ -1,0 +1,54 @@
+#pragma once
+/// \file commands.h
+/// The `ezlift` subcommands: option structs filled by the argument parser (main.cpp, the only
+/// translation unit that sees CLI11) and run functions that call the library. Each run function
+/// returns the process exit code; errors travel as exceptions and are mapped in main.cpp.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ezlift::cli {
+
+struct MeshOptions {
+  std::optional<std::string> scenario;  ///< none: the embedded default scenario
+  std::string output;                   ///< .obj .stl .ply .gltf .glb
+  double max_error = 1e-3;              ///< LU
+  std::vector<std::string> obstacles;   ///< extra closed meshes to import
+  bool quiet = false;
+};
+int runMesh(const MeshOptions& options);
+
+struct GenerateOptions {
+  int zones = 16;
+  std::uint64_t seed = 1;
+  std::optional<std::string> output;  ///< none: stdout
+  bool quiet = false;
+};
+int runGenerate(const GenerateOptions& options);
+
+struct PlanCommandOptions {
+  std::optional<std::string> scenario;  ///< none: the embedded default scenario
+  std::string planner = "rrtstar";
+  std::string checker = "analytic";     ///< analytic | mesh
+  double time_s = 1.0;
+  std::optional<std::uint64_t> iterations;
+  std::uint32_t seed = 1;
+  std::vector<std::string> params;      ///< "name=value"
+  double max_error = 1e-3;              ///< mesh checker tolerance (LU)
+  std::optional<std::string> output;    ///< path JSON
+  std::optional<std::string> mesh_output;  ///< also export the zone meshes and the path
+  bool baseline = false;                ///< OMPL's discrete motion validator (the paper's set-up)
+  bool quiet = false;
+};
+int runPlan(const PlanCommandOptions& options);
+
+struct VerifyOptions {
+  std::optional<std::string> scenario;
+  std::string path;
+  bool quiet = false;
+};
+int runVerify(const VerifyOptions& options);
+
+}  // namespace ezlift::cli

@@ -1,0 +1,102 @@
+// The `ezlift` command line: argument parsing only. Everything it does is library API; the run
+// functions in commands.h call it. Exit codes: see ezlift/geometry/input_error.h and README.
+#include <exception>
+#include <iostream>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "ezlift/geometry/input_error.h"
+#include "ezlift/meshes/triangle_mesh.h"
+
+#ifndef EZLIFT_VERSION
+#define EZLIFT_VERSION "unknown"
+#endif
+
+namespace {
+
+void addCommon(CLI::App& app, bool& quiet) {
+  app.set_version_flag("--version", std::string("ezlift ") + EZLIFT_VERSION);
+  app.add_flag("-q,--quiet", quiet, "Print nothing on stderr on success");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace ezlift;
+  CLI::App app{"ezlift: planning a Dubins aircraft through dynamic engagement zones in the lifted space (x, y, psi)",
+               "ezlift"};
+  app.set_version_flag("--version", std::string("ezlift ") + EZLIFT_VERSION);
+  app.require_subcommand(1);
+
+  cli::MeshOptions mesh;
+  auto* mesh_cmd = app.add_subcommand("mesh", "Mesh every engagement zone of a scenario (twisted cardioids) and export them");
+  mesh_cmd->add_option("--scenario", mesh.scenario, "Scenario JSON file (default: the embedded default scenario)");
+  mesh_cmd->add_option("-o,--output", mesh.output, "Output mesh file: .obj .stl .ply .gltf .glb")->required();
+  mesh_cmd->add_option("--max-error", mesh.max_error, "Mesh tolerance in LU on every heading plane (default 1e-3)");
+  mesh_cmd->add_option("--obstacle", mesh.obstacles, "Extra closed obstacle mesh to import (repeatable)");
+  addCommon(*mesh_cmd, mesh.quiet);
+
+  cli::GenerateOptions gen;
+  auto* gen_cmd = app.add_subcommand("generate", "Generate a random scenario with the paper's protocol");
+  gen_cmd->add_option("--zones", gen.zones, "Number of zones N (half uniform, half Gaussian at the centre)")->required();
+  gen_cmd->add_option("--seed", gen.seed, "Random seed (default 1)");
+  gen_cmd->add_option("-o,--output", gen.output, "Output scenario JSON (default: stdout)");
+  addCommon(*gen_cmd, gen.quiet);
+
+  cli::PlanCommandOptions plan;
+  auto* plan_cmd = app.add_subcommand("plan", "Plan a minimum-time path from start to goal around the engagement zones");
+  plan_cmd->add_option("--scenario", plan.scenario, "Scenario JSON file (default: the embedded default scenario)");
+  plan_cmd->add_option("--planner", plan.planner, "rrtstar (default), informed-rrtstar, sorrtstar, bitstar, abitstar, aitstar, fmtstar, prmstar, rrtconnect");
+  plan_cmd->add_option("--checker", plan.checker, "Collision checker: analytic (default) or mesh");
+  plan_cmd->add_option("--time", plan.time_s, "Computation budget in seconds (default 1)");
+  plan_cmd->add_option("--iterations", plan.iterations, "Bound by planner iterations instead of time (deterministic for a seed)");
+  plan_cmd->add_option("--seed", plan.seed, "Random seed (default 1)");
+  plan_cmd->add_option("--param", plan.params, "Planner parameter name=value, named as in OMPL (repeatable)");
+  plan_cmd->add_option("--max-error", plan.max_error, "Mesh tolerance in LU for --checker mesh (default 1e-3)");
+  plan_cmd->add_option("-o,--output", plan.output, "Write the path JSON here");
+  plan_cmd->add_option("--mesh-output", plan.mesh_output, "Also export the zone meshes and the path (.obj .stl .ply .gltf .glb)");
+  plan_cmd->add_flag("--baseline", plan.baseline, "The paper's set-up: OMPL's discrete motion validator (not sound)");
+  addCommon(*plan_cmd, plan.quiet);
+
+  cli::VerifyOptions verify;
+  auto* verify_cmd = app.add_subcommand("verify", "Verify a path file against a scenario (dynamics, domain, start, goal, zones)");
+  verify_cmd->add_option("--scenario", verify.scenario, "Scenario JSON file (default: the embedded default scenario)");
+  verify_cmd->add_option("--path", verify.path, "Path JSON file written by ezlift plan")->required();
+  addCommon(*verify_cmd, verify.quiet);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::string msg = e.what();
+    std::cerr << "ezlift: usage error: " << msg << " (see ezlift --help)\n";
+    return kExitBadInput;
+  }
+
+  try {
+    if (mesh_cmd->parsed()) return cli::runMesh(mesh);
+    if (gen_cmd->parsed()) return cli::runGenerate(gen);
+    if (plan_cmd->parsed()) return cli::runPlan(plan);
+    if (verify_cmd->parsed()) return cli::runVerify(verify);
+  } catch (const InputError& e) {
+    std::cerr << "ezlift: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const meshes::MeshError& e) {
+    std::cerr << "ezlift: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "ezlift: invalid argument: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "ezlift: internal error: " << e.what() << "\n";
+    return kExitInternal;
+  }
+  return kExitInternal;
+}

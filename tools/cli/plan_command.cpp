@@ -1,0 +1,113 @@
+#include <cmath>
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "ezlift/geometry/analytic_checker.h"
+#include "ezlift/geometry/default_scenario.h"
+#include "ezlift/geometry/input_error.h"
+#include "ezlift/geometry/scenario_io.h"
+#include "ezlift/meshes/mesh_io.h"
+#include "ezlift/meshes/mesh_world.h"
+#include "ezlift/meshes/zone_meshes.h"
+#include "ezlift/planner/path_io.h"
+#include "ezlift/planner/plan.h"
+
+namespace ezlift::cli {
+
+namespace {
+
+std::vector<planner::PlannerParam> parseParams(const std::vector<std::string>& raw) {
+  std::vector<planner::PlannerParam> out;
+  for (const auto& p : raw) {
+    const auto eq = p.find('=');
+    if (eq == std::string::npos || eq == 0) {
+      throw InputError("<argument>", "--param", "expected name=value, got '" + p + "'");
+    }
+    out.emplace_back(p.substr(0, eq), p.substr(eq + 1));
+  }
+  return out;
+}
+
+}  // namespace
+
+int runPlan(const PlanCommandOptions& o) {
+  if (o.checker != "analytic" && o.checker != "mesh") {
+    throw InputError("<argument>", "--checker", "must be 'analytic' or 'mesh', got '" + o.checker + "'");
+  }
+  if (!o.iterations && !(std::isfinite(o.time_s) && o.time_s > 0.0 && o.time_s <= 1e6)) {
+    throw InputError("<argument>", "--time", "must be a number of seconds in (0, 1e6]");
+  }
+  if (!std::isfinite(o.max_error) || o.max_error <= 0.0) {
+    throw InputError("<argument>", "--max-error", "must be a finite number > 0");
+  }
+  if (o.mesh_output) (void)meshes::meshFormatForPath(*o.mesh_output);
+  const std::string source = o.scenario.value_or("<default>");
+  const geometry::Scenario scenario = o.scenario ? geometry::loadScenario(*o.scenario) : geometry::defaultScenario();
+  planner::requireFreeEndpoints(scenario, source);
+
+  planner::PlanOptions opt;
+  opt.planner = o.planner;
+  opt.params = parseParams(o.params);
+  opt.time_budget_s = o.time_s;
+  opt.iterations = o.iterations;
+  opt.seed = o.seed;
+  opt.motion_validation = o.baseline ? planner::MotionValidation::kDiscrete : planner::MotionValidation::kPieces;
+
+  std::unique_ptr<geometry::CollisionChecker> checker;
+  std::unique_ptr<meshes::MeshWorld> world;
+  if (o.checker == "mesh") {
+    world = std::make_unique<meshes::MeshWorld>(scenario.zones, scenario.domain, meshes::MeshWorldOptions{o.max_error});
+  } else {
+    checker = std::make_unique<geometry::AnalyticChecker>(scenario.zones, scenario.domain);
+  }
+  const geometry::CollisionChecker& used = world ? static_cast<const geometry::CollisionChecker&>(*world) : *checker;
+  const planner::PlanResult result = planner::planPath(scenario, used, opt);
+
+  const planner::PathRecord record = planner::makePathRecord(result, scenario, opt);
+  if (o.output) planner::savePathRecord(record, *o.output);
+  if (o.mesh_output) {
+    std::vector<meshes::NamedMesh> all;
+    if (world) {
+      for (std::size_t i = 0; i < world->obstacleCount(); ++i) all.push_back({world->obstacleName(i), world->obstacleMesh(i)});
+    } else {
+      all = meshes::meshZones(scenario.zones, {o.max_error});
+    }
+    std::optional<meshes::PathGeometry> path_geometry;
+    if (result.solved) {
+      meshes::PathGeometry g;
+      for (const auto& s : result.path.sample(0.005)) g.points.emplace_back(s.x, s.y, s.psi);
+      path_geometry = g;
+    }
+    meshes::exportMeshes(*o.mesh_output, all, path_geometry);
+  }
+  if (!o.quiet) {
+    std::cerr << "ezlift plan: " << (result.solved ? "solved" : "no_solution");
+    if (result.solved) std::cerr << ", length " << result.length << " LU";
+    std::cerr << " (" << o.planner << ", " << used.name() << " checker, "
+              << (o.iterations ? std::to_string(*o.iterations) + " iterations" : std::to_string(o.time_s) + " s")
+              << ", first solution " << (result.first_solution_s ? std::to_string(*result.first_solution_s) + " s" : "none")
+              << ", " << result.state_checks << " state / " << result.motion_checks << " motion checks)";
+    if (!result.solved) std::cerr << ": " << result.message;
+    if (o.output) std::cerr << " -> " << *o.output;
+    std::cerr << "\n";
+  }
+  return result.solved ? kExitOk : kExitNoSolution;
+}
+
+int runVerify(const VerifyOptions& o) {
+  const geometry::Scenario scenario = o.scenario ? geometry::loadScenario(*o.scenario) : geometry::defaultScenario();
+  const planner::PathRecord record = planner::loadPathRecord(o.path);
+  if (record.status != "solved") {
+    throw InputError(o.path, "status", "the path file holds no path (status \"" + record.status + "\")");
+  }
+  const geometry::VerificationReport report = geometry::verifyPath(record.path, scenario);
+  if (report.valid) {
+    if (!o.quiet) std::cerr << "ezlift verify: valid, length " << report.length << " LU\n";
+    return kExitOk;
+  }
+  for (const auto& p : report.problems) std::cerr << "ezlift verify: " << o.path << ": " << p << "\n";
+  return kExitInvalidPath;
+}
+
+}  // namespace ezlift::cli
