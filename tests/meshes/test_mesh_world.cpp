@@ -87,10 +87,11 @@ TEST(MeshWorld, PiecesAgreeWithAnalyticWithinTheErrorBand) {
   MeshWorldOptions opt;
   const MeshWorld world(zones, domain, opt);
   const AnalyticChecker exact(zones, domain);
-  // A capsule of radius c may reach mesh points c away in (x, y) and c rad away in ψ, where the
-  // mesh is rotated by up to c: radial growth ≤ c + slope·c + r_max·c.
+  // The chord lies within c of the helix and its capsule reaches c further: mesh points up to 2c
+  // away in (x, y) and ψ, where the solid is rotated by up to 2c: radial growth
+  // ≤ 2c·(1 + slope + r_max), slope ≤ 0.1 and r_max ≤ 0.2 for these zones.
   const double c = std::max(opt.helix_chord_error, opt.min_capsule_radius);
-  const AnalyticChecker band(inflate(zones, opt.max_error + c * (1.0 + 0.1 + 0.2) + 1e-9), domain);
+  const AnalyticChecker band(inflate(zones, opt.max_error + 2.0 * c * (1.0 + 0.1 + 0.2) + 1e-9), domain);
   std::mt19937_64 rng(2);
   std::uniform_real_distribution<double> len(0.0, 0.3);
   std::uniform_int_distribution<int> turn(0, 2);

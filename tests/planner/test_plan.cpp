@@ -157,7 +157,9 @@ TEST(Verifier, RejectsHandMadeBadPaths) {
   out.segments = {{Turn::Right, 0.1}};
   r = verifyPath(out, s);
   EXPECT_FALSE(r.valid);
-  EXPECT_NE(r.problems.front().find("domain"), std::string::npos);
+  bool domain = false;
+  for (const auto& p : r.problems) domain |= p.find("leaves the domain") != std::string::npos;
+  EXPECT_TRUE(domain);
 
   // Through the middle zone: the diagonal from a state in the middle.
   Scenario through = s;
