@@ -1,5 +1,7 @@
-// Google Benchmark timings of the robust Dubins solver on random pairs (positions in [−2, 2]²,
-// R = 0.1, the scale of the paper's scenarios).
+// Google Benchmark timings of the robust Dubins solver on random pairs (positions in [−2, 2]²).
+// Rx10:1 is R = 0.1, the scale of the paper's scenarios; Rx10:10 is R = 1, where most pairs are
+// within a few R and the CCC words are often feasible (the slower case). shortestDubinsDistance
+// is meant for the planner's distance function, its nearest-neighbour hot path.
 
 #include <random>
 #include <vector>
@@ -23,16 +25,30 @@ std::vector<LiftedState> randomStates(std::size_t n) {
 }
 
 void BM_ShortestDubinsPath(benchmark::State& state) {
+  const double radius = static_cast<double>(state.range(0)) / 10.0;
   const std::vector<LiftedState> states = randomStates(1024);
   std::size_t i = 0;
   for (auto _ : state) {
     const auto& a = states[i % states.size()];
     const auto& b = states[(i * 7 + 3) % states.size()];
-    benchmark::DoNotOptimize(ezlift::geometry::shortestDubinsPath(a, b, 0.1).length());
+    benchmark::DoNotOptimize(ezlift::geometry::shortestDubinsPath(a, b, radius).length());
     ++i;
   }
 }
-BENCHMARK(BM_ShortestDubinsPath);
+BENCHMARK(BM_ShortestDubinsPath)->ArgName("Rx10")->Arg(1)->Arg(10);
+
+void BM_ShortestDubinsDistance(benchmark::State& state) {
+  const double radius = static_cast<double>(state.range(0)) / 10.0;
+  const std::vector<LiftedState> states = randomStates(1024);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& a = states[i % states.size()];
+    const auto& b = states[(i * 7 + 3) % states.size()];
+    benchmark::DoNotOptimize(ezlift::geometry::shortestDubinsDistance(a, b, radius));
+    ++i;
+  }
+}
+BENCHMARK(BM_ShortestDubinsDistance)->ArgName("Rx10")->Arg(1)->Arg(10);
 
 void BM_ShortestDubinsPathToPoint(benchmark::State& state) {
   const std::vector<LiftedState> states = randomStates(1024);

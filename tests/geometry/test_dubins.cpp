@@ -1,16 +1,19 @@
 // Tests of the robust Dubins solver: end-state exactness and optimality over 10^6 mixed and
-// adversarial pairs, an independent root-finding brute force, known values, the free-heading
-// variant and the DubinsPath accessors.
+// adversarial pairs, an independent root-finding brute force, the lazy selection against the
+// exhaustive one, shortestDubinsDistance against the path length (bitwise), known values, the
+// free-heading variant and the DubinsPath accessors.
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -369,6 +372,104 @@ TEST(Dubins, NeverLongerThanIndependentBruteForce) {
   EXPECT_LT(brute_missed, kPairs / 20);
   std::printf("[ info ] brute force: %d pairs checked, %d where it found no path as short\n",
               checked, brute_missed);
+}
+
+// ---- (2b) the fast paths: lazy selection and the distance function --------------------------
+
+TEST(Dubins, ShortestIsExactlyTheBestOfAllPaths) {
+  // shortestDubinsPath builds only the candidates whose lower bound could beat the best one
+  // found and checks only the winner; allDubinsPaths builds and checks all. The winner must be
+  // bitwise one of allDubinsPaths' paths and none of those may be shorter (beyond the rounding
+  // of the world lengths: the selection compares lengths in units of R).
+  PairGenerator gen(31337u);
+  constexpr int kPairs = 200000;
+  int failures = 0;
+  for (int i = 0; i < kPairs; ++i) {
+    LiftedState from, to;
+    double radius = 1.0;
+    const char* name = gen.make(i % kCategories, from, to, radius);
+    const DubinsPath best = shortestDubinsPath(from, to, radius);
+    bool found = false;
+    double min_all = std::numeric_limits<double>::infinity();
+    for (const DubinsPath& p : allDubinsPaths(from, to, radius)) {
+      found = found || (p.word == best.word && p.lengths == best.lengths);
+      min_all = std::min(min_all, p.length());
+    }
+    const bool shortest = best.length() <= min_all + 4e-16 * std::max(radius, min_all);
+    if ((!found || !shortest) && ++failures <= 10) {
+      ADD_FAILURE() << name << ": " << describe(from, to, radius) << ": "
+                    << (found ? "" : "not among allDubinsPaths; ") << "length " << best.length()
+                    << " vs " << min_all;
+    }
+  }
+  EXPECT_EQ(failures, 0);
+}
+
+TEST(Dubins, DistanceEqualsPathLengthBitwise) {
+  auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  int failures = 0;
+  auto check = [&](const LiftedState& from, const LiftedState& to, double radius,
+                   const char* name) {
+    const double distance = shortestDubinsDistance(from, to, radius);
+    const double length = shortestDubinsPath(from, to, radius).length();
+    if (!same(distance, length) && ++failures <= 10) {
+      ADD_FAILURE() << name << ": " << describe(from, to, radius) << ": distance "
+                    << distance << " != length " << length;
+    }
+  };
+  // 10^5 uniform random pairs at the planner's scale and 10^5 over every adversarial category.
+  PairGenerator gen(4242u);
+  for (int i = 0; i < 100000; ++i) {
+    const LiftedState from = gen.randomState();
+    const LiftedState to = gen.randomState();
+    check(from, to, 0.1, "random R 0.1");
+  }
+  for (int i = 0; i < 100000; ++i) {
+    LiftedState from, to;
+    double radius = 1.0;
+    const char* name = gen.make(i % kCategories, from, to, radius);
+    check(from, to, radius, name);
+  }
+  // Hand-picked degenerate pairs.
+  const double r = 0.3;
+  const std::vector<std::pair<LiftedState, LiftedState>> cases{
+      {{0, 0, 0}, {0, 0, 0}},                  // coincident
+      {{1, 2, 3}, {1, 2, 3 + kTwoPi}},         // coincident, unwrapped
+      {{0, 0, 0}, {1, 0, 0}},                  // straight ahead
+      {{0, 0, 0}, {-1, 0, 0}},                 // straight behind
+      {{0, 0, 0}, {0, 0, kPi}},                // turn on the spot
+      {{0, 0, 0}, {r, r, kPi / 2}},            // a quarter turn
+      {{0, 0, 0}, {4 * r, 0, 0}},              // chord 4R
+      {{0, 0, kPi / 2}, {4 * r, 0, kPi / 2}},  // line of centres, chord 4R
+      {{0, 0, 0}, {0, 2 * r, kPi}},            // goal on the start's left circle
+      {{0, 0, 0}, {1e-13, 0, 1e-13}},          // distance 1e-13
+      {{0, 0, 1e5}, {0.5, 0.5, -1e5}},         // huge unwrapped headings
+      {{1e6, -1e6, 1.0}, {1e6 + 0.3, -1e6 - 0.2, 5.0}},
+      {{0, 0, 0.3}, {1e200, -5e199, 2.0}},     // beyond kBig
+  };
+  for (const auto& [from, to] : cases) {
+    for (double radius : {r, 1e-6, 1.0, 1e6}) check(from, to, radius, "hand-picked");
+  }
+  EXPECT_EQ(failures, 0);
+  // Invalid input throws as shortestDubinsPath does.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_THROW(shortestDubinsDistance({0, 0, 0}, {1, 0, 0}, 0.0), std::invalid_argument);
+  EXPECT_THROW(shortestDubinsDistance({nan, 0, 0}, {1, 0, 0}, 1.0), std::invalid_argument);
+  EXPECT_THROW(shortestDubinsDistance({0, 0, 0}, {1, 0, nan}, 1.0), std::invalid_argument);
+  EXPECT_THROW(shortestDubinsDistance({0, 0, 0}, {1, 0, 0}, 1e-310), std::invalid_argument);
+}
+
+TEST(Dubins, HugeDistancesGiveFiniteExactPaths) {
+  // Distances / R beyond 1e150 would overflow when squared; the solver switches to hypot.
+  for (double d : {1e100, 1e160, 1e200, 1e300}) {
+    const LiftedState from{0, 0, 0.3};
+    const LiftedState to{d, -0.5 * d, 2.0};
+    const DubinsPath p = shortestDubinsPath(from, to, 1.0);
+    EXPECT_TRUE(std::isfinite(p.length())) << d;
+    EXPECT_NEAR(p.length(), std::hypot(to.x, to.y), 1e-12 * d) << d;
+    EXPECT_LE(positionError(p.end(), to), 1e-12 * d) << d;
+    EXPECT_LE(headingError(p.end(), to), 1e-9) << d;
+  }
 }
 
 // ---- (3) known values --------------------------------------------------------------------
