@@ -13,6 +13,8 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -20,6 +22,7 @@
 #include "ezlift/geometry/dubins.h"
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/planner/dubins_motion_validator.h"
+#include "ezlift/planner/dubins_nearest_neighbors.h"
 #include "ezlift/planner/robust_dubins_state_space.h"
 #include "ezlift/planner/zone_validity_checker.h"
 
@@ -169,6 +172,16 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
 
   ob::PlannerPtr planner = makePlanner(options.planner, si, options.params);
   planner->setProblemDefinition(pdef);
+  // Tree planners: exact neighbour queries pruned by the planar lower bound of the Dubins length
+  // (OMPL's default re-solves O(n log k) Dubins paths per query on this non-metric space).
+  NearestNeighborGrid& grid = NearestNeighborGrid::forThisThread();
+  grid = {scenario.domain.x_min, scenario.domain.y_min, scenario.domain.x_max, scenario.domain.y_max,
+          std::max(scenario.domain.width(), scenario.domain.height()) / 24.0, radius * (1.0 - 1e-9)};
+  if (auto* rrtstar = dynamic_cast<og::RRTstar*>(planner.get())) {
+    rrtstar->setNearestNeighbors<DubinsNearestNeighbors>();
+  } else if (auto* connect = dynamic_cast<og::RRTConnect*>(planner.get())) {
+    connect->setNearestNeighbors<DubinsNearestNeighbors>();
+  }
   planner->setup();
 
   ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(options.time_budget_s);

@@ -43,7 +43,10 @@ const std::map<std::string, Maker>& makers() {
 // ezlift's defaults for the Dubins problem (applied before the user's parameters).
 std::vector<PlannerParam> defaultsFor(const std::string& name) {
   if (name == "rrtstar" || name == "informed-rrtstar" || name == "sorrtstar") {
-    return {{"range", "0.3"}, {"goal_bias", "0.05"}, {"delay_collision_checking", "1"}};
+    // r-disc neighbours: with k-nearest, OMPL's RRT* only rewires a neighbour whose distance
+    // *to* the new state is below the range, which on the forward-only Dubins space rules out
+    // rewiring anything only reachable from the new state (the goal among them).
+    return {{"range", "0.3"}, {"goal_bias", "0.05"}, {"delay_collision_checking", "1"}, {"use_k_nearest", "0"}};
   }
   if (name == "rrtconnect") return {{"range", "0.3"}};
   return {};

@@ -30,7 +30,7 @@ geometry::DubinsPath RobustDubinsStateSpace::path(const ob::State* from, const o
 }
 
 double RobustDubinsStateSpace::distance(const ob::State* from, const ob::State* to) const {
-  return path(from, to).length();
+  return geometry::shortestDubinsDistance(toLifted(from), toLifted(to), rho_);
 }
 
 void RobustDubinsStateSpace::interpolate(const ob::State* from, const ob::State* to, double t,

@@ -101,7 +101,9 @@ TEST(MeshWorld, PiecesAgreeWithAnalyticWithinTheErrorBand) {
     const CollisionResult a = exact.checkPiece(p), m = world.checkPiece(p);
     ASSERT_FALSE(!a.free && m.free) << "mesh missed a piece: " << p.start.x << " " << p.start.y << " "
                                     << p.start.psi << " " << turnLetter(p.turn) << " " << p.length;
-    if (!m.free && a.free) ASSERT_FALSE(band.checkPiece(p).free) << "mesh-only hit outside the band";
+    if (!m.free && a.free) {
+      ASSERT_FALSE(band.checkPiece(p).free) << "mesh-only hit outside the band";
+    }
     both_hit += !a.free && !m.free;
     both_free += a.free && m.free;
   }

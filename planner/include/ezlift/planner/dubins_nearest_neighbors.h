@@ -1,0 +1,156 @@
+#pragma once
+/// \file dubins_nearest_neighbors.h
+/// Neighbour queries under the (asymmetric, non-metric) Dubins distance for OMPL's tree planners.
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include <ompl/base/spaces/SE2StateSpace.h>
+#include <ompl/datastructures/NearestNeighborsSqrtApprox.h>
+
+namespace ezlift::planner {
+
+/// Planar layout of the grid of the structures created afterwards on the same thread (OMPL
+/// planners create their nearest-neighbour structures without arguments).
+struct NearestNeighborGrid {
+  double x_min = 0.0, y_min = 0.0, x_max = 1.0, y_max = 1.0;
+  double cell = 0.05;         ///< LU
+  double turn_radius = 0.0;  ///< LU; > 0 enables the heading lower bound R·|Δψ|
+  static NearestNeighborGrid& forThisThread() {
+    thread_local NearestNeighborGrid grid;
+    return grid;
+  }
+};
+
+/// OMPL's choice for non-metric spaces (NearestNeighborsSqrtApprox) with exact, pruned k- and
+/// r-neighbour queries under the two-way distance min(d(e → q), d(q → e)): RRT* takes both its
+/// candidate parents (e → q) and its rewiring targets (q → e) from one neighbour set, and with
+/// the one-way distance a node that is only reachable *from* the new one (such as a goal at the
+/// domain's corner) was never rewired. OMPL's versions sort the whole set with a comparator that recomputes two
+/// distances per comparison (O(n log k) Dubins solves per query); here each candidate's distance
+/// is computed once, and candidates are visited ring by ring on a planar grid, stopping once the
+/// ring's Euclidean distance — a lower bound of the Dubins length — exceeds the k-th (or r)
+/// best; a candidate whose lower bound max(Euclidean, R·|Δψ|) (a heading change of |Δψ| needs
+/// that much turning) cannot beat the current bound is not solved at all. Results equal an
+/// exhaustive scan. nearest() stays OMPL's approximate one: its
+/// randomness keeps RRT*'s goal samples from retrying one blocked connection forever (an exact
+/// nearest() did exactly that at the paper's corner goal). `T` is an OMPL motion pointer (has
+/// a `state` member holding an SE(2) state); distFun_(element, query) is the element → query
+/// Dubins length. Not thread-safe for concurrent modification, like OMPL's structures.
+template <typename T>
+class DubinsNearestNeighbors : public ompl::NearestNeighborsSqrtApprox<T> {
+  using Base = ompl::NearestNeighborsSqrtApprox<T>;
+
+ public:
+  DubinsNearestNeighbors() : grid_(NearestNeighborGrid::forThisThread()) {
+    nx_ = std::clamp(static_cast<int>(std::ceil((grid_.x_max - grid_.x_min) / grid_.cell)), 1, 512);
+    ny_ = std::clamp(static_cast<int>(std::ceil((grid_.y_max - grid_.y_min) / grid_.cell)), 1, 512);
+    cell_x_ = (grid_.x_max - grid_.x_min) / nx_;
+    cell_y_ = (grid_.y_max - grid_.y_min) / ny_;
+    cells_.resize(static_cast<std::size_t>(nx_) * ny_);
+  }
+
+  void clear() override {
+    Base::clear();
+    for (auto& c : cells_) c.clear();
+  }
+  void add(const T& data) override {
+    Base::add(data);
+    cells_[cellIndex(data)].push_back(data);
+  }
+  void add(const std::vector<T>& data) override {
+    Base::add(data);
+    for (const auto& d : data) cells_[cellIndex(d)].push_back(d);
+  }
+  bool remove(const T& data) override {
+    if (!Base::remove(data)) return false;
+    auto& c = cells_[cellIndex(data)];
+    const auto it = std::find(c.begin(), c.end(), data);
+    if (it != c.end()) c.erase(it);
+    return true;
+  }
+
+  void nearestK(const T& data, std::size_t k, std::vector<T>& nbh) const override {
+    nbh.clear();
+    if (k == 0) return;
+    std::vector<std::pair<double, T>>& best = scratch();
+    best.clear();
+    search(data, [&] { return best.size() < k ? INFINITY : best.back().first; },
+           [&](double dist, const T& e) {
+             if (best.size() == k && !(dist < best.back().first)) return;
+             const auto pos = std::upper_bound(best.begin(), best.end(), dist,
+                                               [](double v, const std::pair<double, T>& p) { return v < p.first; });
+             best.insert(pos, {dist, e});
+             if (best.size() > k) best.pop_back();
+           });
+    for (const auto& p : best) nbh.push_back(p.second);
+  }
+
+  void nearestR(const T& data, double radius, std::vector<T>& nbh) const override {
+    nbh.clear();
+    std::vector<std::pair<double, T>>& found = scratch();
+    found.clear();
+    search(data, [&] { return radius; },
+           [&](double dist, const T& e) {
+             if (dist <= radius) found.emplace_back(dist, e);
+           });
+    std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& p : found) nbh.push_back(p.second);
+  }
+
+ private:
+  static std::vector<std::pair<double, T>>& scratch() {
+    thread_local std::vector<std::pair<double, T>> v;
+    return v;
+  }
+  static const ompl::base::SE2StateSpace::StateType& se2(const T& t) {
+    return *t->state->template as<ompl::base::SE2StateSpace::StateType>();
+  }
+  int cx(double x) const { return std::clamp(static_cast<int>(std::floor((x - grid_.x_min) / cell_x_)), 0, nx_ - 1); }
+  int cy(double y) const { return std::clamp(static_cast<int>(std::floor((y - grid_.y_min) / cell_y_)), 0, ny_ - 1); }
+  std::size_t cellIndex(const T& t) const {
+    const auto& s = se2(t);
+    return static_cast<std::size_t>(cy(s.getY())) * nx_ + cx(s.getX());
+  }
+
+  // Visits elements ring by ring (Chebyshev rings of cells) around the query's cell. Every
+  // point of ring r ≥ 1 is at least (r − 1)·cell from the query, wherever it sits in its cell;
+  // rings beyond bound() are skipped, and so is everything after them.
+  template <typename Bound, typename Visit>
+  void search(const T& query, Bound&& bound, Visit&& visit) const {
+    const auto& q = se2(query);
+    const int qx = cx(q.getX()), qy = cy(q.getY());
+    const int max_ring = std::max({qx, nx_ - 1 - qx, qy, ny_ - 1 - qy});
+    const double cell_min = std::min(cell_x_, cell_y_);
+    for (int r = 0; r <= max_ring; ++r) {
+      const double lower = r <= 1 ? 0.0 : (r - 1) * cell_min;
+      if (lower > bound()) break;
+      for (int y = qy - r; y <= qy + r; ++y) {
+        if (y < 0 || y >= ny_) continue;
+        const bool full_row = (y == qy - r || y == qy + r);
+        const int step = (full_row || r == 0) ? 1 : 2 * r;
+        for (int x = qx - r; x <= qx + r; x += step) {
+          if (x < 0 || x >= nx_) continue;
+          for (const T& e : cells_[static_cast<std::size_t>(y) * nx_ + x]) {
+            const auto& es = se2(e);
+            const double dpsi = std::abs(std::remainder(q.getYaw() - es.getYaw(), 2.0 * M_PI));
+            const double lb = std::max(std::hypot(es.getX() - q.getX(), es.getY() - q.getY()), grid_.turn_radius * dpsi);
+            if (lb > bound()) continue;
+            // Neighbours in either direction: RRT* picks parents (e → query) and rewires
+            // (query → e) from the same set.
+            visit(std::min(this->distFun_(e, query), this->distFun_(query, e)), e);
+          }
+        }
+      }
+    }
+  }
+
+  NearestNeighborGrid grid_;
+  int nx_ = 1, ny_ = 1;
+  double cell_x_ = 1.0, cell_y_ = 1.0;
+  std::vector<std::vector<T>> cells_;
+};
+
+}  // namespace ezlift::planner
