@@ -1,10 +1,7 @@
 #include "ezlift/geometry/scenario_io.h"
+#include "ezlift/geometry/text_file.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
-#include <atomic>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -74,7 +71,6 @@ constexpr std::size_t kMaxDetail = 200;
   throw InputError(oneLine(file), oneLine(field), oneLine(reason));
 }
 
-std::string errnoMessage(int err) { return std::error_code(err, std::generic_category()).message(); }
 
 std::string childKey(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
@@ -461,27 +457,6 @@ std::string arrayText(std::initializer_list<double> values) {
   return out + "]";
 }
 
-/// Closes a file descriptor on scope exit unless released.
-class FdGuard {
- public:
-  explicit FdGuard(int fd) : fd_(fd) {}
-  ~FdGuard() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  FdGuard(const FdGuard&) = delete;
-  FdGuard& operator=(const FdGuard&) = delete;
-  int get() const { return fd_; }
-  /// Closes now; returns close()'s result.
-  int close() {
-    const int rc = ::close(fd_);
-    fd_ = -1;
-    return rc;
-  }
-
- private:
-  int fd_;
-};
-
 }  // namespace
 
 Scenario parseScenario(const std::string& json_text, const std::string& source_name) {
@@ -515,30 +490,7 @@ Scenario parseScenario(const std::string& json_text, const std::string& source_n
 }
 
 Scenario loadScenario(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) fail(path, "(file)", "cannot open for reading: " + errnoMessage(errno));
-  FdGuard guard(fd);
-  struct stat st {};
-  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) {
-    fail(path, "(file)", "is a directory, not a scenario file");
-  }
-  std::string text;
-  std::vector<char> buf(1 << 16);
-  for (;;) {
-    const ssize_t n = ::read(fd, buf.data(), buf.size());
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      fail(path, "(file)", "read failed: " + errnoMessage(errno));
-    }
-    if (n == 0) break;
-    if (text.size() + static_cast<std::size_t>(n) > kMaxScenarioFileBytes) {
-      fail(path, "(file)",
-           "file is larger than " + std::to_string(kMaxScenarioFileBytes >> 20) + " MiB");
-    }
-    text.append(buf.data(), static_cast<std::size_t>(n));
-  }
-  if (text.empty()) fail(path, "(file)", "file is empty");
-  return parseScenario(text, path);
+  return parseScenario(readTextFile(path, kMaxScenarioFileBytes), path);
 }
 
 void validateScenario(const Scenario& s, const std::string& source_name) {
@@ -589,57 +541,7 @@ std::string scenarioToJson(const Scenario& s) {
 }
 
 void saveScenario(const Scenario& scenario, const std::string& path) {
-  namespace fs = std::filesystem;
-  const std::string text = scenarioToJson(scenario);  // may throw before touching the disk
-
-  const fs::path target(path);
-  if (path.empty() || !target.has_filename()) fail(path, "(file)", "not a file name");
-  std::error_code ec;
-  if (fs::is_directory(target, ec)) fail(path, "(file)", "is a directory");
-  const fs::path dir = target.parent_path();
-  const std::string dir_text = dir.empty() ? std::string(".") : dir.string();
-
-  // A fresh, exclusively created temporary in the same directory (so rename() is atomic).
-  static std::atomic<unsigned long> counter{0};
-  std::string tmp;
-  int fd = -1;
-  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-    tmp = (dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
-                  std::to_string(counter.fetch_add(1))))
-              .string();
-    fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && errno != EEXIST) {
-      fail(path, "(file)", "cannot create a file in " + dir_text + ": " + errnoMessage(errno));
-    }
-  }
-  if (fd < 0) fail(path, "(file)", "cannot create a temporary file in " + dir_text);
-  FdGuard guard(fd);
-
-  auto abandon = [&](const std::string& what, int err) {
-    if (guard.get() >= 0) guard.close();
-    ::unlink(tmp.c_str());
-    fail(path, "(file)", what + ": " + errnoMessage(err));
-  };
-
-  std::size_t written = 0;
-  while (written < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      abandon("write failed", errno);
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0) abandon("fsync failed", errno);
-  if (guard.close() != 0) abandon("close failed", errno);
-  if (::rename(tmp.c_str(), path.c_str()) != 0) abandon("cannot replace the file", errno);
-
-  // Best effort: make the rename itself durable.
-  const int dfd = ::open(dir_text.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
+  writeTextFileAtomically(path, scenarioToJson(scenario));  // throws before touching the disk if invalid
 }
 
 }  // namespace ezlift::geometry

@@ -519,11 +519,14 @@ TEST(ScenarioIo, LoadFileErrors) {
   std::ofstream(empty).close();
   expectInputError([&] { loadScenario(empty); }, empty, "(file)", "file is empty");
   expectInputError([&] { loadScenario(""); }, "", "(file)", "cannot open for reading");
-  if (::geteuid() != 0) {  // root reads anything
+  if (::geteuid() != 0) {
     const std::string locked = dir.file("locked.json");
     std::ofstream(locked) << kValid;
     fs::permissions(locked, fs::perms::none);
     expectInputError([&] { loadScenario(locked); }, locked, "(file)", "Permission denied");
+  } else {
+    // Root reads anything a permission bit forbids; a file whose read() fails is still there.
+    expectInputError([&] { loadScenario("/proc/self/mem"); }, "/proc/self/mem", "(file)", "read failed");
   }
 }
 
@@ -578,6 +581,10 @@ TEST(ScenarioIo, SaveErrorsLeaveNothingBehind) {
     expectInputError([&] { saveScenario(defaultScenario(), target); }, target, "(file)",
                      "Permission denied");
     fs::permissions(ro, fs::perms::owner_all);
+  } else {
+    // Root writes past permission bits; nobody creates files in /proc.
+    const std::string target = "/proc/ezlift_test_out.json";
+    expectInputError([&] { saveScenario(defaultScenario(), target); }, target, "(file)", "cannot create");
   }
 }
 
