@@ -26,7 +26,7 @@ AnalyticChecker::AnalyticChecker(std::vector<EngagementZone> zones, Domain domai
     y1 = std::max(y1, z.center().y() + r);
   }
   const double extent = std::max({x1 - x0, y1 - y0, 1e-12});
-  cell_ = std::max({2.0 * max_r, extent / kMaxGridCellsPerAxis, 1e-12});
+  cell_ = std::max({max_r, extent / kMaxGridCellsPerAxis, 1e-12});
   grid_x0_ = x0;
   grid_y0_ = y0;
   grid_nx_ = std::clamp(static_cast<int>(std::ceil((x1 - x0) / cell_)), 1, kMaxGridCellsPerAxis);
@@ -76,10 +76,19 @@ void AnalyticChecker::forCandidates(double x_min, double x_max, double y_min, do
 }
 
 int AnalyticChecker::zoneContaining(const LiftedState& state) const {
+  if (zones_.empty()) return -1;
+  const double gx = (state.x - grid_x0_) / cell_, gy = (state.y - grid_y0_) / cell_;
+  if (!(gx >= 0.0 && gy >= 0.0 && gx < grid_nx_ && gy < grid_ny_)) return -1;  // outside every disc (or NaN)
+  // One cell holds every zone whose disc box covers the point: no de-duplication needed.
   int found = -1;
-  forCandidates(state.x, state.x, state.y, state.y, [&](int i) {
-    if ((found < 0 || i < found) && zones_[i].contains(state)) found = i;
-  });
+  for (int i : cells_[static_cast<std::size_t>(gy) * grid_nx_ + static_cast<std::size_t>(gx)]) {
+    if (found >= 0 && i > found) break;  // cells list zones in increasing index order
+    const EngagementZone& z = zones_[i];
+    const double dx = state.x - z.center().x(), dy = state.y - z.center().y();
+    const double r = z.maxRange();
+    if (dx * dx + dy * dy > r * r) continue;  // outside the conservative disc: cheap reject
+    if (z.contains(state)) found = i;
+  }
   return found;
 }
 

@@ -15,6 +15,10 @@ double CardioidRange::range(double relative_angle_rad) const {
   return r_min_ + 0.5 * (r_max_ - r_min_) * (1.0 - std::cos(relative_angle_rad));
 }
 
+double CardioidRange::rangeAt(double cos_alpha, double /*sin_alpha*/) const {
+  return r_min_ + 0.5 * (r_max_ - r_min_) * (1.0 - cos_alpha);
+}
+
 double CardioidRange::rangeDerivative(double relative_angle_rad) const {
   return 0.5 * (r_max_ - r_min_) * std::sin(relative_angle_rad);
 }

@@ -43,10 +43,18 @@ double EngagementZone::scaledClearance(const LiftedState& state) const {
   return d * (d - threatRange(state));
 }
 
+double RangeModel::rangeAt(double cos_alpha, double sin_alpha) const {
+  return range(std::atan2(sin_alpha, cos_alpha));
+}
+
 bool EngagementZone::contains(const LiftedState& state) const {
-  const double d = distance(state);
+  const double dx = state.x - center_.x(), dy = state.y - center_.y();
+  const double d = std::hypot(dx, dy);
   if (d > range_->maxRange()) return false;  // outside the conservative disc
-  return d <= threatRange(state);
+  if (d == 0.0) return true;                 // the centre belongs to the closed solid
+  // α = ψ − λ with (cos λ, sin λ) = (dx, dy)/d.
+  const double c = std::cos(state.psi), s = std::sin(state.psi);
+  return d <= range_->rangeAt((c * dx + s * dy) / d, (s * dx - c * dy) / d);
 }
 
 }  // namespace ezlift::geometry

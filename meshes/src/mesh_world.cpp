@@ -31,6 +31,9 @@ namespace {
 
 using Bvh = fcl::BVHModel<fcl::OBB<double>>;
 
+// ψ thickness of the broadphase boxes (planar footprints, see addObstacle).
+constexpr double kBroadphaseSlab = 1e-3;
+
 
 // A broadphase object whose AABB is set directly: for queries (no geometry work per query; its
 // geometry is a per-thread box never used for narrowphase) and for obstacles (whose boxes span
@@ -149,9 +152,19 @@ struct MeshWorld::Impl {
   geometry::Domain domain;
   MeshWorldOptions options;
   std::vector<Obstacle> obstacles;
-  fcl::DynamicAABBTreeCollisionManager<double> manager;
+  std::unique_ptr<fcl::DynamicAABBTreeCollisionManager<double>> manager;
+
+  // A fresh manager over every obstacle, built (and balanced) in one go.
+  void rebuildBroadphase() {
+    manager = std::make_unique<fcl::DynamicAABBTreeCollisionManager<double>>();
+    std::vector<fcl::CollisionObject<double>*> objects;
+    for (auto& ob : obstacles) objects.push_back(ob.object.get());
+    manager->registerObjects(objects);
+    manager->setup();
+  }
   std::size_t triangles = 0;
   double build_seconds = 0.0;
+  bool building = false;  // constructor adding zones: one broadphase build at the end
 
   // Candidate obstacles whose broadphase boxes overlap [lo, hi], in index order.
   template <typename Visit>
@@ -163,9 +176,10 @@ struct MeshWorld::Impl {
     thread_local std::vector<int> found;
     found.clear();
     QueryObject& q = threadQueryObject();
-    q.setBox(lo, hi);
+    q.setBox({lo.x(), lo.y(), 0.0}, {hi.x(), hi.y(), kBroadphaseSlab});
     Data data{&found, &q};
-    manager.collide(&q, &data, [](fcl::CollisionObject<double>* o1, fcl::CollisionObject<double>* o2, void* d) {
+    if (!manager) return;
+    manager->collide(&q, &data, [](fcl::CollisionObject<double>* o1, fcl::CollisionObject<double>* o2, void* d) {
       auto* dd = static_cast<Data*>(d);
       const auto* other = (o1 == dd->query) ? o2 : o1;
       dd->out->push_back(static_cast<int>(reinterpret_cast<std::intptr_t>(other->getUserData())));
@@ -216,6 +230,7 @@ MeshWorld::MeshWorld(const std::vector<geometry::EngagementZone>& zones, const g
   impl_->options = options;
   const auto t0 = std::chrono::steady_clock::now();
   impl_->obstacles.reserve(zones.size());
+  impl_->building = true;
   for (std::size_t i = 0; i < zones.size(); ++i) {
     ZoneMesh zm = meshZone(zones[i], ZoneMeshOptions{options.max_error});
     const std::string name = zoneMeshName(i);
@@ -226,6 +241,8 @@ MeshWorld::MeshWorld(const std::vector<geometry::EngagementZone>& zones, const g
       throw MeshError("mesh '" + name + "': does not cover the heading range [0, 2π] strictly");
     }
   }
+  impl_->building = false;
+  impl_->rebuildBroadphase();
   impl_->build_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
@@ -255,19 +272,15 @@ void MeshWorld::addObstacle(const std::string& name, const TriangleMesh& mesh) {
   o.object = std::make_unique<QueryObject>(o.bvh);
   {
     const fcl::AABB<double>& box = o.bvh->aabb_local;
-    // The planar footprint over all headings: queries live in ψ ∈ [0, 2π] and obstacles given
-    // at any 2π-shift must still be found.
-    o.object->setBox({box.min_.x(), box.min_.y(), std::min(o.psi_lo, 0.0) - 1.0},
-                     {box.max_.x(), box.max_.y(), std::max(o.psi_hi, kTwoPi) + 1.0});
+    // The broadphase works on the planar footprint only: every zone mesh spans the whole heading
+    // period, and boxes that all share one tall ψ extent make the tree split along ψ (a
+    // degenerate, list-like tree: 10 µs per query at 1000 zones). Boxes live in a thin ψ slab.
+    o.object->setBox({box.min_.x(), box.min_.y(), 0.0}, {box.max_.x(), box.max_.y(), kBroadphaseSlab});
   }
   o.object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(impl_->obstacles.size())));
   impl_->triangles += mesh.triangles.size();
   impl_->obstacles.push_back(std::move(o));
-  impl_->manager.clear();
-  std::vector<fcl::CollisionObject<double>*> objects;
-  for (auto& ob : impl_->obstacles) objects.push_back(ob.object.get());
-  impl_->manager.registerObjects(objects);
-  impl_->manager.setup();
+  if (!impl_->building) impl_->rebuildBroadphase();
 }
 
 std::size_t MeshWorld::obstacleCount() const { return impl_->obstacles.size(); }

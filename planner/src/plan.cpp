@@ -112,7 +112,10 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
   requireFreeEndpoints(scenario, "<scenario>");
 
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
-  ompl::RNG::setSeed(options.seed);
+  // OMPL takes its seed once per process, before its first generator exists; later calls
+  // would only print an error.
+  static std::once_flag seeded;
+  std::call_once(seeded, [&] { ompl::RNG::setSeed(options.seed); });
 
   PlanResult result;
   result.planner = options.planner;

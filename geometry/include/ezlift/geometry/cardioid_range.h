@@ -15,6 +15,7 @@ class CardioidRange final : public RangeModel {
   CardioidRange(double r_max, double r_min = 0.0);
 
   double range(double relative_angle_rad) const override;
+  double rangeAt(double cos_alpha, double sin_alpha) const override;
   double rangeDerivative(double relative_angle_rad) const override;
   double maxRange() const override { return r_max_; }
   double minRange() const override { return r_min_; }

@@ -21,6 +21,9 @@ class RangeModel {
 
   /// ρ(α) in LU for a relative angle α in rad (any real value).
   virtual double range(double relative_angle_rad) const = 0;
+  /// ρ(α) given cos α and sin α (a unit vector). The default calls range(atan2(sin, cos));
+  /// models with a closed form in cos/sin override it to spare the trigonometry on the hot path.
+  virtual double rangeAt(double cos_alpha, double sin_alpha) const;
   /// dρ/dα in LU/rad.
   virtual double rangeDerivative(double relative_angle_rad) const = 0;
   /// sup ρ (LU): the radius of the zone's conservative disc.

@@ -29,8 +29,9 @@ struct PlanOptions {
   double time_budget_s = 1.0;
   /// Bound by planner iterations instead of time: the same seed then gives the same path.
   std::optional<std::uint64_t> iterations;
-  /// Seed of OMPL's random number generators. OMPL seeds its generators once per process: only
-  /// the first plan of a process is reproducible from the seed.
+  /// Seed of OMPL's random number generators. OMPL seeds its generators once per process: the
+  /// first plan of a process takes this seed and later plans in the same process ignore theirs,
+  /// so only the first plan of a process is reproducible from its seed.
   std::uint32_t seed = 1;
   MotionValidation motion_validation = MotionValidation::kPieces;
   /// Keep every improving solution as a path (needed to verify the cost history).
