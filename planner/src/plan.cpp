@@ -67,6 +67,41 @@ std::vector<LiftedState> toLifted(const std::vector<const ob::State*>& states) {
   return out;
 }
 
+// The forward Dubins pieces through `states` (start → goal, as the planner gave them), completed
+// with the exact start when the planner left it out and an exact connection to the goal when
+// the last state is not exactly on it (OMPL's goal test has a tolerance; RRT*'s intermediate
+// solutions leave out both end states).
+std::vector<geometry::MotionPiece> piecesToGoal(std::vector<LiftedState> states, const geometry::Scenario& scenario) {
+  const double radius = scenario.vehicle.turn_radius;
+  const auto same_position = [](const LiftedState& a, const LiftedState& b) { return a.x == b.x && a.y == b.y; };
+  if (states.empty() || !same_position(states.front(), scenario.start)) {
+    states.insert(states.begin(), scenario.start);
+  }
+  states.front() = scenario.start;  // exact, heading included
+  std::vector<geometry::MotionPiece> pieces;
+  for (std::size_t i = 1; i < states.size(); ++i) {
+    for (const auto& p : geometry::shortestDubinsPath(states[i - 1], states[i], radius).pieces()) pieces.push_back(p);
+  }
+  const LiftedState last = states.back();
+  const bool at_goal = last.x == scenario.goal.position.x() && last.y == scenario.goal.position.y() &&
+                       (!scenario.goal.heading || geometry::angleDifference(last.psi, *scenario.goal.heading) == 0.0);
+  if (!at_goal) {
+    const geometry::DubinsPath tail = scenario.goal.heading
+                                          ? geometry::shortestDubinsPath(last, scenario.goal.state(), radius)
+                                          : geometry::shortestDubinsPathToPoint(last, scenario.goal.position, radius);
+    for (const auto& p : tail.pieces()) pieces.push_back(p);
+  }
+  return pieces;
+}
+
+ControlPath controlPathOf(const std::vector<geometry::MotionPiece>& pieces, const geometry::Scenario& scenario) {
+  ControlPath path;
+  path.start = scenario.start;
+  path.turn_radius = scenario.vehicle.turn_radius;
+  path.append(pieces);
+  return path;
+}
+
 }  // namespace
 
 void requireFreeEndpoints(const geometry::Scenario& scenario, const std::string& source_name) {
@@ -165,11 +200,11 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
         if (options.keep_intermediate_paths) {
           // Planners hand over the states start → goal or (RRT*) goal → start.
           std::vector<LiftedState> lifted = toLifted(states);
-          if (!lifted.empty() && std::hypot(lifted.back().x - scenario.start.x, lifted.back().y - scenario.start.y) <
-                                     std::hypot(lifted.front().x - scenario.start.x, lifted.front().y - scenario.start.y)) {
+          const auto to_start = [&](const LiftedState& q) { return std::hypot(q.x - scenario.start.x, q.y - scenario.start.y); };
+          if (lifted.size() > 1 && to_start(lifted.back()) < to_start(lifted.front())) {
             std::reverse(lifted.begin(), lifted.end());
           }
-          result.intermediate_paths.push_back(controlPathThrough(lifted, radius));
+          result.intermediate_paths.push_back(controlPathOf(piecesToGoal(lifted, scenario), scenario));
         }
       });
 
@@ -206,26 +241,8 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
   auto* geometric = pdef->getSolutionPath()->as<og::PathGeometric>();
   std::vector<LiftedState> states;
   for (const ob::State* s : geometric->getStates()) states.push_back(RobustDubinsStateSpace::toLifted(s));
-  states.front() = scenario.start;  // exact
-  // The motions between the planner's states, forward, plus an exact connection to the goal
-  // when the planner's last state is not exactly on it (OMPL's goal test has a tolerance).
-  std::vector<geometry::MotionPiece> pieces;
-  for (std::size_t i = 1; i < states.size(); ++i) {
-    for (const auto& p : geometry::shortestDubinsPath(states[i - 1], states[i], radius).pieces()) pieces.push_back(p);
-  }
-  const LiftedState last = states.back();
-  const bool at_goal = std::hypot(last.x - scenario.goal.position.x(), last.y - scenario.goal.position.y()) == 0.0 &&
-                       (!scenario.goal.heading || geometry::angleDifference(last.psi, *scenario.goal.heading) == 0.0);
-  if (!at_goal) {
-    const geometry::DubinsPath tail = scenario.goal.heading
-                                          ? geometry::shortestDubinsPath(last, scenario.goal.state(), radius)
-                                          : geometry::shortestDubinsPathToPoint(last, scenario.goal.position, radius);
-    for (const auto& p : tail.pieces()) pieces.push_back(p);
-  }
-  ControlPath path;
-  path.start = scenario.start;
-  path.turn_radius = radius;
-  path.append(pieces);
+  const std::vector<geometry::MotionPiece> pieces = piecesToGoal(states, scenario);
+  ControlPath path = controlPathOf(pieces, scenario);
   // Every piece in its own (forward) direction with the planner's checker: whatever the planner
   // did (PRM* connects in one direction and travels either), no edge goes unchecked.
   for (std::size_t i = 0; i < pieces.size(); ++i) {

@@ -201,3 +201,22 @@ TEST(PathIo, RoundTripAndStrictness) {
   EXPECT_THROW(parsePathRecord("{\"status\":\"solved\",\"start\":[0,0,0],\"turn_radius\":0.1,\"segments\":[],\"bogus\":1}", "mem"), InputError);
   EXPECT_THROW(parsePathRecord("not json", "mem"), InputError);
 }
+
+TEST(Plan, IntermediateSolutionsAreCompleteVerifiedPaths) {
+  // RRT* reports improving solutions goal → start without either end state; each kept path must
+  // still run from the exact start to the exact goal and pass the verifier, with the length the
+  // cost history gives.
+  const Scenario s = smallScenario();
+  const AnalyticChecker checker(s.zones, s.domain);
+  PlanOptions opt;
+  opt.time_budget_s = 0.5;
+  opt.keep_intermediate_paths = true;
+  const PlanResult r = planPath(s, checker, opt);
+  ASSERT_TRUE(r.solved) << r.message;
+  ASSERT_FALSE(r.intermediate_paths.empty());
+  for (std::size_t i = 0; i < r.intermediate_paths.size(); ++i) {
+    const auto report = verifyPath(r.intermediate_paths[i], s);
+    EXPECT_TRUE(report.valid) << i << ": " << (report.problems.empty() ? "" : report.problems.front());
+    EXPECT_NEAR(r.intermediate_paths[i].length(), r.cost_history[i].length, 1e-6);
+  }
+}
