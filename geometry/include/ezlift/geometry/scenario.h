@@ -29,7 +29,7 @@ struct Goal {
 };
 
 /// A complete scenario. Invariants (enforced by the parser and the generator): the domain has
-/// positive area, start and goal lie in the domain, zones have 0 ≤ r_min ≤ r_max.
+/// positive area, start and goal lie in the domain, zones have 0 ≤ r_min ≤ r_max and r_max > 0.
 struct Scenario {
   Domain domain;
   Vehicle vehicle;
