@@ -54,8 +54,10 @@ double minDistanceToPoint(const MotionPiece& piece, const Eigen::Vector2d& point
   return std::min((p0 - point).norm(), (Eigen::Vector2d(e.x, e.y) - point).norm());
 }
 
-double firstDomainExitArcLength(const MotionPiece& piece, const Domain& domain) {
+double firstDomainExitArcLength(const MotionPiece& piece, const Domain& exact_domain, double tolerance) {
   if (!validPiece(piece)) return 0.0;
+  const double t = std::max(tolerance, 0.0);
+  const Domain domain{exact_domain.x_min - t, exact_domain.x_max + t, exact_domain.y_min - t, exact_domain.y_max + t};
   if (!domain.contains(piece.start.x, piece.start.y)) return 0.0;
   double best = -1.0;
   const auto consider = [&best](double s) {

@@ -69,7 +69,7 @@ VerificationReport verifyPath(const ControlPath& path, const Scenario& scenario,
   const auto pieces = path.pieces();
   for (std::size_t i = 0; i < pieces.size(); ++i) {
     const MotionPiece& p = pieces[i];
-    const double exit = firstDomainExitArcLength(p, domain);
+    const double exit = firstDomainExitArcLength(p, domain, 0.0);
     if (exit >= 0.0) {
       problem("segment " + std::to_string(i) + " (" + turnLetter(p.turn) + ") leaves the domain at s = " +
               fmt(s_offset + exit) + " LU");

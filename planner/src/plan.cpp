@@ -218,7 +218,7 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
   if (auto* rrtstar = dynamic_cast<og::RRTstar*>(planner.get())) {
     rrtstar->setNearestNeighbors<DubinsNearestNeighbors>();
   } else if (auto* connect = dynamic_cast<og::RRTConnect*>(planner.get())) {
-    connect->setNearestNeighbors<DubinsNearestNeighbors>();
+    connect->setNearestNeighbors<ExactDubinsNearestNeighbors>();
   }
   planner->setup();
 

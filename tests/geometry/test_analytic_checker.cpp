@@ -116,10 +116,21 @@ TEST(AnalyticPieceCheck, DomainExits) {
   const Domain d;  // [0,1]²
   // From the corner (0,0,0): straight along the bottom edge stays in (closed domain).
   EXPECT_LT(firstDomainExitArcLength({{0, 0, 0}, Turn::Straight, 1.0, 0.1}, d), 0.0);
-  EXPECT_NEAR(firstDomainExitArcLength({{0, 0, 0}, Turn::Straight, 1.5, 0.1}, d), 1.0, 1e-12);
+  EXPECT_NEAR(firstDomainExitArcLength({{0, 0, 0}, Turn::Straight, 1.5, 0.1}, d), 1.0, 1e-11);
+  EXPECT_NEAR(firstDomainExitArcLength({{0, 0, 0}, Turn::Straight, 1.5, 0.1}, d, 0.0), 1.0, 1e-15);
   // Left turn from the corner goes up, inside; right turn goes out at once.
   EXPECT_LT(firstDomainExitArcLength({{0, 0, 0}, Turn::Left, 0.3, 0.1}, d), 0.0);
-  EXPECT_EQ(firstDomainExitArcLength({{0, 0, 0}, Turn::Right, 0.3, 0.1}, d), 0.0);
+  EXPECT_EQ(firstDomainExitArcLength({{0, 0, 0}, Turn::Right, 0.3, 0.1}, d, 0.0), 0.0);
+  EXPECT_LT(firstDomainExitArcLength({{0, 0, 0}, Turn::Right, 0.3, 0.1}, d), 1e-6);  // overshoot 1e-12 LU
+  EXPECT_GE(firstDomainExitArcLength({{0, 0, 0}, Turn::Right, 0.3, 0.1}, d), 0.0);
+  // Every path into the paper's corner goal (1, 1, 0) ends with a right turn tangent to both
+  // edges; rounding of its centre must not turn that into an exit.
+  for (int k = 1; k <= 200; ++k) {
+    const double a = k * kPi / 400;  // arc angle before the corner
+    const double r = 0.1;
+    const LiftedState st{1.0 - r * std::sin(a), 0.9 + r * std::cos(a), a};
+    EXPECT_LT(firstDomainExitArcLength({st, Turn::Right, r * a, r}, d), 0.0) << a;
+  }
   // An arc that bulges over the top edge between inside end points.
   const MotionPiece bulge{{0.4, 0.95, 0.0}, Turn::Left, kPi * 0.1, 0.1};
   EXPECT_GE(firstDomainExitArcLength(bulge, d), 0.0);

@@ -43,10 +43,17 @@ struct AnalyticCheckOptions {
 double firstThreatArcLength(const MotionPiece& piece, const EngagementZone& zone,
                             const AnalyticCheckOptions& options = {});
 
-/// Exact check that the planar projection of `piece` stays inside the closed `domain`. Returns
-/// the smallest arc length at which it leaves (a point beyond which it is outside), or a
-/// negative value when it stays inside. Thread-safe.
-double firstDomainExitArcLength(const MotionPiece& piece, const Domain& domain);
+/// Rounding allowance (LU) of the domain check: positions computed in floating point may lie
+/// this far outside the closed domain. Without it, a turn that ends exactly on the boundary with
+/// a tangent heading — every path into the paper's goal (1, 1, 0) at the domain's corner — is
+/// rejected for an overshoot of ~1e-16 LU.
+inline constexpr double kDomainRoundingTolerance = 1e-12;
+
+/// Exact check that the planar projection of `piece` stays inside the closed `domain` grown by
+/// `tolerance` (LU). Returns the smallest arc length at which it leaves (a point beyond which it
+/// is outside), or a negative value when it stays inside. Thread-safe.
+double firstDomainExitArcLength(const MotionPiece& piece, const Domain& domain,
+                                double tolerance = kDomainRoundingTolerance);
 
 /// Minimum distance (LU) from `point` to the planar projection of `piece` (exact).
 double minDistanceToPoint(const MotionPiece& piece, const Eigen::Vector2d& point);

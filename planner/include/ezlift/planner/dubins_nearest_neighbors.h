@@ -38,13 +38,15 @@ struct NearestNeighborGrid {
 /// randomness keeps RRT*'s goal samples from retrying one blocked connection forever (an exact
 /// nearest() did exactly that at the paper's corner goal). `T` is an OMPL motion pointer (has
 /// a `state` member holding an SE(2) state); distFun_(element, query) is the element → query
-/// Dubins length. Not thread-safe for concurrent modification, like OMPL's structures.
-template <typename T>
-class DubinsNearestNeighbors : public ompl::NearestNeighborsSqrtApprox<T> {
+/// Dubins length. With `kExactNearest`, nearest() is exact too (one-way, element → query): RRT-
+/// Connect needs it to ever reach the other tree. Not thread-safe for concurrent modification,
+/// like OMPL's structures.
+template <typename T, bool kExactNearest>
+class DubinsNearestNeighborsImpl : public ompl::NearestNeighborsSqrtApprox<T> {
   using Base = ompl::NearestNeighborsSqrtApprox<T>;
 
  public:
-  DubinsNearestNeighbors() : grid_(NearestNeighborGrid::forThisThread()) {
+  DubinsNearestNeighborsImpl() : grid_(NearestNeighborGrid::forThisThread()) {
     nx_ = std::clamp(static_cast<int>(std::ceil((grid_.x_max - grid_.x_min) / grid_.cell)), 1, 512);
     ny_ = std::clamp(static_cast<int>(std::ceil((grid_.y_max - grid_.y_min) / grid_.cell)), 1, 512);
     cell_x_ = (grid_.x_max - grid_.x_min) / nx_;
@@ -72,12 +74,27 @@ class DubinsNearestNeighbors : public ompl::NearestNeighborsSqrtApprox<T> {
     return true;
   }
 
+  T nearest(const T& data) const override {
+    if (!kExactNearest) return Base::nearest(data);
+    T best{};
+    double best_d = INFINITY;
+    search(data, /*two_way=*/false, [&] { return best_d; },
+           [&](double dist, const T& e) {
+             if (dist < best_d) {
+               best_d = dist;
+               best = e;
+             }
+           });
+    if (!std::isfinite(best_d)) return Base::nearest(data);  // empty: let OMPL raise its error
+    return best;
+  }
+
   void nearestK(const T& data, std::size_t k, std::vector<T>& nbh) const override {
     nbh.clear();
     if (k == 0) return;
     std::vector<std::pair<double, T>>& best = scratch();
     best.clear();
-    search(data, [&] { return best.size() < k ? INFINITY : best.back().first; },
+    search(data, /*two_way=*/true, [&] { return best.size() < k ? INFINITY : best.back().first; },
            [&](double dist, const T& e) {
              if (best.size() == k && !(dist < best.back().first)) return;
              const auto pos = std::upper_bound(best.begin(), best.end(), dist,
@@ -92,7 +109,7 @@ class DubinsNearestNeighbors : public ompl::NearestNeighborsSqrtApprox<T> {
     nbh.clear();
     std::vector<std::pair<double, T>>& found = scratch();
     found.clear();
-    search(data, [&] { return radius; },
+    search(data, /*two_way=*/true, [&] { return radius; },
            [&](double dist, const T& e) {
              if (dist <= radius) found.emplace_back(dist, e);
            });
@@ -119,7 +136,7 @@ class DubinsNearestNeighbors : public ompl::NearestNeighborsSqrtApprox<T> {
   // point of ring r ≥ 1 is at least (r − 1)·cell from the query, wherever it sits in its cell;
   // rings beyond bound() are skipped, and so is everything after them.
   template <typename Bound, typename Visit>
-  void search(const T& query, Bound&& bound, Visit&& visit) const {
+  void search(const T& query, bool two_way, Bound&& bound, Visit&& visit) const {
     const auto& q = se2(query);
     const int qx = cx(q.getX()), qy = cy(q.getY());
     const int max_ring = std::max({qx, nx_ - 1 - qx, qy, ny_ - 1 - qy});
@@ -140,7 +157,8 @@ class DubinsNearestNeighbors : public ompl::NearestNeighborsSqrtApprox<T> {
             if (lb > bound()) continue;
             // Neighbours in either direction: RRT* picks parents (e → query) and rewires
             // (query → e) from the same set.
-            visit(std::min(this->distFun_(e, query), this->distFun_(query, e)), e);
+            const double forward = this->distFun_(e, query);
+            visit(two_way ? std::min(forward, this->distFun_(query, e)) : forward, e);
           }
         }
       }
@@ -152,5 +170,12 @@ class DubinsNearestNeighbors : public ompl::NearestNeighborsSqrtApprox<T> {
   double cell_x_ = 1.0, cell_y_ = 1.0;
   std::vector<std::vector<T>> cells_;
 };
+
+/// RRT*'s structure: exact two-way k/r-neighbours, OMPL's approximate nearest().
+template <typename T>
+using DubinsNearestNeighbors = DubinsNearestNeighborsImpl<T, false>;
+/// RRT-Connect's structure: exact nearest() as well.
+template <typename T>
+using ExactDubinsNearestNeighbors = DubinsNearestNeighborsImpl<T, true>;
 
 }  // namespace ezlift::planner
