@@ -339,7 +339,10 @@ CollisionResult MeshWorld::checkPiece(const MotionPiece& piece) const {
     const Obstacle& o = impl_->obstacles[i];
     for (const Segment& seg : cover) {
       if (!result.free && seg.s0 >= result.arc_length) break;  // cannot be earlier
-      bool hit = impl_->pointInside(o, seg.a) || impl_->pointInside(o, seg.b);
+      // Chord ends in-solid: every chord's start (the previous chord's end) and the last end.
+      // With FCL's surface test alone one start would do; the ends guard against its misses.
+      const bool last = (&seg == &cover.back());
+      bool hit = impl_->pointInside(o, seg.a) || (last && impl_->pointInside(o, seg.b));
       if (!hit) {
         Impl::forShifts(o, [&](double shift) {
           if (!hit && capsuleHitsMesh(seg, *o.bvh, shift)) hit = true;
