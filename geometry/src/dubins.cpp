@@ -897,23 +897,15 @@ std::vector<MotionPiece> DubinsPath::pieces() const {
 LiftedState DubinsPath::stateAt(double s) const {
   if (!(s > 0.0)) s = 0.0;  // also maps NaN to the start
   if (s >= length()) return end();
-  const std::array<Turn, 3> turns = turnsOf(word);
-  LiftedState state = start;
-  for (int i = 0; i < 3; ++i) {
-    MotionPiece piece;
-    piece.start = state;
-    piece.turn = turns[i];
-    piece.length = lengths[i];
-    piece.turn_radius = turn_radius;
-    if (s <= lengths[i] || i == 2) {
-      LiftedState at = piece.stateAt(std::min(s, lengths[i]));
+  for (const MotionPiece& piece : pieces()) {
+    if (s <= piece.length) {
+      LiftedState at = piece.stateAt(s);
       at.psi = wrapToTwoPi(at.psi);
       return at;
     }
-    s -= lengths[i];
-    state = piece.end();
+    s -= piece.length;
   }
-  return end();  // not reached
+  return end();  // not reached: s < length()
 }
 
 LiftedState DubinsPath::end() const {
