@@ -22,6 +22,20 @@ include(cmake/ezliftDependencies.cmake)
 
 set(EZLIFT_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor)
 
+# ezlift_add_module(NAME SOURCES... ): the library ezlift_NAME, exported as ezlift::NAME, with
+# its public headers under NAME/include and installed under include/ezlift/NAME.
+function(ezlift_add_module name)
+  add_library(ezlift_${name} ${ARGN})
+  add_library(ezlift::${name} ALIAS ezlift_${name})
+  set_target_properties(ezlift_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME ezlift_${name})
+  target_include_directories(ezlift_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_options(ezlift_${name} PRIVATE ${EZLIFT_WARNINGS})
+  install(TARGETS ezlift_${name} EXPORT ezliftTargets)
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+endfunction()
+
 add_subdirectory(geometry)
 add_subdirectory(meshes)
 add_subdirectory(planner)

@@ -30,8 +30,9 @@ bool DubinsMotionValidator::checkMotion(const ompl::base::State* s1, const ompl:
                                         std::pair<ompl::base::State*, double>& lastValid) const {
   if (counters_) counters_->motions.fetch_add(1, std::memory_order_relaxed);
   const geometry::DubinsPath path = space_.path(s1, s2);
+  const std::vector<geometry::MotionPiece> pieces = path.pieces();
   double done = 0.0;
-  for (const geometry::MotionPiece& piece : path.pieces()) {
+  for (const geometry::MotionPiece& piece : pieces) {
     if (counters_) counters_->pieces.fetch_add(1, std::memory_order_relaxed);
     const geometry::CollisionResult r = checker_.checkPiece(piece);
     if (!r.free) {
@@ -46,7 +47,7 @@ bool DubinsMotionValidator::checkMotion(const ompl::base::State* s1, const ompl:
     done += piece.length;
   }
   // A zero-length path has no pieces: the state itself must be free.
-  if (path.pieces().empty() && !checker_.checkState(RobustDubinsStateSpace::toLifted(s2)).free) {
+  if (pieces.empty() && !checker_.checkState(RobustDubinsStateSpace::toLifted(s2)).free) {
     lastValid.second = 0.0;
     if (lastValid.first != nullptr) space_.copyState(lastValid.first, s1);
     ++invalid_;

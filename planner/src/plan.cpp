@@ -125,17 +125,6 @@ void requireFreeEndpoints(const geometry::Scenario& scenario, const std::string&
   }
 }
 
-ControlPath controlPathThrough(const std::vector<LiftedState>& states, double turn_radius) {
-  ControlPath path;
-  path.turn_radius = turn_radius;
-  if (states.empty()) return path;
-  path.start = states.front();
-  for (std::size_t i = 1; i < states.size(); ++i) {
-    path.append(geometry::shortestDubinsPath(states[i - 1], states[i], turn_radius).pieces());
-  }
-  return path;
-}
-
 PlanResult planPath(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
                     const PlanOptions& options) {
   if (!options.iterations && !(std::isfinite(options.time_budget_s) && options.time_budget_s > 0.0)) {

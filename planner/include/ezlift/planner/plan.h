@@ -76,7 +76,5 @@ void requireFreeEndpoints(const geometry::Scenario& scenario, const std::string&
 PlanResult planPath(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
                     const PlanOptions& options = {});
 
-/// The forward Dubins paths between consecutive states, as one control path from states[0].
-geometry::ControlPath controlPathThrough(const std::vector<geometry::LiftedState>& states, double turn_radius);
 
 }  // namespace ezlift::planner
