@@ -12,6 +12,7 @@ endif()
 
 option(EZLIFT_BUILD_TESTS "Build the test suite" ON)
 option(EZLIFT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(EZLIFT_BUILD_EXAMPLES "Build the examples (examples/; run by ctest when tests are built)" ON)
 
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
@@ -33,7 +34,7 @@ function(ezlift_add_module name)
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_options(ezlift_${name} PRIVATE ${EZLIFT_WARNINGS})
   install(TARGETS ezlift_${name} EXPORT ezliftTargets)
-  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
 endfunction()
 
 add_subdirectory(geometry)
@@ -44,6 +45,9 @@ add_subdirectory(tools)
 if(EZLIFT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(EZLIFT_BUILD_EXAMPLES)
+  add_subdirectory(examples)
 endif()
 
 # ---- install and package config -----------------------------------------------------------

@@ -40,7 +40,7 @@ set_tests_properties(cli PROPERTIES TIMEOUT 600)
 # (CLI tests above this line)
 
 # ---- installed package ----
-add_test(NAME consumer_find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_BINARY_DIR})
+add_test(NAME consumer_find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 600)
 
 if(EZLIFT_BUILD_BENCHMARKS)

@@ -1,17 +1,77 @@
 #!/usr/bin/env bash
-# Installs ezlift from BUILD_DIR into a temporary prefix, builds the consumer project against
-# it with find_package(ezlift), runs it, and checks the installed files name no build paths.
+# The installed package, as an outside user sees it:
+#  1. installs ezlift from BUILD_DIR into a temporary prefix and checks the layout (headers under
+#     include/ezlift/<module>/, the three libraries, config + version + dependency files);
+#  2. checks that no installed text file names the source tree, the build tree or the prefix
+#     itself, then moves the prefix elsewhere (relocatable package) before using it;
+#  3. builds the examples (SOURCE_DIR/examples) as an outside project with find_package(ezlift)
+#     and runs their tests (the same ones ctest runs against the build tree);
+#  4. builds tests/consumer (planPath + one TU including every installed header) and runs it;
+#  5. checks the version rules (0.1 found; 0.2 and 1.0 not) and that a missing dependency makes
+#     find_package(ezlift) fail by name instead of half-working.
+# usage: run_consumer_test.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
-BUILD_DIR="$1"
-SRC_DIR="$(cd "$(dirname "$0")" && pwd)"
-TMP=$(mktemp -d)
+BUILD_DIR="$(cd "$1" && pwd)"
+SOURCE_DIR="$(cd "$2" && pwd)"
+# A fixed scratch directory inside the build tree (not mktemp): with the shared ccache's base
+# directory the outside builds then hit the cache on every later run.
+TMP="$BUILD_DIR/consumer_test"
+rm -rf "$TMP"
+mkdir -p "$TMP"
 trap 'rm -rf "$TMP"' EXIT
+fail() { echo "consumer test: $*" >&2; exit 1; }
+
 cmake --install "$BUILD_DIR" --prefix "$TMP/prefix" >/dev/null
-if grep -rqF "$(cd "$BUILD_DIR/.." && pwd)" "$TMP/prefix/lib/cmake/ezlift" "$TMP/prefix/include"; then
-  echo "installed package files mention the source/build tree:"; grep -rlF "$(cd "$BUILD_DIR/.." && pwd)" "$TMP/prefix/lib/cmake/ezlift" "$TMP/prefix/include"
-  exit 1
-fi
-cmake -S "$SRC_DIR" -B "$TMP/build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$TMP/prefix" >/dev/null
-cmake --build "$TMP/build" -j 2 >/dev/null
-"$TMP/build/consumer"
-echo "1 passed, 0 failed"
+P="$TMP/prefix"
+for m in geometry meshes planner; do
+  ls "$P"/include/ezlift/$m/*.h >/dev/null 2>&1 || fail "no headers under include/ezlift/$m"
+  [ -f "$P/lib/libezlift_$m.a" ] || ls "$P"/lib*/libezlift_$m.* >/dev/null 2>&1 || fail "libezlift_$m not installed"
+done
+CMAKE_DIR=$(dirname "$(find "$P" -name ezliftConfig.cmake | head -1)")
+for f in ezliftConfig.cmake ezliftConfigVersion.cmake ezliftTargets.cmake ezliftDependencies.cmake; do
+  [ -f "$CMAKE_DIR/$f" ] || fail "$f not installed"
+done
+if stray=$(find "$P/include" -type f ! -name '*.h' | grep .); then fail "non-header files installed: $stray"; fi
+
+# No build-machine paths: grep every installed text file (-I skips the binaries).
+for dir in "$SOURCE_DIR" "$BUILD_DIR" "$P"; do
+  if hits=$(grep -rIlF "$dir" "$P"); then
+    fail "installed files name $dir:"$'\n'"$hits"
+  fi
+done
+mv "$P" "$TMP/moved"
+P="$TMP/moved"
+
+# The examples as an outside project, with their own tests.
+cmake -S "$SOURCE_DIR/examples" -B "$TMP/examples" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$P" >/dev/null
+cmake --build "$TMP/examples" -j 2 >/dev/null
+ctest --test-dir "$TMP/examples" --output-on-failure -j 2 | tail -n 4
+
+# planPath and every installed header from outside.
+( cd "$P/include" && find ezlift -name '*.h' | sort | sed 's/.*/#include <&>/' ) > "$TMP/all_headers.cpp"
+echo 'int main() { return 0; }' >> "$TMP/all_headers.cpp"
+cmake -S "$SOURCE_DIR/tests/consumer" -B "$TMP/consumer" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$P" \
+  -DALL_HEADERS_CPP="$TMP/all_headers.cpp" >/dev/null
+cmake --build "$TMP/consumer" -j 2 >/dev/null
+"$TMP/consumer/consumer"
+"$TMP/consumer/all_headers"
+echo "all $(grep -c include "$TMP/all_headers.cpp") installed headers compile in one outside translation unit"
+
+# Version rules (SameMinorVersion) and a missing dependency.
+mkdir -p "$TMP/probe"
+cat > "$TMP/probe/CMakeLists.txt" <<'PROBE'
+cmake_minimum_required(VERSION 3.16)
+project(probe CXX)
+find_package(ezlift ${WANT} QUIET)
+message(STATUS "ezlift_FOUND=${ezlift_FOUND}")
+if(ezlift_FOUND AND NOT TARGET ezlift::planner)
+  message(FATAL_ERROR "found without targets")
+endif()
+PROBE
+probe() { rm -rf "$TMP/probe/b"; cmake -S "$TMP/probe" -B "$TMP/probe/b" -DCMAKE_PREFIX_PATH="$P" "$@" 2>&1 | grep -o 'ezlift_FOUND=[A-Za-z01]*' || true; }
+[ "$(probe -DWANT=0.1)" = "ezlift_FOUND=1" ] || fail "find_package(ezlift 0.1) failed"
+[ "$(probe -DWANT=0.2)" != "ezlift_FOUND=1" ] || fail "find_package(ezlift 0.2) accepted version 0.1.x"
+[ "$(probe -DWANT=1.0)" != "ezlift_FOUND=1" ] || fail "find_package(ezlift 1.0) accepted version 0.1.x"
+[ "$(probe -DWANT=0.1 -DCMAKE_DISABLE_FIND_PACKAGE_assimp=ON)" != "ezlift_FOUND=1" ] \
+  || fail "find_package(ezlift) succeeded without assimp"
+echo "consumer test: install layout, no build paths, relocatable, examples, all headers, versions: passed"
