@@ -40,6 +40,7 @@ endfunction()
 add_subdirectory(geometry)
 add_subdirectory(meshes)
 add_subdirectory(planner)
+add_subdirectory(compare)
 add_subdirectory(tools)
 
 if(EZLIFT_BUILD_TESTS)

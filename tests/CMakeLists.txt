@@ -34,6 +34,9 @@ ezlift_add_test(test_mesh_world meshes/test_mesh_world.cpp LIBS ezlift::meshes)
 # ---- planner ----
 ezlift_add_test(test_plan planner/test_plan.cpp LIBS ezlift::planner ezlift::meshes)
 
+# ---- compare ----
+ezlift_add_test(test_checker_comparison compare/test_checker_comparison.cpp LIBS ezlift::compare nlohmann_json::nlohmann_json)
+
 # ---- command line ----
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(cli PROPERTIES TIMEOUT 600)

@@ -6,8 +6,9 @@ add_executable(ezlift
   cli/mesh_command.cpp
   cli/generate_command.cpp
   cli/plan_command.cpp
+  cli/compare_command.cpp
 )
-target_link_libraries(ezlift PRIVATE ezlift::planner ezlift::meshes ezlift::geometry CLI11::CLI11)
+target_link_libraries(ezlift PRIVATE ezlift::compare ezlift::planner ezlift::meshes ezlift::geometry CLI11::CLI11)
 target_compile_definitions(ezlift PRIVATE EZLIFT_VERSION="${PROJECT_VERSION}")
 target_compile_options(ezlift PRIVATE ${EZLIFT_WARNINGS})
 install(TARGETS ezlift)

@@ -4,6 +4,7 @@
 /// translation unit that sees CLI11) and run functions that call the library. Each run function
 /// returns the process exit code; errors travel as exceptions and are mapped in main.cpp.
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -50,5 +51,24 @@ struct VerifyOptions {
   bool quiet = false;
 };
 int runVerify(const VerifyOptions& options);
+
+struct CompareCommandOptions {
+  std::optional<std::string> scenario;  ///< none: the embedded default scenario
+  std::size_t states = 10000;
+  std::size_t motions = 10000;
+  std::uint64_t seed = 1;               ///< sampling seed; with --plan also the first planning seed
+  std::string max_error = "1e-3";       ///< comma-separated list (LU)
+  double max_length = 0.3;              ///< LU, longest sampled motion piece
+  double seam_fraction = 0.125;
+  std::optional<std::string> output;    ///< report JSON
+  bool plan = false;
+  std::string planner = "rrtstar";
+  double time_s = 1.0;
+  std::optional<std::uint64_t> iterations;
+  int runs = 3;
+  double test_shrink_mesh = 1.0;        ///< hidden test-only hook (1 = real meshes)
+  bool quiet = false;
+};
+int runCompare(const CompareCommandOptions& options);
 
 }  // namespace ezlift::cli

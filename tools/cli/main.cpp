@@ -66,6 +66,25 @@ int main(int argc, char** argv) {
   verify_cmd->add_option("--path", verify.path, "Path JSON file written by ezlift plan")->required();
   addCommon(*verify_cmd, verify.quiet);
 
+  cli::CompareCommandOptions cmp;
+  auto* cmp_cmd = app.add_subcommand("compare", "Analytic against mesh collision checking on the same random queries (and plans)");
+  cmp_cmd->add_option("--scenario", cmp.scenario, "Scenario JSON file (default: the embedded default scenario)");
+  cmp_cmd->add_option("--states", cmp.states, "Number of random states (default 10000)");
+  cmp_cmd->add_option("--motions", cmp.motions, "Number of random straight/helical motion pieces (default 10000)");
+  cmp_cmd->add_option("--seed", cmp.seed, "Random seed of the queries, and first planning seed with --plan (default 1)");
+  cmp_cmd->add_option("--max-error", cmp.max_error, "Mesh tolerance(s) in LU, comma-separated for a sweep, e.g. 1e-2,1e-3,1e-4 (default 1e-3)");
+  cmp_cmd->add_option("--max-length", cmp.max_length, "Longest sampled motion piece in LU (default 0.3)");
+  cmp_cmd->add_option("--seam-fraction", cmp.seam_fraction, "Fraction of motions drawn across the heading seam on purpose (default 0.125)");
+  cmp_cmd->add_option("-o,--output", cmp.output, "Write the report JSON here");
+  cmp_cmd->add_flag("--plan", cmp.plan, "Also plan with each checker (same seeds) and verify every path");
+  cmp_cmd->add_option("--planner", cmp.planner, "Planner for --plan (default rrtstar)");
+  cmp_cmd->add_option("--time", cmp.time_s, "Budget per planning run in seconds (default 1)");
+  cmp_cmd->add_option("--iterations", cmp.iterations, "Bound each planning run by iterations instead of time");
+  cmp_cmd->add_option("--runs", cmp.runs, "Planning runs per checker (default 3)");
+  // Test-only: shrink every zone mesh about its axis, making it NON-conservative (hidden).
+  cmp_cmd->add_option("--test-shrink-mesh", cmp.test_shrink_mesh)->group("");
+  addCommon(*cmp_cmd, cmp.quiet);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -85,6 +104,7 @@ int main(int argc, char** argv) {
     if (gen_cmd->parsed()) return cli::runGenerate(gen);
     if (plan_cmd->parsed()) return cli::runPlan(plan);
     if (verify_cmd->parsed()) return cli::runVerify(verify);
+    if (cmp_cmd->parsed()) return cli::runCompare(cmp);
   } catch (const InputError& e) {
     std::cerr << "ezlift: " << e.what() << "\n";
     return kExitBadInput;

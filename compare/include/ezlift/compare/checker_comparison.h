@@ -1,0 +1,160 @@
+#pragma once
+/// \file checker_comparison.h
+/// Analytic against mesh collision checking on the same random queries: confusion matrix,
+/// clearance of the mesh-only hits, the analytic-only hits (misses of the mesh) and the time per
+/// query of each checker. The engine behind `ezlift compare`.
+///
+/// Timing: each query of each checker is timed on its own with std::chrono::steady_clock (one
+/// now() before and one after the call), analytic and mesh alternating query by query so that
+/// machine noise hits both alike. The figures include the cost of one now() call (reported
+/// separately as timer_overhead_ns, the median of back-to-back now() pairs); nothing is
+/// subtracted. Single-threaded.
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ezlift/compare/query_sampling.h"
+#include "ezlift/geometry/collision_checker.h"
+#include "ezlift/geometry/collision_result.h"
+#include "ezlift/geometry/engagement_zone.h"
+#include "ezlift/geometry/motion_piece.h"
+#include "ezlift/geometry/scenario.h"
+#include "ezlift/meshes/mesh_world.h"
+
+namespace ezlift::compare {
+
+/// Counts of the four outcomes ("hit" = not free).
+struct Confusion {
+  std::uint64_t both_free = 0;
+  std::uint64_t both_hit = 0;
+  std::uint64_t mesh_only = 0;      ///< mesh hit, analytic free: the mesh's conservative margin
+  std::uint64_t analytic_only = 0;  ///< analytic hit, mesh free: a collision the mesh missed
+  std::uint64_t total() const { return both_free + both_hit + mesh_only + analytic_only; }
+};
+
+/// Distribution of per-query times (ns).
+struct TimingSummary {
+  double median = 0.0;
+  double p95 = 0.0;
+  double mean = 0.0;
+};
+
+/// Median, 95th percentile (nearest rank) and mean of `samples_ns`; all 0 when empty.
+TimingSummary summarizeTimes(std::vector<double> samples_ns);
+
+/// A query the analytic checker found hit and the mesh free. For a state query `query.start` is
+/// the state and `query.length` is 0.
+struct DisagreementCase {
+  geometry::MotionPiece query;
+  geometry::CollisionResult analytic;  ///< the analytic answer (zone, arc length of the hit)
+};
+
+/// The outcome over one batch of queries of one kind.
+struct QueryStats {
+  std::size_t count = 0;
+  Confusion confusion;
+  /// Largest analytic clearance (LU, see analytic_clearance.h) among the mesh-only hits; none
+  /// when there are none.
+  std::optional<double> max_mesh_only_clearance;
+  /// The query with that clearance.
+  std::optional<geometry::MotionPiece> max_mesh_only_query;
+  /// The bound the clearances are checked against (LU).
+  double clearance_bound = 0.0;
+  /// Every mesh-only clearance ≤ clearance_bound.
+  bool clearance_within_bound() const {
+    return !max_mesh_only_clearance || *max_mesh_only_clearance <= clearance_bound;
+  }
+  /// Analytic-only hits, in query order, at most CompareOptions::max_listed_cases of them
+  /// (confusion.analytic_only is the full count).
+  std::vector<DisagreementCase> analytic_only_cases;
+  TimingSummary analytic_ns;
+  TimingSummary mesh_ns;
+  /// Motions only: how many pieces reach the heading seam (onHeadingSeam).
+  std::size_t seam_pieces = 0;
+};
+
+/// Answers every state with both checkers and compares. `zones` are the analytic zones (for the
+/// clearances). Thread-compatible (single-threaded, const checkers).
+QueryStats compareStates(const geometry::CollisionChecker& analytic, const geometry::CollisionChecker& mesh,
+                         const std::vector<geometry::LiftedState>& states,
+                         const std::vector<geometry::EngagementZone>& zones, double clearance_bound,
+                         std::size_t max_listed_cases = 1000);
+
+/// Same for motion pieces.
+QueryStats compareMotions(const geometry::CollisionChecker& analytic, const geometry::CollisionChecker& mesh,
+                          const std::vector<geometry::MotionPiece>& pieces,
+                          const std::vector<geometry::EngagementZone>& zones, double clearance_bound,
+                          std::size_t max_listed_cases = 1000);
+
+/// Median wall-clock cost (ns) of one steady_clock::now() call, measured back to back.
+double timerOverheadNs();
+
+/// TEST-ONLY HOOK. Scales every vertex of `mesh` about the vertical axis through `center` by
+/// `factor` in x and y (ψ unchanged). With factor < 1 a conservative zone mesh becomes a
+/// deliberately NON-conservative one, which is how the tests make analytic-only hits appear.
+/// Precondition: factor finite and > 0 (the mesh stays closed and outward-oriented).
+void shrinkAboutAxis(meshes::TriangleMesh& mesh, const Eigen::Vector2d& center, double factor);
+
+/// A mesh world of the zones at `options`. With shrink_factor = 1 it is the ordinary
+/// MeshWorld(zones, domain, options). Otherwise (TEST-ONLY) each zone's conservative mesh is
+/// shrunk with shrinkAboutAxis and added as an external obstacle (index i = zone i) to a world
+/// built without zones; external obstacles are treated as 2π-periodic, so queries still see the
+/// (shrunk) tube across the seam. `build_s` receives the wall-clock seconds of the whole
+/// construction (meshing, BVHs, broadphase and the world's FCL self-test).
+std::unique_ptr<meshes::MeshWorld> buildMeshWorld(const std::vector<geometry::EngagementZone>& zones,
+                                                  const geometry::Domain& domain,
+                                                  const meshes::MeshWorldOptions& options, double shrink_factor,
+                                                  double* build_s = nullptr);
+
+/// Facts about one mesh world of a sweep.
+struct MeshSummary {
+  double max_error = 0.0;          ///< requested (LU)
+  double error_bound = 0.0;        ///< largest proven bound over the zones (≤ max_error; LU)
+  std::size_t triangles = 0;
+  double build_s = 0.0;
+  double helix_chord_error = 0.0;  ///< LU, MeshWorldOptions
+  double shrink_factor = 1.0;      ///< 1 unless the test-only hook was used
+};
+
+/// One point of the accuracy/speed trade-off curve.
+struct ComparisonEntry {
+  MeshSummary mesh;
+  QueryStats states;
+  QueryStats motions;
+};
+
+/// What to compare.
+struct CompareOptions {
+  /// One entry per value (LU), in order. Each finite and > 0.
+  std::vector<double> max_errors{1e-3};
+  std::size_t states = 10000;
+  std::size_t motions = 10000;
+  std::uint64_t seed = 1;
+  /// Motion sampling; turn_radius is taken from the scenario's vehicle.
+  double max_motion_length = kDefaultMaxMotionLength;
+  double seam_fraction = 0.125;
+  std::size_t max_listed_cases = 1000;
+  /// TEST-ONLY (see buildMeshWorld): 1 = the real, conservative meshes.
+  double test_shrink_factor = 1.0;
+};
+
+/// Throws ezlift::InputError("<argument>", "--FLAG", reason) for invalid options (no max-error,
+/// a max-error ≤ 0, not finite or finer than the mesher's cap for this scenario is reported by
+/// compareCheckers itself; counts above 10^8; max length not finite or ≤ 0; shrink factor not in
+/// (0, 10]).
+void validateCompareOptions(const CompareOptions& options);
+
+/// Samples the queries once (the same for every max-error) and compares the analytic checker
+/// with a mesh world per max-error. Clearances of mesh-only hits are checked against the mesh's
+/// proven error_bound (states; ≤ max_error) and meshPieceClearanceBound(error_bound, ...)
+/// (motions). `progress`, when set, receives one line per
+/// finished step. Throws InputError for bad options (a max-error the mesher refuses is reported
+/// on field "--max-error").
+std::vector<ComparisonEntry> compareCheckers(const geometry::Scenario& scenario, const CompareOptions& options,
+                                             void (*progress)(const std::string&) = nullptr);
+
+}  // namespace ezlift::compare

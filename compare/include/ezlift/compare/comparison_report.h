@@ -1,0 +1,44 @@
+#pragma once
+/// \file comparison_report.h
+/// The report of `ezlift compare`: the query-level entries (one per max-error), the optional
+/// plan-level section, the exit code, and the two renderings (JSON file, text table).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ezlift/compare/checker_comparison.h"
+#include "ezlift/compare/plan_comparison.h"
+
+namespace ezlift::compare {
+
+/// Plan level: the analytic checker first, then one mesh world per max-error.
+struct PlanSection {
+  PlanCompareOptions options;
+  std::vector<PlanRunsSummary> checkers;
+};
+
+struct ComparisonReport {
+  std::string scenario;  ///< file name, or "<default>"
+  CompareOptions options;
+  double timer_overhead_ns = 0.0;  ///< see checker_comparison.h
+  std::vector<ComparisonEntry> entries;
+  std::optional<PlanSection> plan;
+
+  /// Analytic-only hits over all entries (states and motions).
+  std::uint64_t analyticOnlyTotal() const;
+  /// Plan runs whose path failed the analytic verifier, over all checkers.
+  int verificationFailures() const;
+  /// kExitOk when the mesh missed nothing (analyticOnlyTotal() == 0 and no plan path failed
+  /// verification), kExitDisagreement otherwise.
+  int exitCode() const;
+};
+
+/// The report as JSON (2-space indented, trailing newline). Schema (lengths LU, angles rad, times
+/// as named): see the README section "ezlift compare". Non-finite numbers become null.
+std::string reportToJson(const ComparisonReport& report);
+
+/// The report as a readable plain-text table (what `ezlift compare` prints on stdout).
+std::string reportToText(const ComparisonReport& report);
+
+}  // namespace ezlift::compare

@@ -1,0 +1,74 @@
+#pragma once
+/// \file plan_comparison.h
+/// Plan level: does the choice of collision checker change the plan? Plans the same scenario K
+/// times with a checker, seeds first_seed … first_seed + K − 1, and verifies every path with the
+/// independent analytic verifier (geometry/path_verifier.h).
+///
+/// Same seeds for every checker: OMPL takes its random seed once per process (see plan.h), so each
+/// run is planned in a child process (fork) that seeds OMPL with the run's seed, plans, verifies
+/// and sends the figures back through a pipe. The checker (e.g. a mesh world) is built once in
+/// the parent and inherited by the children. A run whose child dies (OMPL aborts on internal
+/// assertions, dependencies.md) is recorded as failed with the signal, not fatal. POSIX only.
+/// With a time budget, runs with the same seed still differ by timing; with `iterations` they
+/// are reproducible.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ezlift/geometry/collision_checker.h"
+#include "ezlift/geometry/scenario.h"
+
+namespace ezlift::compare {
+
+struct PlanCompareOptions {
+  std::string planner = "rrtstar";
+  double time_s = 1.0;                     ///< per run (s), ignored with `iterations`
+  std::optional<std::uint64_t> iterations;  ///< bound by planner iterations instead
+  int runs = 3;                            ///< K ≥ 1
+  std::uint32_t first_seed = 1;
+};
+
+/// One planning run.
+struct PlanRun {
+  std::uint32_t seed = 0;
+  bool solved = false;
+  double length = 0.0;                      ///< LU (when solved)
+  std::optional<double> first_solution_s;
+  double planning_s = 0.0;
+  std::uint64_t state_checks = 0;
+  std::uint64_t motion_checks = 0;
+  std::uint64_t piece_checks = 0;
+  /// (state_checks + piece_checks) / planning_s: collision queries answered per second.
+  double checks_per_s = 0.0;
+  /// Whether a path came back (solved, or a candidate rejected by planPath's own checks) and, if
+  /// so, whether verifyPath accepts it.
+  bool has_path = false;
+  bool verified = false;
+  std::string message;  ///< why not solved / what failed (empty when solved and verified)
+};
+
+/// Aggregate over the runs of one checker.
+struct PlanRunsSummary {
+  std::string checker;         ///< the checker's name()
+  std::optional<double> max_error;  ///< mesh checkers: the world's max_error
+  std::vector<PlanRun> runs;
+  int solved = 0;
+  /// Paths that came back but fail verifyPath: with a sound checker, 0.
+  int verification_failures = 0;
+  std::optional<double> median_length;            ///< over solved runs
+  std::optional<double> median_first_solution_s;  ///< over runs that found one
+  double median_checks_per_s = 0.0;
+};
+
+/// Throws ezlift::InputError for bad options: an unknown planner (field "--planner"), runs < 1 or
+/// > 10000, time not in (0, 1e6], iterations 0.
+void validatePlanCompareOptions(const PlanCompareOptions& options);
+
+/// Throws ezlift::InputError for bad options (validatePlanCompareOptions), endpoints inside a
+/// zone, and from the first run for whatever else planPath refuses (e.g. planner parameters).
+PlanRunsSummary planRuns(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
+                         const PlanCompareOptions& options, std::optional<double> max_error = std::nullopt);
+
+}  // namespace ezlift::compare

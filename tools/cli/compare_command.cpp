@@ -1,0 +1,115 @@
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "ezlift/compare/checker_comparison.h"
+#include "ezlift/compare/comparison_report.h"
+#include "ezlift/compare/plan_comparison.h"
+#include "ezlift/geometry/analytic_checker.h"
+#include "ezlift/geometry/default_scenario.h"
+#include "ezlift/geometry/input_error.h"
+#include "ezlift/geometry/scenario_io.h"
+#include "ezlift/geometry/text_file.h"
+#include "ezlift/planner/plan.h"
+
+namespace ezlift::cli {
+
+namespace {
+
+// "1e-2,1e-3" → {0.01, 0.001}; every item a finite number > 0.
+std::vector<double> parseMaxErrors(const std::string& text) {
+  std::vector<double> out;
+  std::size_t a = 0;
+  while (true) {
+    const std::size_t b = text.find(',', a);
+    const std::string item = text.substr(a, b == std::string::npos ? std::string::npos : b - a);
+    char* end = nullptr;
+    const double v = item.empty() ? NAN : std::strtod(item.c_str(), &end);
+    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(v) || v <= 0.0) {
+      throw InputError("<argument>", "--max-error",
+                       "expected a comma-separated list of finite numbers > 0, got '" + text + "'");
+    }
+    out.push_back(v);
+    if (b == std::string::npos) break;
+    a = b + 1;
+  }
+  if (out.size() > 32) throw InputError("<argument>", "--max-error", "at most 32 values");
+  return out;
+}
+
+// Fails early (before minutes of work) when the report could not be written.
+void requireWritableDirectory(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+  if (path.empty() || path.back() == '/') throw InputError(path, "(file)", "is a directory name, not a file");
+  if (access(dir.c_str(), W_OK | X_OK) != 0) {
+    throw InputError(path, "(file)", "directory '" + dir + "' does not exist or is not writable");
+  }
+}
+
+bool g_quiet = false;
+void progress(const std::string& line) {
+  if (!g_quiet) std::cerr << "ezlift compare: " << line << "\n";
+}
+
+}  // namespace
+
+int runCompare(const CompareCommandOptions& o) {
+  compare::CompareOptions options;
+  options.max_errors = parseMaxErrors(o.max_error);
+  options.states = o.states;
+  options.motions = o.motions;
+  options.seed = o.seed;
+  options.max_motion_length = o.max_length;
+  options.seam_fraction = o.seam_fraction;
+  options.test_shrink_factor = o.test_shrink_mesh;
+  compare::validateCompareOptions(options);
+  compare::PlanCompareOptions plan_options;
+  plan_options.planner = o.planner;
+  plan_options.time_s = o.time_s;
+  plan_options.iterations = o.iterations;
+  plan_options.runs = o.runs;
+  plan_options.first_seed = static_cast<std::uint32_t>(o.seed);
+  if (o.plan) {
+    compare::validatePlanCompareOptions(plan_options);
+    if (o.seed > 0xffffffffull) throw InputError("<argument>", "--seed", "must fit 32 bits with --plan");
+  }
+  if (o.output) requireWritableDirectory(*o.output);
+  g_quiet = o.quiet;
+
+  compare::ComparisonReport report;
+  report.scenario = o.scenario.value_or("<default>");
+  const geometry::Scenario scenario = o.scenario ? geometry::loadScenario(*o.scenario) : geometry::defaultScenario();
+  if (o.plan) planner::requireFreeEndpoints(scenario, report.scenario);
+  report.options = options;
+  report.timer_overhead_ns = compare::timerOverheadNs();
+  report.entries = compare::compareCheckers(scenario, options, &progress);
+
+  if (o.plan) {
+    compare::PlanSection section;
+    section.options = plan_options;
+    const geometry::AnalyticChecker analytic(scenario.zones, scenario.domain);
+    section.checkers.push_back(compare::planRuns(scenario, analytic, plan_options));
+    progress("planned with the analytic checker");
+    for (double max_error : options.max_errors) {
+      meshes::MeshWorldOptions world_options;
+      world_options.max_error = max_error;
+      const auto world =
+          compare::buildMeshWorld(scenario.zones, scenario.domain, world_options, options.test_shrink_factor);
+      section.checkers.push_back(compare::planRuns(scenario, *world, plan_options, max_error));
+      progress("planned with the mesh checker at max_error " + std::to_string(max_error));
+    }
+    report.plan = std::move(section);
+  }
+
+  if (o.output) geometry::writeTextFileAtomically(*o.output, compare::reportToJson(report));
+  std::cout << compare::reportToText(report);
+  if (o.output && !o.quiet) std::cerr << "ezlift compare: report -> " << *o.output << "\n";
+  return report.exitCode();
+}
+
+}  // namespace ezlift::cli
