@@ -23,7 +23,7 @@ fail() { echo "consumer test: $*" >&2; exit 1; }
 
 cmake --install "$BUILD_DIR" --prefix "$TMP/prefix" >/dev/null
 P="$TMP/prefix"
-for m in geometry meshes planner; do
+for m in geometry meshes planner compare; do
   ls "$P"/include/ezlift/$m/*.h >/dev/null 2>&1 || fail "no headers under include/ezlift/$m"
   [ -f "$P/lib/libezlift_$m.a" ] || ls "$P"/lib*/libezlift_$m.* >/dev/null 2>&1 || fail "libezlift_$m not installed"
 done
