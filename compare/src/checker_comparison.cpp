@@ -31,17 +31,20 @@ double nsBetween(Clock::time_point a, Clock::time_point b) {
 
 // Runs both checkers on every query (alternating, each timed alone) and fills the stats.
 // `clearance` computes the analytic clearance of a query (only called for mesh-only hits).
-template <typename Query, typename Ask, typename Clearance, typename AsPiece>
+// `tally(i, outcome, clearance)` is told each query's outcome (0 both free, 1 both hit, 2 mesh
+// only, 3 analytic only) and, for mesh-only hits, the clearance.
+template <typename Query, typename Ask, typename Clearance, typename AsPiece, typename Tally>
 QueryStats compareAll(const CollisionChecker& analytic, const CollisionChecker& mesh, const std::vector<Query>& queries,
                       double clearance_bound, std::size_t max_cases, Ask&& ask, Clearance&& clearance,
-                      AsPiece&& as_piece) {
+                      AsPiece&& as_piece, Tally&& tally) {
   QueryStats stats;
   stats.count = queries.size();
   stats.clearance_bound = clearance_bound;
   std::vector<double> t_analytic, t_mesh;
   t_analytic.reserve(queries.size());
   t_mesh.reserve(queries.size());
-  for (const Query& q : queries) {
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    const Query& q = queries[i];
     const auto t0 = Clock::now();
     const CollisionResult a = ask(analytic, q);
     const auto t1 = Clock::now();
@@ -51,8 +54,10 @@ QueryStats compareAll(const CollisionChecker& analytic, const CollisionChecker& 
     t_mesh.push_back(nsBetween(t1, t2));
     if (a.free && m.free) {
       ++stats.confusion.both_free;
+      tally(i, 0, 0.0);
     } else if (!a.free && !m.free) {
       ++stats.confusion.both_hit;
+      tally(i, 1, 0.0);
     } else if (!m.free) {
       ++stats.confusion.mesh_only;
       const double c = clearance(q);
@@ -60,14 +65,25 @@ QueryStats compareAll(const CollisionChecker& analytic, const CollisionChecker& 
         stats.max_mesh_only_clearance = c;
         stats.max_mesh_only_query = as_piece(q);
       }
+      tally(i, 2, c);
     } else {
       ++stats.confusion.analytic_only;
       if (stats.analytic_only_cases.size() < max_cases) stats.analytic_only_cases.push_back({as_piece(q), a});
+      tally(i, 3, 0.0);
     }
   }
   stats.analytic_ns = summarizeTimes(std::move(t_analytic));
   stats.mesh_ns = summarizeTimes(std::move(t_mesh));
   return stats;
+}
+
+void count(Confusion& c, int outcome) {
+  switch (outcome) {
+    case 0: ++c.both_free; break;
+    case 1: ++c.both_hit; break;
+    case 2: ++c.mesh_only; break;
+    default: ++c.analytic_only; break;
+  }
 }
 
 MotionPiece stateAsPiece(const LiftedState& s) {
@@ -101,17 +117,37 @@ QueryStats compareStates(const CollisionChecker& analytic, const CollisionChecke
   return compareAll(
       analytic, mesh, states, clearance_bound, max_listed_cases,
       [](const CollisionChecker& c, const LiftedState& s) { return c.checkState(s); },
-      [&zones](const LiftedState& s) { return stateClearance(s, zones); }, stateAsPiece);
+      [&zones](const LiftedState& s) { return stateClearance(s, zones); }, stateAsPiece,
+      [](std::size_t, int, double) {});
 }
 
 QueryStats compareMotions(const CollisionChecker& analytic, const CollisionChecker& mesh,
                           const std::vector<MotionPiece>& pieces, const std::vector<geometry::EngagementZone>& zones,
                           double clearance_bound, std::size_t max_listed_cases) {
+  Confusion seam, by_turn[3];
+  std::optional<double> by_turn_clearance[3];
+  std::size_t seam_pieces = 0;
   QueryStats stats = compareAll(
       analytic, mesh, pieces, clearance_bound, max_listed_cases,
       [](const CollisionChecker& c, const MotionPiece& p) { return c.checkPiece(p); },
-      [&zones](const MotionPiece& p) { return pieceClearance(p, zones); }, [](const MotionPiece& p) { return p; });
-  stats.seam_pieces = static_cast<std::size_t>(std::count_if(pieces.begin(), pieces.end(), onHeadingSeam));
+      [&zones](const MotionPiece& p) { return pieceClearance(p, zones); }, [](const MotionPiece& p) { return p; },
+      [&](std::size_t i, int outcome, double clearance) {
+        const int t = static_cast<int>(pieces[i].turn);
+        count(by_turn[t], outcome);
+        if (outcome == 2 && (!by_turn_clearance[t] || clearance > *by_turn_clearance[t])) {
+          by_turn_clearance[t] = clearance;
+        }
+        if (onHeadingSeam(pieces[i])) {
+          ++seam_pieces;
+          count(seam, outcome);
+        }
+      });
+  stats.seam_pieces = seam_pieces;
+  stats.seam_confusion = seam;
+  for (int t = 0; t < 3; ++t) {
+    stats.by_turn[t] = by_turn[t];
+    stats.by_turn_max_mesh_only_clearance[t] = by_turn_clearance[t];
+  }
   return stats;
 }
 

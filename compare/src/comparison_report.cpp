@@ -18,8 +18,15 @@ namespace {
 json number(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 json optionalNumber(const std::optional<double>& v) { return v ? number(*v) : json(nullptr); }
 
-json timingJson(const TimingSummary& t) {
+// No queries: no times (null rather than a misleading 0).
+json timingJson(const TimingSummary& t, std::size_t count) {
+  if (count == 0) return {{"median", nullptr}, {"p95", nullptr}, {"mean", nullptr}};
   return {{"median", number(t.median)}, {"p95", number(t.p95)}, {"mean", number(t.mean)}};
+}
+
+json confusionJson(const Confusion& c) {
+  return {{"both_free", c.both_free}, {"both_hit", c.both_hit}, {"mesh_only", c.mesh_only},
+          {"analytic_only", c.analytic_only}};
 }
 
 json queryJson(const geometry::MotionPiece& q, bool motion) {
@@ -42,19 +49,25 @@ json statsJson(const QueryStats& s, bool motion) {
   }
   json j = {
       {"count", s.count},
-      {"confusion",
-       {{"both_free", s.confusion.both_free},
-        {"both_hit", s.confusion.both_hit},
-        {"mesh_only", s.confusion.mesh_only},
-        {"analytic_only", s.confusion.analytic_only}}},
+      {"confusion", confusionJson(s.confusion)},
       {"max_mesh_only_clearance", optionalNumber(s.max_mesh_only_clearance)},
       {"max_mesh_only_query", s.max_mesh_only_query ? queryJson(*s.max_mesh_only_query, motion) : json(nullptr)},
       {"clearance_bound", number(s.clearance_bound)},
       {"clearance_within_bound", s.clearance_within_bound()},
       {"analytic_only_cases", std::move(cases)},
-      {"timing_ns", {{"analytic", timingJson(s.analytic_ns)}, {"mesh", timingJson(s.mesh_ns)}}},
+      {"timing_ns", {{"analytic", timingJson(s.analytic_ns, s.count)}, {"mesh", timingJson(s.mesh_ns, s.count)}}},
   };
-  if (motion) j["seam_pieces"] = s.seam_pieces;
+  if (motion) {
+    j["seam_pieces"] = s.seam_pieces;
+    j["seam_confusion"] = confusionJson(s.seam_confusion);
+    json by_turn = json::object();
+    for (int t = 0; t < 3; ++t) {
+      json c = confusionJson(s.by_turn[t]);
+      c["max_mesh_only_clearance"] = optionalNumber(s.by_turn_max_mesh_only_clearance[t]);
+      by_turn[std::string(1, geometry::turnLetter(static_cast<geometry::Turn>(t)))] = std::move(c);
+    }
+    j["by_turn"] = std::move(by_turn);
+  }
   return j;
 }
 
@@ -177,6 +190,23 @@ std::string reportToText(const ComparisonReport& r) {
   }
   o << "\n(times in ns; max_clear = largest analytic clearance of a mesh-only hit, LU; bound = what it is checked "
        "against)\n\n";
+  std::snprintf(line, sizeof line, "%-9s %-12s %9s %9s %9s %9s %11s\n", "max_error", "motions", "both_free",
+                "both_hit", "mesh_only", "anal_only", "max_clear");
+  o << line;
+  for (const auto& e : r.entries) {
+    for (int t = 0; t <= 3; ++t) {
+      const Confusion& c = t < 3 ? e.motions.by_turn[t] : e.motions.seam_confusion;
+      const std::string name = t < 3 ? std::string("turn ") + geometry::turnLetter(static_cast<geometry::Turn>(t))
+                                     : std::string("on seam");
+      const std::string clear = t < 3 ? opt(e.motions.by_turn_max_mesh_only_clearance[t], "%.3e") : std::string("");
+      std::snprintf(line, sizeof line, "%-9.0e %-12s %9llu %9llu %9llu %9llu %11s\n", e.mesh.max_error, name.c_str(),
+                    static_cast<unsigned long long>(c.both_free), static_cast<unsigned long long>(c.both_hit),
+                    static_cast<unsigned long long>(c.mesh_only), static_cast<unsigned long long>(c.analytic_only),
+                    clear.c_str());
+      o << line;
+    }
+  }
+  o << "\n";
   std::snprintf(line, sizeof line, "%-9s %10s %11s %9s %s\n", "max_error", "triangles", "error_bound", "build_s",
                 "clearances within bound");
   o << line;

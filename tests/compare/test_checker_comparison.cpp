@@ -144,6 +144,14 @@ TEST(CheckerComparison, CountsAddUpAndTheMeshMissesNothing) {
     EXPECT_GT(e.states.analytic_ns.median, 0.0);
     EXPECT_GE(e.states.mesh_ns.p95, e.states.mesh_ns.median);
     EXPECT_GT(e.motions.seam_pieces, 800u / 8);
+    EXPECT_EQ(e.motions.seam_confusion.total(), e.motions.seam_pieces);
+    EXPECT_EQ(e.motions.seam_confusion.analytic_only, 0u);
+    EXPECT_GT(e.motions.seam_confusion.both_hit + e.motions.seam_confusion.mesh_only, 0u);
+    EXPECT_EQ(e.motions.by_turn[0].total() + e.motions.by_turn[1].total() + e.motions.by_turn[2].total(), 800u);
+    // Straight pieces are swept with 1e-6 LU capsules: their clearance stays within error_bound.
+    if (e.motions.by_turn_max_mesh_only_clearance[1]) {
+      EXPECT_LE(*e.motions.by_turn_max_mesh_only_clearance[1], e.mesh.error_bound + 2e-6);
+    }
   }
   // The queries are the same for every max_error, so the analytic answers are too.
   const auto& a = fixedSweep()[0];

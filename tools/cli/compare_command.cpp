@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 #include "commands.h"
 #include "ezlift/compare/checker_comparison.h"
@@ -101,7 +102,9 @@ int runCompare(const CompareCommandOptions& o) {
       const auto world =
           compare::buildMeshWorld(scenario.zones, scenario.domain, world_options, options.test_shrink_factor);
       section.checkers.push_back(compare::planRuns(scenario, *world, plan_options, max_error));
-      progress("planned with the mesh checker at max_error " + std::to_string(max_error));
+      std::ostringstream msg;
+      msg << "planned with the mesh checker at max_error " << max_error;
+      progress(msg.str());
     }
     report.plan = std::move(section);
   }

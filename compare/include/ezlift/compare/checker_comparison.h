@@ -75,6 +75,11 @@ struct QueryStats {
   TimingSummary mesh_ns;
   /// Motions only: how many pieces reach the heading seam (onHeadingSeam).
   std::size_t seam_pieces = 0;
+  /// Motions only: the confusion matrix of the pieces on the seam, and per turn (index
+  /// static_cast<int>(Turn): Left, Straight, Right) with the largest mesh-only clearance of each.
+  Confusion seam_confusion;
+  Confusion by_turn[3];
+  std::optional<double> by_turn_max_mesh_only_clearance[3];
 };
 
 /// Answers every state with both checkers and compares. `zones` are the analytic zones (for the
