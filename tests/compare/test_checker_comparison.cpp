@@ -290,3 +290,25 @@ TEST(PlanComparison, SameSeedSameRunAndEveryPathVerified) {
   o.runs = 0;
   EXPECT_THROW(planRuns(scenario, analytic, o), InputError);
 }
+
+TEST(PlanComparison, ShrunkMeshPathsFailVerificationAndTheReportExitsFour) {
+  const geometry::Scenario scenario = geometry::defaultScenario();
+  PlanCompareOptions o;
+  o.iterations = 3000;
+  o.runs = 1;
+  const auto world = buildMeshWorld(scenario.zones, scenario.domain, meshes::MeshWorldOptions{1e-2}, 0.6);
+  PlanSection section;
+  section.options = o;
+  section.checkers.push_back(planRuns(scenario, *world, o, 1e-2));
+  const PlanRun& run = section.checkers[0].runs.at(0);
+  ASSERT_TRUE(run.has_path) << run.message;
+  EXPECT_FALSE(run.verified);
+  EXPECT_FALSE(run.solved);  // planPath never reports a path the verifier rejects as solved
+  EXPECT_NE(run.message.find("verification"), std::string::npos) << run.message;
+  EXPECT_EQ(section.checkers[0].verification_failures, 1);
+  ComparisonReport report;
+  report.plan = section;  // no query entries: the plan alone decides
+  EXPECT_EQ(report.exitCode(), kExitDisagreement);
+  const nlohmann::json j = nlohmann::json::parse(reportToJson(report));
+  EXPECT_EQ(j.at("plan").at("checkers")[0].at("runs")[0].at("verified").get<bool>(), false);
+}
