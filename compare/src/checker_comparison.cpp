@@ -25,6 +25,9 @@ namespace {
 
 constexpr std::size_t kMaxQueries = 100000000;
 
+// Keeps the whole-batch timing loops' results observable.
+volatile std::size_t g_sink = 0;
+
 double nsBetween(Clock::time_point a, Clock::time_point b) {
   return static_cast<double>(std::chrono::duration_cast<std::chrono::nanoseconds>(b - a).count());
 }
@@ -74,6 +77,19 @@ QueryStats compareAll(const CollisionChecker& analytic, const CollisionChecker& 
   }
   stats.analytic_ns = summarizeTimes(std::move(t_analytic));
   stats.mesh_ns = summarizeTimes(std::move(t_mesh));
+  // Whole-batch pass per checker: no clock reads between queries.
+  if (!queries.empty()) {
+    const auto batch = [&](const CollisionChecker& checker) {
+      std::size_t hits = 0;
+      const auto t0 = Clock::now();
+      for (const Query& q : queries) hits += ask(checker, q).free ? 0 : 1;
+      const auto t1 = Clock::now();
+      g_sink = hits;
+      return nsBetween(t0, t1) / static_cast<double>(queries.size());
+    };
+    stats.analytic_ns.batch_mean = batch(analytic);
+    stats.mesh_ns.batch_mean = batch(mesh);
+  }
   return stats;
 }
 

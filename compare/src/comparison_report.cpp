@@ -20,8 +20,9 @@ json optionalNumber(const std::optional<double>& v) { return v ? number(*v) : js
 
 // No queries: no times (null rather than a misleading 0).
 json timingJson(const TimingSummary& t, std::size_t count) {
-  if (count == 0) return {{"median", nullptr}, {"p95", nullptr}, {"mean", nullptr}};
-  return {{"median", number(t.median)}, {"p95", number(t.p95)}, {"mean", number(t.mean)}};
+  if (count == 0) return {{"median", nullptr}, {"p95", nullptr}, {"mean", nullptr}, {"batch_mean", nullptr}};
+  return {{"median", number(t.median)}, {"p95", number(t.p95)}, {"mean", number(t.mean)},
+          {"batch_mean", number(t.batch_mean)}};
 }
 
 json confusionJson(const Confusion& c) {
@@ -188,8 +189,22 @@ std::string reportToText(const ComparisonReport& r) {
       o << line;
     }
   }
-  o << "\n(times in ns; max_clear = largest analytic clearance of a mesh-only hit, LU; bound = what it is checked "
-       "against)\n\n";
+  o << "\n(times in ns per query; max_clear = largest analytic clearance of a mesh-only hit, LU; bound = what it "
+       "is checked against)\n\n";
+  std::snprintf(line, sizeof line, "%-9s %-7s %11s %11s %11s %11s\n", "max_error", "kind", "an_mean", "an_batch",
+                "me_mean", "me_batch");
+  o << line;
+  for (const auto& e : r.entries) {
+    for (int k = 0; k < 2; ++k) {
+      const QueryStats& s = k == 0 ? e.states : e.motions;
+      std::snprintf(line, sizeof line, "%-9.0e %-7s %11.0f %11.0f %11.0f %11.0f\n", e.mesh.max_error,
+                    k == 0 ? "states" : "motions", s.analytic_ns.mean, s.analytic_ns.batch_mean, s.mesh_ns.mean,
+                    s.mesh_ns.batch_mean);
+      o << line;
+    }
+  }
+  o << "(mean of the per-query times, and mean from timing the whole batch at once without per-query clock "
+       "reads)\n\n";
   std::snprintf(line, sizeof line, "%-9s %-12s %9s %9s %9s %9s %11s\n", "max_error", "motions", "both_free",
                 "both_hit", "mesh_only", "anal_only", "max_clear");
   o << line;

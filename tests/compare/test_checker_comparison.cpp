@@ -143,6 +143,8 @@ TEST(CheckerComparison, CountsAddUpAndTheMeshMissesNothing) {
     EXPECT_GT(e.mesh.build_s, 0.0);
     EXPECT_GT(e.states.analytic_ns.median, 0.0);
     EXPECT_GE(e.states.mesh_ns.p95, e.states.mesh_ns.median);
+    EXPECT_GT(e.states.analytic_ns.batch_mean, 0.0);
+    EXPECT_GT(e.motions.mesh_ns.batch_mean, 0.0);
     EXPECT_GT(e.motions.seam_pieces, 800u / 8);
     EXPECT_EQ(e.motions.seam_confusion.total(), e.motions.seam_pieces);
     EXPECT_EQ(e.motions.seam_confusion.analytic_only, 0u);
@@ -222,6 +224,7 @@ TEST(ComparisonReport, JsonHasTheDocumentedFields) {
       for (const char* c : {"analytic", "mesh"}) {
         EXPECT_TRUE(s.at("timing_ns").at(c).at("median").is_number());
         EXPECT_TRUE(s.at("timing_ns").at(c).at("p95").is_number());
+        EXPECT_TRUE(s.at("timing_ns").at(c).at("batch_mean").is_number());
       }
       EXPECT_TRUE(s.at("clearance_bound").is_number());
     }

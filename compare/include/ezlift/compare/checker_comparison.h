@@ -8,7 +8,9 @@
 /// now() before and one after the call), analytic and mesh alternating query by query so that
 /// machine noise hits both alike. The figures include the cost of one now() call (reported
 /// separately as timer_overhead_ns, the median of back-to-back now() pairs); nothing is
-/// subtracted. Single-threaded.
+/// subtracted. A second pass then times each checker over the whole batch with two clock reads
+/// in all (`batch_mean`: total / count, free of the per-query clock cost, with warm caches).
+/// Single-threaded.
 
 #include <cstddef>
 #include <cstdint>
@@ -41,6 +43,7 @@ struct TimingSummary {
   double median = 0.0;
   double p95 = 0.0;
   double mean = 0.0;
+  double batch_mean = 0.0;  ///< from the whole-batch pass (see the file comment)
 };
 
 /// Median, 95th percentile (nearest rank) and mean of `samples_ns`; all 0 when empty.
