@@ -168,6 +168,7 @@ check compare-bad-planner 2 "$EZ" compare --states 10 --motions 10 --max-error 1
 check compare-missing-scenario 2 "$EZ" compare --scenario "$TMP/nope.json"
 expect_in_err compare-missing-scenario "nope.json"
 check compare-missing-dir 2 "$EZ" compare --states 10 --motions 10 --output "$TMP/no/such/dir/r.json"
+check compare-dir-output 2 "$EZ" compare --states 10 --motions 10 --output "$TMP"
 [ ! -e "$TMP/cmpbad.json" ] && pass=$((pass + 1)) || { echo "FAIL compare report written on bad input"; fail=$((fail + 1)); }
 
 echo "$pass passed, $fail failed"

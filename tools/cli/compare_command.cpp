@@ -1,3 +1,4 @@
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -47,6 +48,8 @@ void requireWritableDirectory(const std::string& path) {
   const std::size_t slash = path.find_last_of('/');
   const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
   if (path.empty() || path.back() == '/') throw InputError(path, "(file)", "is a directory name, not a file");
+  struct stat st;
+  if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw InputError(path, "(file)", "is a directory");
   if (access(dir.c_str(), W_OK | X_OK) != 0) {
     throw InputError(path, "(file)", "directory '" + dir + "' does not exist or is not writable");
   }

@@ -150,10 +150,10 @@ struct CompareOptions {
   double test_shrink_factor = 1.0;
 };
 
-/// Throws ezlift::InputError("<argument>", "--FLAG", reason) for invalid options (no max-error,
-/// a max-error ≤ 0, not finite or finer than the mesher's cap for this scenario is reported by
-/// compareCheckers itself; counts above 10^8; max length not finite or ≤ 0; shrink factor not in
-/// (0, 10]).
+/// Throws ezlift::InputError("<argument>", "--FLAG", reason) for invalid options: no max-error,
+/// a max-error not finite or ≤ 0, more than 10^8 states or motions, a max length not finite or
+/// not in (0, 1e6], a seam fraction outside [0, 1], a shrink factor outside (0, 10]. (A max-error
+/// finer than the mesher can reach for the scenario's zones is reported by compareCheckers.)
 void validateCompareOptions(const CompareOptions& options);
 
 /// Samples the queries once (the same for every max-error) and compares the analytic checker
