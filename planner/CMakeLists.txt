@@ -1,5 +1,5 @@
 # ezlift::planner — OMPL integration: robust Dubins state space, validity checking, sound motion
-# validation, planners by name, exact goal, verified results, path files.
+# validation, planners by name, exact goal, verified results, path files, Monte Carlo studies.
 ezlift_add_module(planner
   src/robust_dubins_state_space.cpp
   src/zone_validity_checker.cpp
@@ -7,5 +7,11 @@ ezlift_add_module(planner
   src/planner_factory.cpp
   src/plan.cpp
   src/path_io.cpp
+  src/monte_carlo_protocol.cpp
+  src/monte_carlo_trial.cpp
+  src/trials_file.cpp
+  src/child_process.cpp
+  src/monte_carlo_study.cpp
+  src/monte_carlo_summary.cpp
 )
-target_link_libraries(ezlift_planner PUBLIC ezlift::geometry ezlift_ompl PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(ezlift_planner PUBLIC ezlift::geometry ezlift_ompl PRIVATE ezlift::meshes nlohmann_json::nlohmann_json Threads::Threads)

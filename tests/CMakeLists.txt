@@ -33,6 +33,7 @@ ezlift_add_test(test_mesh_world meshes/test_mesh_world.cpp LIBS ezlift::meshes)
 
 # ---- planner ----
 ezlift_add_test(test_plan planner/test_plan.cpp LIBS ezlift::planner ezlift::meshes)
+ezlift_add_test(test_monte_carlo planner/test_monte_carlo.cpp LIBS ezlift::planner ezlift::geometry)
 
 # ---- compare ----
 ezlift_add_test(test_checker_comparison compare/test_checker_comparison.cpp LIBS ezlift::compare nlohmann_json::nlohmann_json)
@@ -40,6 +41,11 @@ ezlift_add_test(test_checker_comparison compare/test_checker_comparison.cpp LIBS
 # ---- command line ----
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(cli PROPERTIES TIMEOUT 600)
+add_test(NAME montecarlo_cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_montecarlo.sh $<TARGET_FILE:ezlift>)
+set_tests_properties(montecarlo_cli PROPERTIES TIMEOUT 600)
+# A throw-away single-node Slurm cluster (installs slurm-wlm + munge with apt when missing).
+add_test(NAME montecarlo_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm.sh $<TARGET_FILE:ezlift> ${PROJECT_SOURCE_DIR})
+set_tests_properties(montecarlo_slurm PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 # (CLI tests above this line)
 
 # ---- installed package ----

@@ -7,6 +7,7 @@ add_executable(ezlift
   cli/generate_command.cpp
   cli/plan_command.cpp
   cli/compare_command.cpp
+  cli/montecarlo_command.cpp
 )
 target_link_libraries(ezlift PRIVATE ezlift::compare ezlift::planner ezlift::meshes ezlift::geometry CLI11::CLI11)
 target_compile_definitions(ezlift PRIVATE EZLIFT_VERSION="${PROJECT_VERSION}")

@@ -9,6 +9,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   python3 python3-matplotlib python3-numpy
+  ompl-demos slurm-wlm munge
 )
 
 missing=()

@@ -1,6 +1,8 @@
 #include "ezlift/planner/plan.h"
 
 #include <algorithm>
+#include <atomic>
+#include <cstdint>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -125,6 +127,27 @@ void requireFreeEndpoints(const geometry::Scenario& scenario, const std::string&
   }
 }
 
+std::string checkPlannedPath(const ControlPath& path, const geometry::Scenario& scenario,
+                             const geometry::CollisionChecker& checker, geometry::VerificationReport* report) {
+  // Every piece in its own (forward) direction with the planner's checker: whatever the planner
+  // did (PRM* connects in one direction and travels either), no edge goes unchecked.
+  const std::vector<geometry::MotionPiece> pieces = path.pieces();
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    const geometry::CollisionResult r = checker.checkPiece(pieces[i]);
+    if (!r.free) {
+      return "the planner's path failed the forward re-check of its piece " + std::to_string(i) + " (" +
+             (r.reason == geometry::CollisionResult::Reason::kDomain ? std::string("leaves the domain")
+                                                                     : "zone " + std::to_string(r.zone)) +
+             " at s = " + std::to_string(r.arc_length) + ")";
+    }
+  }
+  geometry::VerificationReport verification = geometry::verifyPath(path, scenario);
+  const bool valid = verification.valid;
+  std::string problem = valid ? "" : "the planner's path failed verification: " + verification.problems.front();
+  if (report) *report = std::move(verification);
+  return problem;
+}
+
 PlanResult planPath(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
                     const PlanOptions& options) {
   if (!options.iterations && !(std::isfinite(options.time_budget_s) && options.time_budget_s > 0.0)) {
@@ -179,13 +202,14 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
   pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
 
   const auto t0 = std::chrono::steady_clock::now();
+  std::atomic<std::uint64_t> iteration_count{0};
   std::mutex history_mutex;
   pdef->setIntermediateSolutionCallback(
       [&](const ob::Planner*, const std::vector<const ob::State*>& states, const ob::Cost cost) {
         std::lock_guard<std::mutex> lock(history_mutex);
         const double t = seconds(t0);
         if (!result.first_solution_s) result.first_solution_s = t;
-        result.cost_history.push_back({t, cost.value()});
+        result.cost_history.push_back({t, cost.value(), iteration_count.load()});
         if (options.keep_intermediate_paths) {
           // Planners hand over the states start → goal or (RRT*) goal → start.
           std::vector<LiftedState> lifted = toLifted(states);
@@ -211,14 +235,21 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
   }
   planner->setup();
 
+  // Every evaluation of the termination condition is counted (the iteration budget's unit, and
+  // the `iteration` of each cost sample). PRM* evaluates it from two threads: atomic.
   ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(options.time_budget_s);
   if (options.iterations) {
-    auto count = std::make_shared<std::uint64_t>(0);
     const std::uint64_t limit = *options.iterations;
-    ptc = ob::PlannerTerminationCondition([count, limit] { return ++*count > limit; });
+    ptc = ob::PlannerTerminationCondition([&iteration_count, limit] { return ++iteration_count > limit; });
+  } else {
+    ptc = ob::PlannerTerminationCondition([&iteration_count, timed = ptc] {
+      ++iteration_count;
+      return timed.eval();
+    });
   }
   const ob::PlannerStatus status = planner->solve(ptc);
   result.planning_s = seconds(t0);
+  result.iterations = std::min<std::uint64_t>(iteration_count.load(), options.iterations.value_or(UINT64_MAX));
   result.state_checks = counters->states.load();
   result.motion_checks = counters->motions.load();
   result.piece_checks = counters->pieces.load();
@@ -230,25 +261,11 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
   auto* geometric = pdef->getSolutionPath()->as<og::PathGeometric>();
   std::vector<LiftedState> states;
   for (const ob::State* s : geometric->getStates()) states.push_back(RobustDubinsStateSpace::toLifted(s));
-  const std::vector<geometry::MotionPiece> pieces = piecesToGoal(states, scenario);
-  ControlPath path = controlPathOf(pieces, scenario);
-  // Every piece in its own (forward) direction with the planner's checker: whatever the planner
-  // did (PRM* connects in one direction and travels either), no edge goes unchecked.
-  for (std::size_t i = 0; i < pieces.size(); ++i) {
-    ++result.piece_checks;
-    const geometry::CollisionResult r = checker.checkPiece(pieces[i]);
-    if (!r.free) {
-      result.message = "the planner's path failed the forward re-check of its piece " + std::to_string(i) + " (" +
-                       (r.reason == geometry::CollisionResult::Reason::kDomain ? std::string("leaves the domain")
-                                                                               : "zone " + std::to_string(r.zone)) +
-                       " at s = " + std::to_string(r.arc_length) + ")";
-      result.path = std::move(path);  // kept for diagnosis
-      return result;
-    }
-  }
-  result.verification = geometry::verifyPath(path, scenario);
-  if (!result.verification.valid) {
-    result.message = "the planner's path failed verification: " + result.verification.problems.front();
+  ControlPath path = controlPathOf(piecesToGoal(states, scenario), scenario);
+  result.piece_checks += path.pieces().size();
+  const std::string rejected = checkPlannedPath(path, scenario, checker, &result.verification);
+  if (!rejected.empty()) {
+    result.message = rejected;
     result.path = std::move(path);  // kept for diagnosis
     return result;
   }
@@ -257,7 +274,7 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
   result.solved = true;
   if (!result.first_solution_s) result.first_solution_s = result.planning_s;
   if (result.cost_history.empty() || std::abs(result.cost_history.back().length - result.length) > 1e-9) {
-    result.cost_history.push_back({result.planning_s, result.length});
+    result.cost_history.push_back({result.planning_s, result.length, result.iterations});
   }
   return result;
 }

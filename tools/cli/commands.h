@@ -70,5 +70,39 @@ struct CompareCommandOptions {
   bool quiet = false;
 };
 int runCompare(const CompareCommandOptions& options);
+struct MonteCarloOptions {
+  std::string zones;                 ///< "4,8,16"
+  int scenarios = 50;
+  std::string budgets;               ///< "0.1,0.5,1" as written (the keys of the results)
+  std::string planners = "rrtstar";  ///< "rrtstar,rrtstar+discrete,..."
+  std::string checkers = "analytic"; ///< "analytic,mesh"
+  std::uint64_t seed = 1;
+  std::optional<std::string> filter_budget;  ///< default 10 (s) or 5000 (iterations)
+  std::string filter_planner = "rrtstar";
+  bool iterations = false;           ///< budgets count iterations instead of seconds
+  double max_error = 1e-3;
+  std::string out;
+  int jobs = 1;
+  std::string shard = "0/1";
+  bool dry_run = false;              ///< validate and report the study's size; run and write nothing
+  bool quiet = false;
+};
+int runMonteCarlo(const MonteCarloOptions& options);
+
+struct MonteCarloMergeOptions {
+  std::string out;
+  std::vector<std::string> dirs;
+  bool quiet = false;
+};
+int runMonteCarloMerge(const MonteCarloMergeOptions& options);
+
+struct MonteCarloSummaryOptions {
+  std::string dir;
+  bool quiet = false;
+};
+int runMonteCarloSummary(const MonteCarloSummaryOptions& options);
+
+/// The hidden worker: runs one unit of DIR's study in this process and prints its JSON line.
+int runMonteCarloWorker(const std::string& dir, const std::string& unit);
 
 }  // namespace ezlift::cli

@@ -85,6 +85,42 @@ int main(int argc, char** argv) {
   cmp_cmd->add_option("--test-shrink-mesh", cmp.test_shrink_mesh)->group("");
   addCommon(*cmp_cmd, cmp.quiet);
 
+  cli::MonteCarloOptions mc;
+  auto* mc_cmd = app.add_subcommand("montecarlo", "Monte Carlo study (paper Sec. 4): resumable, parallel, sharded; merge; summary");
+  mc_cmd->require_subcommand(0, 1);
+  mc_cmd->add_option("--zones", mc.zones, "Zone counts N, comma-separated (e.g. 4,8,16,20,24)");
+  mc_cmd->add_option("--scenarios", mc.scenarios, "Scenarios M per N (default 50)");
+  mc_cmd->add_option("--budgets", mc.budgets, "Budgets, comma-separated, in s (or iterations with --iterations); results keyed as written");
+  mc_cmd->add_option("--planners", mc.planners, "Planners, comma-separated; NAME+discrete = OMPL's discrete motion validator (rrtstar+discrete: the paper's baseline)");
+  mc_cmd->add_option("--checkers", mc.checkers, "Checkers, comma-separated: analytic, mesh (default analytic)");
+  mc_cmd->add_option("--seed", mc.seed, "Study seed (default 1): scenario k of size N is the same everywhere");
+  mc_cmd->add_option("--filter-budget", mc.filter_budget, "Budget of the feasibility reference run (default 10 s, or 5000 iterations)");
+  mc_cmd->add_option("--filter-planner", mc.filter_planner, "Planner of the reference run (default rrtstar, analytic checker)");
+  mc_cmd->add_flag("--iterations", mc.iterations, "Budgets count planner iterations (deterministic) instead of seconds");
+  mc_cmd->add_option("--max-error", mc.max_error, "Mesh tolerance in LU for the mesh checker (default 1e-3)");
+  mc_cmd->add_option("--out", mc.out, "Study directory (created; rerun the same command to resume)");
+  mc_cmd->add_option("--jobs", mc.jobs, "Trials run at once, each in its own process (default 1)");
+  mc_cmd->add_option("--shard", mc.shard, "Run the deterministic slice i/n of the scenarios (0 <= i < n; default 0/1)");
+  mc_cmd->add_flag("--dry-run", mc.dry_run, "Check the arguments and print the study's size; run and write nothing");
+  addCommon(*mc_cmd, mc.quiet);
+
+  cli::MonteCarloMergeOptions merge;
+  auto* merge_cmd = mc_cmd->add_subcommand("merge", "Merge shard directories of one study into a new directory");
+  merge_cmd->add_option("--out", merge.out, "Merged study directory (must not exist or be empty)")->required();
+  merge_cmd->add_option("dirs", merge.dirs, "Shard directories")->required();
+  addCommon(*merge_cmd, merge.quiet);
+
+  cli::MonteCarloSummaryOptions summary;
+  auto* summary_cmd = mc_cmd->add_subcommand("summary", "Print the paper-style table; write DIR/summary.csv, DIR/ompl/*.log, DIR/benchmark.db");
+  summary_cmd->add_option("dir", summary.dir, "Study directory")->required();
+  addCommon(*summary_cmd, summary.quiet);
+
+  std::string worker_dir, worker_unit;
+  auto* worker_cmd = mc_cmd->add_subcommand("worker", "");  // internal: one unit in this process
+  worker_cmd->group("");
+  worker_cmd->add_option("dir", worker_dir)->required();
+  worker_cmd->add_option("unit", worker_unit)->required();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -105,6 +141,10 @@ int main(int argc, char** argv) {
     if (plan_cmd->parsed()) return cli::runPlan(plan);
     if (verify_cmd->parsed()) return cli::runVerify(verify);
     if (cmp_cmd->parsed()) return cli::runCompare(cmp);
+    if (merge_cmd->parsed()) return cli::runMonteCarloMerge(merge);
+    if (summary_cmd->parsed()) return cli::runMonteCarloSummary(summary);
+    if (worker_cmd->parsed()) return cli::runMonteCarloWorker(worker_dir, worker_unit);
+    if (mc_cmd->parsed()) return cli::runMonteCarlo(mc);
   } catch (const InputError& e) {
     std::cerr << "ezlift: " << e.what() << "\n";
     return kExitBadInput;

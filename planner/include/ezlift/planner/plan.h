@@ -42,6 +42,9 @@ struct PlanOptions {
 struct CostSample {
   double time_s = 0.0;  ///< since the start of planning
   double length = 0.0;  ///< LU
+  /// Evaluations of the termination condition so far (the unit of PlanOptions::iterations): a
+  /// run bounded by `iterations` >= this value reaches the same solution with the same seed.
+  std::uint64_t iteration = 0;
 };
 
 struct PlanResult {
@@ -57,6 +60,7 @@ struct PlanResult {
   std::uint64_t motion_checks = 0;
   std::uint64_t piece_checks = 0;
   double planning_s = 0.0;       ///< wall-clock time spent in the planner
+  std::uint64_t iterations = 0;  ///< evaluations of the termination condition during the run
   geometry::VerificationReport verification;  ///< of the returned path (when one was found)
   std::string planner;
   std::string checker;
@@ -75,6 +79,13 @@ void requireFreeEndpoints(const geometry::Scenario& scenario, const std::string&
 /// options (planner, parameters, budget) and for endpoints inside a zone.
 PlanResult planPath(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
                     const PlanOptions& options = {});
+
+/// The acceptance test planPath applies to the path it returns: every piece re-checked in its own
+/// (forward) direction with `checker`, then the independent verifier. Returns an empty string
+/// when the path is accepted, otherwise why not (one line). Thread-safe if `checker` is.
+std::string checkPlannedPath(const geometry::ControlPath& path, const geometry::Scenario& scenario,
+                             const geometry::CollisionChecker& checker,
+                             geometry::VerificationReport* report = nullptr);
 
 
 }  // namespace ezlift::planner

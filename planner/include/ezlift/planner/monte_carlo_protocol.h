@@ -1,0 +1,135 @@
+#pragma once
+/// \file monte_carlo_protocol.h
+/// The parameters of a Monte Carlo study (Wolek et al. 2024, Section 4): which scenarios, which
+/// planners and checkers, which budgets, how feasibility is decided, and how the scenarios and
+/// seeds of a study are derived from them. A protocol is stored as DIR/protocol.json; a run
+/// resumes or merges only results of an identical protocol.
+///
+/// ## Derivation (identical on every machine)
+/// Scenario k (0-based) of size N is geometry::generateScenario with zones = N and seed
+/// scenarioSeed(S, N, k) (the paper's generator: half uniform, half Gaussian σ = 0.2 at the
+/// centre, r_max 0.15, R = 0.1, start (0, 0, 0), goal (1, 1, 0)). Every planner run on that
+/// scenario (the feasibility filter and every trial) uses the OMPL seed plannerSeed(...), the
+/// same for all planners and checkers: comparisons between configurations are paired.
+///
+/// ## Order and shards
+/// The study's scenarios are ordered by N as listed, then k. Shard i/n (0 <= i < n) owns the
+/// scenarios at positions p with p mod n == i, with all their trials (so each scenario's
+/// feasibility filter runs in exactly one shard). Trials are ordered scenario by scenario, then
+/// planner, then checker, as listed.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ezlift/geometry/scenario.h"
+#include "ezlift/planner/plan.h"
+
+namespace ezlift::planner {
+
+/// What a budget counts.
+enum class BudgetUnit {
+  kSeconds,    ///< wall-clock seconds (PlanOptions::time_budget_s)
+  kIterations  ///< termination-condition evaluations (PlanOptions::iterations): deterministic
+};
+
+/// A computation budget as written on the command line ("0.5") and its value.
+struct Budget {
+  std::string key;     ///< the text as written: the key of the budget in trial records
+  double value = 0.0;  ///< seconds or iterations, > 0 (an integer for iterations)
+};
+
+/// A planner of the study: an ezlift planner name (planner_factory.h) and its motion validation.
+/// Written "NAME" (sound piece-wise motion checks) or "NAME+discrete" (OMPL's discrete motion
+/// validator, the paper's set-up; "rrtstar+discrete" is the paper-style baseline).
+struct PlannerVariant {
+  std::string name;
+  MotionValidation validation = MotionValidation::kPieces;
+};
+
+/// Parses "NAME" or "NAME+discrete". Throws InputError("<argument>", field, ...) for an unknown
+/// planner or suffix.
+PlannerVariant parsePlannerVariant(const std::string& text, const std::string& field = "--planners");
+
+/// True when one run at the largest budget gives every smaller budget's result as a prefix (see
+/// docs/montecarlo.md): every planner except prmstar, whose roadmap grows in a second thread
+/// while the main thread looks for solutions (timing-dependent, no prefix property), so prmstar
+/// trials run once per budget.
+bool budgetsFromOneRun(const std::string& planner_name);
+
+struct MonteCarloProtocol {
+  std::vector<int> zones;                 ///< N values, each in [0, kMaxScenarioZones], distinct
+  int scenarios = 50;                     ///< M scenarios per N, >= 1
+  std::vector<Budget> budgets;            ///< distinct values, as listed (not necessarily sorted)
+  BudgetUnit unit = BudgetUnit::kSeconds;
+  std::vector<std::string> planners;      ///< planner variants as written ("rrtstar", "rrtstar+discrete")
+  std::vector<std::string> checkers;      ///< "analytic" and/or "mesh"
+  std::uint64_t seed = 1;                 ///< S, the study seed
+  Budget filter_budget{"10", 10.0};       ///< budget of the feasibility reference run (same unit)
+  std::string filter_planner = "rrtstar"; ///< reference planner (analytic checker, sound motions)
+  double max_error = 1e-3;                ///< mesh checker tolerance (LU)
+
+  /// The largest budget value.
+  double maxBudget() const;
+};
+
+/// Parses a comma-separated budget list ("0.1,0.25,1"); keys keep the text as written. Throws
+/// InputError("<argument>", field, ...) for an empty list, a value that is not a finite number
+/// > 0 (an integer >= 1 for iterations), or two entries with the same value.
+std::vector<Budget> parseBudgets(const std::string& text, BudgetUnit unit, const std::string& field = "--budgets");
+
+/// Throws InputError("<argument>", "--FIELD", reason) unless the protocol is complete and valid
+/// (planners known, checkers analytic|mesh, no duplicates, budgets as parseBudgets requires).
+void validateProtocol(const MonteCarloProtocol& protocol);
+
+/// JSON object text of the protocol (what DIR/protocol.json holds under "protocol").
+std::string protocolToJson(const MonteCarloProtocol& protocol);
+/// Parses and validates protocolToJson's output; throws InputError(source, field, reason).
+MonteCarloProtocol protocolFromJson(const std::string& json_text, const std::string& source);
+/// The first field in which two protocols differ ("" when they are identical).
+std::string protocolDifference(const MonteCarloProtocol& a, const MonteCarloProtocol& b);
+
+/// A deterministic slice of the study's scenarios: position p belongs to the shard when
+/// p mod count == index.
+struct Shard {
+  int index = 0;
+  int count = 1;
+};
+/// Parses "i/n" with 0 <= i < n, n >= 1. Throws InputError("<argument>", "--shard", ...).
+Shard parseShard(const std::string& text);
+std::string shardToString(const Shard& shard);
+
+/// One scenario of the study.
+struct ScenarioRef {
+  int zones = 0;
+  int index = 0;                    ///< k, 0-based
+  std::uint64_t scenario_seed = 0;  ///< generator seed
+  std::uint32_t planner_seed = 1;   ///< OMPL seed of every run on this scenario, >= 1
+};
+
+std::uint64_t scenarioSeed(std::uint64_t study_seed, int zones, int index);
+std::uint32_t plannerSeed(std::uint64_t scenario_seed);
+
+/// All scenarios of the study in order, or those of one shard.
+std::vector<ScenarioRef> studyScenarios(const MonteCarloProtocol& protocol, const Shard& shard = {});
+ScenarioRef scenarioRef(const MonteCarloProtocol& protocol, int zones, int index);
+/// The scenario itself (paper's generator options). Throws InputError when it cannot be placed.
+geometry::Scenario makeScenario(const ScenarioRef& ref);
+
+/// Identifies a trial: one planner with one checker on one scenario.
+struct TrialKey {
+  int zones = 0;
+  int scenario = 0;
+  std::string planner;  ///< variant as written
+  std::string checker;
+  bool operator==(const TrialKey& o) const {
+    return zones == o.zones && scenario == o.scenario && planner == o.planner && checker == o.checker;
+  }
+};
+/// "N/k/planner/checker": unique within a study.
+std::string trialKeyString(const TrialKey& key);
+
+/// The trials of the given scenarios, in study order.
+std::vector<TrialKey> studyTrials(const MonteCarloProtocol& protocol, const std::vector<ScenarioRef>& scenarios);
+
+}  // namespace ezlift::planner

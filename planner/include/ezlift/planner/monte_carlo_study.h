@@ -1,0 +1,105 @@
+#pragma once
+/// \file monte_carlo_study.h
+/// Running a Monte Carlo study into a directory, resumably, on K local processes, as one shard of
+/// n; merging shard directories.
+///
+/// ## The directory
+/// - protocol.json: {"format": "ezlift-montecarlo/1", "protocol": {...}, "shard": "i/n"}
+///   (written atomically when the directory is first used; a later run or merge with another
+///   protocol or shard is refused with an InputError naming the first differing field).
+/// - filter.jsonl: one line per scenario whose feasibility was decided (the cache that lets a
+///   resumed run skip the reference run), see monte_carlo_trial.h.
+/// - trials.jsonl: one line per finished trial, appended and flushed as it ends.
+/// - lock: flock'ed while a run uses the directory.
+/// Resuming (the same command again) skips every trial already in trials.jsonl, drops a partial
+/// last line, and runs the rest: a killed run loses at most the trials in flight.
+///
+/// ## Processes
+/// Every filter run and trial runs through a WorkExecutor; childProcessExecutor runs each in a
+/// fresh process of the given program (the `ezlift` binary), which makes results reproducible
+/// from their seeds (see child_process.h) and keeps a crashing planner from taking the study down.
+
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "ezlift/planner/monte_carlo_protocol.h"
+#include "ezlift/planner/monte_carlo_trial.h"
+
+namespace ezlift::planner {
+
+/// One unit of work: a scenario's filter run, or a trial (for the budgets at `budget_indices`;
+/// empty = all).
+struct WorkUnit {
+  enum class Kind { kFilter, kTrial } kind = Kind::kFilter;
+  int zones = 0;
+  int scenario = 0;
+  std::string planner;
+  std::string checker;
+  std::vector<std::size_t> budget_indices;
+};
+/// "filter N k" / "trial N k PLANNER CHECKER all|i,j,..." and back (InputError on bad text).
+std::string workUnitToString(const WorkUnit& unit);
+WorkUnit workUnitFromString(const std::string& text);
+
+/// Runs a unit in this process and returns its JSON line (FilterRecord or TrialRecord).
+std::string runWorkUnit(const MonteCarloProtocol& protocol, const WorkUnit& unit);
+
+/// Runs a unit somewhere and returns its JSON line; throws std::runtime_error when the unit
+/// failed (the study then records the failure).
+using WorkExecutor = std::function<std::string(const WorkUnit&)>;
+/// Runs each unit as `program prefix_args... UNIT` in a child process, reading the line from its
+/// stdout.
+WorkExecutor childProcessExecutor(const std::string& program, const std::vector<std::string>& prefix_args);
+/// Runs each unit in this process (reproducible only for the first plan of a process; tests).
+WorkExecutor inProcessExecutor(const MonteCarloProtocol& protocol);
+
+struct StudyOptions {
+  std::string dir;            ///< created when missing (its parent must exist)
+  int jobs = 1;               ///< units run at once, 1..256
+  Shard shard;
+  WorkExecutor executor;      ///< required
+  std::ostream* progress = nullptr;  ///< progress lines (stderr); null: none
+  bool progress_is_terminal = false; ///< rewrite one line with \r; else a plain line every progress_interval_s
+  double progress_interval_s = 30.0;
+};
+
+struct StudyReport {
+  std::size_t trials_total = 0;       ///< in this shard
+  std::size_t trials_already_done = 0;
+  std::size_t trials_run = 0;         ///< finished by this call (infeasible scenarios included)
+  std::size_t filters_run = 0;
+  std::size_t infeasible_scenarios = 0;  ///< of this shard
+  std::size_t failed_units = 0;
+  double wall_s = 0.0;
+};
+
+/// Prepares DIR for `protocol` and `shard` (creating protocol.json, or checking it matches).
+/// Throws InputError(DIR/protocol.json, field, reason) on a mismatch or a corrupt file.
+void prepareStudyDirectory(const std::string& dir, const MonteCarloProtocol& protocol, const Shard& shard);
+/// Reads DIR/protocol.json. Throws InputError when it is missing or corrupt.
+std::pair<MonteCarloProtocol, Shard> readStudyDirectory(const std::string& dir);
+
+/// Runs (or resumes) the study's shard into options.dir. Throws InputError for a bad directory
+/// or jobs value.
+StudyReport runStudy(const MonteCarloProtocol& protocol, const StudyOptions& options);
+
+struct MergeReport {
+  std::size_t trials = 0;
+  std::size_t expected_trials = 0;
+  std::size_t filters = 0;
+  std::vector<std::string> missing_shards;  ///< "i/n" not among the inputs
+};
+
+/// Merges shard directories of one protocol into `out` (which must not exist or be empty) as a
+/// complete directory (shard 0/1; resuming it runs whatever the shards left undone). Throws
+/// InputError for mixed protocols, shards given twice or of different counts, a trial present
+/// in two inputs, or records outside their directory's shard.
+MergeReport mergeStudies(const std::string& out, const std::vector<std::string>& dirs);
+
+/// Reads the records of a study directory (the partial last line of a killed run ignored).
+std::vector<TrialRecord> readTrialRecords(const std::string& dir);
+std::vector<FilterRecord> readFilterRecords(const std::string& dir);
+
+}  // namespace ezlift::planner

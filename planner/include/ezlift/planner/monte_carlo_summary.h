@@ -1,0 +1,76 @@
+#pragma once
+/// \file monte_carlo_summary.h
+/// The paper-style summary of a Monte Carlo study: per (N, planner, checker, budget) the success
+/// rate over feasible scenarios and the mean path length of the solved ones with a 95 %
+/// confidence interval, beside the ranges Wolek et al. (2024, Section 4) report; as a text
+/// table, a CSV and OMPL benchmark logs (for `ompl_benchmark_statistics` / Planner Arena).
+///
+/// Statistics: success rate = solved / feasible trials present (a trial whose process failed
+/// counts as unsolved); mean length over the solved trials; the 95 % interval is
+/// mean ± t(0.975, n − 1) · s / √n with the sample standard deviation s (n − 1 in the
+/// denominator) and Student's t quantile (studentT975), absent for n < 2.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "ezlift/planner/monte_carlo_protocol.h"
+#include "ezlift/planner/monte_carlo_trial.h"
+
+namespace ezlift::planner {
+
+struct SummaryRow {
+  int zones = 0;
+  std::string planner;
+  std::string checker;
+  Budget budget;
+  std::size_t feasible = 0;  ///< feasible trials present
+  std::size_t solved = 0;
+  std::size_t failed = 0;    ///< trials whose process failed (counted unsolved)
+  std::optional<double> success_rate;  ///< solved / feasible, absent when feasible = 0
+  std::optional<double> mean_length;   ///< LU
+  std::optional<double> sd_length;     ///< LU, n >= 2
+  std::optional<double> ci95_half_width;  ///< LU, n >= 2
+  std::optional<double> mean_first_solution_s;  ///< over the feasible trials that found a path
+};
+
+struct ZoneCountSummary {
+  int zones = 0;
+  std::size_t scenarios_decided = 0;  ///< filter verdicts present
+  std::size_t infeasible = 0;
+};
+
+struct StudySummary {
+  MonteCarloProtocol protocol;
+  std::vector<ZoneCountSummary> per_zone_count;  ///< protocol order
+  std::vector<SummaryRow> rows;  ///< N, planner, checker as listed; budgets in increasing value
+  std::size_t trials_present = 0;
+  std::size_t trials_expected = 0;
+};
+
+/// Student's t quantile t(0.975, dof), dof >= 1 (table to 30, Cornish–Fisher expansion beyond;
+/// |error| < 1e-4).
+double studentT975(std::size_t dof);
+
+StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vector<TrialRecord>& trials,
+                            const std::vector<FilterRecord>& filters);
+
+/// The success rates the paper reports (its text; lengths are only plotted), one line.
+std::string paperReferenceText();
+/// The paper's success range for the table's "paper" column.
+std::string paperSuccessColumn(const SummaryRow& row);
+
+/// The table people read (fixed-width text, one block per N).
+std::string summaryTable(const StudySummary& summary);
+/// One CSV line per row with a header line.
+std::string summaryCsv(const StudySummary& summary);
+/// OMPL benchmark logs, one per (N, budget): (file name, contents). Planners are named
+/// "PLANNER_CHECKER"; runs are the feasible trials; properties: time (the budget in seconds, or
+/// the run's time for iteration budgets), solved, best cost, first solution time, scenario, checks.
+std::vector<std::pair<std::string, std::string>> omplBenchmarkLogs(const StudySummary& summary,
+                                                                   const std::vector<TrialRecord>& trials,
+                                                                   const std::string& hostname);
+
+}  // namespace ezlift::planner

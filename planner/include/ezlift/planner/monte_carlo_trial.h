@@ -1,0 +1,120 @@
+#pragma once
+/// \file monte_carlo_trial.h
+/// One trial of a Monte Carlo study (one planner variant with one checker on one scenario), the
+/// feasibility reference run of a scenario, their records (one JSON line each) and how they run.
+///
+/// ## Trial line (DIR/trials.jsonl)
+/// {"zones": N, "scenario": k, "scenario_seed": s, "seed": ompl_seed, "planner": "rrtstar",
+///  "checker": "analytic", "feasible": true, "planned": true,
+///  "budgets": {"0.1": {"solved": true, "length": 1.52}, "5": {"solved": true, "length": 1.49}},
+///  "first_solution_s": 0.004, "first_solution_iterations": 12, "checks": 12345,
+///  "verified": true, "rejected_paths": 0, "planning_s": 5.0, "runs": 1,
+///  "reference_length": 1.48, "message": "", "error": ""}
+/// `budgets` is keyed by each budget as written on the command line, in protocol order; its
+/// length (LU) is that of the best path found within the budget that passed the planner's
+/// forward re-check and the independent verifier (null when none). `feasible` is the scenario's
+/// filter verdict: infeasible scenarios get one line per trial with planned = false and no
+/// solved budget. `verified`: the run's final path passed both checks (false when the planner
+/// returned none or a rejected one); `rejected_paths`: improving solutions that failed them
+/// (the paper-style baseline's unsound motion checks). `checks` counts state + motion + piece
+/// checks. `first_solution_s` is null when nothing was found. `error` is non-empty only when the
+/// trial's process failed (then no budget is solved).
+///
+/// ## Filter line (DIR/filter.jsonl)
+/// {"zones": N, "scenario": k, "scenario_seed": s, "seed": ompl_seed, "feasible": true,
+///  "length": 1.48, "planning_s": 10.0, "planner": "rrtstar", "budget": "10", "error": ""}
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ezlift/geometry/scenario.h"
+#include "ezlift/planner/monte_carlo_protocol.h"
+#include "ezlift/planner/plan.h"
+
+namespace ezlift::planner {
+
+/// A budget's result within a trial.
+struct BudgetOutcome {
+  bool solved = false;
+  std::optional<double> length;  ///< LU, set iff solved
+};
+
+struct TrialRecord {
+  TrialKey key;
+  std::uint64_t scenario_seed = 0;
+  std::uint32_t seed = 1;
+  bool feasible = true;
+  bool planned = true;
+  /// (budget key, outcome), in protocol order.
+  std::vector<std::pair<std::string, BudgetOutcome>> budgets;
+  std::optional<double> first_solution_s;
+  std::optional<std::uint64_t> first_solution_iterations;
+  std::uint64_t checks = 0;
+  bool verified = false;
+  int rejected_paths = 0;
+  double planning_s = 0.0;  ///< total over the trial's runs
+  int runs = 0;             ///< planner runs (1, or one per budget for planners without the prefix property)
+  std::optional<double> reference_length;  ///< the filter run's length (LU)
+  std::string message;
+  std::string error;
+};
+
+struct FilterRecord {
+  int zones = 0;
+  int scenario = 0;
+  std::uint64_t scenario_seed = 0;
+  std::uint32_t seed = 1;
+  bool feasible = false;
+  std::optional<double> length;
+  double planning_s = 0.0;
+  std::string planner;
+  std::string budget;
+  std::string error;
+};
+
+/// One JSON line (no newline) and its strict parser; the parser throws InputError(source,
+/// field, reason) for malformed lines.
+std::string trialToJsonLine(const TrialRecord& record);
+TrialRecord trialFromJsonLine(const std::string& line, const std::string& source);
+std::string filterToJsonLine(const FilterRecord& record);
+FilterRecord filterFromJsonLine(const std::string& line, const std::string& source);
+/// The key string of a trial line / filter line ("N/k/planner/checker", "N/k").
+std::string filterKeyString(int zones, int scenario);
+
+/// The best accepted (checkPlannedPath) solution reached within each budget of an anytime run,
+/// for every budget <= the run's own: the run's improving solutions (keep_intermediate_paths)
+/// and its final path are candidates; a candidate counts for budget b when it was reported at
+/// time_s <= b (seconds) or iteration <= b (iterations). Candidates are checked lazily (the
+/// newest within a budget first). `rejected` (optional) receives the number of candidates
+/// checked and rejected. Budgets larger than the run's are returned unsolved.
+std::vector<BudgetOutcome> bestAcceptedByBudget(const PlanResult& result, const geometry::Scenario& scenario,
+                                                const geometry::CollisionChecker& checker,
+                                                const std::vector<Budget>& budgets, BudgetUnit unit,
+                                                double run_budget, int* rejected = nullptr);
+
+/// The PlanOptions of a study run: planner variant, budget value in the protocol's unit, seed,
+/// intermediate paths kept.
+PlanOptions studyPlanOptions(const MonteCarloProtocol& protocol, const PlannerVariant& variant, double budget,
+                             std::uint32_t seed);
+
+/// Runs the feasibility reference run of a scenario in this process.
+FilterRecord runFilter(const MonteCarloProtocol& protocol, const ScenarioRef& scenario);
+
+/// Runs a feasible scenario's trial in this process: one anytime run at the largest of
+/// `budget_indices`' budgets (indices into protocol.budgets; empty = all), giving the result of
+/// each of those budgets. Determinism: OMPL seeds its generators once per process, so only the
+/// first plan of a process reproduces its seed; the study runs every trial in its own process.
+TrialRecord runTrial(const MonteCarloProtocol& protocol, const TrialKey& key, const std::vector<std::size_t>& budget_indices = {});
+
+/// The trial line of an infeasible scenario (planned = false, nothing solved).
+TrialRecord infeasibleTrial(const MonteCarloProtocol& protocol, const TrialKey& key);
+/// A trial whose process failed: nothing solved, `error` set.
+TrialRecord failedTrial(const MonteCarloProtocol& protocol, const TrialKey& key, const std::string& error);
+/// Combines the per-budget runs of one trial (planners without the prefix property): each
+/// budget's outcome from the run that owned it; checks, planning time, rejected paths and runs
+/// summed; first solution and `verified` from the run of the largest budget.
+TrialRecord combineRuns(const MonteCarloProtocol& protocol, const std::vector<TrialRecord>& runs);
+
+}  // namespace ezlift::planner

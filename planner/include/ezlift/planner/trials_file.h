@@ -1,0 +1,65 @@
+#pragma once
+/// \file trials_file.h
+/// An append-only JSON-lines results file that survives being killed at any moment.
+///
+/// Each record is one line written with a single write(2) on an O_APPEND descriptor and
+/// fdatasync'ed before append() returns, so after SIGKILL (or power loss) the file holds every
+/// appended line whole, plus at most one partial last line. Opening for appending detects such a
+/// last line (no final newline, or not valid JSON) and cuts it off, so its record is redone. A
+/// malformed line that is *not* the last one cannot come from an interrupted append: that is an
+/// InputError (the file was edited or damaged), never silently skipped.
+///
+/// Not safe for several writers: DirectoryLock (below) keeps a second process out.
+
+#include <string>
+#include <vector>
+
+namespace ezlift::planner {
+
+/// The complete lines of a JSON-lines file (without newlines), each a valid JSON value.
+struct TrialsFileContents {
+  std::vector<std::string> lines;
+  bool dropped_partial_last_line = false;  ///< a truncated or corrupt last line was found
+  std::size_t valid_bytes = 0;             ///< length of the prefix made of the complete lines
+};
+
+/// Reads `path` (missing file: empty). Throws InputError(path, "line K", reason) for a malformed
+/// line other than the last.
+TrialsFileContents readTrialsFile(const std::string& path);
+
+/// Appends lines to a JSON-lines file. Constructing it truncates the file to its complete lines
+/// (see readTrialsFile; the file is created when missing). Throws InputError(path, "(file)", ...)
+/// when the file cannot be opened or written.
+class TrialsFileAppender {
+ public:
+  explicit TrialsFileAppender(const std::string& path);
+  ~TrialsFileAppender();
+  TrialsFileAppender(const TrialsFileAppender&) = delete;
+  TrialsFileAppender& operator=(const TrialsFileAppender&) = delete;
+
+  /// The lines present when the file was opened (after dropping a partial last line).
+  const TrialsFileContents& existing() const { return existing_; }
+  /// Appends `line` (must not contain a newline) and a newline, durably. Thread-safe.
+  void append(const std::string& line);
+
+ private:
+  std::string path_;
+  int fd_ = -1;
+  TrialsFileContents existing_;
+};
+
+/// An exclusive advisory lock (flock) on DIR/lock, held for the object's lifetime: two runs on
+/// the same directory cannot interleave their writes. Throws InputError(dir, "(lock)", ...) when
+/// another process holds it.
+class DirectoryLock {
+ public:
+  explicit DirectoryLock(const std::string& dir);
+  ~DirectoryLock();
+  DirectoryLock(const DirectoryLock&) = delete;
+  DirectoryLock& operator=(const DirectoryLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+}  // namespace ezlift::planner

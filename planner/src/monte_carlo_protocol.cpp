@@ -1,0 +1,288 @@
+#include "ezlift/planner/monte_carlo_protocol.h"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "ezlift/geometry/input_error.h"
+#include "ezlift/geometry/scenario_generator.h"
+#include "ezlift/geometry/scenario_io.h"
+#include "ezlift/planner/planner_factory.h"
+
+namespace ezlift::planner {
+
+using Json = nlohmann::json;
+
+namespace {
+
+constexpr const char* kDiscreteSuffix = "+discrete";
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::string item;
+  std::stringstream in(text);
+  while (std::getline(in, item, ',')) out.push_back(item);
+  if (!text.empty() && text.back() == ',') out.emplace_back();
+  return out;
+}
+
+// SplitMix64's output function (Steele, Lea & Flood 2014): a bijective 64-bit mix.
+std::uint64_t mix64(std::uint64_t z) {
+  z += 0x9e3779b97f4a7c15ull;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+double parseNumber(const std::string& text, const std::string& field, const std::string& what) {
+  if (text.empty()) throw InputError("<argument>", field, "empty entry in " + what);
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(text.c_str(), &end);
+  if (end != text.c_str() + text.size() || errno == ERANGE) {
+    throw InputError("<argument>", field, "'" + text + "' is not a number");
+  }
+  return v;
+}
+
+Budget parseOneBudget(const std::string& text, BudgetUnit unit, const std::string& field) {
+  const double v = parseNumber(text, field, "the budget list");
+  if (!std::isfinite(v) || v <= 0.0) throw InputError("<argument>", field, "budget '" + text + "' must be > 0");
+  if (unit == BudgetUnit::kIterations && (v != std::floor(v) || v > 1e15)) {
+    throw InputError("<argument>", field, "iteration budget '" + text + "' must be a whole number in [1, 1e15]");
+  }
+  if (unit == BudgetUnit::kSeconds && v > 1e6) throw InputError("<argument>", field, "budget '" + text + "' exceeds 1e6 s");
+  return {text, v};
+}
+
+const char* unitName(BudgetUnit u) { return u == BudgetUnit::kSeconds ? "seconds" : "iterations"; }
+
+}  // namespace
+
+PlannerVariant parsePlannerVariant(const std::string& text, const std::string& field) {
+  PlannerVariant v;
+  v.name = text;
+  const std::string suffix = kDiscreteSuffix;
+  if (text.size() > suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    v.name = text.substr(0, text.size() - suffix.size());
+    v.validation = MotionValidation::kDiscrete;
+  } else if (text.find('+') != std::string::npos) {
+    throw InputError("<argument>", field, "unknown planner variant '" + text + "' (the only suffix is +discrete)");
+  }
+  const auto& names = plannerNames();
+  if (std::find(names.begin(), names.end(), v.name) == names.end()) {
+    std::string known;
+    for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
+    throw InputError("<argument>", field, "unknown planner '" + v.name + "' (known: " + known + ", each optionally +discrete)");
+  }
+  return v;
+}
+
+bool budgetsFromOneRun(const std::string& planner_name) { return planner_name != "prmstar"; }
+
+double MonteCarloProtocol::maxBudget() const {
+  double m = 0.0;
+  for (const auto& b : budgets) m = std::max(m, b.value);
+  return m;
+}
+
+std::vector<Budget> parseBudgets(const std::string& text, BudgetUnit unit, const std::string& field) {
+  if (text.empty()) throw InputError("<argument>", field, "expected a comma-separated list of budgets");
+  std::vector<Budget> out;
+  for (const auto& item : splitList(text)) {
+    Budget b = parseOneBudget(item, unit, field);
+    for (const auto& o : out) {
+      if (o.value == b.value) throw InputError("<argument>", field, "budgets '" + o.key + "' and '" + b.key + "' are equal");
+    }
+    out.push_back(std::move(b));
+  }
+  return out;
+}
+
+void validateProtocol(const MonteCarloProtocol& p) {
+  const auto fail = [](const std::string& field, const std::string& reason) { throw InputError("<argument>", field, reason); };
+  if (p.zones.empty()) fail("--zones", "expected at least one zone count");
+  std::set<int> zones;
+  for (int n : p.zones) {
+    if (n < 0 || static_cast<std::size_t>(n) > geometry::kMaxScenarioZones) {
+      fail("--zones", "zone count " + std::to_string(n) + " is outside [0, " + std::to_string(geometry::kMaxScenarioZones) + "]");
+    }
+    if (!zones.insert(n).second) fail("--zones", "zone count " + std::to_string(n) + " is listed twice");
+  }
+  if (p.scenarios < 1 || p.scenarios > 1000000) fail("--scenarios", "must be in [1, 1000000]");
+  if (p.budgets.empty()) fail("--budgets", "expected at least one budget");
+  for (const auto& b : p.budgets) (void)parseOneBudget(b.key, p.unit, "--budgets");
+  for (std::size_t i = 0; i < p.budgets.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      if (p.budgets[i].value == p.budgets[j].value) fail("--budgets", "budgets '" + p.budgets[j].key + "' and '" + p.budgets[i].key + "' are equal");
+    }
+  }
+  (void)parseOneBudget(p.filter_budget.key, p.unit, "--filter-budget");
+  if (p.planners.empty()) fail("--planners", "expected at least one planner");
+  std::set<std::string> seen;
+  for (const auto& pl : p.planners) {
+    (void)parsePlannerVariant(pl, "--planners");
+    if (!seen.insert(pl).second) fail("--planners", "planner '" + pl + "' is listed twice");
+  }
+  const PlannerVariant filter = parsePlannerVariant(p.filter_planner, "--filter-planner");
+  if (filter.validation != MotionValidation::kPieces) fail("--filter-planner", "the reference run must use sound motion checks (no +discrete)");
+  if (p.checkers.empty()) fail("--checkers", "expected at least one checker");
+  seen.clear();
+  for (const auto& c : p.checkers) {
+    if (c != "analytic" && c != "mesh") fail("--checkers", "must be 'analytic' or 'mesh', got '" + c + "'");
+    if (!seen.insert(c).second) fail("--checkers", "checker '" + c + "' is listed twice");
+  }
+  if (!std::isfinite(p.max_error) || p.max_error <= 0.0) fail("--max-error", "must be a finite number > 0");
+}
+
+std::string protocolToJson(const MonteCarloProtocol& p) {
+  Json j;
+  j["zones"] = p.zones;
+  j["scenarios"] = p.scenarios;
+  j["budgets"] = Json::array();
+  for (const auto& b : p.budgets) j["budgets"].push_back(b.key);
+  j["budget_unit"] = unitName(p.unit);
+  j["planners"] = p.planners;
+  j["checkers"] = p.checkers;
+  j["seed"] = p.seed;
+  j["filter_budget"] = p.filter_budget.key;
+  j["filter_planner"] = p.filter_planner;
+  j["max_error"] = p.max_error;
+  return j.dump();
+}
+
+MonteCarloProtocol protocolFromJson(const std::string& text, const std::string& source) {
+  const auto fail = [&](const std::string& field, const std::string& reason) -> void { throw InputError(source, field, reason); };
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const Json::parse_error& e) {
+    fail("(json)", "invalid JSON at byte " + std::to_string(e.byte));
+  }
+  if (!j.is_object()) fail("(root)", "expected an object");
+  static const std::set<std::string> keys = {"zones", "scenarios", "budgets", "budget_unit", "planners", "checkers",
+                                             "seed", "filter_budget", "filter_planner", "max_error"};
+  for (const auto& [k, v] : j.items()) {
+    (void)v;
+    if (!keys.count(k)) fail(k, "unknown key");
+  }
+  for (const auto& k : keys) {
+    if (!j.contains(k)) fail(k, "missing");
+  }
+  MonteCarloProtocol p;
+  try {
+    const std::string unit = j.at("budget_unit").get<std::string>();
+    if (unit == "seconds") p.unit = BudgetUnit::kSeconds;
+    else if (unit == "iterations") p.unit = BudgetUnit::kIterations;
+    else fail("budget_unit", "must be \"seconds\" or \"iterations\"");
+    p.zones = j.at("zones").get<std::vector<int>>();
+    p.scenarios = j.at("scenarios").get<int>();
+    for (const auto& b : j.at("budgets")) {
+      const std::string key = b.get<std::string>();
+      p.budgets.push_back(parseOneBudget(key, p.unit, "budgets"));
+    }
+    p.planners = j.at("planners").get<std::vector<std::string>>();
+    p.checkers = j.at("checkers").get<std::vector<std::string>>();
+    if (!j.at("seed").is_number_unsigned()) fail("seed", "expected a non-negative integer");
+    p.seed = j.at("seed").get<std::uint64_t>();
+    p.filter_budget = parseOneBudget(j.at("filter_budget").get<std::string>(), p.unit, "filter_budget");
+    p.filter_planner = j.at("filter_planner").get<std::string>();
+    if (!j.at("max_error").is_number()) fail("max_error", "expected a number");
+    p.max_error = j.at("max_error").get<double>();
+  } catch (const Json::exception& e) {
+    fail("(json)", std::string("wrong type: ") + e.what());
+  } catch (const InputError& e) {
+    fail(e.field(), e.reason());
+  }
+  try {
+    validateProtocol(p);
+  } catch (const InputError& e) {
+    std::string field = e.field();
+    if (field.rfind("--", 0) == 0) field = field.substr(2);
+    std::replace(field.begin(), field.end(), '-', '_');
+    fail(field, e.reason());
+  }
+  return p;
+}
+
+std::string protocolDifference(const MonteCarloProtocol& a, const MonteCarloProtocol& b) {
+  const Json ja = Json::parse(protocolToJson(a));
+  const Json jb = Json::parse(protocolToJson(b));
+  for (const auto& [k, v] : ja.items()) {
+    if (!jb.contains(k) || jb.at(k) != v) return k;
+  }
+  return "";
+}
+
+Shard parseShard(const std::string& text) {
+  const auto slash = text.find('/');
+  const auto bad = [&]() { return InputError("<argument>", "--shard", "expected i/n with 0 <= i < n, got '" + text + "'"); };
+  if (slash == std::string::npos || slash == 0 || slash + 1 == text.size()) throw bad();
+  const std::string a = text.substr(0, slash), b = text.substr(slash + 1);
+  const auto digits = [](const std::string& s) { return !s.empty() && s.size() <= 9 && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; }); };
+  if (!digits(a) || !digits(b)) throw bad();
+  Shard s{std::stoi(a), std::stoi(b)};
+  if (s.count < 1 || s.index >= s.count) throw bad();
+  return s;
+}
+
+std::string shardToString(const Shard& s) { return std::to_string(s.index) + "/" + std::to_string(s.count); }
+
+std::uint64_t scenarioSeed(std::uint64_t study_seed, int zones, int index) {
+  return mix64(mix64(mix64(study_seed) ^ static_cast<std::uint64_t>(zones)) ^ static_cast<std::uint64_t>(index));
+}
+
+std::uint32_t plannerSeed(std::uint64_t scenario_seed) {
+  // OMPL rejects seed 0; keep it in [1, 2^32 - 1].
+  return static_cast<std::uint32_t>(mix64(scenario_seed) % 0xffffffffull) + 1u;
+}
+
+ScenarioRef scenarioRef(const MonteCarloProtocol& p, int zones, int index) {
+  ScenarioRef r;
+  r.zones = zones;
+  r.index = index;
+  r.scenario_seed = scenarioSeed(p.seed, zones, index);
+  r.planner_seed = plannerSeed(r.scenario_seed);
+  return r;
+}
+
+std::vector<ScenarioRef> studyScenarios(const MonteCarloProtocol& p, const Shard& shard) {
+  std::vector<ScenarioRef> out;
+  std::size_t position = 0;
+  for (int n : p.zones) {
+    for (int k = 0; k < p.scenarios; ++k, ++position) {
+      if (position % static_cast<std::size_t>(shard.count) == static_cast<std::size_t>(shard.index)) {
+        out.push_back(scenarioRef(p, n, k));
+      }
+    }
+  }
+  return out;
+}
+
+geometry::Scenario makeScenario(const ScenarioRef& ref) {
+  geometry::GeneratorOptions g;  // the paper's defaults: r_max 0.15, σ = 0.2, R = 0.1, (0,0,0) → (1,1,0)
+  g.zones = ref.zones;
+  g.seed = ref.scenario_seed;
+  return geometry::generateScenario(g);
+}
+
+std::string trialKeyString(const TrialKey& k) {
+  return std::to_string(k.zones) + "/" + std::to_string(k.scenario) + "/" + k.planner + "/" + k.checker;
+}
+
+std::vector<TrialKey> studyTrials(const MonteCarloProtocol& p, const std::vector<ScenarioRef>& scenarios) {
+  std::vector<TrialKey> out;
+  for (const auto& s : scenarios) {
+    for (const auto& pl : p.planners) {
+      for (const auto& c : p.checkers) out.push_back({s.zones, s.index, pl, c});
+    }
+  }
+  return out;
+}
+
+}  // namespace ezlift::planner

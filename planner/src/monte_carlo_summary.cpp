@@ -1,0 +1,246 @@
+#include "ezlift/planner/monte_carlo_summary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace ezlift::planner {
+
+namespace {
+
+std::string fixed(double v, int digits) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(digits) << v;
+  return o.str();
+}
+
+std::string csvNumber(const std::optional<double>& v) {
+  if (!v) return "";
+  std::ostringstream o;
+  o << std::setprecision(10) << *v;
+  return o.str();
+}
+
+std::string logNumber(const std::optional<double>& v) {
+  if (!v) return "nan";
+  std::ostringstream o;
+  o << std::setprecision(10) << *v;
+  return o.str();
+}
+
+std::vector<Budget> budgetsByValue(const MonteCarloProtocol& p) {
+  std::vector<Budget> b = p.budgets;
+  std::stable_sort(b.begin(), b.end(), [](const Budget& x, const Budget& y) { return x.value < y.value; });
+  return b;
+}
+
+const BudgetOutcome* outcomeFor(const TrialRecord& t, const std::string& key) {
+  for (const auto& [k, o] : t.budgets) {
+    if (k == key) return &o;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+double studentT975(std::size_t dof) {
+  static const double table[] = {12.7062, 4.3027, 3.1824, 2.7764, 2.5706, 2.4469, 2.3646, 2.3060, 2.2622, 2.2281,
+                                 2.2010,  2.1788, 2.1604, 2.1448, 2.1314, 2.1199, 2.1098, 2.1009, 2.0930, 2.0860,
+                                 2.0796,  2.0739, 2.0687, 2.0639, 2.0595, 2.0555, 2.0518, 2.0484, 2.0452, 2.0423};
+  if (dof == 0) return NAN;
+  if (dof <= 30) return table[dof - 1];
+  const double z = 1.959963984540054, v = static_cast<double>(dof);
+  const double z3 = z * z * z, z5 = z3 * z * z, z7 = z5 * z * z;
+  return z + (z3 + z) / (4 * v) + (5 * z5 + 16 * z3 + 3 * z) / (96 * v * v) +
+         (3 * z7 + 19 * z5 + 17 * z3 - 15 * z) / (384 * v * v * v);
+}
+
+StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vector<TrialRecord>& trials,
+                            const std::vector<FilterRecord>& filters) {
+  StudySummary s;
+  s.protocol = protocol;
+  s.trials_present = trials.size();
+  s.trials_expected = static_cast<std::size_t>(protocol.scenarios) * protocol.zones.size() * protocol.planners.size() *
+                      protocol.checkers.size();
+  for (int n : protocol.zones) {
+    ZoneCountSummary z;
+    z.zones = n;
+    std::set<int> seen;
+    for (const auto& f : filters) {
+      if (f.zones != n || !seen.insert(f.scenario).second) continue;
+      ++z.scenarios_decided;
+      if (!f.feasible) ++z.infeasible;
+    }
+    s.per_zone_count.push_back(z);
+  }
+  const std::vector<Budget> budgets = budgetsByValue(protocol);
+  for (int n : protocol.zones) {
+    for (const auto& planner : protocol.planners) {
+      for (const auto& checker : protocol.checkers) {
+        for (const auto& b : budgets) {
+          SummaryRow row;
+          row.zones = n;
+          row.planner = planner;
+          row.checker = checker;
+          row.budget = b;
+          std::vector<double> lengths;
+          double first_sum = 0.0;
+          std::size_t firsts = 0;
+          for (const auto& t : trials) {
+            if (t.key.zones != n || t.key.planner != planner || t.key.checker != checker || !t.feasible) continue;
+            ++row.feasible;
+            if (!t.error.empty()) ++row.failed;
+            const BudgetOutcome* o = outcomeFor(t, b.key);
+            if (o && o->solved && o->length) lengths.push_back(*o->length);
+            if (t.first_solution_s) {
+              first_sum += *t.first_solution_s;
+              ++firsts;
+            }
+          }
+          row.solved = lengths.size();
+          if (row.feasible > 0) row.success_rate = static_cast<double>(row.solved) / static_cast<double>(row.feasible);
+          if (!lengths.empty()) {
+            double sum = 0.0;
+            for (double l : lengths) sum += l;
+            const double mean = sum / static_cast<double>(lengths.size());
+            row.mean_length = mean;
+            if (lengths.size() >= 2) {
+              double ss = 0.0;
+              for (double l : lengths) ss += (l - mean) * (l - mean);
+              const double sd = std::sqrt(ss / static_cast<double>(lengths.size() - 1));
+              row.sd_length = sd;
+              row.ci95_half_width = studentT975(lengths.size() - 1) * sd / std::sqrt(static_cast<double>(lengths.size()));
+            }
+          }
+          if (firsts > 0) row.mean_first_solution_s = first_sum / static_cast<double>(firsts);
+          s.rows.push_back(row);
+        }
+      }
+    }
+  }
+  return s;
+}
+
+std::string paperReferenceText() {
+  return "Paper (Wolek et al. 2024, Sec. 4: RRT*, N in {4, 8, 20, 24}, M = 500, budgets 5-160 s, feasible = solved at "
+         "160 s): success 85.4-99.0 % at 5 s, 96.8-99.6 % at 120 s, 100 % at 160 s; 98.8 % at 5 s for N <= 8. "
+         "Mean lengths are only plotted there (no numbers).";
+}
+
+std::string paperSuccessColumn(const SummaryRow& row) {
+  return row.zones <= 8 ? "85.4-99.0 @5s (98.8 N<=8)" : "85.4-99.0 @5s";
+}
+
+std::string summaryTable(const StudySummary& s) {
+  std::ostringstream o;
+  const bool seconds = s.protocol.unit == BudgetUnit::kSeconds;
+  o << "ezlift Monte Carlo summary: " << s.trials_present << " of " << s.trials_expected << " trials present; budgets in "
+    << (seconds ? "s" : "iterations") << "; feasibility: " << s.protocol.filter_planner << " (analytic) with budget "
+    << s.protocol.filter_budget.key << "\n";
+  for (const auto& z : s.per_zone_count) {
+    o << "\nN = " << z.zones << ": " << (z.scenarios_decided - z.infeasible) << " of " << z.scenarios_decided
+      << " decided scenarios feasible (" << z.infeasible << " infeasible, recorded; " << s.protocol.scenarios << " in the protocol)\n";
+    o << std::left << std::setw(22) << "planner" << std::setw(10) << "checker" << std::setw(9) << "budget" << std::setw(18)
+      << "success" << std::setw(26) << "mean length +- 95% CI" << std::setw(12) << "first sol" << "paper success %\n";
+    for (const auto& r : s.rows) {
+      if (r.zones != z.zones) continue;
+      std::string success = r.success_rate ? fixed(100.0 * *r.success_rate, 1) + "% (" + std::to_string(r.solved) + "/" +
+                                                 std::to_string(r.feasible) + ")"
+                                           : "-";
+      if (r.failed) success += " !" + std::to_string(r.failed);
+      std::string length = "-";
+      if (r.mean_length) {
+        length = fixed(*r.mean_length, 4);
+        length += r.ci95_half_width ? " +- " + fixed(*r.ci95_half_width, 4) : " (n=1)";
+      }
+      o << std::left << std::setw(22) << r.planner << std::setw(10) << r.checker << std::setw(9) << r.budget.key
+        << std::setw(18) << success << std::setw(26) << length << std::setw(12)
+        << (r.mean_first_solution_s ? fixed(*r.mean_first_solution_s, 3) + " s" : "-") << paperSuccessColumn(r) << "\n";
+    }
+  }
+  o << "\n" << paperReferenceText() << "\n";
+  if (s.protocol.unit == BudgetUnit::kIterations) o << "(iteration budgets: not comparable with the paper's seconds)\n";
+  bool any_failed = false;
+  for (const auto& r : s.rows) any_failed = any_failed || r.failed > 0;
+  if (any_failed) o << "!K: K trials whose process failed (see \"error\" in trials.jsonl), counted as unsolved\n";
+  return o.str();
+}
+
+std::string summaryCsv(const StudySummary& s) {
+  std::ostringstream o;
+  o << "zones,planner,checker,budget,budget_unit,feasible,solved,failed,success_rate,mean_length,sd_length,ci95_low,"
+       "ci95_high,mean_first_solution_s,paper_success\n";
+  for (const auto& r : s.rows) {
+    std::optional<double> lo, hi;
+    if (r.mean_length && r.ci95_half_width) {
+      lo = *r.mean_length - *r.ci95_half_width;
+      hi = *r.mean_length + *r.ci95_half_width;
+    }
+    o << r.zones << "," << r.planner << "," << r.checker << "," << r.budget.key << ","
+      << (s.protocol.unit == BudgetUnit::kSeconds ? "s" : "iterations") << "," << r.feasible << "," << r.solved << ","
+      << r.failed << "," << csvNumber(r.success_rate) << "," << csvNumber(r.mean_length) << "," << csvNumber(r.sd_length)
+      << "," << csvNumber(lo) << "," << csvNumber(hi) << "," << csvNumber(r.mean_first_solution_s) << ","
+      << paperSuccessColumn(r) << "\n";
+  }
+  return o.str();
+}
+
+std::vector<std::pair<std::string, std::string>> omplBenchmarkLogs(const StudySummary& s, const std::vector<TrialRecord>& trials,
+                                                                   const std::string& hostname) {
+  std::vector<std::pair<std::string, std::string>> out;
+  const MonteCarloProtocol& p = s.protocol;
+  const bool seconds = p.unit == BudgetUnit::kSeconds;
+  for (int n : p.zones) {
+    for (const auto& b : budgetsByValue(p)) {
+      std::size_t runs_max = 0;
+      std::ostringstream planners;
+      double total_time = 0.0;
+      for (const auto& planner : p.planners) {
+        for (const auto& checker : p.checkers) {
+          std::vector<const TrialRecord*> runs;
+          for (const auto& t : trials) {
+            if (t.key.zones == n && t.key.planner == planner && t.key.checker == checker && t.feasible) runs.push_back(&t);
+          }
+          runs_max = std::max(runs_max, runs.size());
+          std::string name = planner + "_" + checker;
+          std::replace(name.begin(), name.end(), '+', '_');
+          planners << name << "\n0 common properties\n6 properties for each run\n"
+                   << "time REAL\nsolved BOOLEAN\nbest cost REAL\nfirst solution time REAL\nscenario INTEGER\nchecks INTEGER\n"
+                   << runs.size() << " runs\n";
+          for (const TrialRecord* t : runs) {
+            const BudgetOutcome* o = outcomeFor(*t, b.key);
+            const bool solved = o && o->solved;
+            const double time = seconds ? b.value : t->planning_s;
+            total_time += time;
+            planners << logNumber(time) << "; " << (solved ? 1 : 0) << "; " << logNumber(solved ? o->length : std::nullopt)
+                     << "; " << logNumber(t->first_solution_s) << "; " << t->key.scenario << "; " << t->checks << "; \n";
+          }
+          planners << ".\n";
+        }
+      }
+      std::ostringstream log;
+      log << "ezlift version 0.1.0\n"
+          << "Experiment ezlift_montecarlo_N" << n << "_budget" << b.key << "\n"
+          << "0 experiment properties\n"
+          << "Running on " << (hostname.empty() ? "unknown" : hostname) << "\n"
+          << "Starting at unknown\n"
+          << "<<<|\n" << protocolToJson(p) << "\n|>>>\n"
+          << "<<<|\n|>>>\n"
+          << p.seed << " is the random seed\n"
+          << (seconds ? b.value : 0.0) << " seconds per run\n"
+          << "0 MB per run\n"
+          << runs_max << " runs per planner\n"
+          << total_time << " seconds spent to collect the data\n"
+          << "0 enum types\n"
+          << p.planners.size() * p.checkers.size() << " planners\n"
+          << planners.str();
+      out.emplace_back("N" + std::to_string(n) + "_budget" + b.key + ".log", log.str());
+    }
+  }
+  return out;
+}
+
+}  // namespace ezlift::planner

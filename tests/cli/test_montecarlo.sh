@@ -1,0 +1,130 @@
+#!/usr/bin/env bash
+# End-to-end tests of `ezlift montecarlo` with iteration budgets (deterministic): determinism
+# across --jobs, one anytime run == separate `ezlift plan` runs per budget, SIGKILL + resume,
+# shard + merge == single run, summary outputs, bad input (one-line errors, exit 2).
+# Usage: test_montecarlo.sh EZLIFT_BINARY
+set -uo pipefail
+EZ="$1"
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); }
+bad() { echo "FAIL $*"; fail=$((fail + 1)); }
+
+# The study used throughout: 2 x 3 scenarios, 2 planners, 2 checkers; the tiny reference budget
+# leaves some scenarios infeasible (recorded as such).
+PROTO=(--zones 4,8 --scenarios 3 --budgets 100,300 --iterations --filter-budget 150
+       --planners rrtstar,rrtstar+discrete --checkers analytic,mesh)
+
+COMPARE="$(dirname "$0")/compare_studies.py"
+
+run() {  # run NAME EXPECTED_CODE COMMAND...
+  local name="$1" want="$2"
+  shift 2
+  "$@" >"$TMP/out" 2>"$TMP/err"
+  local got=$?
+  if [ "$got" -ne "$want" ]; then bad "$name: exit $got, expected $want"; sed 's/^/  | /' "$TMP/err" | head -5; return 1; fi
+  if [ "$want" -eq 2 ] && [ "$(wc -l <"$TMP/err")" -ne 1 ]; then
+    bad "$name: error is not one line"; sed 's/^/  | /' "$TMP/err" | head -5; return 1
+  fi
+  ok
+}
+
+# ---- a reference run (2 jobs) and the same study again (1 job): identical results ----
+run study-jobs2 0 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/a" --jobs 2
+grep -q "24/24 trials" "$TMP/err" && ok || bad "study-jobs2: no final progress line"
+run study-jobs1 0 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/b" --jobs 1 --quiet
+[ -s "$TMP/err" ] && bad "--quiet printed on stderr" || ok
+python3 "$COMPARE" "$TMP/a" "$TMP/b" >/dev/null && ok || bad "determinism: jobs 2 vs jobs 1"
+[ "$(wc -l <"$TMP/a/trials.jsonl")" -eq 24 ] && ok || bad "expected 24 trial lines"
+grep -q '"feasible":false' "$TMP/a/trials.jsonl" && ok || bad "no infeasible scenario recorded"
+# Resuming a finished study runs nothing.
+run study-resume-finished 0 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/a"
+grep -q "(0 now, 24 from earlier runs; 0 reference runs" "$TMP/err" && ok || bad "finished study re-ran trials: $(cat "$TMP/err")"
+
+# ---- one anytime run == a separate run per budget (prefix property, same seed) ----
+python3 - "$TMP/a/trials.jsonl" >"$TMP/pick" <<'EOF'
+import json, sys
+for l in open(sys.argv[1]):
+    j = json.loads(l)
+    if j["planner"] == "rrtstar" and j["checker"] == "analytic" and j["planned"] and j["budgets"]["100"]["solved"]:
+        print(j["zones"], j["scenario_seed"], j["seed"], j["budgets"]["100"]["length"], j["budgets"]["300"]["length"]); break
+EOF
+if read -r N SSEED PSEED L100 L300 <"$TMP/pick"; then
+  "$EZ" generate --zones "$N" --seed "$SSEED" --output "$TMP/s.json" --quiet
+  for b in 100 300; do
+    "$EZ" plan --scenario "$TMP/s.json" --iterations $b --seed "$PSEED" --output "$TMP/p$b.json" --quiet
+  done
+  python3 - "$TMP/p100.json" "$TMP/p300.json" "$L100" "$L300" <<'EOF' && ok || bad "one-run budgets differ from separate runs"
+import json, sys
+for f, want in ((sys.argv[1], float(sys.argv[3])), (sys.argv[2], float(sys.argv[4]))):
+    got = json.load(open(f))["length"]
+    assert abs(got - want) < 1e-12, (f, got, want)
+EOF
+else
+  bad "no solved rrtstar trial at 100 iterations to compare"
+fi
+
+# ---- SIGKILL mid-run, a torn last line, restart: the same trials, none twice ----
+"$EZ" montecarlo "${PROTO[@]}" --out "$TMP/k" --jobs 2 --quiet &
+pid=$!
+for _ in $(seq 1 600); do
+  [ -f "$TMP/k/trials.jsonl" ] && [ "$(wc -l <"$TMP/k/trials.jsonl")" -ge 6 ] && break
+  sleep 0.05
+done
+kill -9 $pid 2>/dev/null
+wait $pid 2>/dev/null
+before=$(wc -l <"$TMP/k/trials.jsonl")
+[ "$before" -lt 24 ] && ok || bad "kill came too late ($before lines)"
+printf '{"zones":4,"scenario":1,"scen' >>"$TMP/k/trials.jsonl"   # as if killed inside a write
+run study-resume 0 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/k" --jobs 2
+python3 "$COMPARE" "$TMP/a" "$TMP/k" >/dev/null && ok || bad "kill-and-resume differs from the uninterrupted run: $(python3 "$COMPARE" "$TMP/a" "$TMP/k" 2>&1)"
+
+# ---- shards + merge == single run ----
+for i in 0 1 2; do run "shard-$i" 0 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/s$i" --shard $i/3 --quiet; done
+run merge 0 "$EZ" montecarlo merge --out "$TMP/m" "$TMP/s0" "$TMP/s1" "$TMP/s2"
+grep -q "24 of 24 trials" "$TMP/err" && ok || bad "merge report: $(cat "$TMP/err")"
+python3 "$COMPARE" "$TMP/a" "$TMP/m" >/dev/null && ok || bad "shard+merge differs from the single run: $(python3 "$COMPARE" "$TMP/a" "$TMP/m" 2>&1)"
+run merge-incomplete 0 "$EZ" montecarlo merge --out "$TMP/m2" "$TMP/s0" "$TMP/s2"
+grep -q "shards 1/3 missing" "$TMP/err" && ok || bad "incomplete merge not reported"
+
+# ---- summary ----
+run summary 0 "$EZ" montecarlo summary "$TMP/a"
+grep -q "^N = 8" "$TMP/out" && grep -q "85.4-99.0" "$TMP/out" && ok || bad "summary table"
+[ "$(wc -l <"$TMP/a/summary.csv")" -eq 17 ] && ok || bad "summary.csv rows: $(wc -l <"$TMP/a/summary.csv")"
+[ -f "$TMP/a/ompl/N4_budget100.log" ] && ok || bad "no OMPL log"
+if command -v ompl_benchmark_statistics >/dev/null; then
+  python3 -c "import sqlite3,sys; c=sqlite3.connect(sys.argv[1]); n=c.execute('select count(*) from runs').fetchone()[0]; sys.exit(0 if n > 0 else 1)" \
+    "$TMP/a/benchmark.db" && ok || bad "benchmark.db has no runs"
+fi
+
+# ---- bad input: one line, exit 2, nothing run ----
+run bad-planner 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 1 --planners rrtstar,warp --out "$TMP/x1"
+[ -e "$TMP/x1" ] && bad "bad-planner created its directory" || ok
+run bad-shard 2 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/x2" --shard 3/3
+run bad-shard-text 2 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/x2" --shard one/two
+run bad-budget 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 0.1,-2 --out "$TMP/x3"
+run bad-iter-budget 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 0.5 --iterations --out "$TMP/x3"
+run bad-checker 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 1 --checkers fcl --out "$TMP/x3"
+run bad-jobs 2 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/x4" --jobs 0
+run no-out 2 "$EZ" montecarlo "${PROTO[@]}"
+run mixed-resume 2 "$EZ" montecarlo --zones 4,8 --scenarios 4 --budgets 100,300 --iterations --filter-budget 150 \
+  --planners rrtstar,rrtstar+discrete --checkers analytic,mesh --out "$TMP/a"
+grep -q "protocol.scenarios" "$TMP/err" && ok || bad "mixed resume message: $(cat "$TMP/err")"
+run mixed-shard-resume 2 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/s0" --shard 1/3
+"$EZ" montecarlo --zones 4 --scenarios 1 --budgets 100 --iterations --filter-budget 150 --out "$TMP/other" --quiet
+run mixed-merge 2 "$EZ" montecarlo merge --out "$TMP/m3" "$TMP/s0" "$TMP/other"
+run duplicate-shard-merge 2 "$EZ" montecarlo merge --out "$TMP/m4" "$TMP/s0" "$TMP/s0"
+cp -r "$TMP/a" "$TMP/corrupt"
+echo '{"format": "ezlift-montecarlo/1", "protocol": {"zones": "four"}' >"$TMP/corrupt/protocol.json"
+run corrupt-protocol 2 "$EZ" montecarlo summary "$TMP/corrupt"
+run corrupt-protocol-resume 2 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/corrupt"
+cp -r "$TMP/a" "$TMP/damaged"
+sed -i '3s/.*/garbage/' "$TMP/damaged/trials.jsonl"
+run damaged-trials 2 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/damaged"
+run summary-missing 2 "$EZ" montecarlo summary "$TMP/nowhere"
+run merge-no-dirs 2 "$EZ" montecarlo merge --out "$TMP/m5"
+
+echo "$pass passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -1,0 +1,362 @@
+// Monte Carlo study library: protocol, seeds and shards, reading budgets off one anytime run,
+// records, the crash-safe trials file, the summary statistics (recomputed by hand), merging.
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "ezlift/geometry/analytic_checker.h"
+#include "ezlift/geometry/dubins.h"
+#include "ezlift/geometry/input_error.h"
+#include "ezlift/planner/monte_carlo_study.h"
+#include "ezlift/planner/monte_carlo_summary.h"
+#include "ezlift/planner/trials_file.h"
+
+using namespace ezlift;
+using namespace ezlift::planner;
+
+namespace {
+
+MonteCarloProtocol smallProtocol() {
+  MonteCarloProtocol p;
+  p.zones = {4, 8};
+  p.scenarios = 3;
+  p.unit = BudgetUnit::kIterations;
+  p.budgets = parseBudgets("100,300", p.unit);
+  p.planners = {"rrtstar", "rrtstar+discrete"};
+  p.checkers = {"analytic"};
+  p.filter_budget = {"1000", 1000};
+  return p;
+}
+
+std::string tempDir(const std::string& name) {
+  std::string d = std::string(::testing::TempDir()) + "/ezlift_mc_" + name + "_" + std::to_string(::getpid());
+  std::system(("rm -rf '" + d + "'").c_str());
+  return d;
+}
+
+void writeFile(const std::string& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+geometry::ControlPath pathThrough(const std::vector<geometry::LiftedState>& states, double radius = 0.1) {
+  geometry::ControlPath p;
+  p.start = states.front();
+  p.turn_radius = radius;
+  for (std::size_t i = 1; i < states.size(); ++i) p.append(geometry::shortestDubinsPath(states[i - 1], states[i], radius).pieces());
+  return p;
+}
+
+}  // namespace
+
+TEST(MonteCarloProtocol, BudgetsKeepTheirTextAndRejectBadValues) {
+  const auto b = parseBudgets("0.1,0.25,1,5", BudgetUnit::kSeconds);
+  ASSERT_EQ(b.size(), 4u);
+  EXPECT_EQ(b[1].key, "0.25");
+  EXPECT_DOUBLE_EQ(b[1].value, 0.25);
+  EXPECT_THROW(parseBudgets("", BudgetUnit::kSeconds), InputError);
+  EXPECT_THROW(parseBudgets("0.1,,1", BudgetUnit::kSeconds), InputError);
+  EXPECT_THROW(parseBudgets("0.1,-1", BudgetUnit::kSeconds), InputError);
+  EXPECT_THROW(parseBudgets("1,1.0", BudgetUnit::kSeconds), InputError);   // same value twice
+  EXPECT_THROW(parseBudgets("nan", BudgetUnit::kSeconds), InputError);
+  EXPECT_THROW(parseBudgets("1s", BudgetUnit::kSeconds), InputError);
+  EXPECT_THROW(parseBudgets("10.5", BudgetUnit::kIterations), InputError);  // iterations are whole
+  EXPECT_NO_THROW(parseBudgets("100,200", BudgetUnit::kIterations));
+}
+
+TEST(MonteCarloProtocol, ValidationNamesTheField) {
+  MonteCarloProtocol p = smallProtocol();
+  EXPECT_NO_THROW(validateProtocol(p));
+  p.planners = {"rrtstar", "warp-drive"};
+  try {
+    validateProtocol(p);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "--planners");
+  }
+  p = smallProtocol();
+  p.planners = {"rrtstar+fast"};
+  EXPECT_THROW(validateProtocol(p), InputError);
+  p = smallProtocol();
+  p.checkers = {"mesh", "mesh"};
+  EXPECT_THROW(validateProtocol(p), InputError);
+  p = smallProtocol();
+  p.zones = {4, 4};
+  EXPECT_THROW(validateProtocol(p), InputError);
+  EXPECT_EQ(parsePlannerVariant("rrtstar+discrete").validation, MotionValidation::kDiscrete);
+  EXPECT_EQ(parsePlannerVariant("rrtstar+discrete").name, "rrtstar");
+  EXPECT_FALSE(budgetsFromOneRun("prmstar"));
+  EXPECT_TRUE(budgetsFromOneRun("rrtstar"));
+}
+
+TEST(MonteCarloProtocol, JsonRoundTripAndDifference) {
+  const MonteCarloProtocol p = smallProtocol();
+  const MonteCarloProtocol q = protocolFromJson(protocolToJson(p), "x.json");
+  EXPECT_EQ(protocolDifference(p, q), "");
+  MonteCarloProtocol r = p;
+  r.scenarios = 4;
+  EXPECT_EQ(protocolDifference(p, r), "scenarios");
+  EXPECT_THROW(protocolFromJson("{\"zones\": [4]}", "x.json"), InputError);
+  EXPECT_THROW(protocolFromJson("not json", "x.json"), InputError);
+  std::string bad = protocolToJson(p);
+  bad.replace(bad.find("\"rrtstar\""), 9, "\"bogus\"");
+  EXPECT_THROW(protocolFromJson(bad, "x.json"), InputError);
+}
+
+TEST(MonteCarloProtocol, ShardsPartitionTheScenariosDeterministically) {
+  const MonteCarloProtocol p = smallProtocol();
+  const auto all = studyScenarios(p);
+  ASSERT_EQ(all.size(), 6u);
+  std::set<std::string> seen;
+  for (int i = 0; i < 4; ++i) {
+    for (const auto& s : studyScenarios(p, {i, 4})) EXPECT_TRUE(seen.insert(filterKeyString(s.zones, s.index)).second);
+  }
+  EXPECT_EQ(seen.size(), all.size());
+  EXPECT_EQ(parseShard("2/5").index, 2);
+  EXPECT_EQ(parseShard("2/5").count, 5);
+  for (const char* bad : {"5/5", "-1/3", "1/0", "1", "a/b", "1/2/3", "/2", "1/"}) EXPECT_THROW(parseShard(bad), InputError) << bad;
+  // Seeds are pinned: scenario k of size N is the same on every machine.
+  EXPECT_EQ(scenarioSeed(1, 4, 0), scenarioSeed(1, 4, 0));
+  EXPECT_NE(scenarioSeed(1, 4, 0), scenarioSeed(1, 4, 1));
+  EXPECT_NE(scenarioSeed(1, 4, 0), scenarioSeed(2, 4, 0));
+  EXPECT_EQ(scenarioSeed(1, 4, 0), 6777408662354021374ull);
+  EXPECT_GE(plannerSeed(0), 1u);
+  const geometry::Scenario a = makeScenario(all[3]), b = makeScenario(scenarioRef(p, all[3].zones, all[3].index));
+  ASSERT_EQ(a.zones.size(), 8u);
+  for (std::size_t i = 0; i < a.zones.size(); ++i) EXPECT_EQ(a.zones[i].center(), b.zones[i].center());
+  // Trials: scenario by scenario, then planner, then checker.
+  const auto trials = studyTrials(p, all);
+  ASSERT_EQ(trials.size(), 12u);
+  EXPECT_EQ(trialKeyString(trials[1]), "4/0/rrtstar+discrete/analytic");
+}
+
+TEST(MonteCarloTrial, BudgetsReadOffOneRunUseTheNewestAcceptedPath) {
+  geometry::Scenario s;  // no zones: the unit square, (0,0,0) -> (1,1,0)
+  const geometry::AnalyticChecker checker(s.zones, s.domain);
+  PlanResult r;
+  // A valid detour found at 10 iterations, a shorter but invalid path (ends off the goal) at 50.
+  const geometry::ControlPath detour = pathThrough({s.start, {0.5, 0.2, 0.5}, s.goal.state()});
+  const geometry::ControlPath invalid = pathThrough({s.start, {0.9, 0.9, 0.0}});
+  const geometry::ControlPath best = pathThrough({s.start, s.goal.state()});
+  r.cost_history = {{0.01, detour.length(), 10}, {0.02, invalid.length(), 50}};
+  r.intermediate_paths = {detour, invalid};
+  r.iterations = 300;
+  const auto budgets = parseBudgets("5,20,100", BudgetUnit::kIterations);
+  int rejected = -1;
+  auto out = bestAcceptedByBudget(r, s, checker, budgets, BudgetUnit::kIterations, 100, &rejected);
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_FALSE(out[0].solved);  // nothing by 5 iterations
+  ASSERT_TRUE(out[1].solved);
+  EXPECT_DOUBLE_EQ(*out[1].length, detour.length());
+  ASSERT_TRUE(out[2].solved);
+  EXPECT_DOUBLE_EQ(*out[2].length, detour.length());  // the invalid newer one is skipped
+  EXPECT_EQ(rejected, 1);
+  // The run's final, accepted path counts for the run's own budget.
+  r.path = best;
+  r.solved = true;
+  r.cost_history.push_back({0.05, best.length(), 90});
+  out = bestAcceptedByBudget(r, s, checker, budgets, BudgetUnit::kIterations, 100);
+  EXPECT_DOUBLE_EQ(*out[2].length, best.length());
+  EXPECT_LT(best.length(), detour.length());
+  // Seconds: the same by time.
+  out = bestAcceptedByBudget(r, s, checker, parseBudgets("0.005,0.015,0.1", BudgetUnit::kSeconds), BudgetUnit::kSeconds, 0.1);
+  EXPECT_FALSE(out[0].solved);
+  EXPECT_DOUBLE_EQ(*out[1].length, detour.length());
+  EXPECT_DOUBLE_EQ(*out[2].length, best.length());
+  // Budgets above the run's own are not answered.
+  out = bestAcceptedByBudget(r, s, checker, parseBudgets("1000", BudgetUnit::kIterations), BudgetUnit::kIterations, 100);
+  EXPECT_FALSE(out[0].solved);
+}
+
+TEST(MonteCarloTrial, RecordsRoundTripAndBadLinesAreRejected) {
+  TrialRecord t;
+  t.key = {8, 3, "rrtstar", "mesh"};
+  t.scenario_seed = 123;
+  t.seed = 45;
+  t.budgets = {{"0.1", {false, std::nullopt}}, {"1", {true, 1.5}}};
+  t.first_solution_s = 0.5;
+  t.checks = 99;
+  t.verified = true;
+  t.runs = 1;
+  const std::string line = trialToJsonLine(t);
+  EXPECT_EQ(line.find('\n'), std::string::npos);
+  const TrialRecord u = trialFromJsonLine(line, "t");
+  EXPECT_EQ(trialToJsonLine(u), line);
+  EXPECT_TRUE(u.key == t.key);
+  EXPECT_THROW(trialFromJsonLine("{\"zones\": 4}", "t"), InputError);
+  std::string bad = line;
+  bad.replace(bad.find("\"solved\":true"), 13, "\"solved\":false");  // unsolved with a length
+  EXPECT_THROW(trialFromJsonLine(bad, "t"), InputError);
+  FilterRecord f;
+  f.zones = 4;
+  f.feasible = true;
+  f.length = 1.6;
+  EXPECT_EQ(filterToJsonLine(filterFromJsonLine(filterToJsonLine(f), "f")), filterToJsonLine(f));
+  // Work units.
+  WorkUnit w{WorkUnit::Kind::kTrial, 8, 2, "prmstar", "analytic", {0, 2}};
+  EXPECT_EQ(workUnitToString(workUnitFromString(workUnitToString(w))), "trial 8 2 prmstar analytic 0,2");
+  EXPECT_EQ(workUnitToString(workUnitFromString("filter 4 1")), "filter 4 1");
+  EXPECT_THROW(workUnitFromString("trial 8 2 rrtstar"), InputError);
+  EXPECT_THROW(workUnitFromString("filter 4 1 extra"), InputError);
+}
+
+TEST(MonteCarloTrial, CombinedPerBudgetRunsKeepEachBudgetsOwnResult) {
+  MonteCarloProtocol p = smallProtocol();
+  TrialRecord a, b;
+  a.key = b.key = {4, 0, "prmstar", "analytic"};
+  a.budgets = {{"100", {true, 1.7}}};
+  a.checks = 10;
+  a.runs = 1;
+  a.first_solution_s = 0.1;
+  b.budgets = {{"300", {true, 1.6}}};
+  b.checks = 20;
+  b.runs = 1;
+  b.first_solution_s = 0.2;
+  b.verified = true;
+  const TrialRecord c = combineRuns(p, {a, b});
+  ASSERT_EQ(c.budgets.size(), 2u);
+  EXPECT_DOUBLE_EQ(*c.budgets[0].second.length, 1.7);
+  EXPECT_DOUBLE_EQ(*c.budgets[1].second.length, 1.6);
+  EXPECT_EQ(c.checks, 30u);
+  EXPECT_EQ(c.runs, 2);
+  EXPECT_DOUBLE_EQ(*c.first_solution_s, 0.2);
+  EXPECT_TRUE(c.verified);
+}
+
+TEST(TrialsFile, PartialLastLineIsDroppedAndCutOff) {
+  const std::string dir = tempDir("file");
+  ASSERT_EQ(::mkdir(dir.c_str(), 0755), 0);
+  const std::string path = dir + "/t.jsonl";
+  {
+    TrialsFileAppender f(path);
+    EXPECT_TRUE(f.existing().lines.empty());
+    f.append("{\"a\":1}");
+    f.append("{\"a\":2}");
+  }
+  // A run killed in the middle of a write leaves a partial line.
+  std::ofstream(path, std::ios::app) << "{\"a\":3, \"b\": [1, 2";
+  {
+    const TrialsFileContents c = readTrialsFile(path);
+    EXPECT_EQ(c.lines.size(), 2u);
+    EXPECT_TRUE(c.dropped_partial_last_line);
+    TrialsFileAppender f(path);
+    EXPECT_EQ(f.existing().lines.size(), 2u);
+    f.append("{\"a\":3}");
+  }
+  EXPECT_EQ(readFile(path), "{\"a\":1}\n{\"a\":2}\n{\"a\":3}\n");
+  // A complete but corrupt last line (e.g. garbage after a crash of the file system) is redone too.
+  std::ofstream(path, std::ios::app) << "{\"a\":4}}\n";
+  EXPECT_EQ(readTrialsFile(path).lines.size(), 3u);
+  EXPECT_TRUE(readTrialsFile(path).dropped_partial_last_line);
+  // Damage elsewhere is an error, not silently skipped.
+  writeFile(path, "{\"a\":1}\ngarbage\n{\"a\":3}\n");
+  EXPECT_THROW(readTrialsFile(path), InputError);
+  EXPECT_THROW(TrialsFileAppender{path}, InputError);
+  // A second process cannot hold the directory lock (flock locks per open file).
+  {
+    DirectoryLock lock(dir);
+    EXPECT_THROW(DirectoryLock{dir}, InputError);
+  }
+  EXPECT_NO_THROW(DirectoryLock{dir});
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+TEST(MonteCarloSummary, StatisticsRecomputedByHand) {
+  EXPECT_NEAR(studentT975(1), 12.7062, 1e-4);
+  EXPECT_NEAR(studentT975(2), 4.3027, 1e-4);
+  EXPECT_NEAR(studentT975(30), 2.0423, 1e-4);
+  EXPECT_NEAR(studentT975(40), 2.0211, 1e-4);
+  EXPECT_NEAR(studentT975(120), 1.9799, 1e-4);
+  EXPECT_NEAR(studentT975(100000), 1.95998, 1e-4);
+
+  MonteCarloProtocol p;
+  p.zones = {4};
+  p.scenarios = 5;
+  p.budgets = parseBudgets("1,0.5", BudgetUnit::kSeconds);  // listed out of order
+  p.planners = {"rrtstar"};
+  p.checkers = {"analytic"};
+  // Five scenarios: four feasible (lengths at 0.5 s: 1.5, 1.6, 1.7, unsolved; at 1 s: 1.5, 1.5,
+  // 1.6, 1.8), one infeasible.
+  const char* lines[] = {
+      R"({"zones":4,"scenario":0,"scenario_seed":1,"seed":1,"planner":"rrtstar","checker":"analytic","feasible":true,"planned":true,"budgets":{"1":{"solved":true,"length":1.5},"0.5":{"solved":true,"length":1.5}},"first_solution_s":0.1,"first_solution_iterations":null,"checks":1,"verified":true,"rejected_paths":0,"planning_s":1,"runs":1,"reference_length":null,"message":"","error":""})",
+      R"({"zones":4,"scenario":1,"scenario_seed":1,"seed":1,"planner":"rrtstar","checker":"analytic","feasible":true,"planned":true,"budgets":{"1":{"solved":true,"length":1.5},"0.5":{"solved":true,"length":1.6}},"first_solution_s":0.2,"first_solution_iterations":null,"checks":1,"verified":true,"rejected_paths":0,"planning_s":1,"runs":1,"reference_length":null,"message":"","error":""})",
+      R"({"zones":4,"scenario":2,"scenario_seed":1,"seed":1,"planner":"rrtstar","checker":"analytic","feasible":true,"planned":true,"budgets":{"1":{"solved":true,"length":1.6},"0.5":{"solved":true,"length":1.7}},"first_solution_s":0.3,"first_solution_iterations":null,"checks":1,"verified":true,"rejected_paths":0,"planning_s":1,"runs":1,"reference_length":null,"message":"","error":""})",
+      R"({"zones":4,"scenario":3,"scenario_seed":1,"seed":1,"planner":"rrtstar","checker":"analytic","feasible":true,"planned":true,"budgets":{"1":{"solved":true,"length":1.8},"0.5":{"solved":false,"length":null}},"first_solution_s":0.6,"first_solution_iterations":null,"checks":1,"verified":true,"rejected_paths":0,"planning_s":1,"runs":1,"reference_length":null,"message":"","error":""})",
+      R"({"zones":4,"scenario":4,"scenario_seed":1,"seed":1,"planner":"rrtstar","checker":"analytic","feasible":false,"planned":false,"budgets":{"1":{"solved":false,"length":null},"0.5":{"solved":false,"length":null}},"first_solution_s":null,"first_solution_iterations":null,"checks":0,"verified":false,"rejected_paths":0,"planning_s":0,"runs":0,"reference_length":null,"message":"","error":""})",
+  };
+  std::vector<TrialRecord> trials;
+  for (const char* l : lines) trials.push_back(trialFromJsonLine(l, "fixture"));
+  std::vector<FilterRecord> filters(5);
+  for (int k = 0; k < 5; ++k) {
+    filters[k].zones = 4;
+    filters[k].scenario = k;
+    filters[k].feasible = k != 4;
+  }
+  const StudySummary s = summarizeStudy(p, trials, filters);
+  ASSERT_EQ(s.rows.size(), 2u);
+  EXPECT_EQ(s.per_zone_count[0].scenarios_decided, 5u);
+  EXPECT_EQ(s.per_zone_count[0].infeasible, 1u);
+  const SummaryRow& half = s.rows[0];  // sorted by value: 0.5 first
+  EXPECT_EQ(half.budget.key, "0.5");
+  EXPECT_EQ(half.feasible, 4u);
+  EXPECT_EQ(half.solved, 3u);
+  EXPECT_DOUBLE_EQ(*half.success_rate, 0.75);
+  EXPECT_NEAR(*half.mean_length, 1.6, 1e-12);
+  EXPECT_NEAR(*half.sd_length, 0.1, 1e-12);                               // sqrt((0.01 + 0 + 0.01) / 2)
+  EXPECT_NEAR(*half.ci95_half_width, 4.3027 * 0.1 / std::sqrt(3.0), 1e-6);  // = 0.248417
+  const SummaryRow& one = s.rows[1];
+  EXPECT_EQ(one.solved, 4u);
+  EXPECT_DOUBLE_EQ(*one.success_rate, 1.0);
+  EXPECT_NEAR(*one.mean_length, 1.6, 1e-12);                      // (1.5 + 1.5 + 1.6 + 1.8) / 4
+  EXPECT_NEAR(*one.sd_length, std::sqrt(0.06 / 3.0), 1e-12);      // deviations -.1 -.1 0 .2
+  EXPECT_NEAR(*one.ci95_half_width, 3.1824 * std::sqrt(0.02) / 2.0, 1e-6);
+  EXPECT_NEAR(*one.mean_first_solution_s, 0.3, 1e-12);            // (0.1 + 0.2 + 0.3 + 0.6) / 4
+  const std::string table = summaryTable(s);
+  EXPECT_NE(table.find("75.0% (3/4)"), std::string::npos) << table;
+  EXPECT_NE(table.find("1.6000 +- 0.2484"), std::string::npos) << table;
+  EXPECT_NE(table.find("85.4-99.0"), std::string::npos);
+  const std::string csv = summaryCsv(s);
+  EXPECT_NE(csv.find("4,rrtstar,analytic,0.5,s,4,3,0,0.75,1.6,"), std::string::npos) << csv;
+  const auto logs = omplBenchmarkLogs(s, trials, "host");
+  ASSERT_EQ(logs.size(), 2u);
+  EXPECT_EQ(logs[0].first, "N4_budget0.5.log");
+  EXPECT_NE(logs[0].second.find("4 runs\n"), std::string::npos);
+  EXPECT_NE(logs[0].second.find("0.5; 0; nan; 0.6; 3; 1; \n"), std::string::npos) << logs[0].second;
+}
+
+TEST(MonteCarloStudy, MergeRefusesMixedProtocolsAndDuplicateShards) {
+  const std::string base = tempDir("merge");
+  ASSERT_EQ(::mkdir(base.c_str(), 0755), 0);
+  const MonteCarloProtocol p = smallProtocol();
+  MonteCarloProtocol q = p;
+  q.seed = 7;
+  prepareStudyDirectory(base + "/a", p, {0, 2});
+  prepareStudyDirectory(base + "/b", p, {1, 2});
+  prepareStudyDirectory(base + "/c", q, {1, 2});
+  prepareStudyDirectory(base + "/d", p, {0, 2});
+  EXPECT_THROW(mergeStudies(base + "/m1", {base + "/a", base + "/c"}), InputError);
+  EXPECT_THROW(mergeStudies(base + "/m2", {base + "/a", base + "/d"}), InputError);
+  EXPECT_THROW(prepareStudyDirectory(base + "/a", q, {0, 2}), InputError);  // resume with another protocol
+  EXPECT_THROW(prepareStudyDirectory(base + "/a", p, {1, 2}), InputError);  // or another shard
+  const MergeReport r = mergeStudies(base + "/m3", {base + "/a", base + "/b"});
+  EXPECT_EQ(r.trials, 0u);
+  EXPECT_EQ(r.expected_trials, 12u);
+  EXPECT_TRUE(r.missing_shards.empty());
+  EXPECT_THROW(mergeStudies(base + "/m3", {base + "/a", base + "/b"}), InputError);  // output not empty
+  writeFile(base + "/a/protocol.json", "{\"format\": \"ezlift-montecarlo/1\", \"protocol\": {\"zones\": [4]}, \"shard\": \"0/2\"}");
+  EXPECT_THROW(readStudyDirectory(base + "/a"), InputError);
+  std::system(("rm -rf '" + base + "'").c_str());
+}

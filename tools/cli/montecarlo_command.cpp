@@ -1,0 +1,166 @@
+// `ezlift montecarlo`: run, merge and summarise Monte Carlo studies (ezlift/planner/monte_carlo_*.h).
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+#include "commands.h"
+#include "ezlift/geometry/input_error.h"
+#include "ezlift/geometry/text_file.h"
+#include "ezlift/planner/child_process.h"
+#include "ezlift/planner/monte_carlo_study.h"
+#include "ezlift/planner/monte_carlo_summary.h"
+
+namespace ezlift::cli {
+
+namespace {
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) out.push_back(item);
+  if (!text.empty() && text.back() == ',') out.emplace_back();
+  return out;
+}
+
+std::vector<int> parseZones(const std::string& text) {
+  if (text.empty()) throw InputError("<argument>", "--zones", "expected a comma-separated list of zone counts");
+  std::vector<int> out;
+  for (const auto& item : splitList(text)) {
+    if (item.empty() || item.size() > 9 || item.find_first_not_of("0123456789") != std::string::npos) {
+      throw InputError("<argument>", "--zones", "'" + item + "' is not a zone count");
+    }
+    out.push_back(std::stoi(item));
+  }
+  return out;
+}
+
+// Finds a program on PATH ("" when absent).
+std::string findOnPath(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::stringstream in(path ? path : "");
+  for (std::string dir; std::getline(in, dir, ':');) {
+    const std::string candidate = (dir.empty() ? "." : dir) + "/" + name;
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+  }
+  return "";
+}
+
+}  // namespace
+
+int runMonteCarlo(const MonteCarloOptions& o) {
+  planner::MonteCarloProtocol p;
+  p.unit = o.iterations ? planner::BudgetUnit::kIterations : planner::BudgetUnit::kSeconds;
+  p.zones = parseZones(o.zones);
+  p.scenarios = o.scenarios;
+  p.budgets = planner::parseBudgets(o.budgets, p.unit, "--budgets");
+  p.planners = splitList(o.planners);
+  p.checkers = splitList(o.checkers);
+  p.seed = o.seed;
+  const std::string filter = o.filter_budget.value_or(o.iterations ? "5000" : "10");
+  const auto fb = planner::parseBudgets(filter, p.unit, "--filter-budget");
+  if (fb.size() != 1) throw InputError("<argument>", "--filter-budget", "expected one budget");
+  p.filter_budget = fb.front();
+  p.filter_planner = o.filter_planner;
+  p.max_error = o.max_error;
+  planner::validateProtocol(p);
+  if (o.out.empty()) throw InputError("<argument>", "--out", "required: the study directory");
+
+  planner::StudyOptions s;
+  s.dir = o.out;
+  s.jobs = o.jobs;
+  s.shard = planner::parseShard(o.shard);
+  if (o.jobs < 1 || o.jobs > 256) throw InputError("<argument>", "--jobs", "must be in [1, 256]");
+  if (o.dry_run) {
+    const auto scenarios = planner::studyScenarios(p, s.shard);
+    if (!o.quiet) {
+      std::cerr << "ezlift montecarlo: shard " << o.shard << ": " << scenarios.size() << " scenarios, "
+                << planner::studyTrials(p, scenarios).size() << " trials (dry run: nothing run or written)\n";
+    }
+    return kExitOk;
+  }
+  s.executor = planner::childProcessExecutor(planner::currentExecutable(), {"montecarlo", "worker", o.out});
+  if (!o.quiet) {
+    s.progress = &std::cerr;
+    s.progress_is_terminal = ::isatty(2) == 1;
+  }
+  const planner::StudyReport r = planner::runStudy(p, s);
+  if (!o.quiet) {
+    std::cerr << "ezlift montecarlo: " << r.trials_already_done + r.trials_run << "/" << r.trials_total << " trials of shard "
+              << o.shard << " (" << r.trials_run << " now, " << r.trials_already_done << " from earlier runs; "
+              << r.filters_run << " reference runs; " << r.infeasible_scenarios << " infeasible scenarios; "
+              << r.failed_units << " failed) in " << r.wall_s << " s -> " << o.out << "/trials.jsonl\n";
+  }
+  return kExitOk;
+}
+
+int runMonteCarloWorker(const std::string& dir, const std::string& unit) {
+  const auto [protocol, shard] = planner::readStudyDirectory(dir);
+  (void)shard;
+  const std::string line = planner::runWorkUnit(protocol, planner::workUnitFromString(unit));
+  std::cout << line << "\n" << std::flush;
+  return kExitOk;
+}
+
+int runMonteCarloMerge(const MonteCarloMergeOptions& o) {
+  const planner::MergeReport r = planner::mergeStudies(o.out, o.dirs);
+  if (!o.quiet) {
+    std::cerr << "ezlift montecarlo merge: " << r.trials << " of " << r.expected_trials << " trials, " << r.filters
+              << " reference runs from " << o.dirs.size() << " directories -> " << o.out;
+    if (!r.missing_shards.empty()) {
+      std::cerr << " (incomplete: shards";
+      for (const auto& m : r.missing_shards) std::cerr << " " << m;
+      std::cerr << " missing)";
+    } else if (r.trials < r.expected_trials) {
+      std::cerr << " (incomplete: resume " << o.out << " with the study's command to finish it)";
+    }
+    std::cerr << "\n";
+  }
+  return kExitOk;
+}
+
+int runMonteCarloSummary(const MonteCarloSummaryOptions& o) {
+  const auto [protocol, shard] = planner::readStudyDirectory(o.dir);
+  (void)shard;
+  const std::vector<planner::TrialRecord> trials = planner::readTrialRecords(o.dir);
+  const planner::StudySummary summary = planner::summarizeStudy(protocol, trials, planner::readFilterRecords(o.dir));
+  std::cout << planner::summaryTable(summary);
+  geometry::writeTextFileAtomically(o.dir + "/summary.csv", planner::summaryCsv(summary));
+  char host[256] = {0};
+  if (::gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
+  const std::string log_dir = o.dir + "/ompl";
+  if (::access(log_dir.c_str(), F_OK) != 0 && ::mkdir(log_dir.c_str(), 0755) != 0) {
+    throw InputError(log_dir, "(directory)", "cannot create");
+  }
+  std::vector<std::string> logs;
+  for (const auto& [name, text] : planner::omplBenchmarkLogs(summary, trials, host)) {
+    geometry::writeTextFileAtomically(log_dir + "/" + name, text);
+    logs.push_back(log_dir + "/" + name);
+  }
+  std::string outputs = o.dir + "/summary.csv, " + log_dir + "/*.log";
+  const std::string stats = findOnPath("ompl_benchmark_statistics");
+  if (!stats.empty()) {
+    const std::string db = o.dir + "/benchmark.db", tmp = db + ".tmp";
+    std::remove(tmp.c_str());
+    std::vector<std::string> argv = {stats};
+    argv.insert(argv.end(), logs.begin(), logs.end());
+    argv.push_back("-d");
+    argv.push_back(tmp);
+    const planner::ChildResult r = planner::runChildProcess(argv);
+    if (r.ok() && std::rename(tmp.c_str(), db.c_str()) == 0) {
+      outputs += ", " + db;
+    } else {
+      std::remove(tmp.c_str());
+      std::cerr << "ezlift montecarlo summary: ompl_benchmark_statistics failed (" << r.describe() << "); no database written\n";
+    }
+  } else if (!o.quiet) {
+    std::cerr << "ezlift montecarlo summary: ompl_benchmark_statistics not found (Debian package ompl-demos): no Planner Arena database\n";
+  }
+  if (!o.quiet) std::cerr << "ezlift montecarlo summary: wrote " << outputs << "\n";
+  return kExitOk;
+}
+
+}  // namespace ezlift::cli
