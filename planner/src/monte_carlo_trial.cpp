@@ -241,6 +241,7 @@ FilterRecord runFilter(const MonteCarloProtocol& protocol, const ScenarioRef& re
   PlanOptions o = studyPlanOptions(protocol, parsePlannerVariant(protocol.filter_planner, "filter_planner"),
                                    protocol.filter_budget.value, ref.planner_seed);
   o.keep_intermediate_paths = false;
+  o.stop_at_first_solution = true;  // feasibility only: a solution within the budget
   FilterRecord r;
   r.zones = ref.zones;
   r.scenario = ref.index;

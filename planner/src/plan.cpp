@@ -203,12 +203,14 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
 
   const auto t0 = std::chrono::steady_clock::now();
   std::atomic<std::uint64_t> iteration_count{0};
+  std::atomic<bool> found{false};
   std::mutex history_mutex;
   pdef->setIntermediateSolutionCallback(
       [&](const ob::Planner*, const std::vector<const ob::State*>& states, const ob::Cost cost) {
         std::lock_guard<std::mutex> lock(history_mutex);
         const double t = seconds(t0);
         if (!result.first_solution_s) result.first_solution_s = t;
+        found = true;
         result.cost_history.push_back({t, cost.value(), iteration_count.load()});
         if (options.keep_intermediate_paths) {
           // Planners hand over the states start → goal or (RRT*) goal → start.
@@ -246,6 +248,9 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
       ++iteration_count;
       return timed.eval();
     });
+  }
+  if (options.stop_at_first_solution) {
+    ptc = ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition([&found] { return found.load(); }));
   }
   const ob::PlannerStatus status = planner->solve(ptc);
   result.planning_s = seconds(t0);

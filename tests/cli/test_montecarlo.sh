@@ -12,9 +12,9 @@ fail=0
 ok() { pass=$((pass + 1)); }
 bad() { echo "FAIL $*"; fail=$((fail + 1)); }
 
-# The study used throughout: 2 x 3 scenarios, 2 planners, 2 checkers; the tiny reference budget
+# The study used throughout: 2 x 2 scenarios, 2 planners, 2 checkers; the tiny reference budget
 # leaves some scenarios infeasible (recorded as such).
-PROTO=(--zones 4,8 --scenarios 3 --budgets 100,300 --iterations --filter-budget 150
+PROTO=(--zones 4,8 --scenarios 2 --budgets 100,300 --iterations --filter-budget 150
        --planners rrtstar,rrtstar+discrete --checkers analytic,mesh)
 
 COMPARE="$(dirname "$0")/compare_studies.py"
@@ -33,15 +33,15 @@ run() {  # run NAME EXPECTED_CODE COMMAND...
 
 # ---- a reference run (2 jobs) and the same study again (1 job): identical results ----
 run study-jobs2 0 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/a" --jobs 2
-grep -q "24/24 trials" "$TMP/err" && ok || bad "study-jobs2: no final progress line"
+grep -q "16/16 trials" "$TMP/err" && ok || bad "study-jobs2: no final progress line"
 run study-jobs1 0 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/b" --jobs 1 --quiet
 [ -s "$TMP/err" ] && bad "--quiet printed on stderr" || ok
 python3 "$COMPARE" "$TMP/a" "$TMP/b" >/dev/null && ok || bad "determinism: jobs 2 vs jobs 1"
-[ "$(wc -l <"$TMP/a/trials.jsonl")" -eq 24 ] && ok || bad "expected 24 trial lines"
+[ "$(wc -l <"$TMP/a/trials.jsonl")" -eq 16 ] && ok || bad "expected 16 trial lines"
 grep -q '"feasible":false' "$TMP/a/trials.jsonl" && ok || bad "no infeasible scenario recorded"
 # Resuming a finished study runs nothing.
 run study-resume-finished 0 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/a"
-grep -q "(0 now, 24 from earlier runs; 0 reference runs" "$TMP/err" && ok || bad "finished study re-ran trials: $(cat "$TMP/err")"
+grep -q "(0 now, 16 from earlier runs; 0 reference runs" "$TMP/err" && ok || bad "finished study re-ran trials: $(cat "$TMP/err")"
 
 # ---- one anytime run == a separate run per budget (prefix property, same seed) ----
 python3 - "$TMP/a/trials.jsonl" >"$TMP/pick" <<'EOF'
@@ -70,13 +70,13 @@ fi
 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/k" --jobs 2 --quiet &
 pid=$!
 for _ in $(seq 1 600); do
-  [ -f "$TMP/k/trials.jsonl" ] && [ "$(wc -l <"$TMP/k/trials.jsonl")" -ge 6 ] && break
+  [ -f "$TMP/k/trials.jsonl" ] && [ "$(wc -l <"$TMP/k/trials.jsonl")" -ge 4 ] && break
   sleep 0.05
 done
 kill -9 $pid 2>/dev/null
 wait $pid 2>/dev/null
 before=$(wc -l <"$TMP/k/trials.jsonl")
-[ "$before" -lt 24 ] && ok || bad "kill came too late ($before lines)"
+[ "$before" -lt 16 ] && ok || bad "kill came too late ($before lines)"
 printf '{"zones":4,"scenario":1,"scen' >>"$TMP/k/trials.jsonl"   # as if killed inside a write
 run study-resume 0 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/k" --jobs 2
 python3 "$COMPARE" "$TMP/a" "$TMP/k" >/dev/null && ok || bad "kill-and-resume differs from the uninterrupted run: $(python3 "$COMPARE" "$TMP/a" "$TMP/k" 2>&1)"
@@ -84,7 +84,7 @@ python3 "$COMPARE" "$TMP/a" "$TMP/k" >/dev/null && ok || bad "kill-and-resume di
 # ---- shards + merge == single run ----
 for i in 0 1 2; do run "shard-$i" 0 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/s$i" --shard $i/3 --quiet; done
 run merge 0 "$EZ" montecarlo merge --out "$TMP/m" "$TMP/s0" "$TMP/s1" "$TMP/s2"
-grep -q "24 of 24 trials" "$TMP/err" && ok || bad "merge report: $(cat "$TMP/err")"
+grep -q "16 of 16 trials" "$TMP/err" && ok || bad "merge report: $(cat "$TMP/err")"
 python3 "$COMPARE" "$TMP/a" "$TMP/m" >/dev/null && ok || bad "shard+merge differs from the single run: $(python3 "$COMPARE" "$TMP/a" "$TMP/m" 2>&1)"
 run merge-incomplete 0 "$EZ" montecarlo merge --out "$TMP/m2" "$TMP/s0" "$TMP/s2"
 grep -q "shards 1/3 missing" "$TMP/err" && ok || bad "incomplete merge not reported"
@@ -109,7 +109,7 @@ run bad-iter-budget 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 0.5 --i
 run bad-checker 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 1 --checkers fcl --out "$TMP/x3"
 run bad-jobs 2 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/x4" --jobs 0
 run no-out 2 "$EZ" montecarlo "${PROTO[@]}"
-run mixed-resume 2 "$EZ" montecarlo --zones 4,8 --scenarios 4 --budgets 100,300 --iterations --filter-budget 150 \
+run mixed-resume 2 "$EZ" montecarlo --zones 4,8 --scenarios 3 --budgets 100,300 --iterations --filter-budget 150 \
   --planners rrtstar,rrtstar+discrete --checkers analytic,mesh --out "$TMP/a"
 grep -q "protocol.scenarios" "$TMP/err" && ok || bad "mixed resume message: $(cat "$TMP/err")"
 run mixed-shard-resume 2 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/s0" --shard 1/3

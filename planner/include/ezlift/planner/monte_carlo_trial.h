@@ -56,7 +56,7 @@ struct TrialRecord {
   int rejected_paths = 0;
   double planning_s = 0.0;  ///< total over the trial's runs
   int runs = 0;             ///< planner runs (1, or one per budget for planners without the prefix property)
-  std::optional<double> reference_length;  ///< the filter run's length (LU)
+  std::optional<double> reference_length;  ///< the length of the reference run's (first) solution (LU)
   std::string message;
   std::string error;
 };
@@ -99,7 +99,10 @@ std::vector<BudgetOutcome> bestAcceptedByBudget(const PlanResult& result, const 
 PlanOptions studyPlanOptions(const MonteCarloProtocol& protocol, const PlannerVariant& variant, double budget,
                              std::uint32_t seed);
 
-/// Runs the feasibility reference run of a scenario in this process.
+/// Runs the feasibility reference run of a scenario in this process: the filter planner with
+/// the analytic checker and sound motion checks, ended at its first accepted solution (a
+/// scenario is feasible when one is found within the filter budget; an anytime planner need not
+/// spend the rest of the budget to decide that).
 FilterRecord runFilter(const MonteCarloProtocol& protocol, const ScenarioRef& scenario);
 
 /// Runs a feasible scenario's trial in this process: one anytime run at the largest of

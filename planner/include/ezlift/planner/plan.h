@@ -36,6 +36,9 @@ struct PlanOptions {
   MotionValidation motion_validation = MotionValidation::kPieces;
   /// Keep every improving solution as a path (needed to verify the cost history).
   bool keep_intermediate_paths = false;
+  /// End the run at the first solution the planner reports (a feasibility check: the budget
+  /// is then an upper bound, not spent in full by anytime planners).
+  bool stop_at_first_solution = false;
 };
 
 /// One point of the anytime cost history.
