@@ -11,6 +11,7 @@
 #include <condition_variable>
 #include <cstring>
 #include <deque>
+#include <exception>
 #include <dirent.h>
 #include <iomanip>
 #include <map>
@@ -351,7 +352,7 @@ StudyReport runStudy(const MonteCarloProtocol& protocol, const StudyOptions& opt
   std::deque<TrialKey> ready;
   std::deque<ScenarioRef> filter_queue;
   int filters_in_flight = 0;
-  std::atomic<std::size_t> failed{0}, trials_run{0}, filters_run{0};
+  std::atomic<std::size_t> failed{0}, trials_run{0}, filters_run{0}, trials_left{0};
 
   const auto recordTrial = [&](const TrialRecord& r) {
     trials_file.append(trialToJsonLine(r));
@@ -391,10 +392,13 @@ StudyReport runStudy(const MonteCarloProtocol& protocol, const StudyOptions& opt
     return f == filters.end() ? std::nullopt : f->second.length;
   };
 
-  const auto worker = [&]() {
+  std::exception_ptr first_error;
+  bool stop = false;
+  const auto work = [&]() {
     for (;;) {
       std::unique_lock<std::mutex> lk(mutex);
-      changed.wait(lk, [&] { return !ready.empty() || !filter_queue.empty() || filters_in_flight == 0; });
+      changed.wait(lk, [&] { return stop || !ready.empty() || !filter_queue.empty() || filters_in_flight == 0; });
+      if (stop) return;
       if (!ready.empty()) {
         const TrialKey t = ready.front();
         ready.pop_front();
@@ -434,19 +438,28 @@ StudyReport runStudy(const MonteCarloProtocol& protocol, const StudyOptions& opt
         lk.unlock();
         FilterRecord f;
         WorkUnit u{WorkUnit::Kind::kFilter, s.zones, s.index, "", "", {}};
+        bool filtered = true;
         try {
           f = filterFromJsonLine(options.executor(u), "filter output of '" + workUnitToString(u) + "'");
+          if (f.zones != s.zones || f.scenario != s.index) throw std::runtime_error("the filter process answered for another scenario");
         } catch (const std::exception& e) {
+          // Not recorded: deciding feasibility from a crash would bias the study. The scenario's
+          // trials stay undone and a resumed run retries its reference run.
+          filtered = false;
           ++failed;
-          f = FilterRecord{};
-          f.zones = s.zones;
-          f.scenario = s.index;
-          f.scenario_seed = s.scenario_seed;
-          f.seed = s.planner_seed;
-          f.planner = protocol.filter_planner;
-          f.budget = protocol.filter_budget.key;
-          f.feasible = false;
-          f.error = e.what();
+          if (options.progress) *options.progress << "\nezlift montecarlo: " << e.what() << "\n" << std::flush;
+        }
+        if (!filtered) {
+          lk.lock();
+          const auto it = waiting.find(filterKeyString(s.zones, s.index));
+          if (it != waiting.end()) {
+            trials_left += it->second.size();
+            waiting.erase(it);
+          }
+          --filters_in_flight;
+          lk.unlock();
+          changed.notify_all();
+          continue;
         }
         filter_file.append(filterToJsonLine(f));
         ++filters_run;
@@ -463,11 +476,23 @@ StudyReport runStudy(const MonteCarloProtocol& protocol, const StudyOptions& opt
       return;  // nothing ready, no filter pending or in flight
     }
   };
+  // A failure to record (e.g. a full disk) stops every worker and is rethrown: never lost silently.
+  const auto worker = [&]() {
+    try {
+      work();
+    } catch (...) {
+      std::lock_guard<std::mutex> lk(mutex);
+      if (!first_error) first_error = std::current_exception();
+      stop = true;
+      changed.notify_all();
+    }
+  };
 
   std::vector<std::thread> pool;
   for (int i = 0; i < options.jobs; ++i) pool.emplace_back(worker);
   for (auto& th : pool) th.join();
   progress.finish();
+  if (first_error) std::rethrow_exception(first_error);
 
   report.infeasible_scenarios = 0;
   for (const auto& s : scenarios) {
@@ -477,6 +502,7 @@ StudyReport runStudy(const MonteCarloProtocol& protocol, const StudyOptions& opt
   report.trials_run = trials_run.load();
   report.filters_run = filters_run.load();
   report.failed_units = failed.load();
+  report.trials_left = trials_left.load();
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return report;
 }

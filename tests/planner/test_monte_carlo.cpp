@@ -360,3 +360,49 @@ TEST(MonteCarloStudy, MergeRefusesMixedProtocolsAndDuplicateShards) {
   EXPECT_THROW(readStudyDirectory(base + "/a"), InputError);
   std::system(("rm -rf '" + base + "'").c_str());
 }
+
+TEST(MonteCarloStudy, FailedUnitsAreRecordedOrRetriedNeverGuessed) {
+  const std::string dir = tempDir("failures");
+  MonteCarloProtocol p = smallProtocol();
+  p.zones = {4};
+  p.scenarios = 2;
+  p.planners = {"rrtstar"};
+  const WorkExecutor real = inProcessExecutor(p);
+  StudyOptions o;
+  o.dir = dir;
+  o.jobs = 2;
+  // Scenario 0's reference run crashes; scenario 1's trial prints garbage.
+  o.executor = [&](const WorkUnit& u) -> std::string {
+    if (u.kind == WorkUnit::Kind::kFilter && u.scenario == 0) throw std::runtime_error("killed by signal 6");
+    if (u.kind == WorkUnit::Kind::kFilter) {
+      FilterRecord f;
+      f.zones = u.zones;
+      f.scenario = u.scenario;
+      f.feasible = true;
+      return filterToJsonLine(f);
+    }
+    return "not json";
+  };
+  StudyReport r = runStudy(p, o);
+  EXPECT_EQ(r.trials_total, 2u);
+  EXPECT_EQ(r.trials_left, 1u);   // scenario 0: feasibility unknown, its trial not run
+  EXPECT_EQ(r.trials_run, 1u);    // scenario 1: the failed trial is recorded
+  EXPECT_EQ(r.failed_units, 2u);
+  auto trials = readTrialRecords(dir);
+  ASSERT_EQ(trials.size(), 1u);
+  EXPECT_EQ(trials[0].key.scenario, 1);
+  EXPECT_FALSE(trials[0].error.empty());
+  EXPECT_FALSE(trials[0].budgets[0].second.solved);
+  EXPECT_EQ(readFilterRecords(dir).size(), 1u);
+  // A resume with a working executor retries the reference run and runs the missing trial only.
+  o.executor = real;
+  r = runStudy(p, o);
+  EXPECT_EQ(r.trials_already_done, 1u);
+  EXPECT_EQ(r.trials_run, 1u);
+  EXPECT_EQ(r.trials_left, 0u);
+  trials = readTrialRecords(dir);
+  ASSERT_EQ(trials.size(), 2u);
+  EXPECT_EQ(trials[1].key.scenario, 0);
+  EXPECT_EQ(readFilterRecords(dir).size(), 2u);
+  std::system(("rm -rf '" + dir + "'").c_str());
+}

@@ -94,6 +94,11 @@ int runMonteCarlo(const MonteCarloOptions& o) {
               << r.filters_run << " reference runs; " << r.infeasible_scenarios << " infeasible scenarios; "
               << r.failed_units << " failed) in " << r.wall_s << " s -> " << o.out << "/trials.jsonl\n";
   }
+  if (r.trials_left > 0) {
+    std::cerr << "ezlift montecarlo: " << r.trials_left
+              << " trials left undone because their reference run failed; rerun the same command to retry\n";
+    return kExitInternal;
+  }
   return kExitOk;
 }
 

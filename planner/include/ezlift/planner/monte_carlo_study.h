@@ -71,7 +71,10 @@ struct StudyReport {
   std::size_t trials_run = 0;         ///< finished by this call (infeasible scenarios included)
   std::size_t filters_run = 0;
   std::size_t infeasible_scenarios = 0;  ///< of this shard
-  std::size_t failed_units = 0;
+  std::size_t failed_units = 0;      ///< units whose process failed (trials: recorded with `error`)
+  /// Trials left undone because their scenario's reference run failed (not recorded: a resumed
+  /// run retries it).
+  std::size_t trials_left = 0;
   double wall_s = 0.0;
 };
 
@@ -82,7 +85,8 @@ void prepareStudyDirectory(const std::string& dir, const MonteCarloProtocol& pro
 std::pair<MonteCarloProtocol, Shard> readStudyDirectory(const std::string& dir);
 
 /// Runs (or resumes) the study's shard into options.dir. Throws InputError for a bad directory
-/// or jobs value.
+/// or jobs value; an error while recording (e.g. a full disk) stops the run and is rethrown after
+/// the units in flight end.
 StudyReport runStudy(const MonteCarloProtocol& protocol, const StudyOptions& options);
 
 struct MergeReport {
