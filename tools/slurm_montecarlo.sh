@@ -10,6 +10,7 @@
 #   --ezlift     the ezlift binary (default: build/bin/ezlift beside this script, else on PATH)
 #   --jobs K     trials run at once inside each shard (default 1; ask Slurm for K CPUs with --sbatch)
 #   --wait       block until the merge is done (sbatch --wait); exit non-zero if a job failed
+# MONTECARLO_ARGS are the study's (`ezlift montecarlo --help`) without --out, --shard, --jobs.
 # Example (the paper-size study on 10 shards):
 #   tools/slurm_montecarlo.sh --shards 10 --out /shared/mc --wait -- \
 #     --zones 4,8,16,20,24 --scenarios 50 --budgets 0.1,0.25,0.5,1,2,5 \
@@ -37,11 +38,11 @@ if [ -z "$ezlift" ]; then
 fi
 if [ -z "$ezlift" ] || [ ! -x "$ezlift" ]; then echo "slurm_montecarlo.sh: --ezlift: no ezlift binary found" >&2; exit 2; fi
 ezlift="$(cd "$(dirname "$ezlift")" && pwd)/$(basename "$ezlift")"
-mkdir -p "$out"
-out="$(cd "$out" && pwd)"
-
 # Check the study's arguments here (one-line error, exit 2) rather than in n failing jobs.
 "$ezlift" montecarlo "$@" --shard 0/"$shards" --out "$out/shard-0" --dry-run --quiet
+
+mkdir -p "$out"
+out="$(cd "$out" && pwd)"
 
 args=""
 for a in "$@"; do args+=" $(printf '%q' "$a")"; done

@@ -125,6 +125,14 @@ sed -i '3s/.*/garbage/' "$TMP/damaged/trials.jsonl"
 run damaged-trials 2 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/damaged"
 run summary-missing 2 "$EZ" montecarlo summary "$TMP/nowhere"
 run merge-no-dirs 2 "$EZ" montecarlo merge --out "$TMP/m5"
+# The Slurm script checks the study's arguments before submitting anything.
+SLURM_SCRIPT="$(dirname "$0")/../../tools/slurm_montecarlo.sh"
+run slurm-bad-planner 2 bash "$SLURM_SCRIPT" --shards 2 --out "$TMP/sl" --ezlift "$EZ" -- --zones 4 --budgets 1 --planners warp
+[ -e "$TMP/sl" ] && bad "slurm script created its directory on bad input" || ok
+run slurm-bad-shards 2 bash "$SLURM_SCRIPT" --shards 0 --out "$TMP/sl" --ezlift "$EZ" -- --zones 4 --budgets 1
+run slurm-dry-run-ok 0 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/dry" --shard 1/3 --dry-run
+[ -e "$TMP/dry" ] && bad "--dry-run wrote its directory" || ok
+for sub in "" merge summary; do run "help-$sub" 0 "$EZ" montecarlo $sub --help; done
 
 echo "$pass passed, $fail failed"
 [ "$fail" -eq 0 ]
