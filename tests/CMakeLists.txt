@@ -46,6 +46,18 @@ set_tests_properties(montecarlo_cli PROPERTIES TIMEOUT 600)
 # A throw-away single-node Slurm cluster (installs slurm-wlm + munge with apt when missing).
 add_test(NAME montecarlo_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm.sh $<TARGET_FILE:ezlift> ${PROJECT_SOURCE_DIR})
 set_tests_properties(montecarlo_slurm PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+# ---- figures (Python + matplotlib, tools/figures) ----
+# Debian's interpreter, where python3-matplotlib installs (a python3 earlier on PATH may lack it).
+if(EXISTS /usr/bin/python3)
+  set(EZLIFT_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter of the figure tests")
+else()
+  find_program(EZLIFT_TEST_PYTHON python3 REQUIRED)
+endif()
+add_test(NAME figures COMMAND ${EZLIFT_TEST_PYTHON} -B ${CMAKE_CURRENT_SOURCE_DIR}/figures/test_figures.py)
+set_tests_properties(figures PROPERTIES TIMEOUT 600 ENVIRONMENT
+  "EZLIFT_BINARY=$<TARGET_FILE:ezlift>;EZLIFT_TEST_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data;EZLIFT_FIGURES_DIR=${PROJECT_SOURCE_DIR}/tools/figures")
+add_test(NAME cli_figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_figures.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(cli_figures PROPERTIES TIMEOUT 600)
 # (CLI tests above this line)
 
 # ---- installed package ----

@@ -8,8 +8,16 @@ add_executable(ezlift
   cli/plan_command.cpp
   cli/compare_command.cpp
   cli/montecarlo_command.cpp
+  cli/figures_command.cpp
 )
 target_link_libraries(ezlift PRIVATE ezlift::compare ezlift::planner ezlift::meshes ezlift::geometry CLI11::CLI11)
-target_compile_definitions(ezlift PRIVATE EZLIFT_VERSION="${PROJECT_VERSION}")
+# The figure tools (Python + matplotlib) are found at run time: $EZLIFT_FIGURES_DIR, else
+# BIN/../share/ezlift/figures (installed), else this source tree.
+set(EZLIFT_FIGURES_INSTALL_SUBDIR ${CMAKE_INSTALL_DATADIR}/ezlift/figures)
+target_compile_definitions(ezlift PRIVATE EZLIFT_VERSION="${PROJECT_VERSION}"
+  EZLIFT_FIGURES_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/figures"
+  EZLIFT_FIGURES_INSTALL_SUBDIR="${EZLIFT_FIGURES_INSTALL_SUBDIR}")
 target_compile_options(ezlift PRIVATE ${EZLIFT_WARNINGS})
 install(TARGETS ezlift)
+install(DIRECTORY figures/ DESTINATION ${EZLIFT_FIGURES_INSTALL_SUBDIR}
+  FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)

@@ -10,6 +10,13 @@
 #include <string>
 #include <vector>
 
+namespace ezlift::geometry {
+struct Scenario;
+}
+namespace ezlift::planner {
+struct PathRecord;
+}
+
 namespace ezlift::cli {
 
 struct MeshOptions {
@@ -41,6 +48,7 @@ struct PlanCommandOptions {
   std::optional<std::string> output;    ///< path JSON
   std::optional<std::string> mesh_output;  ///< also export the zone meshes and the path
   bool baseline = false;                ///< OMPL's discrete motion validator (the paper's set-up)
+  std::optional<std::string> figure;    ///< also draw the plan view: FILE.png and FILE.svg
   bool quiet = false;
 };
 int runPlan(const PlanCommandOptions& options);
@@ -104,5 +112,35 @@ int runMonteCarloSummary(const MonteCarloSummaryOptions& options);
 
 /// The hidden worker: runs one unit of DIR's study in this process and prints its JSON line.
 int runMonteCarloWorker(const std::string& dir, const std::string& unit);
+
+struct FiguresOptions {
+  std::optional<std::string> scenario;    ///< none: the embedded default scenario
+  std::optional<std::string> path;        ///< path JSON: figures 1-5
+  std::optional<std::string> montecarlo;  ///< directory holding trials.jsonl: the Monte Carlo plots
+  std::optional<std::string> mesh;        ///< zone meshes (.obj) for the lifted view; none: meshed here
+  double mesh_max_error = 1e-2;           ///< LU, tolerance of the meshes drawn in the lifted view
+  std::string out;                        ///< output directory (created if missing)
+  bool quiet = false;
+};
+int runFigures(const FiguresOptions& options);
+
+struct SampleOptions {
+  std::optional<std::string> scenario;  ///< for the speed; none: the embedded default scenario
+  std::string path;
+  std::vector<double> times;            ///< TU
+  std::optional<int> count;             ///< evenly spaced times over the flight, both ends included
+  std::optional<std::string> output;    ///< CSV; none: stdout
+  bool quiet = false;
+};
+int runSample(const SampleOptions& options);
+
+/// Runs tools/figures/ezlift_figures.py with `args` (no shell). Returns 0, kExitBadInput or
+/// kExitMissingDependency (the script has printed its one-line message), else kExitInternal.
+int runFigureScript(const std::vector<std::string>& args);
+/// Draws the plan view of `scenario` and `record` (its path when solved) as FILE.png + FILE.svg.
+int drawPlanFigure(const std::string& figure, const geometry::Scenario& scenario,
+                   const planner::PathRecord& record);
+/// Throws InputError unless `figure` ends in .png/.svg and its directory exists and is writable.
+void checkFigureOutput(const std::string& figure);
 
 }  // namespace ezlift::cli

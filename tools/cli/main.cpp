@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("-o,--output", plan.output, "Write the path JSON here");
   plan_cmd->add_option("--mesh-output", plan.mesh_output, "Also export the zone meshes and the path (.obj .stl .ply .gltf .glb)");
   plan_cmd->add_flag("--baseline", plan.baseline, "The paper's set-up: OMPL's discrete motion validator (not sound)");
+  plan_cmd->add_option("--figure", plan.figure, "Also draw the plan view: FILE.png and FILE.svg (matplotlib)");
   addCommon(*plan_cmd, plan.quiet);
 
   cli::VerifyOptions verify;
@@ -121,6 +122,25 @@ int main(int argc, char** argv) {
   worker_cmd->add_option("dir", worker_dir)->required();
   worker_cmd->add_option("unit", worker_unit)->required();
 
+  cli::FiguresOptions figs;
+  auto* figs_cmd = app.add_subcommand("figures", "Draw the figures (PNG + SVG, matplotlib): plan view, lifted view, heading-plane slices, snapshots, turn rate; Monte Carlo plots");
+  figs_cmd->add_option("--scenario", figs.scenario, "Scenario JSON file (default: the embedded default scenario)");
+  figs_cmd->add_option("--path", figs.path, "Path JSON file written by ezlift plan: figures 1-5");
+  figs_cmd->add_option("--montecarlo", figs.montecarlo, "Directory with trials.jsonl from ezlift montecarlo: the Monte Carlo plots");
+  figs_cmd->add_option("--mesh", figs.mesh, "Zone meshes (.obj, from ezlift mesh) for the lifted view (default: meshed here)");
+  figs_cmd->add_option("--mesh-max-error", figs.mesh_max_error, "Tolerance in LU of the meshes drawn in the lifted view (default 1e-2)");
+  figs_cmd->add_option("-o,--out", figs.out, "Output directory (created if missing)")->required();
+  addCommon(*figs_cmd, figs.quiet);
+
+  cli::SampleOptions sample;
+  auto* sample_cmd = app.add_subcommand("sample", "Print a path's exact states at given times (CSV t,s,x,y,psi)");
+  sample_cmd->add_option("--scenario", sample.scenario, "Scenario JSON file, for the speed (default: the embedded default scenario)");
+  sample_cmd->add_option("--path", sample.path, "Path JSON file written by ezlift plan")->required();
+  sample_cmd->add_option("--times", sample.times, "Times in TU (comma-separated)")->delimiter(',');
+  sample_cmd->add_option("--count", sample.count, "K evenly spaced times from start to end, both included");
+  sample_cmd->add_option("-o,--output", sample.output, "Write the CSV here (default: stdout)");
+  addCommon(*sample_cmd, sample.quiet);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -145,6 +165,8 @@ int main(int argc, char** argv) {
     if (summary_cmd->parsed()) return cli::runMonteCarloSummary(summary);
     if (worker_cmd->parsed()) return cli::runMonteCarloWorker(worker_dir, worker_unit);
     if (mc_cmd->parsed()) return cli::runMonteCarlo(mc);
+    if (figs_cmd->parsed()) return cli::runFigures(figs);
+    if (sample_cmd->parsed()) return cli::runSample(sample);
   } catch (const InputError& e) {
     std::cerr << "ezlift: " << e.what() << "\n";
     return kExitBadInput;

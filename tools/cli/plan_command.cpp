@@ -42,6 +42,7 @@ int runPlan(const PlanCommandOptions& o) {
     throw InputError("<argument>", "--max-error", "must be a finite number > 0");
   }
   if (o.mesh_output) (void)meshes::meshFormatForPath(*o.mesh_output);
+  if (o.figure) checkFigureOutput(*o.figure);
   const std::string source = o.scenario.value_or("<default>");
   const geometry::Scenario scenario = o.scenario ? geometry::loadScenario(*o.scenario) : geometry::defaultScenario();
   planner::requireFreeEndpoints(scenario, source);
@@ -81,6 +82,12 @@ int runPlan(const PlanCommandOptions& o) {
     }
     meshes::exportMeshes(*o.mesh_output, all, path_geometry);
   }
+  if (o.figure) {
+    // The plan view of the scenario and, when solved, the path; a no_solution plan still draws
+    // the scenario. A figure failure (e.g. matplotlib missing) is the command's exit code.
+    const int code = drawPlanFigure(*o.figure, scenario, record);
+    if (code != kExitOk) return code;
+  }
   if (!o.quiet) {
     std::cerr << "ezlift plan: " << (result.solved ? "solved" : "no_solution");
     if (result.solved) std::cerr << ", length " << result.length << " LU";
@@ -90,6 +97,7 @@ int runPlan(const PlanCommandOptions& o) {
               << ", " << result.state_checks << " state / " << result.motion_checks << " motion checks)";
     if (!result.solved) std::cerr << ": " << result.message;
     if (o.output) std::cerr << " -> " << *o.output;
+    if (o.figure) std::cerr << ", plan view -> " << *o.figure;
     std::cerr << "\n";
   }
   return result.solved ? kExitOk : kExitNoSolution;

@@ -14,7 +14,8 @@ enum ExitCode : int {
   kExitBadInput = 2,     ///< bad input or usage error
   kExitNoSolution = 3,   ///< `plan`: no solution within the budget
   kExitDisagreement = 4,  ///< `compare`: the mesh missed a collision the analytic check found
-  kExitInvalidPath = 5    ///< `verify`: the path fails verification
+  kExitInvalidPath = 5,   ///< `verify`: the path fails verification
+  kExitMissingDependency = 6  ///< `figures`, `plan --figure`: python3/matplotlib/numpy missing
 };
 
 /// Bad input: names the file (or "<default>", "<argument>"), the field (JSON-pointer-like path,

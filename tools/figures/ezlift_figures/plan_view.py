@@ -1,0 +1,48 @@
+"""Figure 1: plan view of a scenario and a path.
+
+The domain, every zone's conservative R_max disc (dashed), the dynamic EZ of every zone at a few
+instants along the path (each instant in its own colour, with the aircraft there), start and goal
+with heading arrows, and the path. SVG ids: "domain", "rmax_I" (zone I's disc), "ez_I_tK" (zone
+I's dynamic EZ at instant K), "aircraft_tK", "trajectory", "start", "goal".
+"""
+
+import matplotlib.pyplot as plt
+
+from . import common, model, style
+
+
+def instants(path, speed, count=4):
+    """`count` times (TU) evenly inside the flight: t_k = (k + 1/2) T / count."""
+    total = path.length / speed
+    return [total * (k + 0.5) / count for k in range(count)]
+
+
+def draw(scenario, path=None, count=4):
+    """The plan-view Figure; `path` None (no solution) draws the scenario alone."""
+    style.apply()
+    fig, ax = plt.subplots(figsize=(6.0, 5.6))
+    common.setup_plane_axes(ax, scenario)
+    common.draw_rmax_discs(ax, scenario)
+    span = max(scenario.x_range[1] - scenario.x_range[0], scenario.y_range[1] - scenario.y_range[0])
+    common.draw_start_goal(ax, scenario, 0.08 * span)
+    title = f"Plan view: {len(scenario.zones)} zones"
+    if path is not None and path.segments:
+        times = instants(path, scenario.speed, count)
+        colors = common.time_colors(len(times))
+        for k, (t, c) in enumerate(zip(times, colors)):
+            x, y, psi = model.state_at_time(path, scenario.speed, t)
+            for i, z in enumerate(scenario.zones):
+                common.draw_zone_curve(ax, model.dynamic_ez_curve(z, x, y, psi), f"ez_{i}_t{k}", color=c,
+                                       alpha=0.08, label=f"dynamic EZ at t = {t:.3f} TU" if i == 0 else None)
+            ax.plot([x], [y], marker="o", markersize=5, color=c, markeredgecolor="black",
+                    markeredgewidth=0.5, linestyle="none", zorder=10, gid=f"aircraft_t{k}")
+        px, py = common.path_xy(path)
+        ax.plot(px, py, color=style.PATH_COLOR, linewidth=1.4, zorder=7, gid="trajectory",
+                label=f"path ({path.length:.4f} LU, {path.length / scenario.speed:.4f} TU)")
+        title += f", path length {path.length:.4f} LU"
+    else:
+        title += " (no path)"
+    ax.set_title(title)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, frameon=False)
+    fig.tight_layout()
+    return fig
