@@ -349,6 +349,22 @@ class MonteCarloTest(unittest.TestCase):
         finally:
             shutil.rmtree(tmp, ignore_errors=True)
 
+    def test_iteration_budgets_have_no_paper_ranges(self):
+        tmp = tempfile.mkdtemp(prefix="ezlift-mctest-")
+        try:
+            lines = read_text(os.path.join(TRIALS, "trials.jsonl")).splitlines()[:7]
+            lines = [l.replace('"rrtstar"', '"rrtstar+discrete"') for l in lines]
+            write_text(os.path.join(tmp, "trials.jsonl"), "\n".join(lines) + "\n")
+            write_text(os.path.join(tmp, "protocol.json"), json.dumps({"protocol": {"budget_unit": "iterations"}}))
+            out = os.path.join(tmp, "out")
+            cli.run_montecarlo(tmp, out)
+            ids = svg_ids(os.path.join(out, "montecarlo.svg"))
+            self.assertIn("success_N4_rrtstar_discrete_analytic", ids)
+            self.assertNotIn("paper_5s", ids)
+            self.assertIn("planner iterations", read_text(os.path.join(out, "montecarlo.svg")))
+        finally:
+            shutil.rmtree(tmp, ignore_errors=True)
+
     def test_corrupt_middle_line_is_an_error(self):
         tmp = tempfile.mkdtemp(prefix="ezlift-mctest-")
         try:

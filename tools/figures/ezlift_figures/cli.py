@@ -99,10 +99,11 @@ def run_plan(scenario_file, path_file, output):
 def run_montecarlo(trials, out_dir):
     from . import montecarlo_data
     data = montecarlo_data.load_trials(trials)
+    unit = montecarlo_data.budget_unit(trials)
     from . import montecarlo, style
     style.check_output_dir(out_dir)
     with style.AtomicOutputs() as out:
-        out.save_figure(montecarlo.draw(data), os.path.join(out_dir, "montecarlo"))
+        out.save_figure(montecarlo.draw(data, unit), os.path.join(out_dir, "montecarlo"))
         return out.commit()
 
 

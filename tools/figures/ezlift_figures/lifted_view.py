@@ -12,6 +12,7 @@ SVG ids: "ez_I" (zone I's solid), "trajectory", "start", "goal".
 """
 
 import math
+import re
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -94,7 +95,7 @@ def draw(scenario, path=None, meshes=None, elev=24.0, azim=-62.0):
         tv = verts[tris]
         coll = Poly3DCollection(tv, facecolors=_shaded_colors(tv, style.ZONE_COLOR, 0.35),
                                 edgecolors="none", linewidths=0.0)
-        coll.set_gid(name)
+        coll.set_gid(re.sub(r"[^A-Za-z0-9_.-]", "_", name))  # an XML name
         ax.add_collection3d(coll)
         zmin = min(zmin, float(verts[:, 2].min()))
         zmax = max(zmax, float(verts[:, 2].max()))

@@ -15,7 +15,24 @@ from .errors import FigureInputError
 
 #: (budget s, low %, high %): the success ranges reported in the paper's text (Wolek et al. 2024,
 #: Sec. 4, RRT*, N in {4, 8, 20, 24}); the text gives no per-N values.
-PAPER_SUCCESS_RANGES = ((5.0, 85.4, 99.0), (120.0, 96.8, 99.6))
+PAPER_SUCCESS_RANGES = ((5.0, 85.4, 99.0), (120.0, 96.8, 99.6), (160.0, 100.0, 100.0))
+
+
+def budget_unit(trials):
+    """"seconds" or "iterations": protocol.budget_unit of DIR/protocol.json beside the trials
+    file (written by `ezlift montecarlo`); "seconds" when there is none."""
+    directory = trials if os.path.isdir(trials) else os.path.dirname(os.path.abspath(trials))
+    proto = os.path.join(directory, "protocol.json")
+    if not os.path.exists(proto):
+        return "seconds"
+    try:
+        with open(proto, encoding="utf-8") as f:
+            unit = json.load(f)["protocol"]["budget_unit"]
+    except (OSError, ValueError, KeyError, TypeError):
+        raise FigureInputError(proto, "protocol.budget_unit", "cannot read the study's budget unit") from None
+    if unit not in ("seconds", "iterations"):
+        raise FigureInputError(proto, "protocol.budget_unit", 'must be "seconds" or "iterations"')
+    return unit
 
 
 def load_trials(trials):
