@@ -310,6 +310,8 @@ class RenderTest(unittest.TestCase):
         style.plt.close(fig)
         fig = plan_view.draw(sc, None)  # no path (no solution): the scenario alone
         self.assertFalse(any(l.get_gid() == "trajectory" for l in fig.axes[0].get_lines()))
+        starts = [p.get_gid() for p in fig.axes[0].patches if (p.get_gid() or "").endswith("_start")]
+        self.assertEqual(len(starts), len(sc.zones))
         style.plt.close(fig)
 
 

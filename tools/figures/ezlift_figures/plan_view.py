@@ -18,7 +18,8 @@ def instants(path, speed, count=4):
 
 
 def draw(scenario, path=None, count=4):
-    """The plan-view Figure; `path` None (no solution) draws the scenario alone."""
+    """The plan-view Figure; `path` None (no solution) draws the scenario alone, with the
+    zones' dynamic EZs as seen from the start state (SVG ids "ez_I_start")."""
     style.apply()
     fig, ax = plt.subplots(figsize=(6.0, 5.6))
     common.setup_plane_axes(ax, scenario)
@@ -41,6 +42,11 @@ def draw(scenario, path=None, count=4):
                 label=f"path ({path.length:.4f} LU, {path.length / scenario.speed:.4f} TU)")
         title += f", path length {path.length:.4f} LU"
     else:
+        # no path: the zones as the aircraft sees them at its start state
+        x, y, psi = scenario.start
+        for i, z in enumerate(scenario.zones):
+            common.draw_zone_curve(ax, model.dynamic_ez_curve(z, x, y, psi), f"ez_{i}_start",
+                                   label="dynamic EZ at the start state" if i == 0 else None)
         title += " (no path)"
     ax.set_title(title)
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0, frameon=False)
