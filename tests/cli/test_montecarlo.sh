@@ -99,6 +99,10 @@ if command -v ompl_benchmark_statistics >/dev/null; then
     "$TMP/a/benchmark.db" && ok || bad "benchmark.db has no runs"
 fi
 
+if /usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null; then
+  [ -s "$TMP/a/figures/montecarlo.png" ] && [ -s "$TMP/a/figures/montecarlo.svg" ] && ok || bad "summary drew no Monte Carlo plots"
+fi
+
 # ---- bad input: one line, exit 2, nothing run ----
 run bad-planner 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 1 --planners rrtstar,warp --out "$TMP/x1"
 [ -e "$TMP/x1" ] && bad "bad-planner created its directory" || ok

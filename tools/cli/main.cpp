@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
   addCommon(*merge_cmd, merge.quiet);
 
   cli::MonteCarloSummaryOptions summary;
-  auto* summary_cmd = mc_cmd->add_subcommand("summary", "Print the paper-style table; write DIR/summary.csv, DIR/ompl/*.log, DIR/benchmark.db");
+  auto* summary_cmd = mc_cmd->add_subcommand("summary", "Print the paper-style table; write DIR/summary.csv, DIR/ompl/*.log, DIR/benchmark.db, DIR/figures/montecarlo.{png,svg}");
   summary_cmd->add_option("dir", summary.dir, "Study directory")->required();
   addCommon(*summary_cmd, summary.quiet);
 

@@ -164,6 +164,26 @@ int runMonteCarloSummary(const MonteCarloSummaryOptions& o) {
   } else if (!o.quiet) {
     std::cerr << "ezlift montecarlo summary: ompl_benchmark_statistics not found (Debian package ompl-demos): no Planner Arena database\n";
   }
+  // The Monte Carlo plots of `ezlift figures` (matplotlib), when there is something to plot.
+  if (!trials.empty()) {
+    FiguresOptions figures;
+    figures.montecarlo = o.dir;
+    figures.out = o.dir + "/figures";
+    figures.quiet = true;
+    int code = kExitInternal;
+    try {
+      code = runFigures(figures);
+    } catch (const std::exception& e) {
+      std::cerr << "ezlift montecarlo summary: no plots: " << e.what() << "\n";
+    }
+    if (code == kExitOk) {
+      outputs += ", " + figures.out + "/montecarlo.{png,svg}";
+    } else if (!o.quiet) {
+      std::cerr << "ezlift montecarlo summary: no Monte Carlo plots ("
+                << (code == kExitMissingDependency ? "matplotlib missing: install python3-matplotlib" : "ezlift figures failed")
+                << ")\n";
+    }
+  }
   if (!o.quiet) std::cerr << "ezlift montecarlo summary: wrote " << outputs << "\n";
   return kExitOk;
 }
