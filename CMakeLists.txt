@@ -43,6 +43,15 @@ add_subdirectory(planner)
 add_subdirectory(compare)
 add_subdirectory(tools)
 
+# ---- API reference: `cmake --build build --target docs` (HTML in build/docs/html) ----------
+find_program(EZLIFT_DOXYGEN doxygen)
+set(EZLIFT_DOXYGEN_COMMAND ${CMAKE_COMMAND} -E env EZLIFT_DOXYGEN_OUTPUT=${PROJECT_BINARY_DIR}/docs
+    EZLIFT_VERSION=${PROJECT_VERSION} ${EZLIFT_DOXYGEN} docs/Doxyfile)
+if(EZLIFT_DOXYGEN)
+  add_custom_target(docs COMMAND ${EZLIFT_DOXYGEN_COMMAND} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                    COMMENT "API reference (doxygen) in ${PROJECT_BINARY_DIR}/docs/html" VERBATIM)
+endif()
+
 if(EZLIFT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

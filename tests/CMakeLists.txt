@@ -60,6 +60,14 @@ add_test(NAME cli_figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_
 set_tests_properties(cli_figures PROPERTIES TIMEOUT 600)
 # (CLI tests above this line)
 
+# ---- API reference: doxygen over the installed headers, failing on any warning ----
+if(EZLIFT_DOXYGEN)
+  add_test(NAME doxygen COMMAND ${EZLIFT_DOXYGEN_COMMAND} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+else()
+  add_test(NAME doxygen COMMAND bash -c "echo 'doxygen not found: run tools/setup.sh' >&2; exit 1")
+endif()
+set_tests_properties(doxygen PROPERTIES TIMEOUT 300)
+
 # ---- installed package ----
 add_test(NAME consumer_find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 600)

@@ -10,6 +10,7 @@ packages=(
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   python3 python3-matplotlib python3-numpy
   ompl-demos slurm-wlm munge
+  doxygen
 )
 
 missing=()

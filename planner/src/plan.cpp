@@ -24,7 +24,7 @@
 #include "ezlift/geometry/dubins.h"
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/planner/dubins_motion_validator.h"
-#include "ezlift/planner/dubins_nearest_neighbors.h"
+#include "dubins_nearest_neighbors.h"
 #include "ezlift/planner/robust_dubins_state_space.h"
 #include "ezlift/planner/zone_validity_checker.h"
 

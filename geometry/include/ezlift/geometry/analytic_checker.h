@@ -21,11 +21,16 @@ namespace ezlift::geometry {
 /// Immutable after construction; all queries are const and thread-safe.
 class AnalyticChecker final : public CollisionChecker {
  public:
+  /// Builds the zone grid. `zones` (lifted frame, LU) may be empty; `domain` is the closed
+  /// operating rectangle (LU). Preconditions (not checked): options.tolerance > 0, max_evaluations > 0.
   AnalyticChecker(std::vector<EngagementZone> zones, Domain domain,
                   AnalyticCheckOptions options = {});
 
+  /// The zones, in the order given (zone indices in results refer to it).
   const std::vector<EngagementZone>& zones() const { return zones_; }
+  /// The closed operating domain (LU).
   const Domain& domain() const { return domain_; }
+  /// The options of the certified piece checks.
   const AnalyticCheckOptions& options() const { return options_; }
 
   /// Index of the first zone (lowest index) whose closed solid contains the state, or −1.

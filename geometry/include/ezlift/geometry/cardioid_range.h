@@ -23,7 +23,9 @@ class CardioidRange final : public RangeModel {
   double curvatureBound() const override { return 0.5 * (r_max_ - r_min_); }
   std::string name() const override { return "cardioid"; }
 
+  /// r_max (LU): the range when flying straight at the centre.
   double rMax() const { return r_max_; }
+  /// r_min (LU): the range when flying straight away from the centre.
   double rMin() const { return r_min_; }
 
  private:

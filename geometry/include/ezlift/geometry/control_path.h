@@ -12,16 +12,17 @@ namespace ezlift::geometry {
 
 /// One control: `turn` held for `length` LU of arc (L and R at the maximum rate v/R).
 struct ControlSegment {
-  Turn turn = Turn::Straight;
-  double length = 0.0;  ///< LU, ≥ 0
+  Turn turn = Turn::Straight;  ///< left, straight or right
+  double length = 0.0;         ///< LU, ≥ 0
 };
 
 /// A path from `start`: the segments alone reproduce it (exact integration, piece by piece).
-/// At speed v the flight time of a segment is length / v.
+/// At speed v the flight time of a segment is length / v (TU). A plain value: const methods
+/// are thread-safe; append() is not safe concurrently with anything else on the same object.
 struct ControlPath {
-  LiftedState start;
-  double turn_radius = 0.1;  ///< LU, > 0
-  std::vector<ControlSegment> segments;
+  LiftedState start;          ///< where the path starts (x, y LU; ψ rad)
+  double turn_radius = 0.1;   ///< LU, > 0
+  std::vector<ControlSegment> segments;  ///< the controls, flown in order
 
   /// Total arc length (LU).
   double length() const;
@@ -29,6 +30,7 @@ struct ControlPath {
   std::vector<MotionPiece> pieces() const;
   /// The state after arc length s (clamped to [0, length()]); ψ unwrapped.
   LiftedState stateAt(double s) const;
+  /// stateAt(length()): the end state (ψ unwrapped).
   LiftedState end() const { return stateAt(length()); }
   /// States every ≤ `max_step` LU of arc, including every segment junction and both ends.
   /// Precondition: max_step > 0.

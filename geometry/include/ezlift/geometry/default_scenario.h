@@ -19,7 +19,7 @@ inline constexpr std::uint64_t kDefaultScenarioSeed = 937;
 
 /// 16 cardioid zones (r_max = 0.15, r_min = 0) on the unit square, half uniform and half
 /// Gaussian (σ = 0.2) per scenario_generator.h; start (0, 0, 0), goal (1, 1, 0), v = 1 LU/TU,
-/// R = 0.1 LU. Identical on every platform.
+/// R = 0.1 LU. Identical on every platform. Pure and thread-safe (built afresh on each call).
 Scenario defaultScenario();
 
 /// scenarioToJson(defaultScenario()); tests/data/default_scenario.json holds the same text.

@@ -24,8 +24,11 @@ class EngagementZone {
   /// Convenience: a cardioid zone (see CardioidRange).
   static EngagementZone cardioid(Eigen::Vector2d center, double r_max, double r_min = 0.0);
 
+  /// The centre (x_i, y_i) (LU).
   const Eigen::Vector2d& center() const { return center_; }
+  /// The heading-dependent range ρ.
   const RangeModel& range() const { return *range_; }
+  /// The range model, shared (never null).
   const std::shared_ptr<const RangeModel>& rangePtr() const { return range_; }
   /// Radius (LU) of the conservative disc, the projection of the solid on the plane.
   double maxRange() const { return range_->maxRange(); }

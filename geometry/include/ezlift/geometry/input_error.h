@@ -23,9 +23,13 @@ enum ExitCode : int {
 /// "FILE: FIELD: REASON" shown to the user.
 class InputError : public std::runtime_error {
  public:
+  /// what() becomes "FILE: FIELD: REASON".
   InputError(std::string file, std::string field, std::string reason);
+  /// The file (or "<default>", "<argument>", "<scenario>", ...).
   const std::string& file() const { return file_; }
+  /// The field, JSON-path-like ("zones[3].r_max"), "(file)", "(json)" or a command-line option.
   const std::string& field() const { return field_; }
+  /// Why the input is bad, one line.
   const std::string& reason() const { return reason_; }
 
  private:

@@ -17,9 +17,10 @@ char turnLetter(Turn turn);
 /// A piece of forward Dubins motion from `start` over arc length `length` (LU, ≥ 0).
 /// In the lifted space a straight piece is a segment on the heading plane ψ = start.psi and a
 /// turn is a helix of radius `turn_radius` (LU) and pitch 2π (ψ changes by 1/R rad per LU).
+/// At speed v the piece takes length / v TU. A plain value; all methods are pure and thread-safe.
 struct MotionPiece {
-  LiftedState start;
-  Turn turn = Turn::Straight;
+  LiftedState start;           ///< state at arc length 0 (x, y LU; ψ rad)
+  Turn turn = Turn::Straight;  ///< the control held over the piece
   double length = 0.0;       ///< LU, ≥ 0
   double turn_radius = 1.0;  ///< LU, > 0; unused for straight pieces
 

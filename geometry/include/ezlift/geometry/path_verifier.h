@@ -12,6 +12,7 @@
 
 namespace ezlift::geometry {
 
+/// Tolerances of verifyPath. The defaults are what `ezlift verify` and planPath use.
 struct VerificationOptions {
   double position_tolerance = 1e-6;  ///< LU, start/goal position match
   double heading_tolerance = 1e-6;   ///< rad, start/goal heading match (mod 2π)
@@ -25,8 +26,8 @@ struct VerificationOptions {
 
 /// The verdict. `problems` lists every failed check, one line each, first failure first.
 struct VerificationReport {
-  bool valid = true;
-  std::vector<std::string> problems;
+  bool valid = true;                  ///< true iff every check passed
+  std::vector<std::string> problems;  ///< one line per failed check (empty when valid)
   double length = 0.0;  ///< LU
 };
 

@@ -30,12 +30,13 @@ struct Goal {
 
 /// A complete scenario. Invariants (enforced by the parser and the generator): the domain has
 /// positive area, start and goal lie in the domain, zones have 0 ≤ r_min ≤ r_max and r_max > 0.
+/// A plain value: copies share the (immutable) range models; concurrent reads are safe.
 struct Scenario {
-  Domain domain;
-  Vehicle vehicle;
-  LiftedState start{0.0, 0.0, 0.0};
-  Goal goal;
-  std::vector<EngagementZone> zones;
+  Domain domain;                      ///< closed operating rectangle (LU)
+  Vehicle vehicle;                    ///< speed and turn radius
+  LiftedState start{0.0, 0.0, 0.0};   ///< initial state (x, y LU; ψ rad)
+  Goal goal;                          ///< goal position and (optional) heading
+  std::vector<EngagementZone> zones;  ///< the engagement zones; results index into this
 };
 
 }  // namespace ezlift::geometry

@@ -26,12 +26,12 @@
 /// compilers and standard libraries. The generator is SplitMix64 (Steele, Lea & Flood 2014),
 /// written out; a uniform double in [0, 1) is the top 53 bits of a 64-bit output times 2^-53;
 /// Gaussian pairs come from Marsaglia's polar form of the Box–Muller transform, with a logarithm
-/// implemented here from IEEE-754 basic operations and fma only (no std::log/std::cos, whose
+/// implemented here from IEEE-754 basic operations and fma only (no `std::log`/`std::cos`, whose
 /// last bits differ between libms); every multiply-add is an explicit std::fma so that compiler
 /// FMA contraction cannot change results. Requires IEEE-754 doubles evaluated in double
 /// precision (FLT_EVAL_METHOD == 0; checked at compile time) and no -ffast-math.
-/// Caveat: the rejection test uses EngagementZone::contains (std::hypot, std::atan2,
-/// std::cos); a draw within rounding error of a start/goal zone boundary could be accepted on one
+/// Caveat: the rejection test uses EngagementZone::contains (`std::hypot`, `std::atan2`,
+/// `std::cos`); a draw within rounding error of a start/goal zone boundary could be accepted on one
 /// platform and redrawn on another. This has probability ~1e-16 per draw.
 /// Draw order: zone by zone; a uniform zone consumes two uniforms (x then y) per attempt, a
 /// Gaussian zone one accepted polar pair (z_x, z_y) per attempt.
@@ -44,6 +44,7 @@
 
 namespace ezlift::geometry {
 
+/// Options of generateScenario (see the protocol above). Defaults: the paper's set-up with N = 16.
 struct GeneratorOptions {
   int zones = 16;              ///< N, 0 <= N <= kMaxScenarioZones
   std::uint64_t seed = 1;      ///< any value
@@ -54,6 +55,7 @@ struct GeneratorOptions {
   Vehicle vehicle;             ///< validated like a scenario's vehicle
   LiftedState start{0, 0, 0};  ///< finite, in the domain
   Goal goal;                   ///< finite, in the domain; heading may be free
+  /// Redraw a zone whose solid threatens the start or the goal (see the protocol above).
   bool reject_start_goal_inside = true;
 };
 
@@ -64,6 +66,7 @@ inline constexpr int kMaxPlacementAttempts = 100000;
 /// "<argument>" and the option name as field ("zones", "r_max", "r_min", "gaussian_sigma",
 /// "domain.x", "vehicle.speed", "start", "goal", ...) on invalid options or when a zone cannot
 /// be placed.
+/// Pure and thread-safe (no global random state).
 Scenario generateScenario(const GeneratorOptions& options);
 
 }  // namespace ezlift::geometry

@@ -37,6 +37,8 @@
 ///
 /// Field names are JSON-path-like: "domain.x", "vehicle.speed", "start", "goal[2]",
 /// "zones[3].r_max"; the whole document is "(root)"; file-level problems are "(file)".
+///
+/// All functions are thread-safe (no shared state; concurrent saves must use different paths).
 
 #include <cstddef>
 #include <string>

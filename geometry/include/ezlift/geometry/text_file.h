@@ -1,6 +1,7 @@
 #pragma once
 /// \file text_file.h
 /// Reading and atomically writing the small text files ezlift uses (scenarios, paths, reports).
+/// Both functions are thread-safe (concurrent writes must target different paths).
 
 #include <cstddef>
 #include <string>

@@ -35,8 +35,8 @@ struct ZoneMesh {
   /// Heading range (rad) covered by the tube: psi_min < 0 and psi_max > 2π, so queries with ψ
   /// wrapped into [0, 2π] never lie on a cap. On every plane ψ ∈ [psi_min, psi_max] the slice of
   /// the mesh contains the analytic cross-section.
-  double psi_min = 0.0;
-  double psi_max = 0.0;
+  double psi_min = 0.0;  ///< rad, < 0
+  double psi_max = 0.0;  ///< rad, > 2π
   /// N: vertices per ring (and rings per 2π of heading).
   int angular_steps = 0;
   /// Δ = 2π/N (rad): both the body-angle step within a ring and the heading step between rings.
@@ -57,6 +57,7 @@ struct ZoneMesh {
 /// small that more than kMaxZoneMeshSteps vertices per ring would be needed (the message names
 /// max_error and the resolution required), or for a range model whose bounds are not finite or
 /// contradict its values.
+/// Pure and thread-safe (zones on several threads at once are fine).
 ZoneMesh meshZone(const geometry::EngagementZone& zone, const ZoneMeshOptions& options = {});
 
 /// Largest ring size meshZone builds (≈ 2·N² triangles: 2.1 million at the cap).
@@ -68,8 +69,8 @@ inline constexpr int kMaxZoneMeshSteps = 1024;
 /// Evaluates ρ at the N ring nodes. Exposed for tests and for choosing resolutions; see
 /// docs/mesh_error_bound.md.
 struct ZoneMeshBound {
-  double radial_offset = 0.0;
-  double error_bound = 0.0;
+  double radial_offset = 0.0;  ///< e (LU): the offset that makes the mesh conservative
+  double error_bound = 0.0;    ///< LU: the proven deviation with that offset
 };
 /// `center_magnitude` (LU) is max(|x_c|, |y_c|) of the zone centre; it only sizes the allowance
 /// for floating-point rounding of the vertex coordinates. Throws std::invalid_argument if

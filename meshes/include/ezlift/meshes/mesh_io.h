@@ -34,8 +34,8 @@ namespace ezlift::meshes {
 
 /// A mesh with the name it is exported under / was imported with.
 struct NamedMesh {
-  std::string name;
-  TriangleMesh mesh;
+  std::string name;   ///< e.g. "ez_3" (zoneMeshName) or an imported mesh's name
+  TriangleMesh mesh;  ///< lifted frame, unscaled
 };
 
 /// Export file formats (see the table above).
@@ -96,6 +96,8 @@ TriangleMesh tubeAroundPolyline(const std::vector<Eigen::Vector3d>& points, doub
 /// unreadable file, an empty file, a parse failure (assimp's message on one line), or no
 /// triangle meshes; MeshError "PATH: mesh 'NAME': reason" for a mesh that is not a valid closed
 /// solid (not watertight, inconsistent orientation, degenerate triangle, ...).
+///
+/// exportMeshes, tubeAroundPolyline and importMeshes may run concurrently on different paths.
 std::vector<NamedMesh> importMeshes(const std::string& path);
 
 }  // namespace ezlift::meshes

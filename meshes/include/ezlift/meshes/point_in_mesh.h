@@ -19,7 +19,9 @@ class PointInMesh {
   /// Throws MeshError unless validateClosedMesh(mesh) passes.
   explicit PointInMesh(const TriangleMesh& mesh, const std::string& name = "mesh");
   ~PointInMesh();
+  /// Movable (the moved-from locator may only be destroyed or assigned to).
   PointInMesh(PointInMesh&&) noexcept;
+  /// Move assignment.
   PointInMesh& operator=(PointInMesh&&) noexcept;
 
   /// True iff `p` (lifted frame) lies inside the closed solid. Points exactly on the surface may

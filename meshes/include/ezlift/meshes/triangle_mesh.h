@@ -14,8 +14,8 @@ namespace ezlift::meshes {
 /// Indexed triangle mesh. Vertices are in the lifted frame: (x LU, y LU, ψ rad), unscaled.
 /// Triangles are counter-clockwise seen from outside (normals point out of the solid).
 struct TriangleMesh {
-  std::vector<Eigen::Vector3d> vertices;
-  std::vector<std::array<int, 3>> triangles;
+  std::vector<Eigen::Vector3d> vertices;      ///< (x LU, y LU, ψ rad)
+  std::vector<std::array<int, 3>> triangles;  ///< indices into `vertices`, CCW from outside
 };
 
 /// A mesh that is not a valid closed solid, or a failure building/using one. what() is a
@@ -32,6 +32,7 @@ class MeshError : public std::runtime_error {
 void validateClosedMesh(const TriangleMesh& mesh, const std::string& name);
 
 /// Signed volume (LU²·rad) by the divergence theorem; positive for outward orientation.
+/// Both functions are pure and thread-safe.
 double signedVolume(const TriangleMesh& mesh);
 
 }  // namespace ezlift::meshes

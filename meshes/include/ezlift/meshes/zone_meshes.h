@@ -16,6 +16,7 @@ std::string zoneMeshName(std::size_t index);
 
 /// Conservative meshes of all zones (see cardioid_mesher.h), named zoneMeshName(i), in order.
 /// Throws std::invalid_argument for bad options (e.g. max_error ≤ 0).
+/// Thread-safe.
 std::vector<NamedMesh> meshZones(const std::vector<geometry::EngagementZone>& zones,
                                  const ZoneMeshOptions& options = {});
 

@@ -22,6 +22,8 @@ class DubinsMotionValidator : public ompl::base::MotionValidator {
   DubinsMotionValidator(const ompl::base::SpaceInformationPtr& si, const geometry::CollisionChecker& checker,
                         std::shared_ptr<CheckCounters> counters = nullptr);
 
+  /// True iff every piece of the shortest forward Dubins path s1 → s2 is free (a zero-length
+  /// path: iff s2 is free).
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
   /// On failure, lastValid.first (if non-null) receives a state before the first hit and
   /// lastValid.second its fraction of the path length.

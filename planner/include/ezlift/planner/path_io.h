@@ -9,7 +9,7 @@
 ///  "collision_checks": {"states": 1234, "motions": 567}}
 /// Angles in rad, lengths in LU, times in s. `segments` alone reproduce the path from `start`;
 /// `waypoints` are the states at the segment junctions (start and end included), for reading.
-/// The goal's heading is null for a free terminal heading.
+/// The goal's heading is null for a free terminal heading. All functions are thread-safe.
 
 #include <cstdint>
 #include <optional>
@@ -26,16 +26,16 @@ namespace ezlift::planner {
 struct PathRecord {
   std::string status = "no_solution";  ///< "solved" or "no_solution"
   geometry::ControlPath path;          ///< start, turn radius, segments (empty when not solved)
-  geometry::Goal goal;
-  std::string planner;
-  std::string checker;
-  std::uint64_t seed = 0;
-  std::optional<double> time_budget_s;
-  std::optional<std::uint64_t> iterations;
-  std::optional<double> first_solution_s;
-  std::vector<CostSample> cost_history;
-  std::uint64_t state_checks = 0;
-  std::uint64_t motion_checks = 0;
+  geometry::Goal goal;                      ///< the scenario's goal (heading null = free)
+  std::string planner;                      ///< planner name, e.g. "rrtstar"
+  std::string checker;                      ///< checker name, "analytic" or "mesh"
+  std::uint64_t seed = 0;                   ///< OMPL seed of the run
+  std::optional<double> time_budget_s;      ///< s of wall-clock time (time-bounded runs)
+  std::optional<std::uint64_t> iterations;  ///< planner iterations (iteration-bounded runs)
+  std::optional<double> first_solution_s;   ///< s until the first solution, if any
+  std::vector<CostSample> cost_history;     ///< anytime cost history
+  std::uint64_t state_checks = 0;           ///< state validity queries
+  std::uint64_t motion_checks = 0;          ///< motion checks
 };
 
 /// A record of a planning result.

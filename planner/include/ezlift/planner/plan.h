@@ -22,8 +22,11 @@ enum class MotionValidation {
   kDiscrete  ///< OMPL's DiscreteMotionValidator at its default resolution (the paper's set-up; not sound)
 };
 
+/// What planPath runs and for how long.
 struct PlanOptions {
+  /// One of plannerNames() (see planner_factory.h).
   std::string planner = "rrtstar";
+  /// OMPL parameters, applied after ezlift's defaults for the planner.
   std::vector<PlannerParam> params;
   /// Computation budget (s of wall-clock time). Ignored when `iterations` is set.
   double time_budget_s = 1.0;
@@ -33,6 +36,7 @@ struct PlanOptions {
   /// first plan of a process takes this seed and later plans in the same process ignore theirs,
   /// so only the first plan of a process is reproducible from its seed.
   std::uint32_t seed = 1;
+  /// kPieces (sound, the default) or the paper's discrete baseline.
   MotionValidation motion_validation = MotionValidation::kPieces;
   /// Keep every improving solution as a path (needed to verify the cost history).
   bool keep_intermediate_paths = false;
@@ -50,23 +54,25 @@ struct CostSample {
   std::uint64_t iteration = 0;
 };
 
+/// What planPath found, with its provenance and costs.
 struct PlanResult {
+  /// True iff `path` reaches the goal exactly, was re-checked piece by piece and passed verifyPath.
   bool solved = false;
   /// The path when solved; when a candidate path was found but rejected by the final re-check
   /// or the verifier, that candidate (for diagnosis); otherwise empty.
   geometry::ControlPath path;
   double length = 0.0;          ///< LU (= flight time at v = 1)
-  std::optional<double> first_solution_s;
-  std::vector<CostSample> cost_history;
+  std::optional<double> first_solution_s;  ///< s until the planner's first solution, if any
+  std::vector<CostSample> cost_history;    ///< every improvement reported by the planner
   std::vector<geometry::ControlPath> intermediate_paths;  ///< with keep_intermediate_paths
-  std::uint64_t state_checks = 0;
-  std::uint64_t motion_checks = 0;
-  std::uint64_t piece_checks = 0;
+  std::uint64_t state_checks = 0;   ///< state validity queries
+  std::uint64_t motion_checks = 0;  ///< motion checks (edges)
+  std::uint64_t piece_checks = 0;   ///< piece queries inside motion checks
   double planning_s = 0.0;       ///< wall-clock time spent in the planner
   std::uint64_t iterations = 0;  ///< evaluations of the termination condition during the run
   geometry::VerificationReport verification;  ///< of the returned path (when one was found)
-  std::string planner;
-  std::string checker;
+  std::string planner;  ///< PlanOptions::planner
+  std::string checker;  ///< CollisionChecker::name() of the checker used
   /// Why the result is not solved (empty when solved).
   std::string message;
 };
@@ -80,6 +86,11 @@ void requireFreeEndpoints(const geometry::Scenario& scenario, const std::string&
 /// `checker`. The returned path is re-checked piece by piece in its own direction and passes the
 /// independent verifier (verifyPath) or the result is not solved. Throws InputError for bad
 /// options (planner, parameters, budget) and for endpoints inside a zone.
+///
+/// Thread-safety: each call builds its own OMPL objects and only reads `checker`, but it sets
+/// process-wide OMPL state (the seed, once per process — see PlanOptions::seed — and the log
+/// level, to errors only). Concurrent calls are not tested; run parallel plans in separate
+/// processes for reproducible results.
 PlanResult planPath(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
                     const PlanOptions& options = {});
 

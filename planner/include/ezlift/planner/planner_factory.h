@@ -1,6 +1,7 @@
 #pragma once
 /// \file planner_factory.h
-/// OMPL planners by name, with their parameters set the way OMPL names them.
+/// OMPL planners by name, with their parameters set the way OMPL names them. The functions are
+/// thread-safe; a created planner is used like any OMPL planner (one solve at a time).
 
 #include <string>
 #include <utility>

@@ -21,16 +21,23 @@ class RobustDubinsStateSpace : public ompl::base::DubinsStateSpace {
   /// Precondition: turn_radius > 0 (LU).
   explicit RobustDubinsStateSpace(double turn_radius);
 
+  /// Length (LU) of the shortest forward Dubins path from → to (= flight time in TU at v = 1).
   double distance(const ompl::base::State* from, const ompl::base::State* to) const override;
+  /// The state at arc length t · distance(from, to) along that path (t clamped to [0, 1]; the
+  /// end points are copied exactly).
   void interpolate(const ompl::base::State* from, const ompl::base::State* to, double t,
                    ompl::base::State* state) const override;
+  /// Segments for OMPL's discrete motion validator, counted by the Dubins arc length.
   unsigned int validSegmentCount(const ompl::base::State* from, const ompl::base::State* to) const override;
 
+  /// R (LU).
   double turnRadius() const { return rho_; }
   /// The shortest forward Dubins path from → to (ezlift's solver).
   geometry::DubinsPath path(const ompl::base::State* from, const ompl::base::State* to) const;
 
+  /// An SE(2) state of this space as a lifted state (x, y LU; ψ = the yaw as stored, rad).
   static geometry::LiftedState toLifted(const ompl::base::State* state);
+  /// Writes a lifted state into an SE(2) state of this space (yaw wrapped to (−π, π]).
   static void fromLifted(const geometry::LiftedState& lifted, ompl::base::State* state);
 };
 

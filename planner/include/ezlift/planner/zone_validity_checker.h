@@ -18,6 +18,7 @@ class ZoneValidityChecker : public ompl::base::StateValidityChecker {
   /// `checker` must outlive this object; `counters` may be null.
   ZoneValidityChecker(const ompl::base::SpaceInformationPtr& si, const geometry::CollisionChecker& checker,
                       std::shared_ptr<CheckCounters> counters = nullptr);
+  /// checker.checkState(toLifted(state)).free; counts the query in `counters`.
   bool isValid(const ompl::base::State* state) const override;
 
  private:

@@ -1,5 +1,7 @@
 #pragma once
 /// \file dubins_nearest_neighbors.h
+/// Private to ezlift::planner (not installed): the neighbour structures planPath installs in
+/// OMPL's RRT* and RRT-Connect.
 /// Neighbour queries under the (asymmetric, non-metric) Dubins distance for OMPL's tree planners.
 
 #include <algorithm>
