@@ -35,6 +35,8 @@ function(ezlift_add_module name)
   target_compile_options(ezlift_${name} PRIVATE ${EZLIFT_WARNINGS})
   install(TARGETS ezlift_${name} EXPORT ezliftTargets)
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
+  # The installed headers are the public API: the API reference (docs/Doxyfile) covers them all.
+  set_property(GLOBAL APPEND PROPERTY EZLIFT_PUBLIC_INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include)
 endfunction()
 
 add_subdirectory(geometry)
@@ -44,9 +46,13 @@ add_subdirectory(compare)
 add_subdirectory(tools)
 
 # ---- API reference: `cmake --build build --target docs` (HTML in build/docs/html) ----------
+# Over every module's installed headers (collected by ezlift_add_module).
 find_program(EZLIFT_DOXYGEN doxygen)
+get_property(EZLIFT_PUBLIC_INCLUDE_DIRS GLOBAL PROPERTY EZLIFT_PUBLIC_INCLUDE_DIRS)
+list(JOIN EZLIFT_PUBLIC_INCLUDE_DIRS " " EZLIFT_DOXYGEN_INCLUDE_DIRS)
 set(EZLIFT_DOXYGEN_COMMAND ${CMAKE_COMMAND} -E env EZLIFT_DOXYGEN_OUTPUT=${PROJECT_BINARY_DIR}/docs
-    EZLIFT_VERSION=${PROJECT_VERSION} ${EZLIFT_DOXYGEN} docs/Doxyfile)
+    EZLIFT_VERSION=${PROJECT_VERSION} "EZLIFT_DOXYGEN_INCLUDE_DIRS=${EZLIFT_DOXYGEN_INCLUDE_DIRS}"
+    ${EZLIFT_DOXYGEN} docs/Doxyfile)
 if(EZLIFT_DOXYGEN)
   add_custom_target(docs COMMAND ${EZLIFT_DOXYGEN_COMMAND} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                     COMMENT "API reference (doxygen) in ${PROJECT_BINARY_DIR}/docs/html" VERBATIM)

@@ -31,18 +31,19 @@ namespace ezlift::compare {
 
 /// Counts of the four outcomes ("hit" = not free).
 struct Confusion {
-  std::uint64_t both_free = 0;
-  std::uint64_t both_hit = 0;
+  std::uint64_t both_free = 0;      ///< free for both checkers
+  std::uint64_t both_hit = 0;       ///< hit for both checkers
   std::uint64_t mesh_only = 0;      ///< mesh hit, analytic free: the mesh's conservative margin
   std::uint64_t analytic_only = 0;  ///< analytic hit, mesh free: a collision the mesh missed
+  /// Number of queries counted.
   std::uint64_t total() const { return both_free + both_hit + mesh_only + analytic_only; }
 };
 
 /// Distribution of per-query times (ns).
 struct TimingSummary {
-  double median = 0.0;
-  double p95 = 0.0;
-  double mean = 0.0;
+  double median = 0.0;  ///< ns
+  double p95 = 0.0;     ///< ns, 95th percentile (nearest rank)
+  double mean = 0.0;    ///< ns
   double batch_mean = 0.0;  ///< from the whole-batch pass (see the file comment)
 };
 
@@ -52,14 +53,14 @@ TimingSummary summarizeTimes(std::vector<double> samples_ns);
 /// A query the analytic checker found hit and the mesh free. For a state query `query.start` is
 /// the state and `query.length` is 0.
 struct DisagreementCase {
-  geometry::MotionPiece query;
+  geometry::MotionPiece query;         ///< the query (lifted frame: x, y LU; ψ rad)
   geometry::CollisionResult analytic;  ///< the analytic answer (zone, arc length of the hit)
 };
 
 /// The outcome over one batch of queries of one kind.
 struct QueryStats {
-  std::size_t count = 0;
-  Confusion confusion;
+  std::size_t count = 0;  ///< queries in the batch
+  Confusion confusion;    ///< outcomes of the batch
   /// Largest analytic clearance (LU, see analytic_clearance.h) among the mesh-only hits; none
   /// when there are none.
   std::optional<double> max_mesh_only_clearance;
@@ -74,14 +75,15 @@ struct QueryStats {
   /// Analytic-only hits, in query order, at most CompareOptions::max_listed_cases of them
   /// (confusion.analytic_only is the full count).
   std::vector<DisagreementCase> analytic_only_cases;
-  TimingSummary analytic_ns;
-  TimingSummary mesh_ns;
+  TimingSummary analytic_ns;  ///< per-query time of the analytic checker (ns)
+  TimingSummary mesh_ns;      ///< per-query time of the mesh world (ns)
   /// Motions only: how many pieces reach the heading seam (onHeadingSeam).
   std::size_t seam_pieces = 0;
   /// Motions only: the confusion matrix of the pieces on the seam, and per turn (index
   /// static_cast<int>(Turn): Left, Straight, Right) with the largest mesh-only clearance of each.
   Confusion seam_confusion;
-  Confusion by_turn[3];
+  Confusion by_turn[3];  ///< motions only: confusion per turn (Left, Straight, Right)
+  /// Motions only: largest mesh-only clearance (LU) per turn, none when there is none.
   std::optional<double> by_turn_max_mesh_only_clearance[3];
 };
 
@@ -122,30 +124,30 @@ std::unique_ptr<meshes::MeshWorld> buildMeshWorld(const std::vector<geometry::En
 struct MeshSummary {
   double max_error = 0.0;          ///< requested (LU)
   double error_bound = 0.0;        ///< largest proven bound over the zones (≤ max_error; LU)
-  std::size_t triangles = 0;
-  double build_s = 0.0;
+  std::size_t triangles = 0;       ///< over all zones
+  double build_s = 0.0;            ///< s of wall-clock time to build the world
   double helix_chord_error = 0.0;  ///< LU, MeshWorldOptions
   double shrink_factor = 1.0;      ///< 1 unless the test-only hook was used
 };
 
 /// One point of the accuracy/speed trade-off curve.
 struct ComparisonEntry {
-  MeshSummary mesh;
-  QueryStats states;
-  QueryStats motions;
+  MeshSummary mesh;    ///< the mesh world compared
+  QueryStats states;   ///< state queries
+  QueryStats motions;  ///< motion-piece queries
 };
 
 /// What to compare.
 struct CompareOptions {
   /// One entry per value (LU), in order. Each finite and > 0.
   std::vector<double> max_errors{1e-3};
-  std::size_t states = 10000;
-  std::size_t motions = 10000;
-  std::uint64_t seed = 1;
+  std::size_t states = 10000;   ///< state queries (≤ 10^8)
+  std::size_t motions = 10000;  ///< motion-piece queries (≤ 10^8)
+  std::uint64_t seed = 1;       ///< seed of the query sampling (query_sampling.h)
   /// Motion sampling; turn_radius is taken from the scenario's vehicle.
   double max_motion_length = kDefaultMaxMotionLength;
-  double seam_fraction = 0.125;
-  std::size_t max_listed_cases = 1000;
+  double seam_fraction = 0.125;  ///< see MotionSamplingOptions::seam_fraction
+  std::size_t max_listed_cases = 1000;  ///< analytic-only cases kept per batch
   /// TEST-ONLY (see buildMeshWorld): 1 = the real, conservative meshes.
   double test_shrink_factor = 1.0;
 };

@@ -14,16 +14,17 @@ namespace ezlift::compare {
 
 /// Plan level: the analytic checker first, then one mesh world per max-error.
 struct PlanSection {
-  PlanCompareOptions options;
-  std::vector<PlanRunsSummary> checkers;
+  PlanCompareOptions options;             ///< what was planned
+  std::vector<PlanRunsSummary> checkers;  ///< analytic first, then one per max-error
 };
 
+/// Everything `ezlift compare` reports.
 struct ComparisonReport {
   std::string scenario;  ///< file name, or "<default>"
-  CompareOptions options;
+  CompareOptions options;  ///< the query-level options
   double timer_overhead_ns = 0.0;  ///< see checker_comparison.h
-  std::vector<ComparisonEntry> entries;
-  std::optional<PlanSection> plan;
+  std::vector<ComparisonEntry> entries;  ///< one per max-error, in CompareOptions order
+  std::optional<PlanSection> plan;       ///< when plan-level comparison was asked for
 
   /// Analytic-only hits over all entries (states and motions).
   std::uint64_t analyticOnlyTotal() const;

@@ -19,6 +19,7 @@ namespace ezlift::compare {
 /// vehicle (R = 0.1), i.e. a helix sweeps up to 3 rad.
 inline constexpr double kDefaultMaxMotionLength = 0.3;
 
+/// How sampleMotions draws pieces.
 struct MotionSamplingOptions {
   /// Arc lengths are uniform in (0, max_length] (LU). Finite and > 0.
   double max_length = kDefaultMaxMotionLength;
