@@ -12,11 +12,13 @@
 
 namespace ezlift::planner {
 
+/// How a child process ended and what it wrote.
 struct ChildResult {
   int exit_code = -1;  ///< the exit status when the child exited normally, else -1
   int signal = 0;      ///< the signal that ended the child, else 0
   std::string out;     ///< everything it wrote on stdout
   std::string err;     ///< everything it wrote on stderr (at most the last 64 KiB)
+  /// True iff the child exited normally with status 0.
   bool ok() const { return exit_code == 0 && signal == 0; }
   /// "exit status N" or "killed by signal N (NAME)".
   std::string describe() const;

@@ -43,8 +43,8 @@ struct Budget {
 /// Written "NAME" (sound piece-wise motion checks) or "NAME+discrete" (OMPL's discrete motion
 /// validator, the paper's set-up; "rrtstar+discrete" is the paper-style baseline).
 struct PlannerVariant {
-  std::string name;
-  MotionValidation validation = MotionValidation::kPieces;
+  std::string name;  ///< one of plannerNames()
+  MotionValidation validation = MotionValidation::kPieces;  ///< kDiscrete for "NAME+discrete"
 };
 
 /// Parses "NAME" or "NAME+discrete". Throws InputError("<argument>", field, ...) for an unknown
@@ -57,11 +57,12 @@ PlannerVariant parsePlannerVariant(const std::string& text, const std::string& f
 /// trials run once per budget.
 bool budgetsFromOneRun(const std::string& planner_name);
 
+/// Everything that defines a study (see the file comment); stored as DIR/protocol.json.
 struct MonteCarloProtocol {
   std::vector<int> zones;                 ///< N values, each in [0, kMaxScenarioZones], distinct
   int scenarios = 50;                     ///< M scenarios per N, >= 1
   std::vector<Budget> budgets;            ///< distinct values, as listed (not necessarily sorted)
-  BudgetUnit unit = BudgetUnit::kSeconds;
+  BudgetUnit unit = BudgetUnit::kSeconds;  ///< what the budgets count
   std::vector<std::string> planners;      ///< planner variants as written ("rrtstar", "rrtstar+discrete")
   std::vector<std::string> checkers;      ///< "analytic" and/or "mesh"
   std::uint64_t seed = 1;                 ///< S, the study seed
@@ -92,36 +93,43 @@ std::string protocolDifference(const MonteCarloProtocol& a, const MonteCarloProt
 /// A deterministic slice of the study's scenarios: position p belongs to the shard when
 /// p mod count == index.
 struct Shard {
-  int index = 0;
-  int count = 1;
+  int index = 0;  ///< i, 0 <= i < count
+  int count = 1;  ///< n >= 1
 };
 /// Parses "i/n" with 0 <= i < n, n >= 1. Throws InputError("<argument>", "--shard", ...).
 Shard parseShard(const std::string& text);
+/// "i/n" (parseShard's input).
 std::string shardToString(const Shard& shard);
 
 /// One scenario of the study.
 struct ScenarioRef {
-  int zones = 0;
+  int zones = 0;                    ///< N
   int index = 0;                    ///< k, 0-based
   std::uint64_t scenario_seed = 0;  ///< generator seed
   std::uint32_t planner_seed = 1;   ///< OMPL seed of every run on this scenario, >= 1
 };
 
+/// Generator seed of scenario `index` (k) of size `zones` (N) in the study with seed S: a fixed
+/// 64-bit mix of (S, N, k), identical on every machine.
 std::uint64_t scenarioSeed(std::uint64_t study_seed, int zones, int index);
+/// OMPL seed of every run on the scenario with that generator seed, in [1, 2^32 − 1] (OMPL
+/// rejects 0).
 std::uint32_t plannerSeed(std::uint64_t scenario_seed);
 
 /// All scenarios of the study in order, or those of one shard.
 std::vector<ScenarioRef> studyScenarios(const MonteCarloProtocol& protocol, const Shard& shard = {});
+/// Scenario `index` (k) of size `zones` (N) of the study, with its seeds.
 ScenarioRef scenarioRef(const MonteCarloProtocol& protocol, int zones, int index);
 /// The scenario itself (paper's generator options). Throws InputError when it cannot be placed.
 geometry::Scenario makeScenario(const ScenarioRef& ref);
 
 /// Identifies a trial: one planner with one checker on one scenario.
 struct TrialKey {
-  int zones = 0;
-  int scenario = 0;
+  int zones = 0;        ///< N
+  int scenario = 0;     ///< k, 0-based
   std::string planner;  ///< variant as written
-  std::string checker;
+  std::string checker;  ///< "analytic" or "mesh"
+  /// Field-wise equality.
   bool operator==(const TrialKey& o) const {
     return zones == o.zones && scenario == o.scenario && planner == o.planner && checker == o.checker;
   }

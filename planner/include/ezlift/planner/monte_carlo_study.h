@@ -32,15 +32,17 @@ namespace ezlift::planner {
 /// One unit of work: a scenario's filter run, or a trial (for the budgets at `budget_indices`;
 /// empty = all).
 struct WorkUnit {
-  enum class Kind { kFilter, kTrial } kind = Kind::kFilter;
-  int zones = 0;
-  int scenario = 0;
-  std::string planner;
-  std::string checker;
-  std::vector<std::size_t> budget_indices;
+  /// A scenario's feasibility filter run, or a trial.
+  enum class Kind { kFilter, kTrial } kind = Kind::kFilter;  ///< which of the two
+  int zones = 0;         ///< N
+  int scenario = 0;      ///< k, 0-based
+  std::string planner;   ///< trials: planner variant as written
+  std::string checker;   ///< trials: "analytic" or "mesh"
+  std::vector<std::size_t> budget_indices;  ///< trials: indices into protocol.budgets; empty = all
 };
 /// "filter N k" / "trial N k PLANNER CHECKER all|i,j,..." and back (InputError on bad text).
 std::string workUnitToString(const WorkUnit& unit);
+/// Parses workUnitToString's output.
 WorkUnit workUnitFromString(const std::string& text);
 
 /// Runs a unit in this process and returns its JSON line (FilterRecord or TrialRecord).
@@ -55,27 +57,29 @@ WorkExecutor childProcessExecutor(const std::string& program, const std::vector<
 /// Runs each unit in this process (reproducible only for the first plan of a process; tests).
 WorkExecutor inProcessExecutor(const MonteCarloProtocol& protocol);
 
+/// Where and how runStudy runs.
 struct StudyOptions {
   std::string dir;            ///< created when missing (its parent must exist)
   int jobs = 1;               ///< units run at once, 1..256
-  Shard shard;
+  Shard shard;                ///< the slice of the study to run (default: all of it)
   WorkExecutor executor;      ///< required
   std::ostream* progress = nullptr;  ///< progress lines (stderr); null: none
-  bool progress_is_terminal = false; ///< rewrite one line with \r; else a plain line every progress_interval_s
-  double progress_interval_s = 30.0;
+  bool progress_is_terminal = false; ///< rewrite one line in place (carriage return); else a plain line every progress_interval_s
+  double progress_interval_s = 30.0;  ///< s between plain progress lines
 };
 
+/// What runStudy did.
 struct StudyReport {
   std::size_t trials_total = 0;       ///< in this shard
-  std::size_t trials_already_done = 0;
+  std::size_t trials_already_done = 0;  ///< found in trials.jsonl and skipped
   std::size_t trials_run = 0;         ///< finished by this call (infeasible scenarios included)
-  std::size_t filters_run = 0;
+  std::size_t filters_run = 0;        ///< feasibility filter runs made by this call
   std::size_t infeasible_scenarios = 0;  ///< of this shard
   std::size_t failed_units = 0;      ///< units whose process failed (trials: recorded with `error`)
   /// Trials left undone because their scenario's reference run failed (not recorded: a resumed
   /// run retries it).
   std::size_t trials_left = 0;
-  double wall_s = 0.0;
+  double wall_s = 0.0;                ///< s of wall-clock time of the call
 };
 
 /// Prepares DIR for `protocol` and `shard` (creating protocol.json, or checking it matches).
@@ -89,10 +93,11 @@ std::pair<MonteCarloProtocol, Shard> readStudyDirectory(const std::string& dir);
 /// the units in flight end.
 StudyReport runStudy(const MonteCarloProtocol& protocol, const StudyOptions& options);
 
+/// What mergeStudies wrote.
 struct MergeReport {
-  std::size_t trials = 0;
-  std::size_t expected_trials = 0;
-  std::size_t filters = 0;
+  std::size_t trials = 0;           ///< trial lines in the merged directory
+  std::size_t expected_trials = 0;  ///< trials of the whole protocol
+  std::size_t filters = 0;          ///< filter lines in the merged directory
   std::vector<std::string> missing_shards;  ///< "i/n" not among the inputs
 };
 
@@ -104,6 +109,7 @@ MergeReport mergeStudies(const std::string& out, const std::vector<std::string>&
 
 /// Reads the records of a study directory (the partial last line of a killed run ignored).
 std::vector<TrialRecord> readTrialRecords(const std::string& dir);
+/// Same for DIR/filter.jsonl.
 std::vector<FilterRecord> readFilterRecords(const std::string& dir);
 
 }  // namespace ezlift::planner

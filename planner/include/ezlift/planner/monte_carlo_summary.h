@@ -21,13 +21,14 @@
 
 namespace ezlift::planner {
 
+/// One line of the summary: one (N, planner, checker, budget).
 struct SummaryRow {
-  int zones = 0;
-  std::string planner;
-  std::string checker;
-  Budget budget;
+  int zones = 0;         ///< N
+  std::string planner;   ///< planner variant as written
+  std::string checker;   ///< "analytic" or "mesh"
+  Budget budget;         ///< the budget
   std::size_t feasible = 0;  ///< feasible trials present
-  std::size_t solved = 0;
+  std::size_t solved = 0;    ///< of them solved within the budget
   std::size_t failed = 0;    ///< trials whose process failed (counted unsolved)
   std::optional<double> success_rate;  ///< solved / feasible, absent when feasible = 0
   std::optional<double> mean_length;   ///< LU
@@ -36,24 +37,27 @@ struct SummaryRow {
   std::optional<double> mean_first_solution_s;  ///< over the feasible trials that found a path
 };
 
+/// Feasibility verdicts for one N.
 struct ZoneCountSummary {
-  int zones = 0;
+  int zones = 0;                      ///< N
   std::size_t scenarios_decided = 0;  ///< filter verdicts present
-  std::size_t infeasible = 0;
+  std::size_t infeasible = 0;         ///< of them infeasible
 };
 
+/// The whole summary of a study.
 struct StudySummary {
-  MonteCarloProtocol protocol;
+  MonteCarloProtocol protocol;  ///< the study's protocol
   std::vector<ZoneCountSummary> per_zone_count;  ///< protocol order
   std::vector<SummaryRow> rows;  ///< N, planner, checker as listed; budgets in increasing value
-  std::size_t trials_present = 0;
-  std::size_t trials_expected = 0;
+  std::size_t trials_present = 0;   ///< trial records summarised
+  std::size_t trials_expected = 0;  ///< trials of the whole protocol
 };
 
 /// Student's t quantile t(0.975, dof), dof >= 1 (table to 30, Cornish–Fisher expansion beyond;
 /// |error| < 1e-4).
 double studentT975(std::size_t dof);
 
+/// Summarises the records of a study (see the statistics above). Pure.
 StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vector<TrialRecord>& trials,
                             const std::vector<FilterRecord>& filters);
 

@@ -37,48 +37,53 @@ namespace ezlift::planner {
 
 /// A budget's result within a trial.
 struct BudgetOutcome {
-  bool solved = false;
+  bool solved = false;           ///< an accepted path was found within the budget
   std::optional<double> length;  ///< LU, set iff solved
 };
 
+/// A trial line (see "Trial line" above for the meaning of each field).
 struct TrialRecord {
-  TrialKey key;
-  std::uint64_t scenario_seed = 0;
-  std::uint32_t seed = 1;
-  bool feasible = true;
-  bool planned = true;
+  TrialKey key;                     ///< zones, scenario, planner, checker
+  std::uint64_t scenario_seed = 0;  ///< generator seed
+  std::uint32_t seed = 1;           ///< OMPL seed
+  bool feasible = true;             ///< the scenario's filter verdict
+  bool planned = true;              ///< false for infeasible scenarios
   /// (budget key, outcome), in protocol order.
   std::vector<std::pair<std::string, BudgetOutcome>> budgets;
-  std::optional<double> first_solution_s;
-  std::optional<std::uint64_t> first_solution_iterations;
-  std::uint64_t checks = 0;
-  bool verified = false;
-  int rejected_paths = 0;
+  std::optional<double> first_solution_s;  ///< s, null when nothing was found
+  std::optional<std::uint64_t> first_solution_iterations;  ///< iterations to the first solution
+  std::uint64_t checks = 0;   ///< state + motion + piece checks
+  bool verified = false;      ///< the final path passed the re-check and the verifier
+  int rejected_paths = 0;     ///< improving solutions that failed them
   double planning_s = 0.0;  ///< total over the trial's runs
   int runs = 0;             ///< planner runs (1, or one per budget for planners without the prefix property)
   std::optional<double> reference_length;  ///< the length of the reference run's (first) solution (LU)
-  std::string message;
-  std::string error;
+  std::string message;  ///< why not solved (planPath's message)
+  std::string error;    ///< non-empty only when the trial's process failed
 };
 
+/// A filter line: the feasibility verdict of one scenario.
 struct FilterRecord {
-  int zones = 0;
-  int scenario = 0;
-  std::uint64_t scenario_seed = 0;
-  std::uint32_t seed = 1;
-  bool feasible = false;
-  std::optional<double> length;
-  double planning_s = 0.0;
-  std::string planner;
-  std::string budget;
-  std::string error;
+  int zones = 0;                    ///< N
+  int scenario = 0;                 ///< k, 0-based
+  std::uint64_t scenario_seed = 0;  ///< generator seed
+  std::uint32_t seed = 1;           ///< OMPL seed
+  bool feasible = false;            ///< the reference run found a verified path
+  std::optional<double> length;     ///< LU, that path's length
+  double planning_s = 0.0;          ///< s of planning
+  std::string planner;              ///< the reference planner
+  std::string budget;               ///< the reference budget as written
+  std::string error;                ///< non-empty only when the run's process failed
 };
 
 /// One JSON line (no newline) and its strict parser; the parser throws InputError(source,
 /// field, reason) for malformed lines.
 std::string trialToJsonLine(const TrialRecord& record);
+/// Parses a trial line (see trialToJsonLine).
 TrialRecord trialFromJsonLine(const std::string& line, const std::string& source);
+/// A filter line (no newline).
 std::string filterToJsonLine(const FilterRecord& record);
+/// Parses a filter line (see filterToJsonLine).
 FilterRecord filterFromJsonLine(const std::string& line, const std::string& source);
 /// The key string of a trial line / filter line ("N/k/planner/checker", "N/k").
 std::string filterKeyString(int zones, int scenario);

@@ -18,7 +18,7 @@ namespace ezlift::planner {
 
 /// The complete lines of a JSON-lines file (without newlines), each a valid JSON value.
 struct TrialsFileContents {
-  std::vector<std::string> lines;
+  std::vector<std::string> lines;          ///< the complete lines, in file order
   bool dropped_partial_last_line = false;  ///< a truncated or corrupt last line was found
   std::size_t valid_bytes = 0;             ///< length of the prefix made of the complete lines
 };
@@ -32,6 +32,7 @@ TrialsFileContents readTrialsFile(const std::string& path);
 /// when the file cannot be opened or written.
 class TrialsFileAppender {
  public:
+  /// Opens (or creates) `path` for appending, cutting off a partial last line.
   explicit TrialsFileAppender(const std::string& path);
   ~TrialsFileAppender();
   TrialsFileAppender(const TrialsFileAppender&) = delete;
@@ -53,6 +54,7 @@ class TrialsFileAppender {
 /// another process holds it.
 class DirectoryLock {
  public:
+  /// Takes the lock on DIR/lock (created when missing); released by the destructor.
   explicit DirectoryLock(const std::string& dir);
   ~DirectoryLock();
   DirectoryLock(const DirectoryLock&) = delete;
