@@ -5,6 +5,8 @@ ezlift_add_module(meshes
   src/cardioid_mesher.cpp
   src/point_in_mesh.cpp
   src/mesh_world.cpp
+  src/capsule_mesh_query.cpp
+  src/footprint_grid.cpp
   src/zone_meshes.cpp
 )
 target_link_libraries(ezlift_meshes PUBLIC ezlift::geometry PRIVATE fcl assimp::assimp Threads::Threads)

@@ -29,6 +29,9 @@ ezlift_add_test(test_mesh_io meshes/test_mesh_io.cpp LIBS ezlift::meshes assimp:
 ezlift_add_test(test_cardioid_mesher meshes/test_cardioid_mesher.cpp LIBS ezlift::meshes)
 ezlift_add_test(test_point_in_mesh meshes/test_point_in_mesh.cpp LIBS ezlift::meshes)
 ezlift_add_test(test_mesh_world meshes/test_mesh_world.cpp LIBS ezlift::meshes)
+# White-box: the mesh world's internal narrowphase and broadphase (meshes/src, not installed).
+ezlift_add_test(test_mesh_narrowphase meshes/test_mesh_narrowphase.cpp LIBS ezlift::meshes fcl)
+target_include_directories(test_mesh_narrowphase PRIVATE ${PROJECT_SOURCE_DIR}/meshes/src)
 # (helpers add mesh tests above this line)
 
 # ---- planner ----

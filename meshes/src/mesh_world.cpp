@@ -5,19 +5,16 @@
 #include <cmath>
 #include <stdexcept>
 
-#include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
 #include <fcl/geometry/bvh/BVH_model.h>
-#include <fcl/geometry/shape/box.h>
-#include <fcl/geometry/shape/capsule.h>
 #include <fcl/math/bv/OBB.h>
-#include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/collision_object.h>
 
 #include "ezlift/geometry/analytic_piece_check.h"
 #include "ezlift/geometry/angle.h"
 #include "ezlift/meshes/cardioid_mesher.h"
 #include "ezlift/meshes/point_in_mesh.h"
 #include "ezlift/meshes/zone_meshes.h"
+#include "capsule_mesh_query.h"
+#include "footprint_grid.h"
 
 namespace ezlift::meshes {
 
@@ -31,37 +28,28 @@ namespace {
 
 using Bvh = fcl::BVHModel<fcl::OBB<double>>;
 
-// ψ thickness of the broadphase boxes (planar footprints, see addObstacle).
-constexpr double kBroadphaseSlab = 1e-3;
-
-
-// A broadphase object whose AABB is set directly: for queries (no geometry work per query; its
-// geometry is a per-thread box never used for narrowphase) and for obstacles (whose boxes span
-// every heading, see addObstacle).
-class QueryObject : public fcl::CollisionObject<double> {
- public:
-  explicit QueryObject(const std::shared_ptr<fcl::CollisionGeometry<double>>& geometry)
-      : fcl::CollisionObject<double>(geometry) {}
-  void setBox(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-    aabb = fcl::AABB<double>(lo, hi);
-  }
-};
-
 struct Obstacle {
   std::string name;
   TriangleMesh mesh;
   std::shared_ptr<Bvh> bvh;
-  std::unique_ptr<QueryObject> object;
   PointInMesh inside;
   double psi_lo = 0.0, psi_hi = kTwoPi;  // ψ extent of the mesh
   bool periodic_zone = false;            // a zone mesh: covers [0, 2π] itself, no shifts needed
-};
+  // A vertical bounding cylinder of the mesh (every vertex, hence the mesh, lies within
+  // `cylinder_radius` of `cylinder_axis` in the plane): cheaper and tighter than the box for the
+  // round zone tubes, it skips most chords and in-solid tests before any BVH work.
+  Eigen::Vector2d cylinder_axis = Eigen::Vector2d::Zero();
+  double cylinder_radius = 0.0;
 
-QueryObject& threadQueryObject() {
-  thread_local auto box = std::make_shared<fcl::Box<double>>(1.0, 1.0, 1.0);
-  thread_local QueryObject query(box);
-  return query;
-}
+  // Might the capsule (segment a–b in the plane, radius r) reach into the bounding cylinder?
+  bool mayTouch(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r) const {
+    const Eigen::Vector2d p(a.x(), a.y()), d(b.x() - a.x(), b.y() - a.y());
+    const double dd = d.squaredNorm();
+    const double t = dd > 0.0 ? std::clamp(d.dot(cylinder_axis - p) / dd, 0.0, 1.0) : 0.0;
+    const double reach = cylinder_radius + r + 1e-9;  // 1e-9: rounding allowance (LU)
+    return (p + t * d - cylinder_axis).squaredNorm() <= reach * reach;
+  }
+};
 
 std::shared_ptr<Bvh> buildBvh(const TriangleMesh& mesh, const std::string& name) {
   auto bvh = std::make_shared<Bvh>();
@@ -104,10 +92,23 @@ void coverPiece(const MotionPiece& piece, const MeshWorldOptions& opt, Emit&& em
   const double delta = sweep / chords;
   const double cap = std::max(radius * (1.0 - std::cos(0.5 * delta)) * (1.0 + 1e-9) + 1e-12,
                               opt.min_capsule_radius);
+  // Chord ends on the circle: p(ψ) = centre + R·side·(sin ψ, −cos ψ), side = +1 left, −1 right,
+  // with (cos ψ, sin ψ) advanced by a rotation of ±δ per chord instead of a sin/cos per end.
+  // After k ≤ 2π/δ_min + 1 rotations the direction is off by a few k ulp, ~1e-14 R: far inside
+  // the 1e-12 LU slack of `cap`.
+  const double side = (piece.turn == Turn::Left) ? 1.0 : -1.0;
+  const Eigen::Vector2d centre = piece.turnCenter();
+  const double cd = std::cos(delta), sd = side * std::sin(delta);
+  double cu = std::cos(piece.start.psi), su = std::sin(piece.start.psi);
+  const double kappa = side / radius;
+  LiftedState p1{piece.start.x, piece.start.y, piece.start.psi};
   for (int i = 0; i < chords; ++i) {
     const double s0 = piece.length * i / chords;
     const double s1 = (i + 1 == chords) ? piece.length : piece.length * (i + 1) / chords;
-    const LiftedState p0 = piece.stateAt(s0), p1 = piece.stateAt(s1);
+    const LiftedState p0 = p1;
+    const double cu1 = cu * cd - su * sd, su1 = su * cd + cu * sd;
+    cu = cu1, su = su1;
+    p1 = {centre.x() + side * radius * su, centre.y() - side * radius * cu, piece.start.psi + kappa * s1};
     // Shift the chord into the period of its start, split at the seam if it crosses it.
     const double shift = std::floor(p0.psi / kTwoPi) * kTwoPi;
     double psi0 = p0.psi - shift, psi1 = p1.psi - shift;
@@ -129,21 +130,8 @@ void coverPiece(const MotionPiece& piece, const MeshWorldOptions& opt, Emit&& em
 }
 
 bool capsuleHitsMesh(const Segment& seg, const Bvh& bvh, double psi_shift) {
-  const Eigen::Vector3d a = seg.a + Eigen::Vector3d(0, 0, psi_shift);
-  const Eigen::Vector3d b = seg.b + Eigen::Vector3d(0, 0, psi_shift);
-  const Eigen::Vector3d axis = b - a;
-  const double len = axis.norm();
-  fcl::Transform3d tf = fcl::Transform3d::Identity();
-  tf.translation() = 0.5 * (a + b);
-  if (len > 0.0) tf.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis / len).toRotationMatrix();
-  const fcl::Capsule<double> capsule(seg.radius, len);
-  fcl::CollisionRequest<double> request(1, false);
-  // Measured here on 8041 capsules crossing a zone mesh's surface: FCL's independent GJK solver
-  // missed 256 (3 %), libccd none. libccd it is; chord end points are also tested in-solid.
-  request.gjk_solver_type = fcl::GST_LIBCCD;
-  fcl::CollisionResult<double> result;
-  fcl::collide(&bvh, fcl::Transform3d::Identity(), &capsule, tf, request, result);
-  return result.isCollision();
+  const Eigen::Vector3d shift(0, 0, psi_shift);
+  return detail::capsuleTouchesMesh(bvh, seg.a + shift, seg.b + shift, seg.radius);
 }
 
 }  // namespace
@@ -152,43 +140,27 @@ struct MeshWorld::Impl {
   geometry::Domain domain;
   MeshWorldOptions options;
   std::vector<Obstacle> obstacles;
-  std::unique_ptr<fcl::DynamicAABBTreeCollisionManager<double>> manager;
+  detail::FootprintGrid broadphase;  // planar bounding boxes of the obstacles
 
-  // A fresh manager over every obstacle, built (and balanced) in one go.
+  // A fresh broadphase over every obstacle's planar footprint (every zone tube spans the whole
+  // heading period, so the footprint is all that separates obstacles).
   void rebuildBroadphase() {
-    manager = std::make_unique<fcl::DynamicAABBTreeCollisionManager<double>>();
-    std::vector<fcl::CollisionObject<double>*> objects;
-    for (auto& ob : obstacles) objects.push_back(ob.object.get());
-    manager->registerObjects(objects);
-    manager->setup();
+    std::vector<detail::PlanarBox> boxes;
+    boxes.reserve(obstacles.size());
+    for (const auto& ob : obstacles) {
+      const fcl::AABB<double>& box = ob.bvh->aabb_local;
+      boxes.push_back({box.min_.x(), box.min_.y(), box.max_.x(), box.max_.y()});
+    }
+    broadphase = detail::FootprintGrid(std::move(boxes));
   }
   std::size_t triangles = 0;
   double build_seconds = 0.0;
   bool building = false;  // constructor adding zones: one broadphase build at the end
 
-  // Candidate obstacles whose broadphase boxes overlap [lo, hi], in index order.
+  // Candidate obstacles whose planar footprints overlap [lo, hi] (ψ ignored), in index order.
   template <typename Visit>
   void candidates(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Visit&& visit) const {
-    struct Data {
-      std::vector<int>* out;
-      const fcl::CollisionObject<double>* query;
-    };
-    thread_local std::vector<int> found;
-    found.clear();
-    QueryObject& q = threadQueryObject();
-    q.setBox({lo.x(), lo.y(), 0.0}, {hi.x(), hi.y(), kBroadphaseSlab});
-    Data data{&found, &q};
-    if (!manager) return;
-    manager->collide(&q, &data, [](fcl::CollisionObject<double>* o1, fcl::CollisionObject<double>* o2, void* d) {
-      auto* dd = static_cast<Data*>(d);
-      const auto* other = (o1 == dd->query) ? o2 : o1;
-      dd->out->push_back(static_cast<int>(reinterpret_cast<std::intptr_t>(other->getUserData())));
-      return false;  // keep collecting
-    });
-    std::sort(found.begin(), found.end());
-    for (int i : found) {  // `visit` must not issue queries itself (it would reuse `found`)
-      if (!visit(i)) return;
-    }
+    broadphase.query(lo.x(), lo.y(), hi.x(), hi.y(), visit);
   }
 
   // ψ shifts (multiples of 2π) under which obstacle i may contain points with ψ ∈ [0, 2π].
@@ -246,15 +218,15 @@ MeshWorld::MeshWorld(const std::vector<geometry::EngagementZone>& zones, const g
   impl_->build_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  // Self-test of the FCL pair this world relies on: a capsule crossing a mesh surface must be
-  // reported. FCL prints a warning and answers "no collision" for unsupported pairs.
+  // Self-test of the narrowphase over an FCL-built BVH: a capsule crossing a mesh surface must
+  // be reported, one far away must not (guards against a BVH layout this code misreads).
   {
     TriangleMesh tet{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}};
     const auto bvh = buildBvh(tet, "self-test");
     const Segment through{{0.2, 0.2, -0.5}, {0.2, 0.2, 0.5}, options.min_capsule_radius, 0.0};
     const Segment away{{2.0, 2.0, -0.5}, {2.0, 2.0, 0.5}, options.min_capsule_radius, 0.0};
     if (!capsuleHitsMesh(through, *bvh, 0.0) || capsuleHitsMesh(away, *bvh, 0.0)) {
-      throw MeshError("FCL self-test failed: capsule vs BVHModel<OBB> collision is not supported as expected");
+      throw MeshError("mesh world self-test failed: capsule query over FCL's BVHModel<OBB> misreports a known case");
     }
   }
 }
@@ -263,21 +235,24 @@ MeshWorld::~MeshWorld() = default;
 
 void MeshWorld::addObstacle(const std::string& name, const TriangleMesh& mesh) {
   validateClosedMesh(mesh, name);
-  Obstacle o{name, mesh, buildBvh(mesh, name), nullptr, PointInMesh(mesh, name), 0.0, 0.0, false};
+  Obstacle o{name, mesh, buildBvh(mesh, name), PointInMesh(mesh, name), 0.0, 0.0, false};
   o.psi_lo = o.psi_hi = mesh.vertices.front().z();
   for (const auto& v : mesh.vertices) {
     o.psi_lo = std::min(o.psi_lo, v.z());
     o.psi_hi = std::max(o.psi_hi, v.z());
   }
-  o.object = std::make_unique<QueryObject>(o.bvh);
   {
-    const fcl::AABB<double>& box = o.bvh->aabb_local;
-    // The broadphase works on the planar footprint only: every zone mesh spans the whole heading
-    // period, and boxes that all share one tall ψ extent make the tree split along ψ (a
-    // degenerate, list-like tree: 10 µs per query at 1000 zones). Boxes live in a thin ψ slab.
-    o.object->setBox({box.min_.x(), box.min_.y(), 0.0}, {box.max_.x(), box.max_.y(), kBroadphaseSlab});
+    Eigen::Vector2d lo(mesh.vertices.front().x(), mesh.vertices.front().y()), hi = lo;
+    for (const auto& v : mesh.vertices) {
+      lo = lo.cwiseMin(v.head<2>());
+      hi = hi.cwiseMax(v.head<2>());
+    }
+    o.cylinder_axis = 0.5 * (lo + hi);
+    for (const auto& v : mesh.vertices) {
+      o.cylinder_radius = std::max(o.cylinder_radius, (v.head<2>() - o.cylinder_axis).norm());
+    }
+    o.cylinder_radius *= 1.0 + 1e-12;  // the norm's rounding
   }
-  o.object->setUserData(reinterpret_cast<void*>(static_cast<std::intptr_t>(impl_->obstacles.size())));
   impl_->triangles += mesh.triangles.size();
   impl_->obstacles.push_back(std::move(o));
   if (!impl_->building) impl_->rebuildBroadphase();
@@ -296,7 +271,8 @@ int MeshWorld::obstacleContaining(const LiftedState& state) const {
   const Eigen::Vector3d p(state.x, state.y, geometry::wrapToTwoPi(state.psi));
   int hit = -1;
   impl_->candidates(p, p, [&](int i) {
-    if (impl_->pointInside(impl_->obstacles[i], p)) {
+    const Obstacle& o = impl_->obstacles[i];
+    if (o.mayTouch(p, p, 0.0) && impl_->pointInside(o, p)) {
       hit = i;
       return false;
     }
@@ -337,12 +313,15 @@ CollisionResult MeshWorld::checkPiece(const MotionPiece& piece) const {
 
   impl_->candidates(lo, hi, [&](int i) {
     const Obstacle& o = impl_->obstacles[i];
-    for (const Segment& seg : cover) {
+    for (std::size_t k = 0; k < cover.size(); ++k) {
+      const Segment& seg = cover[k];
       if (!result.free && seg.s0 >= result.arc_length) break;  // cannot be earlier
-      // Chord ends in-solid: every chord's start (the previous chord's end) and the last end.
-      // With FCL's surface test alone one start would do; the ends guard against its misses.
-      const bool last = (&seg == &cover.back());
-      bool hit = impl_->pointInside(o, seg.a) || (last && impl_->pointInside(o, seg.b));
+      // The cover is a polyline, broken only where it is moved by a period at the seam. Where
+      // no capsule touches the surface, each connected run stays on the side of its first
+      // point, so that point's in-solid test decides the run.
+      const bool run_start = (k == 0) || cover[k - 1].b != seg.a;
+      if (!o.mayTouch(seg.a, seg.b, seg.radius)) continue;  // neither touches nor starts inside
+      bool hit = run_start && impl_->pointInside(o, seg.a);
       if (!hit) {
         Impl::forShifts(o, [&](double shift) {
           if (!hit && capsuleHitsMesh(seg, *o.bvh, shift)) hit = true;

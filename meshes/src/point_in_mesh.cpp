@@ -262,6 +262,27 @@ struct PointInMesh::Impl {
   int ny = 1, nz = 1;
   double sy = 0, sz = 0;  // cells per unit
 
+  // Classification grid over the 3D box: cells whose (slightly grown) box meets no triangle's
+  // bounding box lie wholly on one side of the closed surface, so one exact test at a cell of
+  // each connected run of such cells classifies all of them; only cells near the surface
+  // (kBoundary) fall back to the ray test. Answers are exactly those of the ray test.
+  enum Class : std::uint8_t { kBoundary = 0, kOutside = 1, kInside = 2 };
+  std::vector<std::uint8_t> klass;  // gx·gy·gz cells, x fastest
+  int grid_nx = 0, grid_ny = 0, grid_nz = 0;
+  double grid_sx = 0, grid_sy = 0, grid_sz = 0;  // cells per unit along x, y, ψ
+
+  std::size_t gridCell(double x, double y, double z) const {
+    const auto index = [](double t, int n) {
+      const int k = t > 0.0 ? static_cast<int>(t) : 0;
+      return k < n ? k : n - 1;
+    };
+    return (static_cast<std::size_t>(index((z - zmin) * grid_sz, grid_nz)) * grid_ny +
+            index((y - ymin) * grid_sy, grid_ny)) * grid_nx +
+           index((x - xmin) * grid_sx, grid_nx);
+  }
+  bool rayParity(double px, double py, double pz) const;
+  void buildClassificationGrid(const TriangleMesh& mesh);
+
   // Monotone non-decreasing in its argument, so a point inside a triangle's projected bounding
   // box always falls in one of the cells that box was registered in.
   int cellY(double y) const {
@@ -304,6 +325,92 @@ bool separated(const CellTri& t, int side, double y0, double y1, double z0, doub
 }
 
 }  // namespace
+
+// See Impl::klass. Cell sizes follow the triangles (about twice their mean extent per axis, at
+// most kGridCellsPerTriangle cells per triangle, at most 1024 per axis).
+void PointInMesh::Impl::buildClassificationGrid(const TriangleMesh& mesh) {
+  Impl& m = *this;
+  constexpr double kGridCellsPerTriangle = 8.0;
+  const double w[3] = {m.xmax - m.xmin, m.ymax - m.ymin, m.zmax - m.zmin};
+  if (!(w[0] > 0.0 && w[1] > 0.0 && w[2] > 0.0) || mesh.triangles.empty()) return;
+  double mean[3] = {0, 0, 0};
+  for (const auto& t : mesh.triangles) {
+    for (int a = 0; a < 3; ++a) {
+      const double v0 = mesh.vertices[t[0]][a], v1 = mesh.vertices[t[1]][a], v2 = mesh.vertices[t[2]][a];
+      mean[a] += std::max({v0, v1, v2}) - std::min({v0, v1, v2});
+    }
+  }
+  const double nt = static_cast<double>(mesh.triangles.size());
+  double n[3];
+  for (int a = 0; a < 3; ++a) n[a] = w[a] / std::max(2.0 * mean[a] / nt, w[a] / 1024.0);
+  const double total = n[0] * n[1] * n[2], budget = kGridCellsPerTriangle * nt;
+  const double f = total > budget ? std::cbrt(budget / total) : 1.0;
+  int g[3];
+  for (int a = 0; a < 3; ++a) g[a] = static_cast<int>(std::clamp(std::floor(n[a] * f), 1.0, 1024.0));
+  m.grid_nx = g[0], m.grid_ny = g[1], m.grid_nz = g[2];
+  m.grid_sx = g[0] / w[0], m.grid_sy = g[1] / w[1], m.grid_sz = g[2] / w[2];
+  const std::size_t cells = static_cast<std::size_t>(g[0]) * g[1] * g[2];
+  m.klass.assign(cells, kOutside);
+  std::vector<std::uint8_t> near(cells, 0);
+  // Mark every cell that a triangle's bounding box, grown by a margin far above the rounding of
+  // gridCell (a few ulp of the coordinates), may overlap.
+  const double lo[3] = {m.xmin, m.ymin, m.zmin};
+  const double c[3] = {m.grid_sx, m.grid_sy, m.grid_sz};
+  const auto clampCell = [&](double v, int a) {
+    const double t = std::floor((v - lo[a]) * c[a]);
+    return static_cast<int>(std::clamp(t, 0.0, static_cast<double>(g[a] - 1)));
+  };
+  for (const auto& t : mesh.triangles) {
+    int c0[3], c1[3];
+    for (int a = 0; a < 3; ++a) {
+      const double v0 = mesh.vertices[t[0]][a], v1 = mesh.vertices[t[1]][a], v2 = mesh.vertices[t[2]][a];
+      const double margin = 1e-9 * w[a] + 64.0 * kU * (std::abs(lo[a]) + w[a]);
+      c0[a] = clampCell(std::min({v0, v1, v2}) - margin, a);
+      c1[a] = clampCell(std::max({v0, v1, v2}) + margin, a);
+    }
+    for (int k = c0[2]; k <= c1[2]; ++k) {
+      for (int j = c0[1]; j <= c1[1]; ++j) {
+        for (int i = c0[0]; i <= c1[0]; ++i) near[(static_cast<std::size_t>(k) * g[1] + j) * g[0] + i] = 1;
+      }
+    }
+  }
+  // Flood-fill the cells that meet no triangle (6-connected runs); classify each run by one
+  // exact ray test at the centre of its first cell.
+  std::vector<std::uint8_t> seen(cells, 0);
+  std::vector<std::size_t> stack;
+  for (std::size_t start = 0; start < cells; ++start) {
+    if (near[start]) {
+      m.klass[start] = kBoundary;
+      continue;
+    }
+    if (seen[start]) continue;
+    const int si = static_cast<int>(start % g[0]);
+    const int sj = static_cast<int>((start / g[0]) % g[1]);
+    const int sk = static_cast<int>(start / (static_cast<std::size_t>(g[0]) * g[1]));
+    const bool inside = m.rayParity(m.xmin + (si + 0.5) / m.grid_sx, m.ymin + (sj + 0.5) / m.grid_sy,
+                                    m.zmin + (sk + 0.5) / m.grid_sz);
+    const auto label = inside ? kInside : kOutside;
+    stack.assign(1, start);
+    seen[start] = 1;
+    while (!stack.empty()) {
+      const std::size_t cell = stack.back();
+      stack.pop_back();
+      m.klass[cell] = label;
+      const int i = static_cast<int>(cell % g[0]);
+      const int j = static_cast<int>((cell / g[0]) % g[1]);
+      const int k = static_cast<int>(cell / (static_cast<std::size_t>(g[0]) * g[1]));
+      const auto visit = [&](int ii, int jj, int kk) {
+        if (ii < 0 || jj < 0 || kk < 0 || ii >= g[0] || jj >= g[1] || kk >= g[2]) return;
+        const std::size_t next = (static_cast<std::size_t>(kk) * g[1] + jj) * g[0] + ii;
+        if (near[next] || seen[next]) return;
+        seen[next] = 1;
+        stack.push_back(next);
+      };
+      visit(i - 1, j, k), visit(i + 1, j, k), visit(i, j - 1, k), visit(i, j + 1, k), visit(i, j, k - 1),
+          visit(i, j, k + 1);
+    }
+  }
+}
 
 PointInMesh::PointInMesh(const TriangleMesh& mesh, const std::string& name) : impl_(std::make_unique<Impl>()) {
   validateClosedMesh(mesh, name);
@@ -398,6 +505,8 @@ PointInMesh::PointInMesh(const TriangleMesh& mesh, const std::string& name) : im
   m.cell_tris.resize(entries.size());
   std::vector<std::uint32_t> fill(m.cell_start.begin(), m.cell_start.end() - 1);
   for (const auto& [cell, tri] : entries) m.cell_tris[fill[cell]++] = tri;
+
+  m.buildClassificationGrid(mesh);
 }
 
 PointInMesh::~PointInMesh() = default;
@@ -412,6 +521,16 @@ bool PointInMesh::contains(const Eigen::Vector3d& p) const {
   if (!(px >= m.xmin && px <= m.xmax && py >= m.ymin && py <= m.ymax && pz >= m.zmin && pz <= m.zmax)) {
     return false;
   }
+  if (!m.klass.empty()) {
+    const std::uint8_t k = m.klass[m.gridCell(px, py, pz)];
+    if (k != Impl::kBoundary) return k == Impl::kInside;
+  }
+  return m.rayParity(px, py, pz);
+}
+
+bool PointInMesh::Impl::rayParity(double px, double py, double pz) const {
+  const Impl& m = *this;
+  const Eigen::Vector3d p(px, py, pz);
   const std::size_t cell = static_cast<std::size_t>(m.cellZ(pz)) * m.ny + m.cellY(py);
   const std::uint32_t* it = m.cell_tris.data() + m.cell_start[cell];
   const std::uint32_t* const end = m.cell_tris.data() + m.cell_start[cell + 1];
