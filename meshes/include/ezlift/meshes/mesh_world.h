@@ -1,7 +1,20 @@
 #pragma once
 /// \file mesh_world.h
-/// The mesh collision world: every obstacle as a triangle mesh in an FCL BVH behind an FCL
-/// broadphase manager, with point-in-solid and swept-piece queries.
+/// The mesh collision world: every obstacle as a triangle mesh in an FCL bounding-volume
+/// hierarchy (BVHModel<OBB>), found through a broadphase over the obstacles' planar footprints,
+/// with point-in-solid and swept-piece queries.
+///
+/// How a piece query works (all of it conservative, see checkPiece):
+/// - broadphase: a uniform grid over the obstacles' planar bounding boxes (every zone tube spans
+///   the whole heading period, so only the footprint separates obstacles; measured 3–4× cheaper
+///   than FCL's DynamicAABBTree over the same boxes at N = 24, and independent of N);
+/// - cover: the piece as capsules — one along a straight piece, chords of a helix padded by their
+///   sagitta — split at the heading seam;
+/// - narrowphase: a traversal of FCL's BVH with a closed-form capsule–triangle distance at the
+///   leaves (FCL's own capsule–mesh collision runs GJK per triangle; its independent GJK missed
+///   3 % of surface crossings here), plus one exact point-in-solid test (point_in_mesh.h) per
+///   connected run of capsules: a run that touches no triangle stays on the side of its first
+///   point.
 
 #include <memory>
 #include <string>
@@ -24,7 +37,8 @@ struct MeshWorldOptions {
   double max_error = 1e-3;
   /// Radius (LU) of the capsule swept along a helix chord. A helix of radius R is covered by
   /// chords of turning angle δ with R(1 − cos(δ/2)) ≤ this, so the helix lies inside the union
-  /// of the capsules: the query is conservative. Also the ceiling on false hits near a surface.
+  /// of the capsules: the query is conservative. Also the ceiling on false hits near a surface
+  /// (on top of max_error). Smaller values cost more chords per helix.
   double helix_chord_error = 2.5e-4;
   /// Capsule radius (LU) for straight pieces (a zero radius is not robust in FCL's GJK).
   double min_capsule_radius = 1e-6;
@@ -70,6 +84,8 @@ class MeshWorld final : public geometry::CollisionChecker {
   geometry::CollisionResult checkState(const geometry::LiftedState& state) const override;
   /// Free = the piece stays in the domain (exact) and its conservative cover (capsules along the
   /// segment, or along chords of the helix) touches no obstacle surface and starts inside none.
+  /// Never a false "free" for the meshes held: a capsule is reported touching when its axis lies
+  /// within radius + 1e-9 LU of a triangle (the 1e-9 absorbs rounding).
   /// On a hit, `zone` is the obstacle hit by the earliest cover element (lowest index on ties)
   /// and `arc_length` that element's start.
   geometry::CollisionResult checkPiece(const geometry::MotionPiece& piece) const override;
