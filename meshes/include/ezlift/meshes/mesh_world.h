@@ -68,13 +68,21 @@ class MeshWorld final : public geometry::CollisionChecker {
   /// call before any concurrent query.
   void addObstacle(const std::string& name, const TriangleMesh& mesh);
 
+  /// Number of obstacles: the zones first (obstacle i = zone i), then each addObstacle() in order.
   std::size_t obstacleCount() const;
+  /// Name of obstacle `index` ("ez_<i>" for zone i, else the name given to addObstacle()).
+  /// Throws std::out_of_range for index ≥ obstacleCount().
   const std::string& obstacleName(std::size_t index) const;
+  /// The closed mesh of obstacle `index` (lifted frame: x, y LU; ψ rad), as queried. Throws
+  /// std::out_of_range for index ≥ obstacleCount().
   const TriangleMesh& obstacleMesh(std::size_t index) const;
+  /// Total number of triangles over all obstacles.
   std::size_t triangleCount() const;
   /// Wall-clock seconds spent meshing and building BVHs in the constructor.
   double buildSeconds() const;
+  /// The closed operating domain (LU) that states and pieces must stay in.
   const geometry::Domain& domain() const;
+  /// The options the world was built with.
   const MeshWorldOptions& options() const;
 
   /// Index of the lowest-indexed obstacle whose solid contains the state, or −1 (ignores the
