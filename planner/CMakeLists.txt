@@ -4,6 +4,7 @@ ezlift_add_module(planner
   src/robust_dubins_state_space.cpp
   src/zone_validity_checker.cpp
   src/dubins_motion_validator.cpp
+  src/dubins_rrt_connect.cpp
   src/planner_factory.cpp
   src/plan.cpp
   src/path_io.cpp

@@ -15,7 +15,6 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
@@ -230,10 +229,9 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
   NearestNeighborGrid& grid = NearestNeighborGrid::forThisThread();
   grid = {scenario.domain.x_min, scenario.domain.y_min, scenario.domain.x_max, scenario.domain.y_max,
           std::max(scenario.domain.width(), scenario.domain.height()) / 24.0, radius * (1.0 - 1e-9)};
+  // (ezlift's rrtconnect, DubinsRRTConnect, builds its own exact structures from the grid.)
   if (auto* rrtstar = dynamic_cast<og::RRTstar*>(planner.get())) {
     rrtstar->setNearestNeighbors<DubinsNearestNeighbors>();
-  } else if (auto* connect = dynamic_cast<og::RRTConnect*>(planner.get())) {
-    connect->setNearestNeighbors<ExactDubinsNearestNeighbors>();
   }
   planner->setup();
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <stdexcept>
 
 #include <ompl/geometric/planners/fmt/FMT.h>
 #include <ompl/geometric/planners/informedtrees/ABITstar.h>
@@ -10,11 +11,11 @@
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/prm/PRMstar.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/geometric/planners/rrt/SORRTstar.h>
 
 #include "ezlift/geometry/input_error.h"
+#include "ezlift/planner/dubins_rrt_connect.h"
 
 namespace ezlift::planner {
 
@@ -35,7 +36,7 @@ const std::map<std::string, Maker>& makers() {
       {"aitstar", [](const auto& si) { return std::make_shared<og::AITstar>(si); }},
       {"fmtstar", [](const auto& si) { return std::make_shared<og::FMT>(si); }},
       {"prmstar", [](const auto& si) { return std::make_shared<og::PRMstar>(si); }},
-      {"rrtconnect", [](const auto& si) { return std::make_shared<og::RRTConnect>(si); }},
+      {"rrtconnect", [](const auto& si) { return std::make_shared<DubinsRRTConnect>(si); }},
   };
   return m;
 }
@@ -89,7 +90,13 @@ ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPt
       for (const auto& k : keys) known += (known.empty() ? "" : ", ") + k;
       throw InputError("<argument>", "--param", "planner '" + name + "' has no parameter '" + key + "' (has: " + known + ")");
     }
-    if (!planner->params().setParam(key, value)) {
+    bool accepted = false;
+    try {
+      accepted = planner->params().setParam(key, value);
+    } catch (const std::exception&) {
+      accepted = false;  // OMPL's string conversion throws std::runtime_error for e.g. "nan" or "abc"
+    }
+    if (!accepted) {
       throw InputError("<argument>", "--param", "planner '" + name + "' rejected " + key + "=" + value);
     }
   }

@@ -5,8 +5,10 @@
 
 #include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/angle.h"
+#include "ezlift/geometry/default_scenario.h"
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/path_verifier.h"
+#include "ezlift/geometry/scenario_generator.h"
 #include "ezlift/meshes/mesh_world.h"
 #include "ezlift/planner/path_io.h"
 #include "ezlift/planner/plan.h"
@@ -219,4 +221,114 @@ TEST(Plan, IntermediateSolutionsAreCompleteVerifiedPaths) {
     EXPECT_TRUE(report.valid) << i << ": " << (report.problems.empty() ? "" : report.problems.front());
     EXPECT_NEAR(r.intermediate_paths[i].length(), r.cost_history[i].length, 1e-6);
   }
+}
+
+// ezlift's rrtconnect (DubinsRRTConnect): the goal tree grows backward, so the paper's goal
+// (1, 1, 0), heading out of the domain at its corner, does not trap it.
+namespace {
+
+PlanResult planConnect(const Scenario& s, double budget_s = 2.0) {
+  const AnalyticChecker checker(s.zones, s.domain);
+  PlanOptions opt;
+  opt.planner = "rrtconnect";
+  opt.time_budget_s = budget_s;  // an upper bound: rrtconnect stops at its first solution
+  return planPath(s, checker, opt);
+}
+
+void expectExactlyAtGoal(const PlanResult& r, const Scenario& s) {
+  const LiftedState e = r.path.end();
+  EXPECT_NEAR(e.x, s.goal.position.x(), 1e-9);
+  EXPECT_NEAR(e.y, s.goal.position.y(), 1e-9);
+  if (s.goal.heading) {
+    EXPECT_NEAR(std::abs(angleDifference(e.psi, *s.goal.heading)), 0.0, 1e-9);
+  }
+}
+
+}  // namespace
+
+TEST(RrtConnect, SolvesTheDefaultScenarioWithTheCornerGoal) {
+  const Scenario s = defaultScenario();
+  ASSERT_TRUE(s.goal.heading.has_value());
+  const PlanResult r = planConnect(s);
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_EQ(r.planner, "rrtconnect");
+  EXPECT_TRUE(verifyPath(r.path, s).valid);
+  expectExactlyAtGoal(r, s);
+  EXPECT_GE(r.length, 1.4312 - 1e-4);
+  ASSERT_TRUE(r.first_solution_s.has_value());
+  EXPECT_LT(r.planning_s, 2.0);  // stopped at its first solution, not at the budget
+}
+
+TEST(RrtConnect, SolvesGeneratedScenariosWithTheCornerGoal) {
+  // Paper protocol, N = 24, goal (1, 1, 0); seeds whose scenarios rrtconnect solved in 25 of 25
+  // runs with different random streams, first solution within 0.2 s.
+  for (const std::uint64_t seed : {2u, 4u, 8u}) {
+    GeneratorOptions g;
+    g.zones = 24;
+    g.seed = seed;
+    const Scenario s = generateScenario(g);
+    const PlanResult r = planConnect(s);
+    ASSERT_TRUE(r.solved) << "seed " << seed << ": " << r.message;
+    EXPECT_TRUE(verifyPath(r.path, s).valid) << seed;
+    expectExactlyAtGoal(r, s);
+  }
+}
+
+TEST(RrtConnect, FreeGoalHeading) {
+  Scenario s = smallScenario();
+  s.goal.heading.reset();
+  const PlanResult r = planConnect(s);
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_TRUE(verifyPath(r.path, s).valid);
+  expectExactlyAtGoal(r, s);
+  GeneratorOptions g;
+  g.zones = 24;
+  g.seed = 8;
+  g.goal.heading.reset();
+  const Scenario gs = generateScenario(g);
+  const PlanResult gr = planConnect(gs);
+  ASSERT_TRUE(gr.solved) << gr.message;
+  EXPECT_TRUE(verifyPath(gr.path, gs).valid);
+  expectExactlyAtGoal(gr, gs);
+}
+
+TEST(RrtConnect, MeshCheckerSolvesAndVerifies) {
+  const Scenario s = smallScenario();
+  const meshes::MeshWorld world(s.zones, s.domain);
+  PlanOptions opt;
+  opt.planner = "rrtconnect";
+  opt.time_budget_s = 2.0;
+  const PlanResult r = planPath(s, world, opt);
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_TRUE(verifyPath(r.path, s).valid);
+  expectExactlyAtGoal(r, s);
+}
+
+TEST(RrtConnect, BoxedInStartGivesNoSolution) {
+  Scenario s;
+  for (int i = 0; i <= 12; ++i) {
+    const double a = i * kPi / 24;
+    s.zones.push_back(EngagementZone::cardioid({0.35 * std::cos(a), 0.35 * std::sin(a)}, 0.15, 0.149));
+  }
+  const PlanResult r = planConnect(s, 0.3);
+  EXPECT_FALSE(r.solved);
+  EXPECT_FALSE(r.message.empty());
+}
+
+TEST(RrtConnect, RangeParameter) {
+  const Scenario s = smallScenario();
+  const AnalyticChecker checker(s.zones, s.domain);
+  PlanOptions opt;
+  opt.planner = "rrtconnect";
+  opt.time_budget_s = 2.0;
+  opt.params = {{"range", "0.15"}};
+  const PlanResult r = planPath(s, checker, opt);
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_TRUE(verifyPath(r.path, s).valid);
+  for (const char* bad : {"0", "-1", "nan", "abc"}) {
+    opt.params = {{"range", bad}};
+    EXPECT_THROW(planPath(s, checker, opt), InputError) << bad;
+  }
+  opt.params = {{"goal_bias", "0.1"}};  // RRT-Connect has no goal bias
+  EXPECT_THROW(planPath(s, checker, opt), InputError);
 }

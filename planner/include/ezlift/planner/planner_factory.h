@@ -16,7 +16,8 @@ using PlannerParam = std::pair<std::string, std::string>;
 
 /// The planner names ezlift offers: rrtstar (default; the paper's), informed-rrtstar, sorrtstar,
 /// bitstar, abitstar, aitstar, fmtstar, prmstar (asymptotically optimal) and rrtconnect (fast first
-/// feasible path).
+/// feasible path: ezlift's DubinsRRTConnect, whose goal tree grows backward, not OMPL's RRTConnect,
+/// whose goal tree grows forward out of the goal and is trapped by a goal heading out of the domain).
 const std::vector<std::string>& plannerNames();
 
 /// True if the planner keeps improving its solution until the budget is spent.
