@@ -178,7 +178,7 @@ double timerOverheadNs() {
   return summarizeTimes(std::move(d)).median;
 }
 
-void shrinkAboutAxis(meshes::TriangleMesh& mesh, const Eigen::Vector2d& center, double factor) {
+void detail::shrinkAboutAxis(meshes::TriangleMesh& mesh, const Eigen::Vector2d& center, double factor) {
   if (!(std::isfinite(factor) && factor > 0.0)) {
     throw std::invalid_argument("shrinkAboutAxis: factor must be finite and > 0");
   }
@@ -200,7 +200,7 @@ std::unique_ptr<meshes::MeshWorld> buildMeshWorld(const std::vector<geometry::En
     world = std::make_unique<meshes::MeshWorld>(std::vector<geometry::EngagementZone>{}, domain, options);
     for (std::size_t i = 0; i < zones.size(); ++i) {
       meshes::ZoneMesh zm = meshes::meshZone(zones[i], meshes::ZoneMeshOptions{options.max_error});
-      shrinkAboutAxis(zm.mesh, zones[i].center(), shrink_factor);
+      detail::shrinkAboutAxis(zm.mesh, zones[i].center(), shrink_factor);
       world->addObstacle(meshes::zoneMeshName(i), zm.mesh);
     }
   }

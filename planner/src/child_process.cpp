@@ -11,7 +11,7 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace ezlift::planner {
+namespace ezlift::planner::detail {
 
 std::string ChildResult::describe() const {
   if (signal != 0) {
@@ -96,4 +96,4 @@ ChildResult runChildProcess(const std::vector<std::string>& argv) {
   return result;
 }
 
-}  // namespace ezlift::planner
+}  // namespace ezlift::planner::detail

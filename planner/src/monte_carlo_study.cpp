@@ -30,6 +30,13 @@
 
 namespace ezlift::planner {
 
+using detail::ChildResult;
+using detail::DirectoryLock;
+using detail::readTrialsFile;
+using detail::runChildProcess;
+using detail::TrialsFileAppender;
+using detail::TrialsFileContents;
+
 using Json = nlohmann::json;
 
 namespace {

@@ -15,7 +15,7 @@
 
 #include "ezlift/geometry/input_error.h"
 
-namespace ezlift::planner {
+namespace ezlift::planner::detail {
 
 namespace {
 
@@ -107,4 +107,4 @@ DirectoryLock::~DirectoryLock() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-}  // namespace ezlift::planner
+}  // namespace ezlift::planner::detail

@@ -20,6 +20,7 @@
 
 using namespace ezlift;
 using namespace ezlift::planner;
+using namespace ezlift::planner::detail;
 
 namespace {
 

@@ -82,7 +82,7 @@ int runMonteCarlo(const MonteCarloOptions& o) {
     }
     return kExitOk;
   }
-  s.executor = planner::childProcessExecutor(planner::currentExecutable(), {"montecarlo", "worker", o.out});
+  s.executor = planner::childProcessExecutor(planner::detail::currentExecutable(), {"montecarlo", "worker", o.out});
   if (!o.quiet) {
     s.progress = &std::cerr;
     s.progress_is_terminal = ::isatty(2) == 1;
@@ -154,7 +154,7 @@ int runMonteCarloSummary(const MonteCarloSummaryOptions& o) {
     argv.insert(argv.end(), logs.begin(), logs.end());
     argv.push_back("-d");
     argv.push_back(tmp);
-    const planner::ChildResult r = planner::runChildProcess(argv);
+    const planner::detail::ChildResult r = planner::detail::runChildProcess(argv);
     if (r.ok() && std::rename(tmp.c_str(), db.c_str()) == 0) {
       outputs += ", " + db;
     } else {

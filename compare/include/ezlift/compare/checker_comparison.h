@@ -103,11 +103,13 @@ QueryStats compareMotions(const geometry::CollisionChecker& analytic, const geom
 /// Median wall-clock cost (ns) of one steady_clock::now() call, measured back to back.
 double timerOverheadNs();
 
+namespace detail {
 /// TEST-ONLY HOOK. Scales every vertex of `mesh` about the vertical axis through `center` by
 /// `factor` in x and y (ψ unchanged). With factor < 1 a conservative zone mesh becomes a
 /// deliberately NON-conservative one, which is how the tests make analytic-only hits appear.
 /// Precondition: factor finite and > 0 (the mesh stays closed and outward-oriented).
 void shrinkAboutAxis(meshes::TriangleMesh& mesh, const Eigen::Vector2d& center, double factor);
+}  // namespace detail
 
 /// A mesh world of the zones at `options`. With shrink_factor = 1 it is the ordinary
 /// MeshWorld(zones, domain, options). Otherwise (TEST-ONLY) each zone's conservative mesh is

@@ -14,7 +14,9 @@
 #include <string>
 #include <vector>
 
-namespace ezlift::planner {
+/// Internal infrastructure of the Monte Carlo tool and the command line (namespace `detail`):
+/// installed because the `ezlift` tool uses it, not part of the stable API.
+namespace ezlift::planner::detail {
 
 /// The complete lines of a JSON-lines file (without newlines), each a valid JSON value.
 struct TrialsFileContents {
@@ -64,4 +66,4 @@ class DirectoryLock {
   int fd_ = -1;
 };
 
-}  // namespace ezlift::planner
+}  // namespace ezlift::planner::detail
