@@ -14,6 +14,31 @@ option(EZLIFT_BUILD_TESTS "Build the test suite" ON)
 option(EZLIFT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(EZLIFT_BUILD_EXAMPLES "Build the examples (examples/; run by ctest when tests are built)" ON)
 
+# Sanitizer builds (see README, "Sanitizers and fuzzing"; tools/run_tests.sh uses build-asan and
+# build-tsan): EZLIFT_SANITIZE=address,undefined or thread instruments ezlift and its tests (not
+# the system libraries). EZLIFT_FUZZ=ON (clang only) adds libFuzzer coverage instrumentation and
+# builds the fuzz targets of tests/fuzz as libFuzzer programs; without it they are built as plain
+# programs that replay their corpus under ctest.
+set(EZLIFT_SANITIZE "" CACHE STRING "Sanitizers to build with: empty, address,undefined, or thread")
+option(EZLIFT_FUZZ "Build the tests/fuzz targets as libFuzzer programs (clang)" OFF)
+if(EZLIFT_SANITIZE)
+  if(NOT EZLIFT_SANITIZE MATCHES "^(address|undefined|address,undefined|undefined,address|thread)$")
+    message(FATAL_ERROR "EZLIFT_SANITIZE must be address,undefined or thread, got '${EZLIFT_SANITIZE}'")
+  endif()
+  # Every report is fatal (no recovery), and stacks stay readable.
+  add_compile_options(-fsanitize=${EZLIFT_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${EZLIFT_SANITIZE})
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    add_compile_options(-gline-tables-only)
+  endif()
+endif()
+if(EZLIFT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "EZLIFT_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lib)

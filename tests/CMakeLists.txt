@@ -1,4 +1,13 @@
 find_package(GTest REQUIRED)
+
+# Sanitized code runs several times slower: tests with wall-clock budgets multiply them by
+# EZLIFT_TEST_TIME_SCALE, and timing assertions (ns per query) are left out (EZLIFT_SANITIZED).
+if(EZLIFT_SANITIZE)
+  set(EZLIFT_TEST_TIME_SCALE 6)
+  add_compile_definitions(EZLIFT_SANITIZED=1)
+else()
+  set(EZLIFT_TEST_TIME_SCALE 1)
+endif()
 include(GoogleTest)
 
 # ezlift_add_test(NAME SOURCES... LIBS ...): one GoogleTest executable, its tests registered
@@ -10,7 +19,8 @@ function(ezlift_add_test name)
   target_compile_options(${name} PRIVATE ${EZLIFT_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     EZLIFT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    EZLIFT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+    EZLIFT_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    EZLIFT_TEST_TIME_SCALE=${EZLIFT_TEST_TIME_SCALE})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
@@ -37,6 +47,8 @@ target_include_directories(test_mesh_narrowphase PRIVATE ${PROJECT_SOURCE_DIR}/m
 # ---- planner ----
 ezlift_add_test(test_plan planner/test_plan.cpp LIBS ezlift::planner ezlift::meshes)
 ezlift_add_test(test_monte_carlo planner/test_monte_carlo.cpp LIBS ezlift::planner ezlift::geometry)
+# Plans and queries from several threads on shared worlds (also run under ThreadSanitizer).
+ezlift_add_test(test_concurrency planner/test_concurrency.cpp LIBS ezlift::planner ezlift::meshes)
 
 # ---- compare ----
 ezlift_add_test(test_checker_comparison compare/test_checker_comparison.cpp LIBS ezlift::compare nlohmann_json::nlohmann_json)
@@ -61,6 +73,9 @@ set_tests_properties(figures PROPERTIES TIMEOUT 600 ENVIRONMENT
   "EZLIFT_BINARY=$<TARGET_FILE:ezlift>;EZLIFT_TEST_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data;EZLIFT_FIGURES_DIR=${PROJECT_SOURCE_DIR}/tools/figures")
 add_test(NAME cli_figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_figures.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(cli_figures PROPERTIES TIMEOUT 600)
+# Bad input for every subcommand and option (files, outputs, budgets, degenerate geometry).
+add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_bad_input.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(cli_bad_input PROPERTIES TIMEOUT 900)
 # (CLI tests above this line)
 
 # ---- API reference: doxygen over the installed headers, failing on any warning ----
@@ -71,9 +86,16 @@ else()
 endif()
 set_tests_properties(doxygen PROPERTIES TIMEOUT 300)
 
+# ---- fuzz targets (their corpora replayed as tests; libFuzzer programs with EZLIFT_FUZZ) ----
+add_subdirectory(fuzz)
+
 # ---- installed package ----
-add_test(NAME consumer_find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 600)
+# (not in sanitizer builds: the installed libraries would need the sanitizer runtime, and the
+# test is about packaging, which the plain build checks)
+if(NOT EZLIFT_SANITIZE)
+  add_test(NAME consumer_find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 600)
+endif()
 
 if(EZLIFT_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)

@@ -11,6 +11,7 @@ packages=(
   python3 python3-matplotlib python3-numpy
   ompl-demos slurm-wlm munge
   doxygen
+  clang libclang-rt-14-dev  # sanitizer builds and libFuzzer (tools/run_tests.sh)
 )
 
 missing=()

@@ -193,8 +193,9 @@ void checkInput(const LiftedState& from, double to_x, double to_y, double to_psi
   if (!std::isfinite(to_x) || !std::isfinite(to_y) || !std::isfinite(to_psi)) {
     throw std::invalid_argument("Dubins: goal is not finite");
   }
-  if (!std::isfinite(radius) || !(radius > 0.0)) {
-    throw std::invalid_argument("Dubins: turn radius must be finite and > 0");
+  // A subnormal radius would make the curvature 1/R infinite (found by fuzzing: NaN end states).
+  if (!std::isfinite(radius) || !(radius >= std::numeric_limits<double>::min())) {
+    throw std::invalid_argument("Dubins: turn radius must be finite and at least 2.2e-308 (1/R finite)");
   }
 }
 

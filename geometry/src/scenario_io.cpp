@@ -328,6 +328,13 @@ void checkDomain(const Domain& d, const std::string& src) {
     if (!std::isfinite(extent) || !std::isfinite(mid)) {
       fail(src, field, "extent of " + formatInterval(lo, hi) + " overflows a double");
     }
+    // OMPL needs 1% of the extent above machine epsilon, and the verifier's absolute
+    // tolerances (1e-6 LU at the goal, 1e-9 LU at the boundary) need lengths well above them.
+    if (!(extent >= kMinDomainExtent)) {
+      fail(src, field,
+           "extent " + formatNumber(extent) + " of " + formatInterval(lo, hi) + " is below the supported minimum " +
+               formatNumber(kMinDomainExtent) + " LU");
+    }
   };
   axis("domain.x", d.x_min, d.x_max, d.width(), d.center().x());
   axis("domain.y", d.y_min, d.y_max, d.height(), d.center().y());

@@ -43,11 +43,19 @@ class Fd {
 }  // namespace
 
 std::string readTextFile(const std::string& path, std::size_t max_bytes) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // O_NONBLOCK: opening a FIFO that has no writer would otherwise block forever. Reads are
+  // blocking again afterwards; a FIFO without a writer then reads as empty (an error below).
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
   if (fd < 0) fail(path, "cannot open for reading: " + errnoText(errno));
   Fd guard(fd);
   struct stat st {};
-  if (::fstat(fd, &st) == 0 && S_ISDIR(st.st_mode)) fail(path, "is a directory, not a file");
+  if (::fstat(fd, &st) != 0) fail(path, "cannot stat: " + errnoText(errno));
+  if (S_ISDIR(st.st_mode)) fail(path, "is a directory, not a file");
+  if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode) && !S_ISCHR(st.st_mode)) {
+    fail(path, "is not a regular file, pipe or character device");
+  }
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0) fail(path, "fcntl failed: " + errnoText(errno));
   std::string text;
   std::vector<char> buf(1 << 16);
   for (;;) {
@@ -66,12 +74,49 @@ std::string readTextFile(const std::string& path, std::size_t max_bytes) {
   return text;
 }
 
+namespace {
+
+/// Writes to an existing non-regular target (a character device such as /dev/null or
+/// /dev/stdout, or a FIFO with a reader) in place: there is nothing to rename over.
+void writeStream(const std::string& path, const std::string& text) {
+  // O_NONBLOCK on open only: a FIFO without a reader fails (ENXIO) instead of blocking.
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) fail(path, "cannot open for writing: " + errnoText(errno));
+  Fd guard(fd);
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0) fail(path, "fcntl failed: " + errnoText(errno));
+  std::size_t written = 0;
+  while (written < text.size()) {
+    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail(path, "write failed: " + errnoText(errno));
+    }
+    written += static_cast<std::size_t>(n);
+  }
+  if (guard.close() != 0) fail(path, "close failed: " + errnoText(errno));
+}
+
+}  // namespace
+
 void writeTextFileAtomically(const std::string& path, const std::string& text) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   if (path.empty() || !target.has_filename()) fail(path, "not a file name");
   std::error_code ec;
   if (fs::is_directory(target, ec)) fail(path, "is a directory");
+  // Never rename over a device or a FIFO (as root that would replace /dev/null), nor over
+  // anything in /dev or /proc (/dev/stdout is a symlink that may point at a regular file).
+  struct stat st {};
+  const bool exists = ::stat(path.c_str(), &st) == 0;
+  const bool special_dir = path.rfind("/dev/", 0) == 0 || path.rfind("/proc/", 0) == 0;
+  if (exists && (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode) || special_dir)) {
+    if (!S_ISREG(st.st_mode) && !S_ISCHR(st.st_mode) && !S_ISFIFO(st.st_mode)) fail(path, "is not a file");
+    writeStream(path, text);
+    return;
+  }
+  if (exists && !S_ISREG(st.st_mode)) fail(path, "is not a regular file");
+  if (special_dir) fail(path, "cannot create a file in " + target.parent_path().string() + ": not done in /dev or /proc");
   const fs::path dir = target.parent_path();
   const std::string dir_text = dir.empty() ? std::string(".") : dir.string();
 

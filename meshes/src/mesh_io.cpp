@@ -4,15 +4,18 @@
 #include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <memory>
+#include <string>
 #include <system_error>
 #include <unordered_map>
 #include <utility>
+#include <vector>
 
 #include <Eigen/Geometry>
 #include <assimp/Exporter.hpp>
@@ -441,6 +444,85 @@ void exportMeshes(const std::string& path, const std::vector<NamedMesh>& meshes,
   }
 }
 
+namespace {
+
+/// A strict check of a PLY header before assimp sees the file. assimp 5.2's PLY reader loops
+/// forever on some malformed headers (found by fuzzing: an "element" line with a non-numeric
+/// count), so a file that starts with "ply" must have a well-formed header: "ply", one "format"
+/// line, "comment"/"obj_info" lines, "element NAME COUNT" lines each followed by "property TYPE
+/// NAME" or "property list TYPE TYPE NAME" lines, and "end_header", all printable ASCII; and the
+/// element counts must fit in the file (at least one byte per element). Throws InputError.
+void checkPlyHeader(const std::string& path, const std::string& head, std::uintmax_t file_size) {
+  const auto bad = [&](const std::string& why) { throw InputError(path, kFileField, "malformed PLY header: " + why); };
+  static const char* const kTypes[] = {"char",  "uchar",  "short",  "ushort",  "int",     "uint",
+                                       "float", "double", "int8",   "uint8",   "int16",   "uint16",
+                                       "int32", "uint32", "float32", "float64"};
+  const auto is_type = [](const std::string& t) {
+    return std::any_of(std::begin(kTypes), std::end(kTypes), [&](const char* k) { return t == k; });
+  };
+  std::size_t pos = 0;
+  int line_no = 0;
+  bool have_format = false, have_element = false;
+  std::uintmax_t elements = 0;
+  for (;;) {
+    const std::size_t nl = head.find('\n', pos);
+    if (nl == std::string::npos) bad("no end_header within the first " + std::to_string(head.size()) + " bytes");
+    std::string line = head.substr(pos, nl - pos);
+    pos = nl + 1;
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    for (const char c : line) {
+      if (!(c == '\t' || (c >= 32 && c < 127))) bad("line " + std::to_string(line_no) + " has a non-printable byte");
+    }
+    std::vector<std::string> tok;
+    for (std::size_t i = 0; i < line.size();) {
+      while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+      std::size_t j = i;
+      while (j < line.size() && line[j] != ' ' && line[j] != '\t') ++j;
+      if (j > i) tok.push_back(line.substr(i, j - i));
+      i = j;
+    }
+    const std::string where = "line " + std::to_string(line_no) + " ('" + line.substr(0, 40) + "')";
+    if (line_no == 1) {
+      if (tok.size() != 1 || tok[0] != "ply") bad("the first line must be 'ply'");
+      continue;
+    }
+    if (tok.empty()) bad(where + " is empty");
+    const std::string& key = tok[0];
+    if (key == "comment" || key == "obj_info") continue;
+    if (key == "format") {
+      if (have_format || tok.size() != 3 ||
+          (tok[1] != "ascii" && tok[1] != "binary_little_endian" && tok[1] != "binary_big_endian") || tok[2] != "1.0") {
+        bad(where + ": expected one 'format ascii|binary_little_endian|binary_big_endian 1.0'");
+      }
+      have_format = true;
+    } else if (key == "element") {
+      if (tok.size() != 3 || tok[2].empty() || tok[2].size() > 12 ||
+          tok[2].find_first_not_of("0123456789") != std::string::npos) {
+        bad(where + ": expected 'element NAME COUNT'");
+      }
+      elements += std::stoull(tok[2]);
+      have_element = true;
+    } else if (key == "property") {
+      const bool ok = have_element && ((tok.size() == 3 && is_type(tok[1])) ||
+                                       (tok.size() == 5 && tok[1] == "list" && is_type(tok[2]) && is_type(tok[3])));
+      if (!ok) bad(where + ": expected 'property TYPE NAME' or 'property list TYPE TYPE NAME' after an element");
+    } else if (key == "end_header") {
+      if (tok.size() != 1) bad(where + ": extra tokens after end_header");
+      break;
+    } else {
+      bad(where + ": unknown keyword '" + key.substr(0, 20) + "'");
+    }
+  }
+  if (!have_format) bad("no format line");
+  if (elements > file_size) {
+    bad("the header declares " + std::to_string(elements) + " elements but the file has only " +
+        std::to_string(file_size) + " bytes");
+  }
+}
+
+}  // namespace
+
 std::vector<NamedMesh> importMeshes(const std::string& path) {
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
@@ -456,6 +538,13 @@ std::vector<NamedMesh> importMeshes(const std::string& path) {
     if (in.peek() == std::ifstream::traits_type::eof()) {
       throw InputError(path, kFileField, "empty file");
     }
+    std::string head(std::size_t{1} << 16, '\0');
+    in.read(head.data(), static_cast<std::streamsize>(head.size()));
+    head.resize(static_cast<std::size_t>(in.gcount()));
+    // assimp recognises PLY by its first token, whatever the extension.
+    std::string magic = head.substr(0, 3);
+    for (char& c : magic) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (magic == "ply") checkPlyHeader(path, head, fs::file_size(path, ec));
   }
 
   Assimp::Importer importer;

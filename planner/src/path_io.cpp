@@ -115,6 +115,11 @@ PathRecord parsePathRecord(const std::string& text, const std::string& source) {
     j = Json::parse(text);
   } catch (const Json::parse_error& e) {
     rd.fail("(json)", std::string("invalid JSON at byte ") + std::to_string(e.byte));
+  } catch (const Json::exception& e) {
+    // out_of_range 406 (a number beyond a double, e.g. 1e400): found by fuzzing; it escaped as
+    // an internal error before.
+    rd.fail("(json)", e.id == 406 ? std::string("a number is out of range of a double")
+                                  : std::string("invalid JSON (nlohmann-json error ") + std::to_string(e.id) + ")");
   }
   rd.onlyKeys(j, "", {"status", "length", "start", "goal", "turn_radius", "segments", "waypoints", "planner", "checker",
                       "seed", "time_budget_s", "iterations", "first_solution_s", "cost_history", "collision_checks"});

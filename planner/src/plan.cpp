@@ -152,10 +152,18 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
   if (!options.iterations && !(std::isfinite(options.time_budget_s) && options.time_budget_s > 0.0)) {
     throw InputError("<argument>", "--time", "the budget must be a finite number of seconds > 0");
   }
-  if (options.iterations && *options.iterations == 0) {
-    throw InputError("<argument>", "--iterations", "must be at least 1");
+  if (options.iterations && (*options.iterations == 0 || *options.iterations > kMaxPlanIterations)) {
+    throw InputError("<argument>", "--iterations", "must be between 1 and " + std::to_string(kMaxPlanIterations));
   }
   requireFreeEndpoints(scenario, "<scenario>");
+  // The checker may be more conservative than the zones (a mesh with a large max_error): a start
+  // or goal it calls blocked would only make the planner fail with OMPL's multi-line errors.
+  if (!checker.checkState(scenario.start).free) {
+    throw InputError("<scenario>", "start", "the " + checker.name() + " checker reports the start state in collision");
+  }
+  if (scenario.goal.heading && !checker.checkState(scenario.goal.state()).free) {
+    throw InputError("<scenario>", "goal", "the " + checker.name() + " checker reports the goal state in collision");
+  }
 
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   // OMPL takes its seed once per process, before its first generator exists; later calls

@@ -1,6 +1,8 @@
 #include "ezlift/planner/planner_factory.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <map>
 #include <stdexcept>
@@ -89,6 +91,17 @@ ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPt
       planner->params().getParamNames(keys);
       for (const auto& k : keys) known += (known.empty() ? "" : ", ") + k;
       throw InputError("<argument>", "--param", "planner '" + name + "' has no parameter '" + key + "' (has: " + known + ")");
+    }
+    // A value that reads as a number must be a finite one (OMPL would take inf), and a range
+    // (maximum motion length) must be positive.
+    char* end = nullptr;
+    const double number = std::strtod(value.c_str(), &end);
+    const bool numeric = !value.empty() && end == value.c_str() + value.size();
+    if (numeric && !std::isfinite(number)) {
+      throw InputError("<argument>", "--param", key + "=" + value + ": the value must be finite");
+    }
+    if (key == "range" && !(numeric && number > 0.0)) {
+      throw InputError("<argument>", "--param", "range=" + value + ": must be a number > 0 (LU)");
     }
     bool accepted = false;
     try {

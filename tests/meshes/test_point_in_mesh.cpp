@@ -405,7 +405,9 @@ TEST(PointInMesh, FastAndThreadSafeOnAZoneMesh) {
   std::printf("[PointInMesh] %zu triangles: %.1f ns/query (best of 5 over %zu queries, %.1f%% inside)\n",
               zm.mesh.triangles.size(), best, pts.size(), 100.0 * inside / pts.size());
 #ifdef NDEBUG
+#ifndef EZLIFT_SANITIZED
   EXPECT_LT(best, 1000.0);  // target ≈ 150 ns; generous for a loaded shared machine
+#endif
 #endif
 
   std::atomic<long> wrong{0};

@@ -19,6 +19,9 @@ using namespace ezlift::planner;
 
 namespace {
 
+// Wall-clock budgets are multiplied by this in sanitizer builds (tests/CMakeLists.txt).
+constexpr double kTimeScale = EZLIFT_TEST_TIME_SCALE;
+
 Scenario smallScenario() {
   Scenario s;
   s.zones = {EngagementZone::cardioid({0.5, 0.5}, 0.15), EngagementZone::cardioid({0.3, 0.7}, 0.15),
@@ -32,7 +35,7 @@ TEST(Plan, AnalyticCheckerSolvesAndVerifies) {
   const Scenario s = smallScenario();
   const AnalyticChecker checker(s.zones, s.domain);
   PlanOptions opt;
-  opt.time_budget_s = 0.5;
+  opt.time_budget_s = 0.5 * kTimeScale;
   const PlanResult r = planPath(s, checker, opt);
   ASSERT_TRUE(r.solved) << r.message;
   EXPECT_TRUE(verifyPath(r.path, s).valid);
@@ -55,7 +58,7 @@ TEST(Plan, MeshCheckerSolvesAndVerifies) {
   const Scenario s = smallScenario();
   const meshes::MeshWorld world(s.zones, s.domain);
   PlanOptions opt;
-  opt.time_budget_s = 0.5;
+  opt.time_budget_s = 0.5 * kTimeScale;
   const PlanResult r = planPath(s, world, opt);
   ASSERT_TRUE(r.solved) << r.message;
   EXPECT_EQ(r.checker, "mesh");
@@ -69,7 +72,7 @@ TEST(Plan, EveryPlannerGivesVerifiedPathsOrNothing) {
   for (const auto& name : plannerNames()) {
     PlanOptions opt;
     opt.planner = name;
-    opt.time_budget_s = 0.3;
+    opt.time_budget_s = 0.3 * kTimeScale;
     const PlanResult r = planPath(s, checker, opt);
     if (r.solved) {
       ++solved;
@@ -84,7 +87,7 @@ TEST(Plan, FreeGoalHeading) {
   s.goal.heading.reset();
   const AnalyticChecker checker(s.zones, s.domain);
   PlanOptions opt;
-  opt.time_budget_s = 0.3;
+  opt.time_budget_s = 0.3 * kTimeScale;
   const PlanResult r = planPath(s, checker, opt);
   ASSERT_TRUE(r.solved) << r.message;
   EXPECT_TRUE(verifyPath(r.path, s).valid);
@@ -97,7 +100,7 @@ TEST(Plan, SeamCrossingGoalHeading) {
   s.goal.heading = 0.2;  // the path must cross ψ = 0 ≡ 2π somewhere
   const meshes::MeshWorld world(s.zones, s.domain);
   PlanOptions opt;
-  opt.time_budget_s = 0.3;
+  opt.time_budget_s = 0.3 * kTimeScale;
   const PlanResult r = planPath(s, world, opt);
   ASSERT_TRUE(r.solved) << r.message;
   EXPECT_TRUE(verifyPath(r.path, s).valid);
@@ -113,7 +116,7 @@ TEST(Plan, BoxedInStartGivesNoSolution) {
   }
   const AnalyticChecker checker(s.zones, s.domain);
   PlanOptions opt;
-  opt.time_budget_s = 0.3;
+  opt.time_budget_s = 0.3 * kTimeScale;
   const PlanResult r = planPath(s, checker, opt);
   EXPECT_FALSE(r.solved);
   EXPECT_FALSE(r.message.empty());
@@ -187,7 +190,7 @@ TEST(PathIo, RoundTripAndStrictness) {
   const Scenario s = smallScenario();
   const AnalyticChecker checker(s.zones, s.domain);
   PlanOptions opt;
-  opt.time_budget_s = 0.2;
+  opt.time_budget_s = 0.2 * kTimeScale;
   const PlanResult r = planPath(s, checker, opt);
   ASSERT_TRUE(r.solved);
   const PathRecord rec = makePathRecord(r, s, opt);
@@ -211,7 +214,7 @@ TEST(Plan, IntermediateSolutionsAreCompleteVerifiedPaths) {
   const Scenario s = smallScenario();
   const AnalyticChecker checker(s.zones, s.domain);
   PlanOptions opt;
-  opt.time_budget_s = 0.5;
+  opt.time_budget_s = 0.5 * kTimeScale;
   opt.keep_intermediate_paths = true;
   const PlanResult r = planPath(s, checker, opt);
   ASSERT_TRUE(r.solved) << r.message;

@@ -1,7 +1,9 @@
 // The `ezlift` command line: argument parsing only. Everything it does is library API; the run
 // functions in commands.h call it. Exit codes: see ezlift/geometry/input_error.h and README.
+#include <cstdint>
 #include <exception>
 #include <iostream>
+#include <limits>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -15,6 +17,28 @@
 #endif
 
 namespace {
+
+/// Unsigned integer options: CLI11 2.1 reads "-1" as 2^64 − 1 and saturates out-of-range values,
+/// so the text is checked first (digits only, at most `max`).
+CLI::Validator unsignedUpTo(std::uint64_t max) {
+  return CLI::Validator(
+      [max](std::string& text) -> std::string {
+        const std::string err = "must be an integer in [0, " + std::to_string(max) + "], got '" + text + "'";
+        if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return err;
+        std::uint64_t v = 0;
+        for (char c : text) {
+          const auto digit = static_cast<std::uint64_t>(c - '0');
+          if (v > (max - digit) / 10) return err;
+          v = v * 10 + digit;
+        }
+        return {};
+      },
+      "UINT");
+}
+
+/// Numeric options: CLI11 2.1 reads an empty value as 0.
+const CLI::Validator kNonEmpty(
+    [](std::string& text) -> std::string { return text.empty() ? std::string("empty value") : std::string(); }, "");
 
 void addCommon(CLI::App& app, bool& quiet) {
   app.set_version_flag("--version", std::string("ezlift ") + EZLIFT_VERSION);
@@ -34,14 +58,16 @@ int main(int argc, char** argv) {
   auto* mesh_cmd = app.add_subcommand("mesh", "Mesh every engagement zone of a scenario (twisted cardioids) and export them");
   mesh_cmd->add_option("--scenario", mesh.scenario, "Scenario JSON file (default: the embedded default scenario)");
   mesh_cmd->add_option("-o,--output", mesh.output, "Output mesh file: .obj .stl .ply .gltf .glb")->required();
-  mesh_cmd->add_option("--max-error", mesh.max_error, "Mesh tolerance in LU on every heading plane (default 1e-3)");
+  mesh_cmd->add_option("--max-error", mesh.max_error, "Mesh tolerance in LU on every heading plane (default 1e-3)")->check(kNonEmpty);
   mesh_cmd->add_option("--obstacle", mesh.obstacles, "Extra closed obstacle mesh to import (repeatable)");
   addCommon(*mesh_cmd, mesh.quiet);
 
   cli::GenerateOptions gen;
   auto* gen_cmd = app.add_subcommand("generate", "Generate a random scenario with the paper's protocol");
-  gen_cmd->add_option("--zones", gen.zones, "Number of zones N (half uniform, half Gaussian at the centre)")->required();
-  gen_cmd->add_option("--seed", gen.seed, "Random seed (default 1)");
+  gen_cmd->add_option("--zones", gen.zones, "Number of zones N (half uniform, half Gaussian at the centre)")
+      ->required()
+      ->check(unsignedUpTo(std::numeric_limits<int>::max()));
+  gen_cmd->add_option("--seed", gen.seed, "Random seed (default 1)")->check(unsignedUpTo(std::numeric_limits<std::uint64_t>::max()));
   gen_cmd->add_option("-o,--output", gen.output, "Output scenario JSON (default: stdout)");
   addCommon(*gen_cmd, gen.quiet);
 
@@ -50,11 +76,12 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--scenario", plan.scenario, "Scenario JSON file (default: the embedded default scenario)");
   plan_cmd->add_option("--planner", plan.planner, "rrtstar (default), informed-rrtstar, sorrtstar, bitstar, abitstar, aitstar, fmtstar, prmstar, rrtconnect");
   plan_cmd->add_option("--checker", plan.checker, "Collision checker: analytic (default) or mesh");
-  plan_cmd->add_option("--time", plan.time_s, "Computation budget in seconds (default 1)");
-  plan_cmd->add_option("--iterations", plan.iterations, "Bound by planner iterations instead of time (deterministic for a seed)");
-  plan_cmd->add_option("--seed", plan.seed, "Random seed (default 1)");
+  plan_cmd->add_option("--time", plan.time_s, "Computation budget in seconds (default 1)")->check(kNonEmpty);
+  plan_cmd->add_option("--iterations", plan.iterations, "Bound by planner iterations instead of time (deterministic for a seed)")
+      ->check(unsignedUpTo(std::numeric_limits<std::uint64_t>::max()));
+  plan_cmd->add_option("--seed", plan.seed, "Random seed (default 1)")->check(unsignedUpTo(std::numeric_limits<std::uint32_t>::max()));
   plan_cmd->add_option("--param", plan.params, "Planner parameter name=value, named as in OMPL (repeatable)");
-  plan_cmd->add_option("--max-error", plan.max_error, "Mesh tolerance in LU for --checker mesh (default 1e-3)");
+  plan_cmd->add_option("--max-error", plan.max_error, "Mesh tolerance in LU for --checker mesh (default 1e-3)")->check(kNonEmpty);
   plan_cmd->add_option("-o,--output", plan.output, "Write the path JSON here");
   plan_cmd->add_option("--mesh-output", plan.mesh_output, "Also export the zone meshes and the path (.obj .stl .ply .gltf .glb)");
   plan_cmd->add_flag("--baseline", plan.baseline, "The paper's set-up: OMPL's discrete motion validator (not sound)");

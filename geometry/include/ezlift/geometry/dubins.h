@@ -5,7 +5,8 @@
 /// Units: positions and arc lengths in length units (LU), headings in radians (counter-clockwise
 /// from +x, taken modulo 2π on input), turn radius R in LU.
 ///
-/// Robustness contract: the solver never asserts or aborts. Non-finite input or R ≤ 0 throws
+/// Robustness contract: the solver never asserts or aborts. Non-finite input, R ≤ 0 or a
+/// subnormal R (below DBL_MIN ≈ 2.2e-308, where the curvature 1/R overflows) throws
 /// std::invalid_argument, as does a distance / R that overflows a double. Every other input
 /// returns a valid path whose integrated end state matches the target to about 1e-10·max(1, R)
 /// LU in position and about 1e-10 rad in heading (plus ~1e-15 relative to the coordinates' size;

@@ -26,6 +26,7 @@
 ///   free terminal heading (Goal::heading = std::nullopt).
 /// - domain.x = [x_min, x_max] with x_min < x_max (likewise y), and the width, height and centre
 ///   must be finite (positive, finite area).
+/// - The domain's width and height are at least kMinDomainExtent = 1e-6 LU.
 /// - vehicle.speed > 0 and vehicle.turn_radius > 0.
 /// - start and goal positions lie in the closed domain (the boundary is inside).
 /// - r_max > 0: **a zone with r_max = 0 is rejected** (it would be a degenerate zone threatening
@@ -50,6 +51,10 @@ namespace ezlift::geometry {
 
 /// Maximum number of zones in a scenario (parser and generator).
 inline constexpr std::size_t kMaxScenarioZones = 100000;
+/// Smallest supported width and height of the domain (LU). OMPL refuses state spaces whose
+/// extent is near machine epsilon, and the verifier's absolute tolerances (1e-6 LU at start and
+/// goal, 1e-9 LU at the boundary) assume lengths far above them.
+inline constexpr double kMinDomainExtent = 1e-6;
 /// Maximum size of a scenario file read by loadScenario (64 MiB).
 inline constexpr std::size_t kMaxScenarioFileBytes = std::size_t{64} << 20;
 

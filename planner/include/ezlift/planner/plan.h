@@ -22,6 +22,10 @@ enum class MotionValidation {
   kDiscrete  ///< OMPL's DiscreteMotionValidator at its default resolution (the paper's set-up; not sound)
 };
 
+/// Largest iteration budget accepted (planning time grows faster than linearly in it: on the
+/// default scenario RRT* takes about 8 s for 2·10^4 iterations and 2 min for 10^5).
+inline constexpr std::uint64_t kMaxPlanIterations = 10000000;
+
 /// What planPath runs and for how long.
 struct PlanOptions {
   /// One of plannerNames() (see planner_factory.h).
@@ -31,6 +35,7 @@ struct PlanOptions {
   /// Computation budget (s of wall-clock time). Ignored when `iterations` is set.
   double time_budget_s = 1.0;
   /// Bound by planner iterations instead of time: the same seed then gives the same path.
+  /// 1 ≤ iterations ≤ kMaxPlanIterations.
   std::optional<std::uint64_t> iterations;
   /// Seed of OMPL's random number generators. OMPL seeds its generators once per process: the
   /// first plan of a process takes this seed and later plans in the same process ignore theirs,
@@ -85,12 +90,16 @@ void requireFreeEndpoints(const geometry::Scenario& scenario, const std::string&
 /// when the goal heading is null) with the chosen planner, validating states and motions with
 /// `checker`. The returned path is re-checked piece by piece in its own direction and passes the
 /// independent verifier (verifyPath) or the result is not solved. Throws InputError for bad
-/// options (planner, parameters, budget) and for endpoints inside a zone.
+/// options (planner, parameters, budget: time finite and > 0, iterations in
+/// [1, kMaxPlanIterations]), for endpoints inside a zone, and for a start (or a fixed-heading
+/// goal) that `checker` reports in collision (e.g. a mesh checker with a huge max_error).
 ///
 /// Thread-safety: each call builds its own OMPL objects and only reads `checker`, but it sets
 /// process-wide OMPL state (the seed, once per process — see PlanOptions::seed — and the log
-/// level, to errors only). Concurrent calls are not tested; run parallel plans in separate
-/// processes for reproducible results.
+/// level, to errors only, an unsynchronised write inside OMPL). Concurrent calls on shared
+/// checkers give the same check answers as single-threaded ones (tests/planner/test_concurrency.cpp,
+/// also run under ThreadSanitizer), but their paths depend on the interleaving; run parallel
+/// plans in separate processes for reproducible results.
 PlanResult planPath(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
                     const PlanOptions& options = {});
 

@@ -1,0 +1,306 @@
+#!/usr/bin/env bash
+# Bad input for every subcommand and option of the ezlift command line (ctest "cli_bad_input"):
+# missing, unreadable, empty, wrong-type and special files (directory, FIFO, device), unwritable
+# output locations, wrong extensions, huge N, degenerate geometry and absurd budgets. Each case
+# must end with the documented exit code, a one-line "ezlift: ..." error (exit 2), no partial
+# or temporary output file, and within a time limit (no hang).
+# Usage: test_cli_bad_input.sh EZLIFT_BINARY TEST_DATA_DIR
+#
+# Unreadable and unwritable files: the suite runs as root in CI, and root ignores permission
+# bits. When run as root, those cases run the binary as user "nobody" through setpriv (part of
+# util-linux); without setpriv they are reported as skipped. Everything else is independent of
+# the user.
+set -uo pipefail
+EZ="$1"
+DATA="$2"
+TMP=$(mktemp -d)
+chmod 755 "$TMP"
+trap 'rm -rf "$TMP"' EXIT
+pass=0
+fail=0
+skip=0
+LIMIT=60  # seconds: any case running longer is a hang
+
+# run_case NAME EXPECTED_CODE COMMAND...: exit code, one-line error for exit 2, time limit.
+run_case() {
+  local name="$1" want="$2"
+  shift 2
+  timeout -k 5 "$LIMIT" "$@" >"$TMP/out" 2>"$TMP/err" </dev/null
+  local got=$?
+  if [ "$got" -eq 124 ] || [ "$got" -eq 137 ]; then
+    echo "FAIL $name: no answer within ${LIMIT} s (hang)"; fail=$((fail + 1)); return 1
+  fi
+  if [ "$got" -ne "$want" ]; then
+    echo "FAIL $name: exit $got, expected $want"; sed 's/^/  | /' "$TMP/err" | head -5
+    fail=$((fail + 1)); return 1
+  fi
+  if [ "$want" -eq 2 ]; then
+    local lines
+    lines=$(wc -l <"$TMP/err")
+    if [ "$lines" -ne 1 ] || ! grep -q '^ezlift: ' "$TMP/err"; then
+      echo "FAIL $name: error is not one 'ezlift: ...' line ($lines lines)"; sed 's/^/  | /' "$TMP/err" | head -5
+      fail=$((fail + 1)); return 1
+    fi
+  fi
+  pass=$((pass + 1))
+  return 0
+}
+
+# no_file NAME PATH: a failed run left neither the output nor a temporary file beside it.
+no_file() {
+  local dir base
+  dir=$(dirname "$2"); base=$(basename "$2")
+  if [ -e "$2" ] || ls -A "$dir" 2>/dev/null | grep -q "^\.${base}\.tmp\.\|^\.ezlift"; then
+    echo "FAIL $1: output or temporary file left at $2"; ls -la "$dir" | sed 's/^/  | /'; fail=$((fail + 1))
+  else
+    pass=$((pass + 1))
+  fi
+}
+
+expect_in_err() {  # expect_in_err NAME TEXT
+  if grep -qF -- "$2" "$TMP/err"; then pass=$((pass + 1)); else
+    echo "FAIL $1: stderr lacks '$2'"; sed 's/^/  | /' "$TMP/err" | head -5; fail=$((fail + 1)); fi
+}
+
+# "${NOBODY[@]}" CMD...: runs CMD as an unprivileged user when we are root.
+NOBODY=()
+can_drop=1
+if [ "$(id -u)" -eq 0 ]; then
+  if command -v setpriv >/dev/null; then NOBODY=(setpriv --reuid=65534 --regid=65534 --clear-groups); else can_drop=0; fi
+fi
+
+# ---- fixtures ----
+OUT="$TMP/out_dir"          # where outputs go; checked for leftovers
+mkdir -p "$OUT"
+chmod 777 "$OUT"
+mkfifo "$TMP/fifo"
+: >"$TMP/empty.json"
+echo 'this is not json' >"$TMP/garbage.json"
+cp "$DATA/default_scenario.json" "$TMP/scenario.txt"          # right content, wrong extension
+cp "$DATA/default_scenario.json" "$TMP/unreadable.json" && chmod 000 "$TMP/unreadable.json"
+mkdir -p "$TMP/readonly" && chmod 555 "$TMP/readonly"
+: >"$TMP/a_file"                                              # a file used as a directory
+mkdir -p "$TMP/a_dir.obj"                                     # a directory with a mesh extension
+good_path="$TMP/good_path.json"
+"$EZ" plan --iterations 2000 --seed 2 --output "$good_path" -q || { echo "FAIL cannot make a path file"; exit 1; }
+python3 - "$TMP" <<'PY'
+import json, sys
+t = sys.argv[1]
+base = {"domain": {"x": [0, 1], "y": [0, 1]}, "vehicle": {"speed": 1.0, "turn_radius": 0.1},
+        "start": [0, 0, 0], "goal": [1, 1, 0], "zones": []}
+def put(name, **kw):
+    d = json.loads(json.dumps(base)); d.update(kw); json.dump(d, open(f"{t}/{name}.json", "w"))
+put("start_eq_goal", start=[0.5, 0.5, 1.0], goal=[0.5, 0.5, 1.0])
+put("start_eq_goal_position", start=[0.5, 0.5, 0.0], goal=[0.5, 0.5, 3.14159])
+put("zero_area", domain={"x": [0, 1], "y": [0.5, 0.5]}, start=[0, 0.5, 0], goal=[1, 0.5, 0])
+put("r_max_zero", zones=[{"center": [0.5, 0.5], "r_max": 0.0}])
+put("tiny_turn_radius", vehicle={"speed": 1.0, "turn_radius": 1e-310})
+put("huge_domain", domain={"x": [-1e300, 1e300], "y": [-1e300, 1e300]})
+put("large_domain", domain={"x": [-1e100, 1e100], "y": [-1e100, 1e100]})
+put("small_domain", domain={"x": [0, 1e-5], "y": [0, 1e-5]}, start=[0, 0, 0], goal=[1e-5, 1e-5, 0])
+put("below_min_domain", domain={"x": [0, 1e-7], "y": [0, 1]}, start=[0, 0, 0], goal=[1e-7, 1, 0])
+put("tiny_domain", domain={"x": [0, 1e-300], "y": [0, 1e-300]}, start=[0, 0, 0], goal=[1e-300, 1e-300, 0])
+# 10^6 zones and 10^5 + 1 zones (over the 10^5 limit), written compactly (40 MB and 4 MB)
+for name, n in (("million", 10**6), ("over_limit", 10**5 + 1)):
+    with open(f"{t}/{name}.json", "w") as f:
+        f.write('{"domain": {"x": [0, 1], "y": [0, 1]}, "vehicle": {"speed": 1, "turn_radius": 0.1},'
+                '"start": [0, 0, 0], "goal": [1, 1, 0], "zones": [')
+        f.write(",".join('{"center":[%.6f,0.5],"r_max":0.001}' % (i / n) for i in range(n)))
+        f.write("]}")
+PY
+# an open (not closed) obstacle mesh and a closed cube
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$TMP/open.obj"
+printf 'not a mesh at all\n' >"$TMP/garbage.obj"
+: >"$TMP/empty.obj"
+
+# ---- every subcommand: scenario inputs ----
+for sub in plan verify mesh; do
+  extra=()
+  case "$sub" in
+    plan) extra=(--iterations 3000 --output "$OUT/p.json") ;;
+    verify) extra=(--path "$good_path") ;;
+    mesh) extra=(--output "$OUT/m.obj" --max-error 0.05) ;;
+  esac
+  run_case "$sub-scenario-missing" 2 "$EZ" "$sub" --scenario "$TMP/nope.json" "${extra[@]}"
+  expect_in_err "$sub-scenario-missing" "nope.json"
+  run_case "$sub-scenario-directory" 2 "$EZ" "$sub" --scenario "$TMP" "${extra[@]}"
+  run_case "$sub-scenario-fifo" 2 "$EZ" "$sub" --scenario "$TMP/fifo" "${extra[@]}"
+  run_case "$sub-scenario-empty" 2 "$EZ" "$sub" --scenario "$TMP/empty.json" "${extra[@]}"
+  run_case "$sub-scenario-garbage" 2 "$EZ" "$sub" --scenario "$TMP/garbage.json" "${extra[@]}"
+  run_case "$sub-scenario-dev-zero" 2 "$EZ" "$sub" --scenario /dev/zero "${extra[@]}"
+  # 10^6 zones for plan (a 40 MB file), just over the 10^5 limit for the others (same loader)
+  many="$TMP/over_limit.json"
+  [ "$sub" = plan ] && many="$TMP/million.json"
+  run_case "$sub-scenario-too-many-zones" 2 "$EZ" "$sub" --scenario "$many" "${extra[@]}"
+  expect_in_err "$sub-scenario-too-many-zones" "too many zones"
+  run_case "$sub-scenario-zero-area" 2 "$EZ" "$sub" --scenario "$TMP/zero_area.json" "${extra[@]}"
+  run_case "$sub-scenario-r-max-zero" 2 "$EZ" "$sub" --scenario "$TMP/r_max_zero.json" "${extra[@]}"
+  if [ "$can_drop" -eq 1 ]; then
+    run_case "$sub-scenario-unreadable" 2 "${NOBODY[@]}" "$EZ" "$sub" --scenario "$TMP/unreadable.json" "${extra[@]}"
+    expect_in_err "$sub-scenario-unreadable" "ermission denied"
+  else
+    skip=$((skip + 1))
+  fi
+  # Any extension is accepted for a scenario: the content decides.
+  run_case "$sub-scenario-other-extension" 0 "$EZ" "$sub" --scenario "$TMP/scenario.txt" "${extra[@]}" -q
+done
+no_file plan-bad-scenarios "$OUT/p.json.never"
+rm -f "$OUT"/p.json "$OUT"/m.obj
+
+# ---- plan ----
+P=(--iterations 200)
+run_case plan-output-missing-dir 2 "$EZ" plan "${P[@]}" --output "$OUT/no/such/dir/p.json"
+run_case plan-output-is-directory 2 "$EZ" plan "${P[@]}" --output "$OUT"
+run_case plan-output-under-a-file 2 "$EZ" plan "${P[@]}" --output "$TMP/a_file/p.json"
+if [ "$can_drop" -eq 1 ]; then
+  run_case plan-output-unwritable 2 "${NOBODY[@]}" "$EZ" plan "${P[@]}" --output "$TMP/readonly/p.json"
+  no_file plan-output-unwritable "$TMP/readonly/p.json"
+else
+  skip=$((skip + 1))
+fi
+run_case plan-output-dev-null 0 "$EZ" plan "${P[@]}" --output /dev/null -q
+[ -c /dev/null ] && pass=$((pass + 1)) || { echo "FAIL /dev/null was replaced"; fail=$((fail + 1)); }
+run_case plan-output-dev-stdout 0 "$EZ" plan "${P[@]}" --output /dev/stdout -q
+grep -q '"status": "solved"' "$TMP/out" && pass=$((pass + 1)) || { echo "FAIL plan --output /dev/stdout"; fail=$((fail + 1)); }
+run_case plan-output-fifo-without-reader 2 "$EZ" plan "${P[@]}" --output "$TMP/fifo"
+run_case plan-mesh-output-bad-ext 2 "$EZ" plan "${P[@]}" --mesh-output "$OUT/m.xyz"
+run_case plan-mesh-output-no-ext 2 "$EZ" plan "${P[@]}" --mesh-output "$OUT/m"
+run_case plan-mesh-output-missing-dir 2 "$EZ" plan "${P[@]}" --mesh-output "$OUT/no/dir/m.obj"
+run_case plan-mesh-output-is-directory 2 "$EZ" plan "${P[@]}" --mesh-output "$OUT/"
+no_file plan-mesh-output "$OUT/m.xyz"
+for t in 0 -1 1e9 nan inf -inf abc ""; do
+  run_case "plan-time-$t" 2 "$EZ" plan --time "$t"
+done
+for k in 0 -1 1e9 1000000000 18446744073709551615 18446744073709551616 abc 1.5; do
+  run_case "plan-iterations-$k" 2 "$EZ" plan --iterations "$k"
+done
+for s in -1 4294967296 abc; do
+  run_case "plan-seed-$s" 2 "$EZ" plan --seed "$s" --iterations 100
+done
+# a budget too small to find anything: a correct "no solution" (exit 3), with the file saying so
+run_case plan-time-tiny 3 "$EZ" plan --time 1e-320 --output "$OUT/tiny.json" -q
+grep -q '"no_solution"' "$OUT/tiny.json" && pass=$((pass + 1)) || { echo "FAIL plan-time-tiny path file"; fail=$((fail + 1)); }
+run_case plan-seed-max 0 "$EZ" plan --seed 4294967295 --iterations 500 -q
+for e in 0 -1 nan inf 1e-9; do
+  run_case "plan-max-error-$e" 2 "$EZ" plan --checker mesh --max-error "$e" --iterations 100
+done
+# A mesh so coarse that it swallows the start: a clear error, not OMPL's multi-line one.
+run_case plan-max-error-huge 2 "$EZ" plan --checker mesh --max-error 1e9 --iterations 100
+expect_in_err plan-max-error-huge "start"
+run_case plan-param-empty-name 2 "$EZ" plan --param =3 --iterations 100
+run_case plan-param-unknown 2 "$EZ" plan --param no_such_param=1 --iterations 100
+run_case plan-param-bad-value 2 "$EZ" plan --param range=abc --iterations 100
+run_case plan-param-negative-range 2 "$EZ" plan --param range=-1 --iterations 100
+run_case plan-param-nan-range 2 "$EZ" plan --param range=nan --iterations 100
+run_case plan-planner-empty 2 "$EZ" plan --planner "" --iterations 100
+# degenerate but valid geometry: a correct result
+run_case plan-start-eq-goal 0 "$EZ" plan --scenario "$TMP/start_eq_goal.json" --iterations 100 --output "$OUT/sg.json" -q
+run_case verify-start-eq-goal 0 "$EZ" verify --scenario "$TMP/start_eq_goal.json" --path "$OUT/sg.json" -q
+run_case plan-start-eq-goal-position 0 "$EZ" plan --scenario "$TMP/start_eq_goal_position.json" --iterations 3000 --output "$OUT/sgp.json" -q
+run_case verify-start-eq-goal-position 0 "$EZ" verify --scenario "$TMP/start_eq_goal_position.json" --path "$OUT/sgp.json" -q
+run_case plan-large-domain 0 "$EZ" plan --scenario "$TMP/large_domain.json" --iterations 3000 -q
+run_case plan-small-domain 3 "$EZ" plan --scenario "$TMP/small_domain.json" --iterations 500 -q
+run_case plan-huge-domain 0 "$EZ" plan --scenario "$TMP/huge_domain.json" --iterations 500 -q
+run_case plan-below-min-domain 2 "$EZ" plan --scenario "$TMP/below_min_domain.json" --iterations 500
+run_case plan-tiny-domain 2 "$EZ" plan --scenario "$TMP/tiny_domain.json" --iterations 500
+run_case plan-tiny-turn-radius 2 "$EZ" plan --scenario "$TMP/tiny_turn_radius.json" --iterations 500
+rm -f "$OUT"/*
+
+# ---- verify ----
+run_case verify-path-missing 2 "$EZ" verify --path "$TMP/nope.json"
+run_case verify-path-directory 2 "$EZ" verify --path "$TMP"
+run_case verify-path-fifo 2 "$EZ" verify --path "$TMP/fifo"
+run_case verify-path-empty 2 "$EZ" verify --path "$TMP/empty.json"
+run_case verify-path-garbage 2 "$EZ" verify --path "$TMP/garbage.json"
+run_case verify-path-is-scenario 2 "$EZ" verify --path "$DATA/default_scenario.json"
+run_case verify-path-dev-zero 2 "$EZ" verify --path /dev/zero
+run_case verify-path-none 2 "$EZ" verify
+if [ "$can_drop" -eq 1 ]; then
+  cp "$good_path" "$TMP/unreadable_path.json" && chmod 000 "$TMP/unreadable_path.json"
+  run_case verify-path-unreadable 2 "${NOBODY[@]}" "$EZ" verify --path "$TMP/unreadable_path.json"
+else
+  skip=$((skip + 1))
+fi
+cp "$good_path" "$TMP/path.txt"
+run_case verify-path-other-extension 0 "$EZ" verify --path "$TMP/path.txt" -q
+python3 - "$good_path" "$TMP" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1])); t = sys.argv[2]
+def put(name, f):
+    e = json.loads(json.dumps(d)); f(e); json.dump(e, open(f"{t}/{name}.json", "w"))
+put("seg_huge", lambda e: e["segments"].__setitem__(0, {"turn": "S", "length": 1e300}))
+put("seg_negative", lambda e: e["segments"].__setitem__(0, {"turn": "L", "length": -0.1}))
+put("seg_many", lambda e: e.__setitem__("segments", [{"turn": "LR"[i % 2], "length": 0.3} for i in range(100000)]))
+put("radius_zero", lambda e: e.__setitem__("turn_radius", 0))
+put("radius_tiny", lambda e: e.__setitem__("turn_radius", 1e-310))
+put("radius_huge", lambda e: e.__setitem__("turn_radius", 1e300))
+put("start_elsewhere", lambda e: e.__setitem__("start", [0.5, 0.5, 0]))
+PY
+run_case verify-segment-huge 5 "$EZ" verify --path "$TMP/seg_huge.json"
+run_case verify-segment-negative 2 "$EZ" verify --path "$TMP/seg_negative.json"
+run_case verify-segments-many 5 "$EZ" verify --path "$TMP/seg_many.json"
+run_case verify-radius-zero 2 "$EZ" verify --path "$TMP/radius_zero.json"
+run_case verify-radius-tiny 5 "$EZ" verify --path "$TMP/radius_tiny.json"
+run_case verify-radius-huge 5 "$EZ" verify --path "$TMP/radius_huge.json"
+run_case verify-start-elsewhere 5 "$EZ" verify --path "$TMP/start_elsewhere.json"
+
+# ---- mesh ----
+run_case mesh-output-none 2 "$EZ" mesh
+run_case mesh-output-missing-dir 2 "$EZ" mesh --output "$OUT/no/dir/m.obj" --max-error 0.05
+run_case mesh-output-is-directory 2 "$EZ" mesh --output "$OUT" --max-error 0.05
+run_case mesh-output-dir-with-ext 2 "$EZ" mesh --output "$TMP/a_dir.obj" --max-error 0.05
+run_case mesh-output-under-a-file 2 "$EZ" mesh --output "$TMP/a_file/m.obj" --max-error 0.05
+run_case mesh-output-no-ext 2 "$EZ" mesh --output "$OUT/m" --max-error 0.05
+run_case mesh-output-bad-ext 2 "$EZ" mesh --output "$OUT/m.json" --max-error 0.05
+if [ "$can_drop" -eq 1 ]; then
+  run_case mesh-output-unwritable 2 "${NOBODY[@]}" "$EZ" mesh --output "$TMP/readonly/m.glb" --max-error 0.05
+  no_file mesh-output-unwritable "$TMP/readonly/m.glb"
+else
+  skip=$((skip + 1))
+fi
+for e in 0 -1 nan inf -inf 1e-7 abc; do
+  run_case "mesh-max-error-$e" 2 "$EZ" mesh --output "$OUT/m.obj" --max-error "$e"
+done
+run_case mesh-max-error-huge 0 "$EZ" mesh --output "$OUT/huge_error.stl" --max-error 1e9 -q
+run_case mesh-obstacle-missing 2 "$EZ" mesh --output "$OUT/m.obj" --max-error 0.05 --obstacle "$TMP/nope.obj"
+run_case mesh-obstacle-directory 2 "$EZ" mesh --output "$OUT/m.obj" --max-error 0.05 --obstacle "$TMP"
+run_case mesh-obstacle-fifo 2 "$EZ" mesh --output "$OUT/m.obj" --max-error 0.05 --obstacle "$TMP/fifo"
+run_case mesh-obstacle-empty 2 "$EZ" mesh --output "$OUT/m.obj" --max-error 0.05 --obstacle "$TMP/empty.obj"
+run_case mesh-obstacle-garbage 2 "$EZ" mesh --output "$OUT/m.obj" --max-error 0.05 --obstacle "$TMP/garbage.obj"
+run_case mesh-obstacle-open 2 "$EZ" mesh --output "$OUT/m.obj" --max-error 0.05 --obstacle "$TMP/open.obj"
+run_case mesh-obstacle-scenario-json 2 "$EZ" mesh --output "$OUT/m.obj" --max-error 0.05 --obstacle "$DATA/default_scenario.json"
+if [ "$can_drop" -eq 1 ]; then
+  cp "$TMP/open.obj" "$TMP/unreadable.obj" && chmod 000 "$TMP/unreadable.obj"
+  run_case mesh-obstacle-unreadable 2 "${NOBODY[@]}" "$EZ" mesh --output "$OUT/m.obj" --max-error 0.05 --obstacle "$TMP/unreadable.obj"
+else
+  skip=$((skip + 1))
+fi
+no_file mesh-bad-input "$OUT/m.obj"
+
+# ---- generate ----
+for n in -1 100001 1000000 1000000000 99999999999999999999 abc 1.5 ""; do
+  run_case "generate-zones-$n" 2 "$EZ" generate --zones "$n" --output "$OUT/g.json"
+done
+run_case generate-zones-none 2 "$EZ" generate
+run_case generate-zones-0 0 "$EZ" generate --zones 0 --output "$OUT/g0.json" -q
+run_case generate-zones-0-plans 0 "$EZ" plan --scenario "$OUT/g0.json" --iterations 500 -q
+for s in -1 18446744073709551616 abc; do
+  run_case "generate-seed-$s" 2 "$EZ" generate --zones 4 --seed "$s" --output "$OUT/g.json"
+done
+run_case generate-output-missing-dir 2 "$EZ" generate --zones 4 --output "$OUT/no/dir/g.json"
+run_case generate-output-is-directory 2 "$EZ" generate --zones 4 --output "$OUT"
+run_case generate-output-under-a-file 2 "$EZ" generate --zones 4 --output "$TMP/a_file/g.json"
+if [ "$can_drop" -eq 1 ]; then
+  run_case generate-output-unwritable 2 "${NOBODY[@]}" "$EZ" generate --zones 4 --output "$TMP/readonly/g.json"
+  no_file generate-output-unwritable "$TMP/readonly/g.json"
+else
+  skip=$((skip + 1))
+fi
+no_file generate-bad-input "$OUT/g.json"
+# the largest N the generator accepts, and the parser reads it back
+run_case generate-zones-max 0 "$EZ" generate --zones 100000 --output "$OUT/g100k.json" -q
+run_case generate-zones-max-reads 3 "$EZ" plan --scenario "$OUT/g100k.json" --iterations 1 --output "$OUT/p100k.json" -q
+grep -q '"no_solution"' "$OUT/p100k.json" && pass=$((pass + 1)) || { echo "FAIL 10^5-zone path file"; fail=$((fail + 1)); }
+
+echo "$pass passed, $fail failed, $skip skipped"
+[ "$fail" -eq 0 ]
