@@ -192,6 +192,7 @@ std::unique_ptr<meshes::MeshWorld> buildMeshWorld(const std::vector<geometry::En
                                                   const geometry::Domain& domain,
                                                   const meshes::MeshWorldOptions& options, double shrink_factor,
                                                   double* build_s) {
+  meshes::requireMeshableZones(zones, meshes::ZoneMeshOptions{options.max_error}, "<scenario>");
   const auto t0 = Clock::now();
   std::unique_ptr<meshes::MeshWorld> world;
   if (shrink_factor == 1.0) {

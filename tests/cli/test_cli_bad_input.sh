@@ -301,6 +301,13 @@ no_file generate-bad-input "$OUT/g.json"
 run_case generate-zones-max 0 "$EZ" generate --zones 100000 --output "$OUT/g100k.json" -q
 run_case generate-zones-max-reads 3 "$EZ" plan --scenario "$OUT/g100k.json" --iterations 1 --output "$OUT/p100k.json" -q
 grep -q '"no_solution"' "$OUT/p100k.json" && pass=$((pass + 1)) || { echo "FAIL 10^5-zone path file"; fail=$((fail + 1)); }
+# meshing 10^5 zones would need ~5.5e8 triangles (about 250 GB): refused before any meshing
+run_case mesh-zones-max 2 "$EZ" mesh --scenario "$OUT/g100k.json" --output "$OUT/g100k.glb"
+expect_in_err mesh-zones-max "triangles"
+run_case plan-mesh-checker-zones-max 2 "$EZ" plan --scenario "$OUT/g100k.json" --checker mesh --iterations 1
+run_case plan-mesh-output-zones-max 2 "$EZ" plan --scenario "$OUT/g100k.json" --iterations 1 --mesh-output "$OUT/g100k.obj"
+no_file mesh-zones-max "$OUT/g100k.glb"
+no_file plan-mesh-output-zones-max "$OUT/g100k.obj"
 
 echo "$pass passed, $fail failed, $skip skipped"
 [ "$fail" -eq 0 ]

@@ -19,6 +19,7 @@ int runMesh(const MeshOptions& options) {
   (void)meshes::meshFormatForPath(options.output);
   const geometry::Scenario scenario =
       options.scenario ? geometry::loadScenario(*options.scenario) : geometry::defaultScenario();
+  meshes::requireMeshableZones(scenario.zones, {options.max_error}, options.scenario.value_or("<default>"));
   std::vector<meshes::NamedMesh> obstacles;
   for (const auto& file : options.obstacles) {
     for (auto& m : meshes::importMeshes(file)) obstacles.push_back(std::move(m));

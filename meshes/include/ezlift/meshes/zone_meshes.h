@@ -2,6 +2,7 @@
 /// \file zone_meshes.h
 /// Meshing every zone of a scenario at once, with the names used in exported files.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -19,5 +20,21 @@ std::string zoneMeshName(std::size_t index);
 /// Thread-safe.
 std::vector<NamedMesh> meshZones(const std::vector<geometry::EngagementZone>& zones,
                                  const ZoneMeshOptions& options = {});
+
+/// Largest total zone-mesh size (triangles) that requireMeshableZones accepts: about 9.5 GB
+/// as a MeshWorld (measured ≈ 475 bytes per triangle with BVHs, 2.6 MB per zone at the default
+/// max_error), so about 3 600 zones at max_error 1e-3 and 36 000 at 1e-2.
+inline constexpr std::size_t kMaxZoneMeshTriangles = 20000000;
+
+/// Upper estimate of the total triangle count of meshZones(zones, options): the triangle count
+/// of the mesh of the widest zone (largest r_max) times the number of zones. Meshes one zone.
+/// Throws std::invalid_argument for bad options.
+std::size_t estimateZoneMeshTriangles(const std::vector<geometry::EngagementZone>& zones,
+                                      const ZoneMeshOptions& options = {});
+
+/// Throws InputError(source, "zones", ...) when estimateZoneMeshTriangles exceeds
+/// kMaxZoneMeshTriangles: meshing them would run out of memory instead of failing cleanly.
+void requireMeshableZones(const std::vector<geometry::EngagementZone>& zones, const ZoneMeshOptions& options,
+                          const std::string& source);
 
 }  // namespace ezlift::meshes
