@@ -309,5 +309,87 @@ run_case plan-mesh-output-zones-max 2 "$EZ" plan --scenario "$OUT/g100k.json" --
 no_file mesh-zones-max "$OUT/g100k.glb"
 no_file plan-mesh-output-zones-max "$OUT/g100k.obj"
 
+# ---- compare ----
+C=(--states 50 --motions 50 --max-error 0.02)
+run_case compare-scenario-missing 2 "$EZ" compare "${C[@]}" --scenario "$TMP/nope.json"
+run_case compare-scenario-fifo 2 "$EZ" compare "${C[@]}" --scenario "$TMP/fifo"
+run_case compare-scenario-empty 2 "$EZ" compare "${C[@]}" --scenario "$TMP/empty.json"
+run_case compare-scenario-too-many-zones 2 "$EZ" compare "${C[@]}" --scenario "$TMP/over_limit.json"
+run_case compare-output-missing-dir 2 "$EZ" compare "${C[@]}" --output "$OUT/no/dir/c.json"
+run_case compare-output-is-directory 2 "$EZ" compare "${C[@]}" --output "$OUT"
+for v in -1 abc "" nan 1e30; do
+  run_case "compare-states-$v" 2 "$EZ" compare --states "$v" --motions 10 --max-error 0.02
+  run_case "compare-motions-$v" 2 "$EZ" compare --states 10 --motions "$v" --max-error 0.02
+done
+for e in 0 -1 nan inf 1e-9 "0.01,abc" ""; do
+  run_case "compare-max-error-$e" 2 "$EZ" compare --states 10 --motions 10 --max-error "$e"
+done
+for v in -1 nan inf 0; do
+  run_case "compare-max-length-$v" 2 "$EZ" compare --states 10 --motions 10 --max-error 0.02 --max-length "$v"
+done
+for v in -0.5 1.5 nan; do
+  run_case "compare-seam-fraction-$v" 2 "$EZ" compare --states 10 --motions 10 --max-error 0.02 --seam-fraction "$v"
+done
+run_case compare-plan-time-0 2 "$EZ" compare "${C[@]}" --plan --time 0
+run_case compare-plan-time-huge 2 "$EZ" compare "${C[@]}" --plan --time 1e9
+run_case compare-plan-iterations-neg 2 "$EZ" compare "${C[@]}" --plan --iterations -1
+run_case compare-plan-iterations-huge 2 "$EZ" compare "${C[@]}" --plan --iterations 1000000000
+run_case compare-plan-runs-0 2 "$EZ" compare "${C[@]}" --plan --runs 0 --iterations 100
+run_case compare-plan-bad-planner 2 "$EZ" compare "${C[@]}" --plan --planner nosuch --iterations 100
+run_case compare-zero-queries 0 "$EZ" compare --states 0 --motions 0 --max-error 0.02 --output "$OUT/c0.json" -q
+no_file compare-bad-input "$OUT/c.json"
+
+# ---- montecarlo ----
+run_case montecarlo-no-out 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 0.1
+run_case montecarlo-out-under-a-file 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 100 --iterations --out "$TMP/a_file/study"
+for z in -1 1000001 abc "" 4,4; do
+  run_case "montecarlo-zones-$z" 2 "$EZ" montecarlo --zones "$z" --scenarios 1 --budgets 0.1 --dry-run --out "$OUT/mc"
+done
+for b in 0 -1 nan inf 1e9 abc; do
+  run_case "montecarlo-budget-$b" 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets "$b" --dry-run --out "$OUT/mc"
+done
+for m in 0 -1 abc 1000000000; do
+  run_case "montecarlo-scenarios-$m" 2 "$EZ" montecarlo --zones 4 --scenarios "$m" --budgets 0.1 --dry-run --out "$OUT/mc"
+done
+for j in 0 -1 abc 100000; do
+  run_case "montecarlo-jobs-$j" 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 0.1 --jobs "$j" --dry-run --out "$OUT/mc"
+done
+for sh in 1/1 -1/2 a/b 2 0/0; do
+  run_case "montecarlo-shard-$sh" 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 0.1 --shard "$sh" --dry-run --out "$OUT/mc"
+done
+run_case montecarlo-bad-planner 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 0.1 --planners nosuch --dry-run --out "$OUT/mc"
+run_case montecarlo-bad-checker 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 0.1 --checkers magic --dry-run --out "$OUT/mc"
+run_case montecarlo-summary-missing 2 "$EZ" montecarlo summary "$TMP/nope"
+run_case montecarlo-summary-file 2 "$EZ" montecarlo summary "$TMP/a_file"
+run_case montecarlo-summary-empty-dir 2 "$EZ" montecarlo summary "$TMP/readonly"
+run_case montecarlo-merge-missing 2 "$EZ" montecarlo merge --out "$OUT/merged" "$TMP/nope1" "$TMP/nope2"
+
+# ---- figures ----
+run_case figures-no-out 2 "$EZ" figures --path "$good_path"
+run_case figures-path-missing 2 "$EZ" figures --path "$TMP/nope.json" --out "$OUT/figs"
+run_case figures-path-garbage 2 "$EZ" figures --path "$TMP/garbage.json" --out "$OUT/figs"
+run_case figures-path-fifo 2 "$EZ" figures --path "$TMP/fifo" --out "$OUT/figs"
+run_case figures-scenario-empty 2 "$EZ" figures --scenario "$TMP/empty.json" --path "$good_path" --out "$OUT/figs"
+run_case figures-out-under-a-file 2 "$EZ" figures --path "$good_path" --out "$TMP/a_file/figs"
+run_case figures-montecarlo-missing 2 "$EZ" figures --montecarlo "$TMP/nope" --out "$OUT/figs"
+run_case figures-mesh-garbage 2 "$EZ" figures --path "$good_path" --mesh "$TMP/garbage.obj" --out "$OUT/figs"
+for e in 0 -1 nan 1e-9; do
+  run_case "figures-mesh-max-error-$e" 2 "$EZ" figures --path "$good_path" --mesh-max-error "$e" --out "$OUT/figs"
+done
+
+# ---- sample ----
+run_case sample-path-missing 2 "$EZ" sample --path "$TMP/nope.json" --count 3
+run_case sample-path-fifo 2 "$EZ" sample --path "$TMP/fifo" --count 3
+run_case sample-path-empty 2 "$EZ" sample --path "$TMP/empty.json" --count 3
+for k in 0 -1 abc 1000000000000; do
+  run_case "sample-count-$k" 2 "$EZ" sample --path "$good_path" --count "$k"
+done
+for t in nan inf -1 abc ""; do
+  run_case "sample-times-$t" 2 "$EZ" sample --path "$good_path" --times "$t"
+done
+run_case sample-output-missing-dir 2 "$EZ" sample --path "$good_path" --count 3 --output "$OUT/no/dir/s.csv"
+run_case sample-output-is-directory 2 "$EZ" sample --path "$good_path" --count 3 --output "$OUT"
+run_case sample-ok 0 "$EZ" sample --path "$good_path" --count 3 --output "$OUT/s.csv" -q
+
 echo "$pass passed, $fail failed, $skip skipped"
 [ "$fail" -eq 0 ]

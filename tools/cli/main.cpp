@@ -36,6 +36,10 @@ CLI::Validator unsignedUpTo(std::uint64_t max) {
       "UINT");
 }
 
+/// planner::kMaxPlanIterations (plan.h, not included here: it pulls in OMPL), checked when
+/// parsing so that compare refuses it before its query work.
+constexpr std::uint64_t kMaxIterations = 10000000;
+
 /// Numeric options: CLI11 2.1 reads an empty value as 0.
 const CLI::Validator kNonEmpty(
     [](std::string& text) -> std::string { return text.empty() ? std::string("empty value") : std::string(); }, "");
@@ -78,7 +82,7 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--checker", plan.checker, "Collision checker: analytic (default) or mesh");
   plan_cmd->add_option("--time", plan.time_s, "Computation budget in seconds (default 1)")->check(kNonEmpty);
   plan_cmd->add_option("--iterations", plan.iterations, "Bound by planner iterations instead of time (deterministic for a seed)")
-      ->check(unsignedUpTo(std::numeric_limits<std::uint64_t>::max()));
+      ->check(unsignedUpTo(kMaxIterations));
   plan_cmd->add_option("--seed", plan.seed, "Random seed (default 1)")->check(unsignedUpTo(std::numeric_limits<std::uint32_t>::max()));
   plan_cmd->add_option("--param", plan.params, "Planner parameter name=value, named as in OMPL (repeatable)");
   plan_cmd->add_option("--max-error", plan.max_error, "Mesh tolerance in LU for --checker mesh (default 1e-3)")->check(kNonEmpty);
@@ -97,8 +101,8 @@ int main(int argc, char** argv) {
   cli::CompareCommandOptions cmp;
   auto* cmp_cmd = app.add_subcommand("compare", "Analytic against mesh collision checking on the same random queries (and plans)");
   cmp_cmd->add_option("--scenario", cmp.scenario, "Scenario JSON file (default: the embedded default scenario)");
-  cmp_cmd->add_option("--states", cmp.states, "Number of random states (default 10000)");
-  cmp_cmd->add_option("--motions", cmp.motions, "Number of random straight/helical motion pieces (default 10000)");
+  cmp_cmd->add_option("--states", cmp.states, "Number of random states (default 10000)")->check(unsignedUpTo(std::numeric_limits<std::uint64_t>::max()));
+  cmp_cmd->add_option("--motions", cmp.motions, "Number of random straight/helical motion pieces (default 10000)")->check(unsignedUpTo(std::numeric_limits<std::uint64_t>::max()));
   cmp_cmd->add_option("--seed", cmp.seed, "Random seed of the queries, and first planning seed with --plan (default 1)");
   cmp_cmd->add_option("--max-error", cmp.max_error, "Mesh tolerance(s) in LU, comma-separated for a sweep, e.g. 1e-2,1e-3,1e-4 (default 1e-3)");
   cmp_cmd->add_option("--max-length", cmp.max_length, "Longest sampled motion piece in LU (default 0.3)");
@@ -107,7 +111,7 @@ int main(int argc, char** argv) {
   cmp_cmd->add_flag("--plan", cmp.plan, "Also plan with each checker (same seeds) and verify every path");
   cmp_cmd->add_option("--planner", cmp.planner, "Planner for --plan (default rrtstar)");
   cmp_cmd->add_option("--time", cmp.time_s, "Budget per planning run in seconds (default 1)");
-  cmp_cmd->add_option("--iterations", cmp.iterations, "Bound each planning run by iterations instead of time");
+  cmp_cmd->add_option("--iterations", cmp.iterations, "Bound each planning run by iterations instead of time")->check(unsignedUpTo(kMaxIterations));
   cmp_cmd->add_option("--runs", cmp.runs, "Planning runs per checker (default 3)");
   // Test-only: shrink every zone mesh about its axis, making it NON-conservative (hidden).
   cmp_cmd->add_option("--test-shrink-mesh", cmp.test_shrink_mesh)->group("");
@@ -163,7 +167,7 @@ int main(int argc, char** argv) {
   auto* sample_cmd = app.add_subcommand("sample", "Print a path's exact states at given times (CSV t,s,x,y,psi)");
   sample_cmd->add_option("--scenario", sample.scenario, "Scenario JSON file, for the speed (default: the embedded default scenario)");
   sample_cmd->add_option("--path", sample.path, "Path JSON file written by ezlift plan")->required();
-  sample_cmd->add_option("--times", sample.times, "Times in TU (comma-separated)")->delimiter(',');
+  sample_cmd->add_option("--times", sample.times, "Times in TU (comma-separated)")->delimiter(',')->check(kNonEmpty);
   sample_cmd->add_option("--count", sample.count, "K evenly spaced times from start to end, both included");
   sample_cmd->add_option("-o,--output", sample.output, "Write the CSV here (default: stdout)");
   addCommon(*sample_cmd, sample.quiet);
