@@ -6,8 +6,9 @@
 ///
 /// How a piece query works (all of it conservative, see checkPiece):
 /// - broadphase: a uniform grid over the obstacles' planar bounding boxes (every zone tube spans
-///   the whole heading period, so only the footprint separates obstacles; measured 3–4× cheaper
-///   than FCL's DynamicAABBTree over the same boxes at N = 24, and independent of N);
+///   the whole heading period, so only the footprint separates obstacles; replacing FCL's
+///   DynamicAABBTree over the same boxes took a state query from 1785 to 718 instructions at
+///   N = 24, and its cost does not grow with N);
 /// - cover: the piece as capsules — one along a straight piece, chords of a helix padded by their
 ///   sagitta — split at the heading seam;
 /// - narrowphase: a traversal of FCL's BVH with a closed-form capsule–triangle distance at the
