@@ -102,8 +102,10 @@ Normalised normalise(const LiftedState& from, const Vec2& to, double to_psi, dou
     throw std::invalid_argument("Dubins: distance / turn radius overflows");
   }
   n.theta = (dx == 0.0 && dy == 0.0) ? 0.0 : std::atan2(dy, dx);
-  n.alpha = wrapToTwoPi(from.psi - n.theta);
-  n.beta = wrapToTwoPi(to_psi - n.theta);
+  // Wrap the headings before subtracting θ: for a huge |ψ| (e.g. −3.1e231, found by fuzzing)
+  // ψ − θ rounds to ψ and θ would be lost, while toWorld starts the path at wrapFast(ψ).
+  n.alpha = wrapToTwoPi(wrapFast(from.psi) - n.theta);
+  n.beta = wrapToTwoPi(wrapFast(to_psi) - n.theta);
   return n;
 }
 

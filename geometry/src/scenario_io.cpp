@@ -1,5 +1,6 @@
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/geometry/text_file.h"
+#include "strict_json.h"
 
 
 #include <cerrno>
@@ -7,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <initializer_list>
+#include <limits>
 #include <set>
 #include <system_error>
 #include <utility>
@@ -20,65 +22,13 @@ namespace ezlift::geometry {
 namespace {
 
 using Json = nlohmann::json;
-
-/// Deepest nesting accepted while parsing. A valid scenario nests 3 levels deep; the limit only
-/// stops pathological input early.
-constexpr std::size_t kMaxDepth = 64;
-
-/// Makes any text safe for a one-line message: control characters become escapes.
-std::string oneLine(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (const char ch : s) {
-    const auto c = static_cast<unsigned char>(ch);
-    if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\r') {
-      out += "\\r";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (c < 0x20 || c == 0x7f) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned>(c));
-      out += buf;
-    } else {
-      out += ch;
-    }
-  }
-  return out;
-}
-
-/// Escapes every byte outside printable ASCII as \xNN.
-std::string asciiOnly(const std::string& s) {
-  std::string out;
-  for (const char ch : s) {
-    const auto c = static_cast<unsigned char>(ch);
-    if (c >= 0x20 && c < 0x7f) {
-      out += ch;
-    } else {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned>(c));
-      out += buf;
-    }
-  }
-  return out;
-}
-
-/// Longest parser detail quoted in a message (nlohmann quotes the whole last token).
-constexpr std::size_t kMaxDetail = 200;
+using detail::childIndex;
+using detail::childKey;
+using detail::displayPath;
 
 [[noreturn]] void fail(const std::string& file, const std::string& field, const std::string& reason) {
-  throw InputError(oneLine(file), oneLine(field), oneLine(reason));
+  detail::failInput(file, field, reason);
 }
-
-
-std::string childKey(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
-}
-std::string childIndex(const std::string& path, std::size_t i) {
-  return path + "[" + std::to_string(i) + "]";
-}
-std::string displayPath(const std::string& path) { return path.empty() ? "(root)" : path; }
 
 /// Shortest text that reads back as the same double (nlohmann's number output); "nan"/"inf"
 /// for non-finite values, which JSON cannot represent.
@@ -94,141 +44,6 @@ std::string formatInterval(double a, double b) {
 
 std::string describeDomain(const Domain& d) {
   return formatInterval(d.x_min, d.x_max) + " x " + formatInterval(d.y_min, d.y_max);
-}
-
-// ---- parsing: a SAX handler that builds the DOM and rejects duplicate keys ----------------
-
-class StrictSax final : public nlohmann::json_sax<Json> {
- public:
-  StrictSax(const std::string& source, const std::string& text) : source_(source), text_(text) {}
-
-  bool null() override { return put(Json(nullptr)); }
-  bool boolean(bool v) override { return put(Json(v)); }
-  bool number_integer(number_integer_t v) override { return put(Json(v)); }
-  bool number_unsigned(number_unsigned_t v) override { return put(Json(v)); }
-  bool number_float(number_float_t v, const string_t& /*text*/) override {
-    if (!std::isfinite(v)) fail(source_, displayPath(valuePath()), "number is not finite");
-    return put(Json(v));
-  }
-  bool string(string_t& v) override { return put(Json(std::move(v))); }
-  bool binary(binary_t& /*v*/) override {
-    fail(source_, displayPath(valuePath()), "binary values are not allowed");
-  }
-  bool start_object(std::size_t /*size*/) override { return open(Json::object()); }
-  bool key(string_t& k) override {
-    Frame& f = stack_.back();
-    if (!f.keys.insert(k).second) fail(source_, childKey(f.path, k), "duplicate key");
-    f.pending_key = k;
-    return true;
-  }
-  bool end_object() override {
-    stack_.pop_back();
-    return true;
-  }
-  bool start_array(std::size_t /*size*/) override { return open(Json::array()); }
-  bool end_array() override {
-    stack_.pop_back();
-    return true;
-  }
-  bool parse_error(std::size_t position, const std::string& /*last_token*/,
-                   const nlohmann::detail::exception& ex) override {
-    std::string detail = ex.what();
-    // Drop nlohmann's "[json.exception.parse_error.101] " tag and its own position prefix
-    // ("parse error at line 1, column 2: "): the position is reported uniformly below.
-    if (!detail.empty() && detail.front() == '[') {
-      const auto p = detail.find("] ");
-      if (p != std::string::npos) detail.erase(0, p + 2);
-    }
-    if (detail.rfind("parse error", 0) == 0) {
-      const auto p = detail.find(": ");
-      if (p != std::string::npos) detail.erase(0, p + 2);
-    }
-    detail = asciiOnly(detail);  // "last read: '...'" may hold invalid UTF-8 from the input
-    if (detail.size() > kMaxDetail) detail = detail.substr(0, kMaxDetail) + "...";
-    const std::string where = "line " + std::to_string(lineColumn(position).first) +
-                              ", column " + std::to_string(lineColumn(position).second);
-    if (ex.id == 406) {  // out_of_range: number overflow, e.g. 1e400
-      fail(source_, displayPath(valuePath()), "number out of range of a double at " + where);
-    }
-    fail(source_, "(json)", "invalid JSON at " + where + ": " + detail);
-  }
-
-  Json take() { return std::move(root_); }
-
- private:
-  struct Frame {
-    Json* value;
-    std::string path;
-    std::set<std::string> keys;
-    std::string pending_key;
-  };
-
-  /// The path of the value about to be stored.
-  std::string valuePath() const {
-    if (stack_.empty()) return "";
-    const Frame& f = stack_.back();
-    return f.value->is_object() ? childKey(f.path, f.pending_key)
-                                : childIndex(f.path, f.value->size());
-  }
-
-  Json* insert(Json v) {
-    if (stack_.empty()) {
-      root_ = std::move(v);
-      return &root_;
-    }
-    Frame& f = stack_.back();
-    if (f.value->is_object()) {
-      Json& slot = (*f.value)[f.pending_key];
-      slot = std::move(v);
-      return &slot;
-    }
-    f.value->push_back(std::move(v));
-    return &f.value->back();
-  }
-
-  bool put(Json v) {
-    insert(std::move(v));
-    return true;
-  }
-
-  bool open(Json v) {
-    std::string path = valuePath();
-    if (stack_.size() >= kMaxDepth) {
-      fail(source_, displayPath(path),
-           "nesting deeper than " + std::to_string(kMaxDepth) + " levels");
-    }
-    Json* p = insert(std::move(v));
-    stack_.push_back(Frame{p, std::move(path), {}, {}});
-    return true;
-  }
-
-  /// nlohmann's position: `position` characters were read, the last one being the offending
-  /// one (one past the end at end of input). Line and column are 1-based as in its messages.
-  std::pair<std::size_t, std::size_t> lineColumn(std::size_t position) const {
-    std::size_t line = 1;
-    std::size_t column = 0;
-    for (std::size_t i = 0; i < position; ++i) {
-      ++column;
-      if (i < text_.size() && text_[i] == '\n') {
-        ++line;
-        column = 0;
-      }
-    }
-    return {line, column};
-  }
-
-  const std::string& source_;
-  const std::string& text_;
-  Json root_;
-  std::vector<Frame> stack_;
-};
-
-Json parseJson(const std::string& text, const std::string& source) {
-  StrictSax sax(source, text);
-  const bool ok = Json::sax_parse(text, &sax, Json::input_format_t::json, /*strict=*/true,
-                                  /*ignore_comments=*/false);
-  if (!ok) fail(source, "(json)", "invalid JSON");  // not reached: every failure throws
-  return sax.take();
 }
 
 // ---- typed access with field names -------------------------------------------------------
@@ -345,9 +160,22 @@ void checkPositive(double v, const std::string& src, const char* field) {
   if (!(v > 0.0)) fail(src, field, "must be > 0, got " + formatNumber(v));
 }
 
-void checkVehicle(const Vehicle& v, const std::string& src) {
+void checkVehicle(const Vehicle& v, const Domain& d, const std::string& src) {
   checkPositive(v.speed, src, "vehicle.speed");
   checkPositive(v.turn_radius, src, "vehicle.turn_radius");
+  // The Dubins solver works in units of R: 1/R and every in-domain distance / R must be finite
+  // (a subnormal R, found by fuzzing `plan`, made the solver throw from inside OMPL's planner).
+  if (!(v.turn_radius >= std::numeric_limits<double>::min())) {
+    fail(src, "vehicle.turn_radius",
+         "must be at least " + formatNumber(std::numeric_limits<double>::min()) + " (1/R must be finite), got " +
+             formatNumber(v.turn_radius));
+  }
+  const double diagonal = std::hypot(d.width(), d.height());
+  if (!std::isfinite(diagonal / v.turn_radius)) {
+    fail(src, "vehicle.turn_radius",
+         formatNumber(v.turn_radius) + " is too small for the domain: its diagonal " + formatNumber(diagonal) +
+             " divided by it overflows a double");
+  }
 }
 
 void checkInDomain(double x, double y, const Domain& d, const std::string& src,
@@ -422,12 +250,12 @@ Domain readDomain(const Reader& r, const Json& j) {
   return d;
 }
 
-Vehicle readVehicle(const Reader& r, const Json& j) {
+Vehicle readVehicle(const Reader& r, const Json& j, const Domain& d) {
   r.object(j, "vehicle", {"speed", "turn_radius"});
   Vehicle v;
   v.speed = r.number(j["speed"], "vehicle.speed");
   v.turn_radius = r.number(j["turn_radius"], "vehicle.turn_radius");
-  checkVehicle(v, r.source());
+  checkVehicle(v, d, r.source());
   return v;
 }
 
@@ -467,13 +295,13 @@ std::string arrayText(std::initializer_list<double> values) {
 }  // namespace
 
 Scenario parseScenario(const std::string& json_text, const std::string& source_name) {
-  const Json root = parseJson(json_text, source_name);
+  const Json root = detail::parseStrictJson(json_text, source_name, {64, kMaxScenarioZones});
   const Reader r(source_name);
   r.object(root, "", {"domain", "vehicle", "start", "goal", "zones"});
 
   Scenario s;
   s.domain = readDomain(r, root["domain"]);
-  s.vehicle = readVehicle(r, root["vehicle"]);
+  s.vehicle = readVehicle(r, root["vehicle"], s.domain);
 
   const auto start = r.numbers(root["start"], "start", 3);
   s.start = LiftedState{start[0], start[1], start[2]};
@@ -502,7 +330,7 @@ Scenario loadScenario(const std::string& path) {
 
 void validateScenario(const Scenario& s, const std::string& source_name) {
   checkDomain(s.domain, source_name);
-  checkVehicle(s.vehicle, source_name);
+  checkVehicle(s.vehicle, s.domain, source_name);
   checkStart(s.start, s.domain, source_name);
   checkGoal(s.goal, s.domain, source_name);
   checkZoneCount(s.zones.size(), source_name);

@@ -12,6 +12,7 @@
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/scenario_generator.h"
 #include "ezlift/geometry/scenario_io.h"
+#include "ezlift/meshes/zone_meshes.h"
 #include "ezlift/planner/planner_factory.h"
 
 namespace ezlift::planner {
@@ -138,6 +139,24 @@ void validateProtocol(const MonteCarloProtocol& p) {
     if (!seen.insert(c).second) fail("--checkers", "checker '" + c + "' is listed twice");
   }
   if (!std::isfinite(p.max_error) || p.max_error <= 0.0) fail("--max-error", "must be a finite number > 0");
+  if (seen.count("mesh")) {
+    // The largest scenario's mesh world must fit (meshes::kMaxZoneMeshTriangles), checked before
+    // any trial runs rather than as a failure in every mesh trial's process.
+    const int largest = *std::max_element(p.zones.begin(), p.zones.end());
+    const geometry::GeneratorOptions g;  // the protocol's zones: the paper's r_max
+    const std::vector<geometry::EngagementZone> widest(
+        static_cast<std::size_t>(largest), geometry::EngagementZone::cardioid(Eigen::Vector2d(0.5, 0.5), g.r_max));
+    std::size_t triangles = 0;
+    try {
+      triangles = meshes::estimateZoneMeshTriangles(widest, meshes::ZoneMeshOptions{p.max_error});
+    } catch (const std::invalid_argument& e) {
+      fail("--max-error", e.what());
+    }
+    if (triangles > meshes::kMaxZoneMeshTriangles) {
+      fail("--zones", "the mesh checker cannot mesh " + std::to_string(largest) + " zones at this --max-error: about " +
+                          std::to_string(triangles) + " triangles (limit " + std::to_string(meshes::kMaxZoneMeshTriangles) + ")");
+    }
+  }
 }
 
 std::string protocolToJson(const MonteCarloProtocol& p) {

@@ -7,6 +7,7 @@
 
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/text_file.h"
+#include "strict_json.h"
 
 namespace ezlift::planner {
 
@@ -110,17 +111,9 @@ std::string pathRecordToJson(const PathRecord& r) {
 
 PathRecord parsePathRecord(const std::string& text, const std::string& source) {
   const Reader rd(source);
-  Json j;
-  try {
-    j = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    rd.fail("(json)", std::string("invalid JSON at byte ") + std::to_string(e.byte));
-  } catch (const Json::exception& e) {
-    // out_of_range 406 (a number beyond a double, e.g. 1e400): found by fuzzing; it escaped as
-    // an internal error before.
-    rd.fail("(json)", e.id == 406 ? std::string("a number is out of range of a double")
-                                  : std::string("invalid JSON (nlohmann-json error ") + std::to_string(e.id) + ")");
-  }
+  // Strict: a duplicate key (which nlohmann would silently resolve to the last one), a number
+  // beyond a double (found by fuzzing) or a syntax error is one line naming the field.
+  const Json j = geometry::detail::parseStrictJson(text, source);
   rd.onlyKeys(j, "", {"status", "length", "start", "goal", "turn_radius", "segments", "waypoints", "planner", "checker",
                       "seed", "time_budget_s", "iterations", "first_solution_s", "cost_history", "collision_checks"});
   for (const char* key : {"status", "start", "turn_radius", "segments"}) {

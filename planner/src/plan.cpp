@@ -22,6 +22,7 @@
 #include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/dubins.h"
 #include "ezlift/geometry/input_error.h"
+#include "ezlift/geometry/scenario_io.h"
 #include "ezlift/planner/dubins_motion_validator.h"
 #include "dubins_nearest_neighbors.h"
 #include "ezlift/planner/robust_dubins_state_space.h"
@@ -165,7 +166,7 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
     throw InputError("<scenario>", "goal", "the " + checker.name() + " checker reports the goal state in collision");
   }
 
-  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  geometry::validateScenario(scenario, "<scenario>");  // a hand-built scenario: R, domain, zones
   // OMPL takes its seed once per process, before its first generator exists; later calls
   // would only print an error.
   static std::once_flag seeded;

@@ -309,7 +309,7 @@ TEST(ScenarioIo, TooManyZones) {
   for (std::size_t i = 0; i < kMaxScenarioZones + 1; ++i) zones += (i ? "," : "") + one;
   const std::string text = replaced(
       kValid, R"([{"center": [0.3, 0.4], "r_max": 0.15, "r_min": 0.0}])", "[" + zones + "]");
-  expectParseError(text, "zones", "too many zones: 100001 (limit 100000)");
+  expectParseError(text, "zones", "too many zones: more than 100000 (limit 100000)");
   // Exactly at the limit is fine.
   const std::string at_limit = replaced(text, "[" + one + ",", "[");
   EXPECT_EQ(parseScenario(at_limit, "t").zones.size(), kMaxScenarioZones);
@@ -324,6 +324,21 @@ TEST(ScenarioIo, OnlyTheGoalHeadingMayBeNull) {
                    "expected an array of 3 numbers, got null");
   expectParseError(replaced(kValid, "\"r_min\": 0.0", "\"r_min\": null"), "zones[0].r_min",
                    "got null");
+}
+
+TEST(ScenarioIo, TurnRadiusMustKeepTheDubinsSolverFinite) {
+  // A subnormal R passed "> 0" but made 1/R infinite: the Dubins solver then threw from inside
+  // OMPL's planner (found by fuzzing `plan`).
+  expectParseError(replaced(kValid, "\"turn_radius\": 0.1", "\"turn_radius\": 1e-310"), "vehicle.turn_radius",
+                   "must be at least 2.2250738585072014e-308");
+  // Normal but so small that the domain's diagonal / R overflows.
+  const std::string wide = replaced(kValid, "\"x\": [0, 1]", "\"x\": [0, 1e300]");
+  expectParseError(replaced(wide, "\"turn_radius\": 0.1", "\"turn_radius\": 1e-10"), "vehicle.turn_radius",
+                   "is too small for the domain");
+  EXPECT_NO_THROW(parseScenario(replaced(kValid, "\"turn_radius\": 0.1", "\"turn_radius\": 1e-300"), "t"));
+  Scenario s = parseScenario(kValid, "t");
+  s.vehicle.turn_radius = 4e-320;
+  EXPECT_THROW(validateScenario(s, "t"), InputError);
 }
 
 TEST(ScenarioIo, MessagesStayOnOneLine) {

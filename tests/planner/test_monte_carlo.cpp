@@ -97,6 +97,19 @@ TEST(MonteCarloProtocol, ValidationNamesTheField) {
   p = smallProtocol();
   p.zones = {4, 4};
   EXPECT_THROW(validateProtocol(p), InputError);
+  // The mesh checker's largest world must be meshable (meshes::kMaxZoneMeshTriangles), refused
+  // up front instead of failing in every mesh trial.
+  p = smallProtocol();
+  p.checkers = {"analytic", "mesh"};
+  p.zones = {4, 10000};
+  try {
+    validateProtocol(p);
+    FAIL() << "10^4 meshed zones accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "--zones");
+  }
+  p.checkers = {"analytic"};
+  EXPECT_NO_THROW(validateProtocol(p));
   EXPECT_EQ(parsePlannerVariant("rrtstar+discrete").validation, MotionValidation::kDiscrete);
   EXPECT_EQ(parsePlannerVariant("rrtstar+discrete").name, "rrtstar");
   EXPECT_FALSE(budgetsFromOneRun("prmstar"));

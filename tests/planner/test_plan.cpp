@@ -146,6 +146,12 @@ TEST(Plan, BadOptions) {
   opt.params = {};
   opt.time_budget_s = -1;
   EXPECT_THROW(planPath(s, checker, opt), InputError);
+  // A hand-built scenario is validated like a parsed one (a subnormal turn radius would make the
+  // Dubins solver throw from inside OMPL).
+  opt.time_budget_s = 0.1;
+  Scenario bad = s;
+  bad.vehicle.turn_radius = 1e-310;
+  EXPECT_THROW(planPath(bad, checker, opt), InputError);
 }
 
 TEST(Verifier, RejectsHandMadeBadPaths) {
@@ -205,6 +211,15 @@ TEST(PathIo, RoundTripAndStrictness) {
   EXPECT_THROW(parsePathRecord("{\"status\":\"solved\",\"start\":[0,0,0],\"turn_radius\":0.1,\"segments\":[{\"turn\":\"X\",\"length\":1}]}", "mem"), InputError);
   EXPECT_THROW(parsePathRecord("{\"status\":\"solved\",\"start\":[0,0,0],\"turn_radius\":0.1,\"segments\":[],\"bogus\":1}", "mem"), InputError);
   EXPECT_THROW(parsePathRecord("not json", "mem"), InputError);
+  // A duplicate key is refused (nlohmann alone would keep the last value silently).
+  try {
+    parsePathRecord("{\"status\":\"solved\",\"start\":[0,0,0],\"turn_radius\":0.1,\"turn_radius\":0.2,\"segments\":[]}",
+                    "mem");
+    FAIL() << "duplicate key accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "turn_radius");
+    EXPECT_NE(std::string(e.reason()).find("duplicate key"), std::string::npos);
+  }
 }
 
 TEST(Plan, IntermediateSolutionsAreCompleteVerifiedPaths) {

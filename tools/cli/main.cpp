@@ -7,6 +7,7 @@
 #include <string>
 
 #include <CLI/CLI.hpp>
+#include <ompl/util/Console.h>
 
 #include "commands.h"
 #include "ezlift/geometry/input_error.h"
@@ -57,6 +58,8 @@ int main(int argc, char** argv) {
                "ezlift"};
   app.set_version_flag("--version", std::string("ezlift ") + EZLIFT_VERSION);
   app.require_subcommand(1);
+  // OMPL's informational lines would drown the one-line summaries; its errors still show.
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
 
   cli::MeshOptions mesh;
   auto* mesh_cmd = app.add_subcommand("mesh", "Mesh every engagement zone of a scenario (twisted cardioids) and export them");

@@ -91,12 +91,12 @@ void requireFreeEndpoints(const geometry::Scenario& scenario, const std::string&
 /// `checker`. The returned path is re-checked piece by piece in its own direction and passes the
 /// independent verifier (verifyPath) or the result is not solved. Throws InputError for bad
 /// options (planner, parameters, budget: time finite and > 0, iterations in
-/// [1, kMaxPlanIterations]), for endpoints inside a zone, and for a start (or a fixed-heading
+/// [1, kMaxPlanIterations]), for a scenario validateScenario refuses, for endpoints inside a zone, and for a start (or a fixed-heading
 /// goal) that `checker` reports in collision (e.g. a mesh checker with a huge max_error).
 ///
 /// Thread-safety: each call builds its own OMPL objects and only reads `checker`, but it sets
-/// process-wide OMPL state (the seed, once per process — see PlanOptions::seed — and the log
-/// level, to errors only, an unsynchronised write inside OMPL). Concurrent calls on shared
+/// process-wide OMPL state (the seed, once per process — see PlanOptions::seed). It leaves OMPL's
+/// log level alone (the `ezlift` command line sets it to errors only). Concurrent calls on shared
 /// checkers give the same check answers as single-threaded ones (tests/planner/test_concurrency.cpp,
 /// also run under ThreadSanitizer), but their paths depend on the interleaving; run parallel
 /// plans in separate processes for reproducible results.

@@ -1,0 +1,40 @@
+#pragma once
+/// \file strict_json.h
+/// Internal (shared by ezlift's scenario and path-file readers, not installed): strict JSON
+/// parsing whose every failure is an InputError naming the file, the field and the reason.
+
+#include <cstddef>
+#include <limits>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace ezlift::geometry::detail {
+
+/// Limits that stop pathological input while it is read, before a huge tree is built.
+struct StrictJsonLimits {
+  /// Deepest nesting of arrays and objects (ezlift's files nest 3 levels deep).
+  std::size_t max_depth = 64;
+  /// Most elements in any one array.
+  std::size_t max_array_elements = std::numeric_limits<std::size_t>::max();
+};
+
+/// Parses `text` as one JSON value. Stricter than nlohmann's parser: a duplicate key, a number
+/// beyond a double (1e400), nesting beyond `limits.max_depth` or an array beyond
+/// `limits.max_array_elements` is an error. Throws InputError(source, FIELD, REASON): FIELD is
+/// the JSON path of the offending value ("zones[3].r_max"), or "(json)" for a syntax error, whose
+/// reason gives line and column.
+nlohmann::json parseStrictJson(const std::string& text, const std::string& source,
+                               const StrictJsonLimits& limits = {});
+
+/// Makes any text safe for a one-line message: control characters become escapes (\n, \x01).
+std::string oneLine(const std::string& s);
+/// Throws InputError with each part made one line.
+[[noreturn]] void failInput(const std::string& file, const std::string& field, const std::string& reason);
+/// JSON paths: childKey("zones[0]", "r_max") = "zones[0].r_max", childKey("", "goal") = "goal";
+/// childIndex("zones", 3) = "zones[3]"; displayPath("") = "(root)".
+std::string childKey(const std::string& path, const std::string& key);
+std::string childIndex(const std::string& path, std::size_t i);
+std::string displayPath(const std::string& path);
+
+}  // namespace ezlift::geometry::detail
