@@ -98,6 +98,17 @@ check plan-analytic 0 "$EZ" plan --time 0.5 --output "$TMP/p1.json"
 check verify-analytic 0 "$EZ" verify --path "$TMP/p1.json"
 check plan-mesh 0 "$EZ" plan --checker mesh --time 0.5 --output "$TMP/p2.json" --mesh-output "$TMP/lifted.glb"
 check verify-mesh 0 "$EZ" verify --path "$TMP/p2.json"
+# every planner name plans the default scenario into a verified path (rrtconnect: ezlift's own,
+# backward goal tree; --param with its OMPL name)
+for pl in rrtconnect informed-rrtstar bitstar; do
+  check "plan-$pl" 0 "$EZ" plan --planner "$pl" --time 1 --output "$TMP/pl-$pl.json" --quiet
+  check "verify-$pl" 0 "$EZ" verify --path "$TMP/pl-$pl.json"
+  python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d["planner"] == sys.argv[2] and d["status"] == "solved" else 1)' \
+    "$TMP/pl-$pl.json" "$pl" && pass=$((pass + 1)) || { echo "FAIL plan-$pl: path file's planner/status"; fail=$((fail + 1)); }
+done
+check plan-rrtconnect-range 0 "$EZ" plan --planner rrtconnect --param range=0.15 --checker mesh --time 1 --output "$TMP/rc.json" --quiet
+check verify-rrtconnect-range 0 "$EZ" verify --path "$TMP/rc.json"
+check plan-rrtconnect-bad-range 2 "$EZ" plan --planner rrtconnect --param range=-1 --time 1
 check plan-iter-a 0 "$EZ" plan --iterations 3000 --seed 5 --output "$TMP/a.json"
 check plan-iter-b 0 "$EZ" plan --iterations 3000 --seed 5 --output "$TMP/b.json"
 if cmp -s <(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(json.dumps(d["segments"]))' "$TMP/a.json") \
