@@ -43,6 +43,8 @@ DubinsRRTConnect::DubinsRRTConnect(const ob::SpaceInformationPtr& si) : ob::Plan
   specs_.directed = true;
   specs_.approximateSolutions = false;
   declareParam<double>("range", this, &DubinsRRTConnect::setRange, &DubinsRRTConnect::getRange, "0.:0.01:10.");
+  declareParam<bool>("intermediate_states", this, &DubinsRRTConnect::setIntermediateStates,
+                     &DubinsRRTConnect::getIntermediateStates, "0,1");
 }
 
 DubinsRRTConnect::~DubinsRRTConnect() {
@@ -112,23 +114,54 @@ DubinsRRTConnect::Extension DubinsRRTConnect::extend(bool start_tree, const ob::
   const double length = path.length();
   if (length <= 0.0) return {Growth::kReached, near};  // the tree already holds the target
   const bool reached = length <= range_;
-  ob::State* s = si_->allocState();
-  if (reached) {
-    si_->copyState(s, target);
-  } else {
-    RobustDubinsStateSpace::fromLifted(path.stateAt(start_tree ? range_ : length - range_), s);
+  // The new edge's arc [begin, end] along `path`: near → new (start tree), new → near (goal tree).
+  const double begin = start_tree || reached ? 0.0 : length - range_;
+  const double end = !start_tree || reached ? length : range_;
+  // Its states in flying order: the arc's ends and, with intermediate_states, the ends of the
+  // Dubins path's pieces strictly inside it (each sub-edge is checked on its own).
+  std::vector<double> at{begin};
+  if (intermediate_states_) {
+    const double tiny = 1e-9 * std::max(1.0, length);
+    double cut = 0.0;
+    for (int i = 0; i < 2; ++i) {
+      cut += path.lengths[static_cast<std::size_t>(i)];
+      if (cut > begin + tiny && cut < end - tiny) at.push_back(cut);
+    }
   }
-  // The new edge in its flying direction: near → new (start tree), new → near (goal tree).
-  const bool free = start_tree ? si_->checkMotion(near->state, s) : si_->checkMotion(s, near->state);
-  if (!free) {
-    si_->freeState(s);
-    return {Growth::kTrapped, nullptr};
+  at.push_back(end);
+  std::vector<ob::State*> states(at.size(), nullptr);
+  for (std::size_t k = 0; k < at.size(); ++k) {
+    const bool is_near = start_tree ? k == 0 : k + 1 == at.size();
+    const bool is_target = reached && (start_tree ? k + 1 == at.size() : k == 0);
+    if (is_near) continue;
+    states[k] = si_->allocState();
+    if (is_target) {
+      si_->copyState(states[k], target);
+    } else {
+      RobustDubinsStateSpace::fromLifted(path.stateAt(at[k]), states[k]);
+    }
   }
-  auto* m = new Motion;
-  m->state = s;
-  m->next = near;
-  tree->add(m);
-  return {reached ? Growth::kReached : Growth::kAdvanced, m};
+  // Grow outward from `near`, each sub-edge checked in its flying direction; keep the free prefix.
+  const std::size_t n = at.size();
+  Motion* last = near;
+  std::size_t added = 0;
+  for (std::size_t step = 1; step < n; ++step) {
+    const std::size_t k = start_tree ? step : n - 1 - step;  // the state this step adds
+    const bool free = start_tree ? si_->checkMotion(last->state, states[k]) : si_->checkMotion(states[k], last->state);
+    if (!free) break;
+    auto* m = new Motion;
+    m->state = states[k];
+    states[k] = nullptr;
+    m->next = last;
+    tree->add(m);
+    last = m;
+    ++added;
+  }
+  for (ob::State* st : states) {
+    if (st != nullptr) si_->freeState(st);
+  }
+  if (added == 0) return {Growth::kTrapped, nullptr};
+  return {reached && added == n - 1 ? Growth::kReached : Growth::kAdvanced, last};
 }
 
 ob::PlannerStatus DubinsRRTConnect::solve(const ob::PlannerTerminationCondition& ptc) {

@@ -103,6 +103,12 @@ ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPt
     if (key == "range" && !(numeric && number > 0.0)) {
       throw InputError("<argument>", "--param", "range=" + value + ": must be a number > 0 (LU)");
     }
+    // OMPL reads any text but "1"/"true" as false for a boolean (range "0,1"): no silent false.
+    const auto param = planner->params().getParams().find(key);
+    if (param != planner->params().getParams().end() && param->second->getRangeSuggestion() == "0,1" &&
+        value != "0" && value != "1" && value != "true" && value != "false") {
+      throw InputError("<argument>", "--param", key + "=" + value + ": must be 0, 1, true or false");
+    }
     bool accepted = false;
     try {
       accepted = planner->params().setParam(key, value);

@@ -350,3 +350,31 @@ TEST(RrtConnect, RangeParameter) {
   opt.params = {{"goal_bias", "0.1"}};  // RRT-Connect has no goal bias
   EXPECT_THROW(planPath(s, checker, opt), InputError);
 }
+
+TEST(RrtConnect, IntermediateStatesParameter) {
+  // intermediate_states=1 also adds the ends of each extension's Dubins pieces as nodes, each
+  // sub-edge checked on its own: the paths still pass the verifier, on the small scenario and on
+  // the paper's N = 24 scenarios, with both checkers.
+  PlanOptions opt;
+  opt.planner = "rrtconnect";
+  opt.time_budget_s = 2.0;
+  opt.params = {{"intermediate_states", "1"}, {"range", "0.5"}};
+  const Scenario small = smallScenario();
+  const meshes::MeshWorld world(small.zones, small.domain);
+  const PlanResult m = planPath(small, world, opt);
+  ASSERT_TRUE(m.solved) << m.message;
+  EXPECT_TRUE(verifyPath(m.path, small).valid);
+  expectExactlyAtGoal(m, small);
+  for (const std::uint64_t seed : {2u, 4u, 8u}) {
+    GeneratorOptions g;
+    g.zones = 24;
+    g.seed = seed;
+    const Scenario s = generateScenario(g);
+    const PlanResult r = planPath(s, AnalyticChecker(s.zones, s.domain), opt);
+    ASSERT_TRUE(r.solved) << "seed " << seed << ": " << r.message;
+    EXPECT_TRUE(verifyPath(r.path, s).valid) << seed;
+    expectExactlyAtGoal(r, s);
+  }
+  opt.params = {{"intermediate_states", "maybe"}};
+  EXPECT_THROW(planPath(small, world, opt), InputError);
+}

@@ -25,14 +25,17 @@ namespace ezlift::planner {
 ///   it is a connection, i.e. a checked forward motion from a start-tree node to a goal-tree node.
 /// The solution start … goal has every edge a forward Dubins motion checked in its own direction
 /// by the space information's motion validator; it stops at the first solution (not anytime).
-/// Parameter: `range` (LU, default 0.3), the longest edge added in one extension.
+/// Parameters (OMPL's RRTConnect names): `range` (LU, default 0.3), the longest edge added in one
+/// extension; `intermediate_states` (default 0): when 1, an extension also adds the ends of its
+/// Dubins path's pieces as tree nodes, each sub-edge checked on its own in its flying direction,
+/// and keeps the free prefix grown from the tree (so a blocked edge still extends the tree).
 /// Nearest neighbours: ExactDubinsNearestNeighbors (exact one-way nearest; the goal tree's
 /// distance function is swapped so its queries measure sample → node); the planar grid is taken
 /// from NearestNeighborGrid::forThisThread() at setup(). Not thread-safe (one solve at a time).
 class DubinsRRTConnect : public ompl::base::Planner {
  public:
   /// The state space must be a RobustDubinsStateSpace (throws std::invalid_argument otherwise
-  /// at setup()). Declares the parameter `range`.
+  /// at setup()). Declares the parameters `range` and `intermediate_states`.
   explicit DubinsRRTConnect(const ompl::base::SpaceInformationPtr& si);
   /// Frees both trees.
   ~DubinsRRTConnect() override;
@@ -58,6 +61,10 @@ class DubinsRRTConnect : public ompl::base::Planner {
   void setRange(double range);
   /// The longest edge added in one extension (LU; default 0.3).
   double getRange() const { return range_; }
+  /// Whether an extension also adds the ends of its Dubins pieces as nodes (default false).
+  void setIntermediateStates(bool add) { intermediate_states_ = add; }
+  /// See setIntermediateStates.
+  bool getIntermediateStates() const { return intermediate_states_; }
 
  private:
   struct Motion {
@@ -81,6 +88,7 @@ class DubinsRRTConnect : public ompl::base::Planner {
   Tree start_tree_;
   Tree goal_tree_;
   double range_ = 0.3;
+  bool intermediate_states_ = false;
   ompl::base::State* scratch_ = nullptr;
 };
 
