@@ -196,8 +196,12 @@ void checkInput(const LiftedState& from, double to_x, double to_y, double to_psi
     throw std::invalid_argument("Dubins: goal is not finite");
   }
   // A subnormal radius would make the curvature 1/R infinite (found by fuzzing: NaN end states).
-  if (!std::isfinite(radius) || !(radius >= std::numeric_limits<double>::min())) {
+  if (!std::isfinite(radius) || !(radius >= kMinDubinsTurnRadius)) {
     throw std::invalid_argument("Dubins: turn radius must be finite and at least 2.2e-308 (1/R finite)");
+  }
+  // A huge radius made a turn's length 2πR overflow to inf (found by fuzzing: R = 1.7e308).
+  if (radius > kMaxDubinsTurnRadius) {
+    throw std::invalid_argument("Dubins: turn radius must be at most 1.1e307 (2πR finite)");
   }
 }
 

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ezlift/geometry/cardioid_range.h"
+#include "ezlift/geometry/dubins.h"
 
 namespace ezlift::geometry {
 namespace {
@@ -165,9 +166,14 @@ void checkVehicle(const Vehicle& v, const Domain& d, const std::string& src) {
   checkPositive(v.turn_radius, src, "vehicle.turn_radius");
   // The Dubins solver works in units of R: 1/R and every in-domain distance / R must be finite
   // (a subnormal R, found by fuzzing `plan`, made the solver throw from inside OMPL's planner).
-  if (!(v.turn_radius >= std::numeric_limits<double>::min())) {
+  if (!(v.turn_radius >= kMinDubinsTurnRadius)) {
     fail(src, "vehicle.turn_radius",
-         "must be at least " + formatNumber(std::numeric_limits<double>::min()) + " (1/R must be finite), got " +
+         "must be at least " + formatNumber(kMinDubinsTurnRadius) + " (1/R must be finite), got " +
+             formatNumber(v.turn_radius));
+  }
+  if (v.turn_radius > kMaxDubinsTurnRadius) {
+    fail(src, "vehicle.turn_radius",
+         "must be at most " + formatNumber(kMaxDubinsTurnRadius) + " (a turn's length 2πR must be finite), got " +
              formatNumber(v.turn_radius));
   }
   const double diagonal = std::hypot(d.width(), d.height());

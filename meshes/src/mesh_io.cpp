@@ -551,12 +551,33 @@ std::vector<NamedMesh> importMeshes(const std::string& path) {
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
                               aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
                                   aiComponent_COLORS | aiComponent_TEXCOORDS);
-  const unsigned flags = aiProcess_RemoveComponent | aiProcess_JoinIdenticalVertices |
-                         aiProcess_Triangulate | aiProcess_SortByPType |
-                         aiProcess_ValidateDataStructure;
-  const aiScene* scene = importer.ReadFile(path, flags);
+  // Two steps. Debian's assimp keeps its internal assertions, and its triangulation aborts the
+  // process when an importer flagged a mesh as holding polygons but it holds none (found by
+  // fuzzing: tests/fuzz/corpus/mesh_import/regress_assimp_triangulate_assert). So: read and
+  // validate (errors are exceptions inside assimp, a null scene here), make each mesh's
+  // primitive-type flags exactly those of its faces, then post-process.
+  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
   if (scene == nullptr) {
     throw InputError(path, kFileField, "cannot parse: " + oneLine(importer.GetErrorString()));
+  }
+  for (unsigned i = 0; i < scene->mNumMeshes; ++i) {
+    aiMesh* am = scene->mMeshes[i];
+    if (am == nullptr) continue;
+    unsigned types = 0;
+    for (unsigned f = 0; f < am->mNumFaces; ++f) {
+      const unsigned n = am->mFaces[f].mNumIndices;
+      if (n == 0) {  // assimp's validation lets these through, and its triangulation asserts on them
+        throw InputError(path, kFileField, "mesh " + std::to_string(i) + ": face " + std::to_string(f) + " has no vertices");
+      }
+      types |= n == 1 ? aiPrimitiveType_POINT
+                      : n == 2 ? aiPrimitiveType_LINE : n == 3 ? aiPrimitiveType_TRIANGLE : aiPrimitiveType_POLYGON;
+    }
+    am->mPrimitiveTypes = types | (am->mPrimitiveTypes & aiPrimitiveType_NGONEncodingFlag);
+  }
+  scene = importer.ApplyPostProcessing(aiProcess_RemoveComponent | aiProcess_JoinIdenticalVertices |
+                                       aiProcess_Triangulate | aiProcess_SortByPType);
+  if (scene == nullptr) {
+    throw InputError(path, kFileField, "cannot process: " + oneLine(importer.GetErrorString()));
   }
 
   std::vector<MeshInstance> instances;

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ezlift/geometry/dubins.h"
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/text_file.h"
 #include "strict_json.h"
@@ -124,7 +125,9 @@ PathRecord parsePathRecord(const std::string& text, const std::string& source) {
   if (r.status != "solved" && r.status != "no_solution") rd.fail("status", "must be \"solved\" or \"no_solution\"");
   r.path.start = rd.state(j["start"], "start");
   r.path.turn_radius = rd.number(j["turn_radius"], "turn_radius");
-  if (!(r.path.turn_radius > 0.0)) rd.fail("turn_radius", "must be > 0");
+  if (!(r.path.turn_radius >= geometry::kMinDubinsTurnRadius && r.path.turn_radius <= geometry::kMaxDubinsTurnRadius)) {
+    rd.fail("turn_radius", "must be in [2.2e-308, 1.1e307] (1/R and 2πR finite)");
+  }
   const Json& segs = j["segments"];
   if (!segs.is_array()) rd.fail("segments", "expected an array");
   for (std::size_t i = 0; i < segs.size(); ++i) {

@@ -1,8 +1,10 @@
 #include "ezlift/planner/robust_dubins_state_space.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "ezlift/geometry/angle.h"
+#include "ezlift/geometry/dubins.h"
 
 namespace ezlift::planner {
 
@@ -10,6 +12,9 @@ namespace ob = ompl::base;
 
 RobustDubinsStateSpace::RobustDubinsStateSpace(double turn_radius)
     : ob::DubinsStateSpace(turn_radius, /*isSymmetric=*/false) {
+  if (!(turn_radius >= geometry::kMinDubinsTurnRadius && turn_radius <= geometry::kMaxDubinsTurnRadius)) {
+    throw std::invalid_argument("RobustDubinsStateSpace: turn radius must be in [2.2e-308, 1.1e307] LU");
+  }
   setName("RobustDubins" + getName());
 }
 

@@ -2,7 +2,8 @@
 // Input: a mode byte, then doubles. Mode bit 0 chooses raw IEEE doubles (huge, tiny, subnormal,
 // NaN, infinite values) or small integers scaled to a 1/64 grid (near-degenerate geometry:
 // coincident, collinear, tangent and touching circles); bits 1–2 choose the solver entry point.
-// Properties (the contract in dubins.h): non-finite input or R ≤ 0 throws std::invalid_argument;
+// Properties (the contract in dubins.h): non-finite input or R outside [kMinDubinsTurnRadius,
+// kMaxDubinsTurnRadius] throws std::invalid_argument;
 // otherwise either std::invalid_argument because distance / R overflows, or a path with finite,
 // non-negative lengths, turning lengths below 2πR, whose integrated end matches the goal
 // (position; heading unless free) to 1e-8·R plus rounding of the coordinates' size.
@@ -72,7 +73,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const int entry = (mode >> 1) & 3;
   const bool free_heading = entry == 3;
   const bool bad_input = !finite(from) || !std::isfinite(to.x) || !std::isfinite(to.y) ||
-                         (!free_heading && !std::isfinite(to.psi)) || !std::isfinite(radius) || !(radius >= std::numeric_limits<double>::min());
+                         (!free_heading && !std::isfinite(to.psi)) || !std::isfinite(radius) || !(radius >= kMinDubinsTurnRadius) ||
+                         radius > kMaxDubinsTurnRadius;
   try {
     switch (entry) {
       case 0:

@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -15,6 +16,8 @@
 #include <string>
 
 #include <gtest/gtest.h>
+
+#include "ezlift/geometry/dubins.h"
 
 #include "ezlift/geometry/cardioid_range.h"
 #include "ezlift/geometry/default_scenario.h"
@@ -336,6 +339,9 @@ TEST(ScenarioIo, TurnRadiusMustKeepTheDubinsSolverFinite) {
   expectParseError(replaced(wide, "\"turn_radius\": 0.1", "\"turn_radius\": 1e-10"), "vehicle.turn_radius",
                    "is too small for the domain");
   EXPECT_NO_THROW(parseScenario(replaced(kValid, "\"turn_radius\": 0.1", "\"turn_radius\": 1e-300"), "t"));
+  // A huge R made a turn's length 2πR overflow (found by fuzzing the Dubins solver).
+  expectParseError(replaced(kValid, "\"turn_radius\": 0.1", "\"turn_radius\": 1.7e308"), "vehicle.turn_radius",
+                   "must be at most");
   Scenario s = parseScenario(kValid, "t");
   s.vehicle.turn_radius = 4e-320;
   EXPECT_THROW(validateScenario(s, "t"), InputError);
@@ -486,7 +492,8 @@ TEST(ScenarioIo, RoundTripOfAwkwardDoublesIsBitExact) {
     s.goal.position = Eigen::Vector2d(std::fmod(b, 1.0), -0.0);
     s.goal.heading = (trial % 3 == 0) ? std::optional<double>() : std::optional<double>(b);
     s.vehicle.speed = std::abs(a) > 0 ? std::abs(a) : 1.0;
-    s.vehicle.turn_radius = std::abs(b) > 0 ? std::abs(b) : 1.0;
+    // Any radius the Dubins solver accepts: [DBL_MIN, DBL_MAX / 16].
+    s.vehicle.turn_radius = std::clamp(std::abs(b), kMinDubinsTurnRadius, kMaxDubinsTurnRadius);
     const double rmax = std::abs(b) > 0 ? std::abs(b) : 0.5;
     s.zones.push_back(EngagementZone::cardioid({a, b}, rmax, rmax * 0.3));
     s.zones.push_back(EngagementZone::cardioid({-0.0, 5e-324}, rmax, 0.0));

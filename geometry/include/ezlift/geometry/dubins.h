@@ -5,9 +5,11 @@
 /// Units: positions and arc lengths in length units (LU), headings in radians (counter-clockwise
 /// from +x, taken modulo 2π on input), turn radius R in LU.
 ///
-/// Robustness contract: the solver never asserts or aborts. Non-finite input, R ≤ 0 or a
-/// subnormal R (below DBL_MIN ≈ 2.2e-308, where the curvature 1/R overflows) throws
-/// std::invalid_argument, as does a distance / R that overflows a double. Every other input
+/// Robustness contract: the solver never asserts or aborts. Non-finite input, R ≤ 0, a
+/// subnormal R (below kMinDubinsTurnRadius = DBL_MIN ≈ 2.2e-308, where the curvature 1/R
+/// overflows) or an R above kMaxDubinsTurnRadius ≈ 1.1e307 (where a full turn's length 2πR
+/// overflows) throws std::invalid_argument, as does a distance / R that overflows a double.
+/// Every other input
 /// returns a valid path whose integrated end state matches the target to about 1e-10·max(1, R)
 /// LU in position and about 1e-10 rad in heading (plus ~1e-15 relative to the coordinates' size;
 /// see dubins.cpp for where tiny tolerances are used). The start heading of a returned path is
@@ -17,6 +19,7 @@
 /// concurrently; a DubinsPath is a plain value.
 
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -26,6 +29,12 @@
 #include "ezlift/geometry/motion_piece.h"
 
 namespace ezlift::geometry {
+
+/// Smallest turn radius (LU) the solver accepts: DBL_MIN, so that 1/R is finite.
+inline constexpr double kMinDubinsTurnRadius = std::numeric_limits<double>::min();
+/// Largest turn radius (LU) the solver accepts: DBL_MAX / 16, so that a turn's length (< 2πR)
+/// and every sum of three piece lengths stay finite.
+inline constexpr double kMaxDubinsTurnRadius = std::numeric_limits<double>::max() / 16;
 
 /// The six Dubins words: the turn sequence of a path (L = left, S = straight, R = right).
 enum class DubinsWord { LSL, RSR, LSR, RSL, RLR, LRL };
@@ -62,8 +71,9 @@ struct DubinsPath {
 /// The result is bitwise one of allDubinsPaths(from, to, turn_radius), its shortest (lengths
 /// compared in units of R), but only the words that can be shortest are built and only the
 /// winner's end state is checked; no heap allocation.
-/// \throws std::invalid_argument if a state is not finite, turn_radius is not finite and > 0,
-///         or the distance divided by turn_radius overflows.
+/// \throws std::invalid_argument if a state is not finite, turn_radius is outside
+///         [kMinDubinsTurnRadius, kMaxDubinsTurnRadius], or the distance divided by turn_radius
+///         overflows.
 DubinsPath shortestDubinsPath(const LiftedState& from, const LiftedState& to, double turn_radius);
 
 /// Length (LU) of the shortest forward Dubins path, for hot paths such as a planner's distance
@@ -88,8 +98,9 @@ std::vector<DubinsPath> allDubinsPaths(const LiftedState& from, const LiftedStat
 /// optimum (Bui, Souères, Boissonnat, Laumond 1994). The result is stored in the six-word form
 /// with a zero third length: LS as LSL, RS as RSR, LR as LRL, RL as RLR. Its end() position is
 /// `to`; its end heading is whatever the optimum arrives with.
-/// \throws std::invalid_argument if `from`, `to` or turn_radius is not finite, turn_radius ≤ 0,
-///         or the distance divided by turn_radius overflows.
+/// \throws std::invalid_argument if `from` or `to` is not finite, turn_radius is outside
+///         [kMinDubinsTurnRadius, kMaxDubinsTurnRadius], or the distance divided by turn_radius
+///         overflows.
 DubinsPath shortestDubinsPathToPoint(const LiftedState& from, const Eigen::Vector2d& to,
                                      double turn_radius);
 

@@ -18,7 +18,8 @@ namespace ezlift::planner {
 /// is never called. Thread-safe like OMPL's spaces (const methods allocate nothing shared).
 class RobustDubinsStateSpace : public ompl::base::DubinsStateSpace {
  public:
-  /// Precondition: turn_radius > 0 (LU).
+  /// Throws std::invalid_argument unless turn_radius (LU) lies in [geometry::kMinDubinsTurnRadius,
+  /// geometry::kMaxDubinsTurnRadius].
   explicit RobustDubinsStateSpace(double turn_radius);
 
   /// Length (LU) of the shortest forward Dubins path from → to (= flight time in TU at v = 1).
