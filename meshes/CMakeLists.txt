@@ -6,6 +6,7 @@ ezlift_add_module(meshes
   src/point_in_mesh.cpp
   src/mesh_world.cpp
   src/capsule_mesh_query.cpp
+  src/compact_obb_tree.cpp
   src/footprint_grid.cpp
   src/zone_meshes.cpp
 )

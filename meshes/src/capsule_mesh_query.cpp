@@ -7,10 +7,7 @@ namespace {
 
 using Eigen::Vector3d;
 
-// Rounding allowance (LU) added to every radius: far above the rounding of the few products
-// below at coordinates up to 1e6, far below any tolerance a user sets (the mesher's max_error,
-// the capsules' radii).
-constexpr double kAllowance = 1e-9;
+constexpr double kAllowance = kCapsuleAllowance;
 
 double clamp01(double t) { return t < 0.0 ? 0.0 : (t > 1.0 ? 1.0 : t); }
 

@@ -14,6 +14,11 @@
 
 namespace ezlift::meshes::detail {
 
+/// Rounding allowance (LU) added to every capsule radius: a capsule touches a triangle within
+/// radius + kCapsuleAllowance. Far above the rounding of the few products of the leaf test at
+/// coordinates up to 1e6, far below any tolerance a user sets (max_error, capsule radii).
+inline constexpr double kCapsuleAllowance = 1e-9;
+
 /// Squared Euclidean distance between the segment [p, q] and the triangle (a, b, c), all in one
 /// frame. Exact up to rounding (relative error a few ulp of the coordinates involved): the
 /// minimum is 0 when the segment pierces the triangle, else attained at a segment end against

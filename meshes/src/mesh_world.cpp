@@ -14,6 +14,7 @@
 #include "ezlift/meshes/point_in_mesh.h"
 #include "ezlift/meshes/zone_meshes.h"
 #include "capsule_mesh_query.h"
+#include "compact_obb_tree.h"
 #include "footprint_grid.h"
 
 namespace ezlift::meshes {
@@ -33,6 +34,9 @@ struct Obstacle {
   TriangleMesh mesh;
   std::shared_ptr<Bvh> bvh;
   PointInMesh inside;
+  // The BVH's hierarchy one cache line per node (refers to *bvh's triangles): the narrowphase
+  // traverses this copy (see compact_obb_tree.h).
+  std::shared_ptr<const detail::CompactObbTree> tree;
   double psi_lo = 0.0, psi_hi = kTwoPi;  // ψ extent of the mesh
   bool periodic_zone = false;            // a zone mesh: covers [0, 2π] itself, no shifts needed
   // A vertical bounding cylinder of the mesh (every vertex, hence the mesh, lies within
@@ -129,9 +133,9 @@ void coverPiece(const MotionPiece& piece, const MeshWorldOptions& opt, Emit&& em
   }
 }
 
-bool capsuleHitsMesh(const Segment& seg, const Bvh& bvh, double psi_shift) {
+bool capsuleHitsMesh(const Segment& seg, const detail::CompactObbTree& tree, double psi_shift) {
   const Eigen::Vector3d shift(0, 0, psi_shift);
-  return detail::capsuleTouchesMesh(bvh, seg.a + shift, seg.b + shift, seg.radius);
+  return tree.capsuleTouches(seg.a + shift, seg.b + shift, seg.radius);
 }
 
 }  // namespace
@@ -223,9 +227,12 @@ MeshWorld::MeshWorld(const std::vector<geometry::EngagementZone>& zones, const g
   {
     TriangleMesh tet{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}};
     const auto bvh = buildBvh(tet, "self-test");
+    const detail::CompactObbTree tree(*bvh);
     const Segment through{{0.2, 0.2, -0.5}, {0.2, 0.2, 0.5}, options.min_capsule_radius, 0.0};
     const Segment away{{2.0, 2.0, -0.5}, {2.0, 2.0, 0.5}, options.min_capsule_radius, 0.0};
-    if (!capsuleHitsMesh(through, *bvh, 0.0) || capsuleHitsMesh(away, *bvh, 0.0)) {
+    if (!detail::capsuleTouchesMesh(*bvh, through.a, through.b, through.radius) ||
+        detail::capsuleTouchesMesh(*bvh, away.a, away.b, away.radius) || !capsuleHitsMesh(through, tree, 0.0) ||
+        capsuleHitsMesh(away, tree, 0.0)) {
       throw MeshError("mesh world self-test failed: capsule query over FCL's BVHModel<OBB> misreports a known case");
     }
   }
@@ -235,7 +242,8 @@ MeshWorld::~MeshWorld() = default;
 
 void MeshWorld::addObstacle(const std::string& name, const TriangleMesh& mesh) {
   validateClosedMesh(mesh, name);
-  Obstacle o{name, mesh, buildBvh(mesh, name), PointInMesh(mesh, name), 0.0, 0.0, false};
+  Obstacle o{name, mesh, buildBvh(mesh, name), PointInMesh(mesh, name), nullptr, 0.0, 0.0, false};
+  o.tree = std::make_shared<const detail::CompactObbTree>(*o.bvh);
   o.psi_lo = o.psi_hi = mesh.vertices.front().z();
   for (const auto& v : mesh.vertices) {
     o.psi_lo = std::min(o.psi_lo, v.z());
@@ -324,7 +332,7 @@ CollisionResult MeshWorld::checkPiece(const MotionPiece& piece) const {
       bool hit = run_start && impl_->pointInside(o, seg.a);
       if (!hit) {
         Impl::forShifts(o, [&](double shift) {
-          if (!hit && capsuleHitsMesh(seg, *o.bvh, shift)) hit = true;
+          if (!hit && capsuleHitsMesh(seg, *o.tree, shift)) hit = true;
         });
       }
       if (hit) {

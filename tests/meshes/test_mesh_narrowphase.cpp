@@ -1,6 +1,7 @@
 // The mesh world's internal narrowphase and broadphase against independent oracles:
 // segment–triangle distance against a ternary search on a convex function, the BVH capsule
-// query against brute force over every triangle, the footprint grid against brute force.
+// query (over FCL's tree and over its single-precision copy) against brute force over every
+// triangle, the footprint grid against brute force.
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -12,6 +13,7 @@
 #include <fcl/math/bv/OBB.h>
 
 #include "capsule_mesh_query.h"
+#include "compact_obb_tree.h"
 #include "footprint_grid.h"
 #include "ezlift/geometry/engagement_zone.h"
 #include "ezlift/meshes/cardioid_mesher.h"
@@ -120,6 +122,7 @@ TEST(MeshNarrowphase, CapsuleQueryOverBvhEqualsBruteForce) {
                                   p, q, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]])));
     }
     const bool hit = detail::capsuleTouchesMesh(*bvh, p, q, r);
+    ASSERT_EQ(detail::CompactObbTree(*bvh).capsuleTouches(p, q, r), hit) << "case " << i;
     if (brute <= r) {
       ASSERT_TRUE(hit) << "missed a touching capsule, case " << i;
       ++touching;
@@ -130,6 +133,44 @@ TEST(MeshNarrowphase, CapsuleQueryOverBvhEqualsBruteForce) {
   }
   EXPECT_GT(touching, 200);
   EXPECT_GT(clear, 300);
+}
+
+TEST(MeshNarrowphase, CompactTreeEqualsBruteForceAtTheThreshold) {
+  // The single-precision node copy must never prune a triangle within reach: capsules whose
+  // radius is the exact distance to the mesh times (1 ± 1e-9), far from the origin (rounding of
+  // the float centres grows with the coordinates: x, y up to ~30 LU as at N = 1000).
+  for (const Eigen::Vector2d& centre : {Eigen::Vector2d(0.4, 0.6), Eigen::Vector2d(25.4, 31.6)}) {
+    const auto zone = geometry::EngagementZone::cardioid(centre, 0.15);
+    const TriangleMesh mesh = meshZone(zone, ZoneMeshOptions{1e-2}).mesh;
+    const auto bvh = bvhOf(mesh);
+    const detail::CompactObbTree tree(*bvh);
+    EXPECT_EQ(tree.size(), static_cast<std::size_t>(bvh->getNumBVs()));
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(-0.2, 0.2), uz(-0.1, 6.4), ul(-0.05, 0.05);
+    int in_reach = 0, out_of_reach = 0;
+    for (int i = 0; i < 4000; ++i) {
+      const Vector3d p(centre.x() + u(rng), centre.y() + u(rng), uz(rng));
+      const Vector3d q = p + Vector3d(ul(rng), ul(rng), 4.0 * ul(rng));
+      double brute = HUGE_VAL;
+      for (const auto& t : mesh.triangles) {
+        brute = std::min(brute, std::sqrt(detail::segmentTriangleDistanceSquared(
+                                    p, q, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]])));
+      }
+      if (brute == 0.0) continue;  // pierces: any radius hits
+      // Past the allowance: radius + 1e-9 just reaches (or just misses) the nearest triangle.
+      const double reach = brute - detail::kCapsuleAllowance;
+      if (reach <= 0.0) continue;
+      const double r_in = reach * (1 + 1e-9), r_out = reach * (1 - 1e-9);
+      ASSERT_TRUE(detail::capsuleTouchesMesh(*bvh, p, q, r_in)) << "FCL's tree: case " << i;
+      ASSERT_TRUE(tree.capsuleTouches(p, q, r_in)) << "pruned a triangle in reach, case " << i;
+      ASSERT_EQ(tree.capsuleTouches(p, q, r_out), detail::capsuleTouchesMesh(*bvh, p, q, r_out)) << "case " << i;
+      ASSERT_FALSE(tree.capsuleTouches(p, q, 0.5 * reach)) << "case " << i;
+      ++in_reach;
+      if (!tree.capsuleTouches(p, q, r_out)) ++out_of_reach;
+    }
+    EXPECT_GT(in_reach, 3000);
+    EXPECT_GT(out_of_reach, 3000);
+  }
 }
 
 TEST(MeshBroadphase, FootprintGridEqualsBruteForce) {
