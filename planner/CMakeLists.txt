@@ -5,6 +5,7 @@ ezlift_add_module(planner
   src/zone_validity_checker.cpp
   src/dubins_motion_validator.cpp
   src/dubins_rrt_connect.cpp
+  src/connect_then_rrtstar.cpp
   src/planner_factory.cpp
   src/plan.cpp
   src/path_io.cpp

@@ -6,7 +6,9 @@
 #include <stdexcept>
 #include <string>
 
+#include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/PlannerData.h>
+#include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/geometric/PathGeometric.h>
 
@@ -230,7 +232,15 @@ ob::PlannerStatus DubinsRRTConnect::solve(const ob::PlannerTerminationCondition&
     std::vector<const ob::State*> states(path->getStates().begin(), path->getStates().end());
     report(this, states, ob::Cost(path->length()));
   }
-  pdef_->addSolutionPath(path, false, 0.0, getName());
+  // With an optimization objective, the solution carries its cost, so that the problem
+  // definition ranks it against other planners' solutions by cost (OMPL compares a solution that
+  // has a cost with one that has none as equal).
+  ob::PlannerSolution solution(path);
+  solution.setPlannerName(getName());
+  if (const ob::OptimizationObjectivePtr& objective = pdef_->getOptimizationObjective()) {
+    solution.setOptimized(objective, path->cost(objective), objective->isSatisfied(path->cost(objective)));
+  }
+  pdef_->addSolutionPath(solution);
   return ob::PlannerStatus::EXACT_SOLUTION;
 }
 

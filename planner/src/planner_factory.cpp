@@ -17,6 +17,7 @@
 #include <ompl/geometric/planners/rrt/SORRTstar.h>
 
 #include "ezlift/geometry/input_error.h"
+#include "ezlift/planner/connect_then_rrtstar.h"
 #include "ezlift/planner/dubins_rrt_connect.h"
 
 namespace ezlift::planner {
@@ -39,13 +40,14 @@ const std::map<std::string, Maker>& makers() {
       {"fmtstar", [](const auto& si) { return std::make_shared<og::FMT>(si); }},
       {"prmstar", [](const auto& si) { return std::make_shared<og::PRMstar>(si); }},
       {"rrtconnect", [](const auto& si) { return std::make_shared<DubinsRRTConnect>(si); }},
+      {"connect-rrtstar", [](const auto& si) { return std::make_shared<ConnectThenRRTstar>(si); }},
   };
   return m;
 }
 
 // ezlift's defaults for the Dubins problem (applied before the user's parameters).
 std::vector<PlannerParam> defaultsFor(const std::string& name) {
-  if (name == "rrtstar" || name == "informed-rrtstar" || name == "sorrtstar") {
+  if (name == "rrtstar" || name == "informed-rrtstar" || name == "sorrtstar" || name == "connect-rrtstar") {
     // r-disc neighbours: with k-nearest, OMPL's RRT* only rewires a neighbour whose distance
     // *to* the new state is below the range, which on the forward-only Dubins space rules out
     // rewiring anything only reachable from the new state (the goal among them).
@@ -61,7 +63,7 @@ bool isFalseValue(const std::string& v) { return v == "0" || v == "false" || v =
 
 const std::vector<std::string>& plannerNames() {
   static const std::vector<std::string> names = {"rrtstar", "informed-rrtstar", "sorrtstar", "bitstar", "abitstar",
-                                                 "aitstar", "fmtstar",          "prmstar",   "rrtconnect"};
+                                                 "aitstar", "fmtstar",          "prmstar",   "rrtconnect", "connect-rrtstar"};
   return names;
 }
 

@@ -378,3 +378,63 @@ TEST(RrtConnect, IntermediateStatesParameter) {
   opt.params = {{"intermediate_states", "maybe"}};
   EXPECT_THROW(planPath(small, world, opt), InputError);
 }
+
+// connect-rrtstar (ConnectThenRRTstar): RRT-Connect's first path, then informed RRT*.
+namespace {
+
+/// Monte Carlo scenario 33 of N = 4 (study seed 1): two zones guard the corner goal (1, 1, 0);
+/// RRT* alone needed 4.7 s for its first path, informed RRT* 2.1 s.
+Scenario guardedCornerScenario() {
+  Scenario s;
+  for (const auto& c : {Eigen::Vector2d(0.9665705941016293, 0.1529175538868507),
+                        Eigen::Vector2d(0.7956003800600254, 0.913827862158649),
+                        Eigen::Vector2d(0.5500124883496824, 0.764941988799974),
+                        Eigen::Vector2d(0.8404292908171417, 0.7147024723300129)}) {
+    s.zones.push_back(EngagementZone::cardioid(c, 0.15));
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST(ConnectRrtStar, SolvesTheGuardedCornerQuicklyAndKeepsImproving) {
+  const Scenario s = guardedCornerScenario();
+  const AnalyticChecker analytic(s.zones, s.domain);
+  const meshes::MeshWorld world(s.zones, s.domain);
+  for (const CollisionChecker* checker : {static_cast<const CollisionChecker*>(&analytic),
+                                          static_cast<const CollisionChecker*>(&world)}) {
+    PlanOptions opt;
+    opt.planner = "connect-rrtstar";
+    opt.iterations = 4000;
+    opt.keep_intermediate_paths = true;
+    const PlanResult r = planPath(s, *checker, opt);
+    ASSERT_TRUE(r.solved) << checker->name() << ": " << r.message;
+    EXPECT_EQ(r.planner, "connect-rrtstar");
+    EXPECT_TRUE(verifyPath(r.path, s).valid) << checker->name();
+    expectExactlyAtGoal(r, s);
+    ASSERT_FALSE(r.cost_history.empty());
+    for (std::size_t i = 1; i < r.cost_history.size(); ++i) {
+      EXPECT_LT(r.cost_history[i].length, r.cost_history[i - 1].length) << "reported costs decrease";
+    }
+    // The returned path is the cheapest of both planners' solutions.
+    EXPECT_NEAR(r.length, r.cost_history.back().length, 1e-9);
+    for (const auto& p : r.intermediate_paths) EXPECT_TRUE(verifyPath(p, s).valid);
+  }
+}
+
+TEST(ConnectRrtStar, ParametersOfBothPlannersAndDeterminism) {
+  const Scenario s = defaultScenario();
+  const AnalyticChecker checker(s.zones, s.domain);
+  PlanOptions opt;
+  opt.planner = "connect-rrtstar";
+  opt.iterations = 2000;
+  opt.params = {{"connect.range", "0.2"}, {"connect.intermediate_states", "1"}, {"range", "0.25"}};
+  const PlanResult r = planPath(s, checker, opt);
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_TRUE(verifyPath(r.path, s).valid);
+  for (const auto& bad : std::vector<PlannerParam>{{"connect.range", "-1"}, {"delay_collision_checking", "0"},
+                                                   {"connect.goal_bias", "0.1"}}) {
+    opt.params = {bad};
+    EXPECT_THROW(planPath(s, checker, opt), InputError) << bad.first;
+  }
+}

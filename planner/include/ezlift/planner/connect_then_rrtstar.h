@@ -1,0 +1,52 @@
+#pragma once
+/// \file connect_then_rrtstar.h
+/// An anytime planner that finds its first path with ezlift's RRT-Connect and then optimises with
+/// informed RRT*: RRT-Connect's backward goal tree finds a path in milliseconds where RRT*,
+/// growing one forward tree toward a goal state heading out of the domain, can need seconds.
+
+#include <memory>
+
+#include <ompl/base/Planner.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+
+#include "ezlift/planner/dubins_rrt_connect.h"
+
+namespace ezlift::planner {
+
+/// `connect-rrtstar`: solve() first runs a DubinsRRTConnect until its first solution (or the
+/// termination condition), then an OMPL InformedRRTstar on the same problem until the
+/// termination condition. Both add their solutions to the problem definition, which keeps the
+/// cheapest; the intermediate-solution callback sees RRT-Connect's path and then only RRT*'s
+/// solutions that improve on the best so far (so reported costs decrease, as for RRT* alone).
+/// Every edge of either path is a forward Dubins motion checked in its flying direction.
+///
+/// Parameters: InformedRRTstar's under their OMPL names (`range`, `goal_bias`, ...; ezlift's
+/// RRT* defaults apply) and RRT-Connect's with the prefix `connect.` (`connect.range`,
+/// `connect.intermediate_states`). Budget: like RRT*'s, only through the termination condition,
+/// so one run with budget B passes through the state of a run with budget b < B (the Monte
+/// Carlo tool reads every budget off one run). Not thread-safe (one solve at a time).
+class ConnectThenRRTstar : public ompl::base::Planner {
+ public:
+  /// The state space must be a RobustDubinsStateSpace (checked at setup()).
+  explicit ConnectThenRRTstar(const ompl::base::SpaceInformationPtr& si);
+
+  /// RRT-Connect to its first solution, then informed RRT* until `ptc`. EXACT_SOLUTION when
+  /// either found a path (the cheapest is the problem definition's solution), otherwise the
+  /// status of the last planner run.
+  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  /// Clears both planners.
+  void clear() override;
+  /// Passes the problem definition to both planners and sets them up (RRT* with ezlift's exact
+  /// Dubins nearest-neighbour structure).
+  void setup() override;
+  /// Both planners' graphs.
+  void getPlannerData(ompl::base::PlannerData& data) const override;
+  /// The problem definition, also given to both planners.
+  void setProblemDefinition(const ompl::base::ProblemDefinitionPtr& pdef) override;
+
+ private:
+  std::shared_ptr<DubinsRRTConnect> connect_;
+  std::shared_ptr<ompl::geometric::InformedRRTstar> optimiser_;
+};
+
+}  // namespace ezlift::planner
