@@ -234,14 +234,18 @@ put("seg_many", lambda e: e.__setitem__("segments", [{"turn": "LR"[i % 2], "leng
 put("radius_zero", lambda e: e.__setitem__("turn_radius", 0))
 put("radius_tiny", lambda e: e.__setitem__("turn_radius", 1e-310))
 put("radius_huge", lambda e: e.__setitem__("turn_radius", 1e300))
+put("radius_overflow", lambda e: e.__setitem__("turn_radius", 1.7e308))
 put("start_elsewhere", lambda e: e.__setitem__("start", [0.5, 0.5, 0]))
 PY
 run_case verify-segment-huge 5 "$EZ" verify --path "$TMP/seg_huge.json"
 run_case verify-segment-negative 2 "$EZ" verify --path "$TMP/seg_negative.json"
 run_case verify-segments-many 5 "$EZ" verify --path "$TMP/seg_many.json"
 run_case verify-radius-zero 2 "$EZ" verify --path "$TMP/radius_zero.json"
-run_case verify-radius-tiny 5 "$EZ" verify --path "$TMP/radius_tiny.json"
+# a subnormal R (1/R overflows) is outside what the Dubins solver takes: bad input, not a bad path
+run_case verify-radius-tiny 2 "$EZ" verify --path "$TMP/radius_tiny.json"
+expect_in_err verify-radius-tiny "turn_radius"
 run_case verify-radius-huge 5 "$EZ" verify --path "$TMP/radius_huge.json"
+run_case verify-radius-overflow 2 "$EZ" verify --path "$TMP/radius_overflow.json"
 run_case verify-start-elsewhere 5 "$EZ" verify --path "$TMP/start_elsewhere.json"
 
 # ---- mesh ----
