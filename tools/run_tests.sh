@@ -25,7 +25,9 @@ TSAN_TARGETS=(test_concurrency test_mesh_world test_point_in_mesh)
 
 SAN_CMAKE=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang
            -DEZLIFT_BUILD_BENCHMARKS=OFF)
-export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:fast_unwind_on_malloc=0:detect_leaks=1"
+# ASan's fast unwinder (the default): the full unwind on every malloc made allocation-heavy runs
+# (JSON parsing, the CLI scripts) up to 6x slower; test_plan asks for it itself (lsan.supp).
+export ASAN_OPTIONS="halt_on_error=1:abort_on_error=1:detect_leaks=1"
 export LSAN_OPTIONS="suppressions=$ROOT/tools/sanitizers/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$ROOT/tools/sanitizers/ubsan.supp"
 export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$ROOT/tools/sanitizers/tsan.supp"

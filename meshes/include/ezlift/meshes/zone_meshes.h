@@ -21,9 +21,10 @@ std::string zoneMeshName(std::size_t index);
 std::vector<NamedMesh> meshZones(const std::vector<geometry::EngagementZone>& zones,
                                  const ZoneMeshOptions& options = {});
 
-/// Largest total zone-mesh size (triangles) that requireMeshableZones accepts: about 9.5 GB
-/// as a MeshWorld (measured ≈ 475 bytes per triangle with BVHs, 2.6 MB per zone at the default
-/// max_error), so about 3 600 zones at max_error 1e-3 and 36 000 at 1e-2.
+/// Largest total zone-mesh size (triangles) that requireMeshableZones accepts: about 12 GB
+/// as a MeshWorld (measured ≈ 600 bytes per triangle with FCL's BVHs and their one-cache-line
+/// node copies, 3.3 MB per zone at the default max_error), so about 3 600 zones at max_error
+/// 1e-3 and 36 000 at 1e-2.
 inline constexpr std::size_t kMaxZoneMeshTriangles = 20000000;
 
 /// Upper estimate of the total triangle count of meshZones(zones, options): the triangle count
