@@ -89,6 +89,7 @@ StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vecto
           std::vector<double> lengths;
           double first_sum = 0.0;
           std::size_t firsts = 0;
+          double checks = 0.0, planning_s = 0.0;
           for (const auto& t : trials) {
             if (t.key.zones != n || t.key.planner != planner || t.key.checker != checker || !t.feasible) continue;
             ++row.feasible;
@@ -99,6 +100,8 @@ StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vecto
               first_sum += *t.first_solution_s;
               ++firsts;
             }
+            checks += static_cast<double>(t.checks);
+            planning_s += t.planning_s;
           }
           row.solved = lengths.size();
           if (row.feasible > 0) row.success_rate = static_cast<double>(row.solved) / static_cast<double>(row.feasible);
@@ -116,6 +119,7 @@ StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vecto
             }
           }
           if (firsts > 0) row.mean_first_solution_s = first_sum / static_cast<double>(firsts);
+          if (planning_s > 0.0) row.checks_per_second = checks / planning_s;
           s.rows.push_back(row);
         }
       }
@@ -144,7 +148,8 @@ std::string summaryTable(const StudySummary& s) {
     o << "\nN = " << z.zones << ": " << (z.scenarios_decided - z.infeasible) << " of " << z.scenarios_decided
       << " decided scenarios feasible (" << z.infeasible << " infeasible, recorded; " << s.protocol.scenarios << " in the protocol)\n";
     o << std::left << std::setw(22) << "planner" << std::setw(10) << "checker" << std::setw(9) << "budget" << std::setw(18)
-      << "success" << std::setw(26) << "mean length +- 95% CI" << std::setw(12) << "first sol" << "paper success %\n";
+      << "success" << std::setw(26) << "mean length +- 95% CI" << std::setw(12) << "first sol" << std::setw(11) << "checks/s"
+      << "paper success %\n";
     for (const auto& r : s.rows) {
       if (r.zones != z.zones) continue;
       std::string success = r.success_rate ? fixed(100.0 * *r.success_rate, 1) + "% (" + std::to_string(r.solved) + "/" +
@@ -158,7 +163,8 @@ std::string summaryTable(const StudySummary& s) {
       }
       o << std::left << std::setw(22) << r.planner << std::setw(10) << r.checker << std::setw(9) << r.budget.key
         << std::setw(18) << success << std::setw(26) << length << std::setw(12)
-        << (r.mean_first_solution_s ? fixed(*r.mean_first_solution_s, 3) + " s" : "-") << paperSuccessColumn(r) << "\n";
+        << (r.mean_first_solution_s ? fixed(*r.mean_first_solution_s, 3) + " s" : "-") << std::setw(11)
+        << (r.checks_per_second ? fixed(*r.checks_per_second / 1000.0, 1) + "k" : "-") << paperSuccessColumn(r) << "\n";
     }
   }
   o << "\n" << paperReferenceText() << "\n";
@@ -172,7 +178,7 @@ std::string summaryTable(const StudySummary& s) {
 std::string summaryCsv(const StudySummary& s) {
   std::ostringstream o;
   o << "zones,planner,checker,budget,budget_unit,feasible,solved,failed,success_rate,mean_length,sd_length,ci95_low,"
-       "ci95_high,mean_first_solution_s,paper_success\n";
+       "ci95_high,mean_first_solution_s,checks_per_second,paper_success\n";
   for (const auto& r : s.rows) {
     std::optional<double> lo, hi;
     if (r.mean_length && r.ci95_half_width) {
@@ -183,7 +189,7 @@ std::string summaryCsv(const StudySummary& s) {
       << (s.protocol.unit == BudgetUnit::kSeconds ? "s" : "iterations") << "," << r.feasible << "," << r.solved << ","
       << r.failed << "," << csvNumber(r.success_rate) << "," << csvNumber(r.mean_length) << "," << csvNumber(r.sd_length)
       << "," << csvNumber(lo) << "," << csvNumber(hi) << "," << csvNumber(r.mean_first_solution_s) << ","
-      << paperSuccessColumn(r) << "\n";
+      << csvNumber(r.checks_per_second) << "," << paperSuccessColumn(r) << "\n";
   }
   return o.str();
 }

@@ -35,6 +35,9 @@ struct SummaryRow {
   std::optional<double> sd_length;     ///< LU, n >= 2
   std::optional<double> ci95_half_width;  ///< LU, n >= 2
   std::optional<double> mean_first_solution_s;  ///< over the feasible trials that found a path
+  /// Collision checks (state + motion + piece) per second of planning over the feasible trials
+  /// (whole runs: the same for every budget of a configuration); absent without planning time.
+  std::optional<double> checks_per_second;
 };
 
 /// Feasibility verdicts for one N.
