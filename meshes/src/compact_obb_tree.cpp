@@ -48,7 +48,14 @@ CompactObbTree::CompactObbTree(const fcl::BVHModel<fcl::OBB<double>>& bvh) : bvh
     // bound's own rounding), rounded up to a float.
     constexpr double k2u = 2.0 * 0x1p-24;
     const double spread = k2u * (obb.extent.sum() + obb.To.norm()) + 1e-37;
-    for (int k = 0; k < 3; ++k) dst.extent[k] = roundUp(obb.extent[k] + spread);
+    for (int k = 0; k < 3; ++k) {
+      dst.extent[k] = roundUp(obb.extent[k] + spread);
+      // Beyond float range (|x| > 3.4e38) a rounded centre would be infinite and the slab test
+      // meaningless: a hard error, never a silent "no collision".
+      if (!std::isfinite(dst.center[k]) || !std::isfinite(dst.extent[k])) {
+        throw MeshError("BVH node " + std::to_string(i) + ": coordinates beyond single precision (3.4e38)");
+      }
+    }
     if (src.isLeaf()) {
       dst.link = ~static_cast<std::int32_t>(src.primitiveId());
       if (src.primitiveId() < 0 || src.primitiveId() >= bvh.num_tris) {

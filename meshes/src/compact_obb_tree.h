@@ -28,7 +28,8 @@ namespace ezlift::meshes::detail {
 class CompactObbTree {
  public:
   /// Copies the hierarchy of `bvh`. Precondition: `bvh` is a built (endModel) triangle model.
-  /// Throws MeshError for a node with a non-finite OBB or a child index out of range.
+  /// Throws MeshError for a node with a non-finite OBB, coordinates beyond float range or a
+  /// child index out of range.
   explicit CompactObbTree(const fcl::BVHModel<fcl::OBB<double>>& bvh);
 
   /// Same contract and same answers as capsuleTouchesMesh(bvh, p, q, radius): true iff some
