@@ -1,6 +1,5 @@
 #include "ezlift/planner/connect_then_rrtstar.h"
 
-#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -13,12 +12,6 @@ namespace ezlift::planner {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
-
-namespace {
-/// Termination-condition evaluations in the first round of the alternation (about one
-/// extension each).
-constexpr std::uint64_t kFirstChunk = 256;
-}  // namespace
 
 ConnectThenRRTstar::ConnectThenRRTstar(const ob::SpaceInformationPtr& si)
     : ob::Planner(si, "ConnectThenRRTstar"),
@@ -72,24 +65,13 @@ ob::PlannerStatus ConnectThenRRTstar::solve(const ob::PlannerTerminationConditio
     ~Restore() { pdef.setIntermediateSolutionCallback(report); }
   } restore{*pdef_, report};
 
-  // Until one of them has a path, the two planners alternate in chunks of termination-condition
-  // evaluations that double each round (RRT-Connect first): where RRT-Connect struggles, RRT*
-  // still gets half the time, and the first path costs at most about twice the better planner's
-  // time. The schedule depends only on the count of evaluations, never on the budget, so a run
-  // with budget B passes through the state of a run with budget b < B. Both planners keep their
-  // trees between solve() calls.
-  std::uint64_t chunk = kFirstChunk;
-  while (!pdef_->hasExactSolution() && !ptc) {
-    std::uint64_t left = chunk;
-    const ob::PlannerTerminationCondition part([&] { return ptc() || left-- == 0; });
-    connect_->solve(part);
-    if (pdef_->hasExactSolution() || ptc) break;
-    left = chunk;
-    optimiser_->solve(part);
-    chunk *= 2;
+  const ob::PlannerStatus first = connect_->solve(ptc);
+  if (ptc) return first;
+  const ob::PlannerStatus refined = optimiser_->solve(ptc);
+  if (first == ob::PlannerStatus::EXACT_SOLUTION || refined == ob::PlannerStatus::EXACT_SOLUTION) {
+    return ob::PlannerStatus::EXACT_SOLUTION;
   }
-  if (!ptc) optimiser_->solve(ptc);
-  return pdef_->hasExactSolution() ? ob::PlannerStatus::EXACT_SOLUTION : ob::PlannerStatus::TIMEOUT;
+  return refined;
 }
 
 void ConnectThenRRTstar::getPlannerData(ob::PlannerData& data) const {

@@ -405,7 +405,7 @@ TEST(ConnectRrtStar, SolvesTheGuardedCornerQuicklyAndKeepsImproving) {
                                           static_cast<const CollisionChecker*>(&world)}) {
     PlanOptions opt;
     opt.planner = "connect-rrtstar";
-    opt.iterations = 8000;  // RRT-Connect alone needed ~2800 evaluations here; it gets about half
+    opt.iterations = 4000;
     opt.keep_intermediate_paths = true;
     const PlanResult r = planPath(s, *checker, opt);
     ASSERT_TRUE(r.solved) << checker->name() << ": " << r.message;

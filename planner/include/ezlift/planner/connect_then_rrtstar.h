@@ -13,11 +13,9 @@
 
 namespace ezlift::planner {
 
-/// `connect-rrtstar`: until a path exists, solve() alternates a DubinsRRTConnect and an OMPL
-/// InformedRRTstar on the same problem in chunks of termination-condition evaluations that
-/// double each round (256, 512, ...; RRT-Connect first); from the first path on, only informed
-/// RRT* runs, until the termination condition. Both add their solutions to the problem
-/// definition, which keeps the
+/// `connect-rrtstar`: solve() first runs a DubinsRRTConnect until its first solution (or the
+/// termination condition), then an OMPL InformedRRTstar on the same problem until the
+/// termination condition. Both add their solutions to the problem definition, which keeps the
 /// cheapest; the intermediate-solution callback sees RRT-Connect's path and then only RRT*'s
 /// solutions that improve on the best so far (so reported costs decrease, as for RRT* alone).
 /// Every edge of either path is a forward Dubins motion checked in its flying direction.
@@ -32,9 +30,9 @@ class ConnectThenRRTstar : public ompl::base::Planner {
   /// The state space must be a RobustDubinsStateSpace (checked at setup()).
   explicit ConnectThenRRTstar(const ompl::base::SpaceInformationPtr& si);
 
-  /// Alternates RRT-Connect and informed RRT* until a path exists, then runs informed RRT* until
-  /// `ptc`. EXACT_SOLUTION when the problem definition holds an exact solution (the cheapest is
-  /// its solution path), otherwise TIMEOUT.
+  /// RRT-Connect to its first solution, then informed RRT* until `ptc`. EXACT_SOLUTION when
+  /// either found a path (the cheapest is the problem definition's solution), otherwise the
+  /// status of the last planner run.
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   /// Clears both planners.
   void clear() override;
