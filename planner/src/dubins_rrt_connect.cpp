@@ -1,6 +1,7 @@
 #include "ezlift/planner/dubins_rrt_connect.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -121,20 +122,23 @@ DubinsRRTConnect::Extension DubinsRRTConnect::extend(bool start_tree, const ob::
   const double end = !start_tree || reached ? length : range_;
   // Its states in flying order: the arc's ends and, with intermediate_states, the ends of the
   // Dubins path's pieces strictly inside it (each sub-edge is checked on its own).
-  std::vector<double> at{begin};
+  // At most four states (the ends and two piece ends): fixed arrays, no allocation per extension.
+  std::array<double, 4> at{};
+  std::size_t n = 0;
+  at[n++] = begin;
   if (intermediate_states_) {
     const double tiny = 1e-9 * std::max(1.0, length);
     double cut = 0.0;
     for (int i = 0; i < 2; ++i) {
       cut += path.lengths[static_cast<std::size_t>(i)];
-      if (cut > begin + tiny && cut < end - tiny) at.push_back(cut);
+      if (cut > begin + tiny && cut < end - tiny) at[n++] = cut;
     }
   }
-  at.push_back(end);
-  std::vector<ob::State*> states(at.size(), nullptr);
-  for (std::size_t k = 0; k < at.size(); ++k) {
-    const bool is_near = start_tree ? k == 0 : k + 1 == at.size();
-    const bool is_target = reached && (start_tree ? k + 1 == at.size() : k == 0);
+  at[n++] = end;
+  std::array<ob::State*, 4> states{};
+  for (std::size_t k = 0; k < n; ++k) {
+    const bool is_near = start_tree ? k == 0 : k + 1 == n;
+    const bool is_target = reached && (start_tree ? k + 1 == n : k == 0);
     if (is_near) continue;
     states[k] = si_->allocState();
     if (is_target) {
@@ -144,7 +148,6 @@ DubinsRRTConnect::Extension DubinsRRTConnect::extend(bool start_tree, const ob::
     }
   }
   // Grow outward from `near`, each sub-edge checked in its flying direction; keep the free prefix.
-  const std::size_t n = at.size();
   Motion* last = near;
   std::size_t added = 0;
   for (std::size_t step = 1; step < n; ++step) {
