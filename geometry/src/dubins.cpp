@@ -212,7 +212,13 @@ void checkInput(const LiftedState& from, double to_x, double to_y, double to_psi
 __attribute__((noinline))
 #endif
 std::array<double, 3> worldLengths(const Candidate& c, double radius) {
-  return {{c.lengths[0] * radius, c.lengths[1] * radius, c.lengths[2] * radius}};
+  const std::array<double, 3> l{{c.lengths[0] * radius, c.lengths[1] * radius, c.lengths[2] * radius}};
+  // Distance / R can be finite while the path is longer than DBL_MAX (found by fuzzing: a
+  // chord of 1.9e308 LU with R = 2.2e296 gave a straight of length inf).
+  if (!std::isfinite(l[0] + l[1] + l[2])) {
+    throw std::invalid_argument("Dubins: path length overflows a double");
+  }
+  return l;
 }
 
 DubinsPath toWorld(const LiftedState& from, const Candidate& c, double radius) {

@@ -16,6 +16,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/cardioid_range.h"
 #include "ezlift/geometry/dubins.h"
 
@@ -181,6 +182,13 @@ void checkVehicle(const Vehicle& v, const Domain& d, const std::string& src) {
     fail(src, "vehicle.turn_radius",
          formatNumber(v.turn_radius) + " is too small for the domain: its diagonal " + formatNumber(diagonal) +
              " divided by it overflows a double");
+  }
+  // Every shortest Dubins path between two states of the domain is shorter than the diagonal
+  // plus 6πR; the solver refuses a path whose length overflows (found by fuzzing it).
+  if (!std::isfinite(diagonal + 3.0 * kTwoPi * v.turn_radius)) {
+    fail(src, "vehicle.turn_radius",
+         formatNumber(v.turn_radius) + " is too large for the domain: its diagonal " + formatNumber(diagonal) +
+             " plus 6πR (the longest Dubins path) overflows a double");
   }
 }
 

@@ -4,7 +4,8 @@
 // coincident, collinear, tangent and touching circles); bits 1–2 choose the solver entry point.
 // Properties (the contract in dubins.h): non-finite input or R outside [kMinDubinsTurnRadius,
 // kMaxDubinsTurnRadius] throws std::invalid_argument;
-// otherwise either std::invalid_argument because distance / R overflows, or a path with finite,
+// otherwise either std::invalid_argument because distance / R or the path length may overflow, or a
+// path with finite,
 // non-negative lengths, turning lengths below 2πR, whose integrated end matches the goal
 // (position; heading unless free) to 1e-8·R plus rounding of the coordinates' size.
 #include <cmath>
@@ -95,11 +96,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   } catch (const std::invalid_argument& e) {
     if (bad_input) return 0;
-    // Finite input: only an overflowing distance / R may be refused.
-    const double d = std::hypot(to.x - from.x, to.y - from.y) / radius;
+    // Finite input: only an overflowing distance / R, or a path length that may overflow, may be
+    // refused. Every path the solver returns is shorter than chord + 6πR (CSC: chord + 2R plus
+    // two turns below 2πR; CCC: three turns below 2πR).
+    const double chord = std::hypot(to.x - from.x, to.y - from.y);
+    const double d = chord / radius;
     const double dx = (to.x - from.x) / radius, dy = (to.y - from.y) / radius;
     FUZZ_CHECK(!std::isfinite(d) || !std::isfinite(dx) || !std::isfinite(dy) || !std::isfinite(to.x - from.x) ||
-                   !std::isfinite(to.y - from.y),
+                   !std::isfinite(to.y - from.y) || !std::isfinite(chord + 3.0 * kTwoPi * radius),
                "refused finite input: %s", e.what());
     return 0;
   }

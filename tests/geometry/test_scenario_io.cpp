@@ -342,6 +342,10 @@ TEST(ScenarioIo, TurnRadiusMustKeepTheDubinsSolverFinite) {
   // A huge R made a turn's length 2πR overflow (found by fuzzing the Dubins solver).
   expectParseError(replaced(kValid, "\"turn_radius\": 0.1", "\"turn_radius\": 1.7e308"), "vehicle.turn_radius",
                    "must be at most");
+  // Allowed on its own, but a domain this wide would make Dubins path lengths overflow.
+  expectParseError(replaced(replaced(kValid, "\"x\": [0, 1]", "\"x\": [0, 1.5e308]"), "\"turn_radius\": 0.1",
+                            "\"turn_radius\": 1e307"),
+                   "vehicle.turn_radius", "is too large for the domain");
   Scenario s = parseScenario(kValid, "t");
   s.vehicle.turn_radius = 4e-320;
   EXPECT_THROW(validateScenario(s, "t"), InputError);
@@ -492,8 +496,9 @@ TEST(ScenarioIo, RoundTripOfAwkwardDoublesIsBitExact) {
     s.goal.position = Eigen::Vector2d(std::fmod(b, 1.0), -0.0);
     s.goal.heading = (trial % 3 == 0) ? std::optional<double>() : std::optional<double>(b);
     s.vehicle.speed = std::abs(a) > 0 ? std::abs(a) : 1.0;
-    // Any radius the Dubins solver accepts: [DBL_MIN, DBL_MAX / 16].
-    s.vehicle.turn_radius = std::clamp(std::abs(b), kMinDubinsTurnRadius, kMaxDubinsTurnRadius);
+    // Any radius the Dubins solver accepts, [DBL_MIN, DBL_MAX / 16], small enough that the
+    // domain's diagonal plus 6πR stays finite.
+    s.vehicle.turn_radius = std::clamp(std::abs(b), kMinDubinsTurnRadius, kMaxDubinsTurnRadius / 2);
     const double rmax = std::abs(b) > 0 ? std::abs(b) : 0.5;
     s.zones.push_back(EngagementZone::cardioid({a, b}, rmax, rmax * 0.3));
     s.zones.push_back(EngagementZone::cardioid({-0.0, 5e-324}, rmax, 0.0));
