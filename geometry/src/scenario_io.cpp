@@ -184,11 +184,12 @@ void checkVehicle(const Vehicle& v, const Domain& d, const std::string& src) {
              " divided by it overflows a double");
   }
   // Every shortest Dubins path between two states of the domain is shorter than the diagonal
-  // plus 6πR; the solver refuses a path whose length overflows (found by fuzzing it).
-  if (!std::isfinite(diagonal + 3.0 * kTwoPi * v.turn_radius)) {
+  // plus 6πR; the solver refuses a path whose length overflows (found by fuzzing it). Half of
+  // DBL_MAX leaves room for rounding and for sums of a few such lengths.
+  if (!(diagonal + 3.0 * kTwoPi * v.turn_radius <= 0.5 * std::numeric_limits<double>::max())) {
     fail(src, "vehicle.turn_radius",
          formatNumber(v.turn_radius) + " is too large for the domain: its diagonal " + formatNumber(diagonal) +
-             " plus 6πR (the longest Dubins path) overflows a double");
+             " plus 6πR (bounding the longest Dubins path) must stay below DBL_MAX / 2");
   }
 }
 

@@ -98,12 +98,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (bad_input) return 0;
     // Finite input: only an overflowing distance / R, or a path length that may overflow, may be
     // refused. Every path the solver returns is shorter than chord + 6πR (CSC: chord + 2R plus
-    // two turns below 2πR; CCC: three turns below 2πR).
+    // two turns below 2πR; CCC: three turns below 2πR), computed to far better than 1e-9
+    // relative (a chord of exactly DBL_MAX rounded its straight to inf, found by fuzzing).
     const double chord = std::hypot(to.x - from.x, to.y - from.y);
     const double d = chord / radius;
     const double dx = (to.x - from.x) / radius, dy = (to.y - from.y) / radius;
     FUZZ_CHECK(!std::isfinite(d) || !std::isfinite(dx) || !std::isfinite(dy) || !std::isfinite(to.x - from.x) ||
-                   !std::isfinite(to.y - from.y) || !std::isfinite(chord + 3.0 * kTwoPi * radius),
+                   !std::isfinite(to.y - from.y) || !std::isfinite((chord + 3.0 * kTwoPi * radius) * (1.0 + 1e-9)),
                "refused finite input: %s", e.what());
     return 0;
   }

@@ -497,8 +497,8 @@ TEST(ScenarioIo, RoundTripOfAwkwardDoublesIsBitExact) {
     s.goal.heading = (trial % 3 == 0) ? std::optional<double>() : std::optional<double>(b);
     s.vehicle.speed = std::abs(a) > 0 ? std::abs(a) : 1.0;
     // Any radius the Dubins solver accepts, [DBL_MIN, DBL_MAX / 16], small enough that the
-    // domain's diagonal plus 6πR stays finite.
-    s.vehicle.turn_radius = std::clamp(std::abs(b), kMinDubinsTurnRadius, kMaxDubinsTurnRadius / 2);
+    // domain's diagonal plus 6πR stays below DBL_MAX / 2.
+    s.vehicle.turn_radius = std::clamp(std::abs(b), kMinDubinsTurnRadius, kMaxDubinsTurnRadius / 8);
     const double rmax = std::abs(b) > 0 ? std::abs(b) : 0.5;
     s.zones.push_back(EngagementZone::cardioid({a, b}, rmax, rmax * 0.3));
     s.zones.push_back(EngagementZone::cardioid({-0.0, 5e-324}, rmax, 0.0));
