@@ -17,6 +17,7 @@ function(ezlift_add_test name)
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main Threads::Threads)
   target_compile_options(${name} PRIVATE ${EZLIFT_WARNINGS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # test_case_count.h
   target_compile_definitions(${name} PRIVATE
     EZLIFT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     EZLIFT_BINARY_DIR="${PROJECT_BINARY_DIR}"

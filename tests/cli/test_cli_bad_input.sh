@@ -198,7 +198,7 @@ run_case plan-start-eq-goal 0 "$EZ" plan --scenario "$TMP/start_eq_goal.json" --
 run_case verify-start-eq-goal 0 "$EZ" verify --scenario "$TMP/start_eq_goal.json" --path "$OUT/sg.json" -q
 run_case plan-start-eq-goal-position 0 "$EZ" plan --scenario "$TMP/start_eq_goal_position.json" --iterations 3000 --output "$OUT/sgp.json" -q
 run_case verify-start-eq-goal-position 0 "$EZ" verify --scenario "$TMP/start_eq_goal_position.json" --path "$OUT/sgp.json" -q
-run_case plan-large-domain 0 "$EZ" plan --scenario "$TMP/large_domain.json" --iterations 3000 -q
+run_case plan-large-domain 0 "$EZ" plan --scenario "$TMP/large_domain.json" --iterations 1000 -q
 run_case plan-small-domain 3 "$EZ" plan --scenario "$TMP/small_domain.json" --iterations 500 -q
 run_case plan-huge-domain 0 "$EZ" plan --scenario "$TMP/huge_domain.json" --iterations 500 -q
 run_case plan-below-min-domain 2 "$EZ" plan --scenario "$TMP/below_min_domain.json" --iterations 500

@@ -15,7 +15,7 @@ bad() { echo "FAIL $*"; fail=$((fail + 1)); }
 # The study used throughout: 2 x 2 scenarios, 2 planners, 2 checkers; the tiny reference budget
 # leaves some scenarios infeasible (recorded as such).
 PROTO=(--zones 4,8 --scenarios 2 --budgets 100,300 --iterations --filter-budget 150
-       --planners rrtstar,rrtstar+discrete --checkers analytic,mesh)
+       --planners rrtstar,rrtstar+discrete --checkers analytic,mesh --max-error 1e-2)
 
 COMPARE="$(dirname "$0")/compare_studies.py"
 
@@ -114,7 +114,7 @@ run bad-checker 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 1 --checker
 run bad-jobs 2 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/x4" --jobs 0
 run no-out 2 "$EZ" montecarlo "${PROTO[@]}"
 run mixed-resume 2 "$EZ" montecarlo --zones 4,8 --scenarios 3 --budgets 100,300 --iterations --filter-budget 150 \
-  --planners rrtstar,rrtstar+discrete --checkers analytic,mesh --out "$TMP/a"
+  --planners rrtstar,rrtstar+discrete --checkers analytic,mesh --max-error 1e-2 --out "$TMP/a"
 grep -q "protocol.scenarios" "$TMP/err" && ok || bad "mixed resume message: $(cat "$TMP/err")"
 run mixed-shard-resume 2 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/s0" --shard 1/3
 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 100 --iterations --filter-budget 150 --out "$TMP/other" --quiet

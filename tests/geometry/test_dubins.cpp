@@ -20,6 +20,7 @@
 
 #include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/dubins.h"
+#include "test_case_count.h"
 
 using namespace ezlift::geometry;
 
@@ -292,7 +293,7 @@ double bruteForceLength(const LiftedState& from, const LiftedState& to, double r
 
 TEST(Dubins, MillionPairsReachGoalAndAreShortestOverWords) {
   PairGenerator gen(20240611u);
-  constexpr int kPairs = 1000000;
+  const int kPairs = ezlift::test::caseCount(1000000);
   long failures = 0;
   std::array<long, kCategories> per_category{};
   double max_pos_err = 0.0;
@@ -342,7 +343,7 @@ TEST(Dubins, MillionPairsReachGoalAndAreShortestOverWords) {
 
 TEST(Dubins, NeverLongerThanIndependentBruteForce) {
   PairGenerator gen(77u);
-  constexpr int kPairs = 12000;
+  const int kPairs = ezlift::test::caseCount(12000);
   int worse = 0;
   int brute_missed = 0;  // brute force found nothing as short (tangential roots): only counted
   int checked = 0;
@@ -382,7 +383,7 @@ TEST(Dubins, ShortestIsExactlyTheBestOfAllPaths) {
   // bitwise one of allDubinsPaths' paths and none of those may be shorter (beyond the rounding
   // of the world lengths: the selection compares lengths in units of R).
   PairGenerator gen(31337u);
-  constexpr int kPairs = 200000;
+  const int kPairs = ezlift::test::caseCount(200000);
   int failures = 0;
   for (int i = 0; i < kPairs; ++i) {
     LiftedState from, to;

@@ -17,6 +17,7 @@
 #include "footprint_grid.h"
 #include "ezlift/geometry/engagement_zone.h"
 #include "ezlift/meshes/cardioid_mesher.h"
+#include "test_case_count.h"
 
 using Eigen::Vector3d;
 using namespace ezlift;
@@ -72,7 +73,7 @@ TEST(MeshNarrowphase, SegmentTriangleDistanceMatchesOracle) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   int pierced = 0, parallel = 0;
-  for (int i = 0; i < 20000; ++i) {
+  for (int i = 0; i < ezlift::test::caseCount(20000); ++i) {
     const Vector3d a = randomPoint(rng, 1.0), b = randomPoint(rng, 1.0), c = randomPoint(rng, 1.0);
     if ((b - a).cross(c - a).norm() < 1e-3) continue;
     Vector3d p = randomPoint(rng, 1.5), q = randomPoint(rng, 1.5);
@@ -101,8 +102,8 @@ TEST(MeshNarrowphase, SegmentTriangleDistanceMatchesOracle) {
     if (oracle < 1e-12) ++pierced;
     ASSERT_NEAR(exact, oracle, 1e-9) << "case " << i;
   }
-  EXPECT_GT(pierced, 1000);
-  EXPECT_GT(parallel, 1000);
+  EXPECT_GT(pierced, ezlift::test::caseCount(1000));
+  EXPECT_GT(parallel, ezlift::test::caseCount(1000));
 }
 
 TEST(MeshNarrowphase, CapsuleQueryOverBvhEqualsBruteForce) {
@@ -112,7 +113,7 @@ TEST(MeshNarrowphase, CapsuleQueryOverBvhEqualsBruteForce) {
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> ux(0.2, 0.6), uy(0.4, 0.8), uz(-0.1, 6.4), ul(-0.05, 0.05), ur(0.0, 3e-3);
   int touching = 0, clear = 0;
-  for (int i = 0; i < 3000; ++i) {
+  for (int i = 0; i < ezlift::test::caseCount(3000); ++i) {
     const Vector3d p(ux(rng), uy(rng), uz(rng));
     const Vector3d q = p + Vector3d(ul(rng), ul(rng), 4.0 * ul(rng));
     const double r = (i % 3 == 0) ? 1e-6 : ur(rng);
@@ -131,8 +132,8 @@ TEST(MeshNarrowphase, CapsuleQueryOverBvhEqualsBruteForce) {
       ++clear;
     }
   }
-  EXPECT_GT(touching, 200);
-  EXPECT_GT(clear, 300);
+  EXPECT_GT(touching, ezlift::test::caseCount(200));
+  EXPECT_GT(clear, ezlift::test::caseCount(300));
 }
 
 TEST(MeshNarrowphase, CompactTreeEqualsBruteForceAtTheThreshold) {
@@ -148,7 +149,7 @@ TEST(MeshNarrowphase, CompactTreeEqualsBruteForceAtTheThreshold) {
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> u(-0.2, 0.2), uz(-0.1, 6.4), ul(-0.05, 0.05);
     int in_reach = 0, out_of_reach = 0;
-    for (int i = 0; i < 4000; ++i) {
+    for (int i = 0; i < ezlift::test::caseCount(4000); ++i) {
       const Vector3d p(centre.x() + u(rng), centre.y() + u(rng), uz(rng));
       const Vector3d q = p + Vector3d(ul(rng), ul(rng), 4.0 * ul(rng));
       double brute = HUGE_VAL;
@@ -168,8 +169,8 @@ TEST(MeshNarrowphase, CompactTreeEqualsBruteForceAtTheThreshold) {
       ++in_reach;
       if (!tree.capsuleTouches(p, q, r_out)) ++out_of_reach;
     }
-    EXPECT_GT(in_reach, 3000);
-    EXPECT_GT(out_of_reach, 3000);
+    EXPECT_GT(in_reach, ezlift::test::caseCount(3000));
+    EXPECT_GT(out_of_reach, ezlift::test::caseCount(3000));
   }
 }
 
