@@ -205,18 +205,21 @@ void checkInput(const LiftedState& from, double to_x, double to_y, double to_psi
   }
 }
 
-/// The world lengths (LU) of a normalised candidate. Not inlined so that the products are
-/// rounded to double before anyone sums them: shortestDubinsDistance must equal
+/// The world lengths (LU) of a normalised candidate flown from `from`. Not inlined so that the
+/// products are rounded to double before anyone sums them: shortestDubinsDistance must equal
 /// DubinsPath::length() bitwise even where the compiler could contract a*b + c into an FMA.
+/// \throws std::invalid_argument if the path could leave the range of a double: every point of
+/// the path lies within its length L of the start, so |start coordinate| + L must be finite,
+/// with a margin for rounding. Distance / R can be finite while L is not (found by fuzzing: a
+/// 1.9e308 LU chord with R = 2.2e296), and a start near −DBL_MAX turned an end state to −inf.
 #if defined(__GNUC__)
 __attribute__((noinline))
 #endif
-std::array<double, 3> worldLengths(const Candidate& c, double radius) {
+std::array<double, 3> worldLengths(const Candidate& c, double radius, const LiftedState& from) {
   const std::array<double, 3> l{{c.lengths[0] * radius, c.lengths[1] * radius, c.lengths[2] * radius}};
-  // Distance / R can be finite while the path is longer than DBL_MAX (found by fuzzing: a
-  // chord of 1.9e308 LU with R = 2.2e296 gave a straight of length inf).
-  if (!std::isfinite(l[0] + l[1] + l[2])) {
-    throw std::invalid_argument("Dubins: path length overflows a double");
+  const double reach = std::max(std::abs(from.x), std::abs(from.y)) + (l[0] + l[1] + l[2]);
+  if (!std::isfinite(reach * (1.0 + 1e-9))) {
+    throw std::invalid_argument("Dubins: the path would leave the range of a double (coordinates plus length overflow)");
   }
   return l;
 }
@@ -226,7 +229,7 @@ DubinsPath toWorld(const LiftedState& from, const Candidate& c, double radius) {
   path.start = {from.x, from.y, wrapFast(from.psi)};
   path.word = c.word;
   path.turn_radius = radius;
-  path.lengths = worldLengths(c, radius);
+  path.lengths = worldLengths(c, radius, from);
   return path;
 }
 
@@ -948,7 +951,7 @@ double shortestDubinsDistance(const LiftedState& from, const LiftedState& to,
                               double turn_radius) {
   checkInput(from, to.x, to.y, to.psi, turn_radius);
   const FixedProblem f = setUp(from, to, turn_radius);
-  const std::array<double, 3> l = worldLengths(FixedSolver(f).shortest(), turn_radius);
+  const std::array<double, 3> l = worldLengths(FixedSolver(f).shortest(), turn_radius, from);
   return l[0] + l[1] + l[2];  // as DubinsPath::length()
 }
 

@@ -3,6 +3,7 @@
 #include "strict_json.h"
 
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -184,12 +185,15 @@ void checkVehicle(const Vehicle& v, const Domain& d, const std::string& src) {
              " divided by it overflows a double");
   }
   // Every shortest Dubins path between two states of the domain is shorter than the diagonal
-  // plus 6πR; the solver refuses a path whose length overflows (found by fuzzing it). Half of
-  // DBL_MAX leaves room for rounding and for sums of a few such lengths.
-  if (!(diagonal + 3.0 * kTwoPi * v.turn_radius <= 0.5 * std::numeric_limits<double>::max())) {
+  // plus 6πR and stays within that of its start; the solver refuses a path that could leave
+  // the range of a double (found by fuzzing it). Half of DBL_MAX leaves room for rounding and
+  // for sums of a few such lengths.
+  const double extent = std::max({std::abs(d.x_min), std::abs(d.x_max), std::abs(d.y_min), std::abs(d.y_max)});
+  if (!(extent + diagonal + 3.0 * kTwoPi * v.turn_radius <= 0.5 * std::numeric_limits<double>::max())) {
     fail(src, "vehicle.turn_radius",
-         formatNumber(v.turn_radius) + " is too large for the domain: its diagonal " + formatNumber(diagonal) +
-             " plus 6πR (bounding the longest Dubins path) must stay below DBL_MAX / 2");
+         formatNumber(v.turn_radius) + " is too large for the domain: its largest coordinate " + formatNumber(extent) +
+             " plus its diagonal " + formatNumber(diagonal) +
+             " plus 6πR (where a Dubins path can reach) must stay below DBL_MAX / 2");
   }
 }
 

@@ -4,10 +4,11 @@
 // coincident, collinear, tangent and touching circles); bits 1–2 choose the solver entry point.
 // Properties (the contract in dubins.h): non-finite input or R outside [kMinDubinsTurnRadius,
 // kMaxDubinsTurnRadius] throws std::invalid_argument;
-// otherwise either std::invalid_argument because distance / R or the path length may overflow, or a
-// path with finite,
+// otherwise either std::invalid_argument because distance / R overflows or the path may leave
+// the range of a double, or a path with finite,
 // non-negative lengths, turning lengths below 2πR, whose integrated end matches the goal
 // (position; heading unless free) to 1e-8·R plus rounding of the coordinates' size.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -96,15 +97,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
   } catch (const std::invalid_argument& e) {
     if (bad_input) return 0;
-    // Finite input: only an overflowing distance / R, or a path length that may overflow, may be
-    // refused. Every path the solver returns is shorter than chord + 6πR (CSC: chord + 2R plus
-    // two turns below 2πR; CCC: three turns below 2πR), computed to far better than 1e-9
-    // relative (a chord of exactly DBL_MAX rounded its straight to inf, found by fuzzing).
+    // Finite input: only an overflowing distance / R, or a path that may leave the range of a
+    // double, may be refused. Every path the solver returns is shorter than chord + 6πR (CSC:
+    // chord + 2R plus two turns below 2πR; CCC: three turns below 2πR) and stays within its
+    // length of the start; lengths are computed to far better than 1e-6 relative (found by
+    // fuzzing: a chord of exactly DBL_MAX rounded its straight to inf; a start near −DBL_MAX
+    // turned the end state to −inf).
     const double chord = std::hypot(to.x - from.x, to.y - from.y);
+    const double reach = std::max(std::abs(from.x), std::abs(from.y));
     const double d = chord / radius;
     const double dx = (to.x - from.x) / radius, dy = (to.y - from.y) / radius;
     FUZZ_CHECK(!std::isfinite(d) || !std::isfinite(dx) || !std::isfinite(dy) || !std::isfinite(to.x - from.x) ||
-                   !std::isfinite(to.y - from.y) || !std::isfinite((chord + 3.0 * kTwoPi * radius) * (1.0 + 1e-9)),
+                   !std::isfinite(to.y - from.y) || !std::isfinite((reach + chord + 3.0 * kTwoPi * radius) * (1.0 + 1e-6)),
                "refused finite input: %s", e.what());
     return 0;
   }

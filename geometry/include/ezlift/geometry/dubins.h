@@ -9,7 +9,8 @@
 /// subnormal R (below kMinDubinsTurnRadius = DBL_MIN ≈ 2.2e-308, where the curvature 1/R
 /// overflows) or an R above kMaxDubinsTurnRadius ≈ 1.1e307 (where a full turn's length 2πR
 /// overflows) throws std::invalid_argument, as does a distance / R that overflows a double or a
-/// path whose length (LU) overflows one (only when the distance plus 6πR is near DBL_MAX).
+/// path that could leave the range of one (start coordinate plus path length overflowing: only
+/// when the coordinates plus distance plus 6πR are near DBL_MAX).
 /// Every other input
 /// returns a valid path whose integrated end state matches the target to about 1e-10·max(1, R)
 /// LU in position and about 1e-10 rad in heading (plus ~1e-15 relative to the coordinates' size;
@@ -74,7 +75,7 @@ struct DubinsPath {
 /// winner's end state is checked; no heap allocation.
 /// \throws std::invalid_argument if a state is not finite, turn_radius is outside
 ///         [kMinDubinsTurnRadius, kMaxDubinsTurnRadius], the distance divided by turn_radius
-///         overflows, or the path's length in LU overflows.
+///         overflows, or the path could leave the range of a double.
 DubinsPath shortestDubinsPath(const LiftedState& from, const LiftedState& to, double turn_radius);
 
 /// Length (LU) of the shortest forward Dubins path, for hot paths such as a planner's distance
@@ -101,7 +102,7 @@ std::vector<DubinsPath> allDubinsPaths(const LiftedState& from, const LiftedStat
 /// `to`; its end heading is whatever the optimum arrives with.
 /// \throws std::invalid_argument if `from` or `to` is not finite, turn_radius is outside
 ///         [kMinDubinsTurnRadius, kMaxDubinsTurnRadius], the distance divided by turn_radius
-///         overflows, or the path's length in LU overflows.
+///         overflows, or the path could leave the range of a double.
 DubinsPath shortestDubinsPathToPoint(const LiftedState& from, const Eigen::Vector2d& to,
                                      double turn_radius);
 
