@@ -6,6 +6,9 @@
 #   tsan     build-tsan/ (clang, ThreadSanitizer): the concurrency tests.
 #   fuzz     each libFuzzer target of build-asan for EZLIFT_FUZZ_SECONDS (default 15) seconds,
 #            from its seed corpus in tests/fuzz/corpus; new inputs go to build-asan/fuzz/.
+#            EZLIFT_FUZZ_SEED (default 1) fixes libFuzzer's seed, so CI's short run takes the same
+#            inputs every time (a slower machine only stops earlier) and never fails on a commit
+#            that did not cause it; EZLIFT_FUZZ_SEED=0 lets libFuzzer pick a new seed per run.
 # EZLIFT_TEST_STAGES (default "release,asan,tsan,fuzz") picks stages, e.g. EZLIFT_TEST_STAGES=release
 # for the plain suite only. Every sanitizer report is fatal; the first failing stage stops the
 # run with a non-zero exit code. A summary of the stages' times ends the output.
@@ -14,6 +17,7 @@ cd "$(dirname "$0")/.."
 ROOT=$PWD
 STAGES=",${EZLIFT_TEST_STAGES:-release,asan,tsan,fuzz},"
 FUZZ_SECONDS=${EZLIFT_FUZZ_SECONDS:-15}
+FUZZ_SEED=${EZLIFT_FUZZ_SEED:-1}
 JOBS=$(nproc)
 
 # Not run under ASan: the Slurm cluster test (daemons, no ezlift code beyond what montecarlo_cli
@@ -73,7 +77,7 @@ fuzz() {
     mkdir -p "build-asan/fuzz/$t/corpus" "build-asan/fuzz/$t/artifacts"
     # One process per target, JOBS at a time; a crash, leak, timeout (10 s per input) or
     # out-of-memory (2 GB) stops its target and fails the stage.
-    "build-asan/bin/fuzz_$t" -max_total_time="$FUZZ_SECONDS" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    "build-asan/bin/fuzz_$t" -max_total_time="$FUZZ_SECONDS" -seed="$FUZZ_SEED" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="build-asan/fuzz/$t/artifacts/" "build-asan/fuzz/$t/corpus" "tests/fuzz/corpus/$t" \
       >"build-asan/fuzz/$t/log" 2>&1 &
     pids+=($!)

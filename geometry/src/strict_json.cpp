@@ -1,5 +1,6 @@
 #include "strict_json.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -34,11 +35,33 @@ std::string oneLine(const std::string& s) {
 }
 
 [[noreturn]] void failInput(const std::string& file, const std::string& field, const std::string& reason) {
-  throw InputError(oneLine(file), oneLine(field), oneLine(reason));
+  throw InputError(file, field, reason);  // which makes each part one line
 }
 
 std::string childKey(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
+  bool plain = !key.empty();
+  for (const char c : key) {
+    plain = plain && (std::isalnum(static_cast<unsigned char>(c)) || c == '_');
+  }
+  if (plain) return path.empty() ? key : path + "." + key;
+  // Any other key (empty, spaces, dots, quotes, control characters: found by fuzzing) is
+  // written as a quoted, escaped string in brackets, so the field stays unambiguous and on
+  // one line: ["a b"], vehicle[""], zones[0]["x\ny"].
+  std::string quoted = "[\"";
+  for (const char ch : key) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (ch == '"' || ch == '\\') {
+      quoted += '\\';
+      quoted += ch;
+    } else if (c < 0x20 || c == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
+      quoted += buf;
+    } else {
+      quoted += ch;
+    }
+  }
+  return path + quoted + "\"]";
 }
 std::string childIndex(const std::string& path, std::size_t i) {
   return path + "[" + std::to_string(i) + "]";

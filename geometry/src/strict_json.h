@@ -29,10 +29,12 @@ nlohmann::json parseStrictJson(const std::string& text, const std::string& sourc
 
 /// Makes any text safe for a one-line message: control characters become escapes (\n, \x01).
 std::string oneLine(const std::string& s);
-/// Throws InputError with each part made one line.
+/// Throws InputError (whose constructor makes each part one line).
 [[noreturn]] void failInput(const std::string& file, const std::string& field, const std::string& reason);
 /// JSON paths: childKey("zones[0]", "r_max") = "zones[0].r_max", childKey("", "goal") = "goal";
-/// childIndex("zones", 3) = "zones[3]"; displayPath("") = "(root)".
+/// a key that is not [A-Za-z0-9_]+ is quoted and escaped in brackets: childKey("", "") = "[\"\"]",
+/// childKey("vehicle", "a b") = "vehicle[\"a b\"]"; childIndex("zones", 3) = "zones[3]";
+/// displayPath("") = "(root)".
 std::string childKey(const std::string& path, const std::string& key);
 std::string childIndex(const std::string& path, std::size_t i);
 std::string displayPath(const std::string& path);

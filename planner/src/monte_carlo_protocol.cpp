@@ -11,6 +11,7 @@
 
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/scenario_generator.h"
+#include "strict_json.h"  // detail::childKey
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/meshes/zone_meshes.h"
 #include "ezlift/planner/planner_factory.h"
@@ -188,7 +189,7 @@ MonteCarloProtocol protocolFromJson(const std::string& text, const std::string& 
                                              "seed", "filter_budget", "filter_planner", "max_error"};
   for (const auto& [k, v] : j.items()) {
     (void)v;
-    if (!keys.count(k)) fail(k, "unknown key");
+    if (!keys.count(k)) fail(geometry::detail::childKey("", k), "unknown key");
   }
   for (const auto& k : keys) {
     if (!j.contains(k)) fail(k, "missing");

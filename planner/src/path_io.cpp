@@ -48,7 +48,7 @@ class Reader {
     if (!j.is_object()) fail(field.empty() ? "(root)" : field, "expected an object");
     for (const auto& [k, v] : j.items()) {
       (void)v;
-      if (!keys.count(k)) fail(field.empty() ? k : field + "." + k, "unknown key");
+      if (!keys.count(k)) fail(geometry::detail::childKey(field, k), "unknown key");
     }
   }
 

@@ -353,7 +353,7 @@ TEST(ScenarioIo, TurnRadiusMustKeepTheDubinsSolverFinite) {
 
 TEST(ScenarioIo, MessagesStayOnOneLine) {
   // A key holding a newline (JSON escape) and a source name holding one.
-  expectParseError(replaced(kValid, "\"start\"", "\"start\\nx\": 1, \"start\""), "start\\nx",
+  expectParseError(replaced(kValid, "\"start\"", "\"start\\nx\": 1, \"start\""), "[\"start\\u000ax\"]",
                    "unknown key");
   expectInputError([&] { parseScenario("{", "bad\nname.json"); }, "bad\\nname.json", "(json)",
                    "invalid JSON");
@@ -385,6 +385,19 @@ TEST(ScenarioIo, DuplicateKeysNested) {
                    "zones[0].r_min", "duplicate key");
   // Equal keys in different objects are not duplicates.
   EXPECT_NO_THROW(parseScenario(kValid, "t"));
+}
+
+TEST(ScenarioIo, UnusualKeysAreQuotedInTheField) {
+  // Found by fuzzing: an empty key gave an empty field, and a key holding a newline (a JSON
+  // escape) broke the one-line error. Such keys are quoted and escaped in brackets.
+  expectParseError(replaced(kValid, "\"domain\":", "\"\": 1, \"\": 2, \"domain\":"), "[\"\"]", "duplicate key");
+  expectParseError(replaced(kValid, "\"speed\":", "\"a\\nb\": 1, \"speed\":"), "vehicle[\"a\\u000ab\"]",
+                   "unknown key");
+  expectParseError(replaced(kValid, "\"speed\":", "\"a.b \\\"c\\\"\": 1, \"speed\":"),
+                   "vehicle[\"a.b \\\"c\\\"\"]", "unknown key");
+  // A newline anywhere in an InputError's parts is escaped.
+  const InputError e("a\nfile", "f", "two\nlines");
+  EXPECT_STREQ(e.what(), "a\\nfile: f: two\\nlines");
 }
 
 TEST(ScenarioIo, UnknownKeyInsideNestedUnknownStructure) {
