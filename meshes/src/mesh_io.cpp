@@ -521,6 +521,52 @@ void checkPlyHeader(const std::string& path, const std::string& head, std::uintm
   }
 }
 
+/// A check of an OFF header before assimp sees the file. assimp 5.2's OFF reader sizes its
+/// arrays from the header's vertex and face counts (parsed as 32-bit unsigned, wrapping on
+/// overflow) before reading any of them: a 307-byte file declaring a 46-digit face count made it
+/// ask for 7.6 GB (found by fuzzing). So the counts (the first two numbers after the optional
+/// "OFF"-like keyword and '#' comments) must be at most 10 digits and fit in the file (at least
+/// one byte per vertex or face). Throws InputError.
+void checkOffHeader(const std::string& path, const std::string& head, std::uintmax_t file_size) {
+  std::size_t pos = 0;
+  const auto next_token = [&]() {
+    for (;;) {
+      while (pos < head.size() && std::isspace(static_cast<unsigned char>(head[pos]))) ++pos;
+      if (pos < head.size() && head[pos] == '#') {  // a comment line
+        while (pos < head.size() && head[pos] != '\n') ++pos;
+        continue;
+      }
+      break;
+    }
+    const std::size_t start = pos;
+    while (pos < head.size() && !std::isspace(static_cast<unsigned char>(head[pos]))) ++pos;
+    return head.substr(start, pos - start);
+  };
+  std::string tok = next_token();
+  std::string upper = tok;
+  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (upper.size() >= 3 && upper.compare(upper.size() - 3, 3, "OFF") == 0) tok = next_token();
+  for (const char* what : {"vertex", "face"}) {
+    // As assimp reads a count: its leading decimal digits.
+    std::size_t digits = 0;
+    while (digits < tok.size() && std::isdigit(static_cast<unsigned char>(tok[digits]))) ++digits;
+    const std::string count = tok.substr(0, digits);
+    if (count.size() > 10 || (!count.empty() && std::stoull(count) > file_size)) {
+      throw InputError(path, kFileField,
+                       "malformed OFF header: the " + std::string(what) + " count '" + count.substr(0, 24) +
+                           (count.size() > 24 ? "..." : "") + "' does not fit in the file's " +
+                           std::to_string(file_size) + " bytes");
+    }
+    tok = next_token();
+  }
+}
+
+bool endsWithOffExtension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".off";
+}
+
 }  // namespace
 
 std::vector<NamedMesh> importMeshes(const std::string& path) {
@@ -545,6 +591,15 @@ std::vector<NamedMesh> importMeshes(const std::string& path) {
     std::string magic = head.substr(0, 3);
     for (char& c : magic) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     if (magic == "ply") checkPlyHeader(path, head, fs::file_size(path, ec));
+    // assimp picks its OFF reader by the extension, or by an "off" keyword when the extension
+    // is unknown: check both.
+    std::string first;
+    for (std::size_t i = head.find_first_not_of(" \t\r\n"); i < head.size() && !std::isspace(static_cast<unsigned char>(head[i])); ++i) {
+      first += static_cast<char>(std::toupper(static_cast<unsigned char>(head[i])));
+    }
+    if (endsWithOffExtension(path) || (first.size() >= 3 && first.compare(first.size() - 3, 3, "OFF") == 0)) {
+      checkOffHeader(path, head, fs::file_size(path, ec));
+    }
   }
 
   Assimp::Importer importer;

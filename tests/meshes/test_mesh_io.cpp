@@ -313,6 +313,29 @@ TEST_F(MeshIoTest, ImportTriangulatesQuadsAndFlipsInwardMeshes) {
   EXPECT_NEAR(signedVolume(back[0].mesh), 1.0, 1e-12);
 }
 
+TEST_F(MeshIoTest, ImportsOffAndRefusesHeaderCountsBeyondTheFile) {
+  // A unit cube in OFF (quads, outward): imported like any other format.
+  const std::string cube =
+      "OFF\n# a cube\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n"
+      "4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n";
+  write("cube.off", cube);
+  const auto back = importMeshes(file("cube.off"));
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].mesh.triangles.size(), 12u);
+  EXPECT_NEAR(signedVolume(back[0].mesh), 1.0, 1e-12);
+  // assimp sizes its arrays from these counts before reading (found by fuzzing: 7.6 GB asked
+  // for by a 307-byte file): counts beyond the file's size, or longer than 10 digits, are refused.
+  write("huge_faces.off", "OFF\n8 1244444444444444444444444444 0\n0 0 0\n");
+  expectInputError([&] { importMeshes(file("huge_faces.off")); }, file("huge_faces.off"), "<file>",
+                   "malformed OFF header: the face count '124444444444444444444444...'");
+  write("huge_vertices.off", "OFF 4000000000 6 0\n0 0 0\n");
+  expectInputError([&] { importMeshes(file("huge_vertices.off")); }, file("huge_vertices.off"), "<file>",
+                   "the vertex count '4000000000' does not fit in the file's");
+  // Recognised by its keyword whatever the extension (assimp's fallback for unknown ones).
+  write("huge.mesh", "  off\n# comment\n8 99999999 0\n");
+  expectInputError([&] { importMeshes(file("huge.mesh")); }, file("huge.mesh"), "<file>", "malformed OFF header");
+}
+
 TEST_F(MeshIoTest, ImportAppliesNodeTransformsAndNamesInstances) {
   // One mesh used by two nodes: moved, and mirrored (negative determinant).
   const TriangleMesh t = tetrahedron(Vector3d(0, 0, 0), 1);
