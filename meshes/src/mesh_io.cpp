@@ -524,40 +524,39 @@ void checkPlyHeader(const std::string& path, const std::string& head, std::uintm
 /// A check of an OFF header before assimp sees the file. assimp 5.2's OFF reader sizes its
 /// arrays from the header's vertex and face counts (parsed as 32-bit unsigned, wrapping on
 /// overflow) before reading any of them: a 307-byte file declaring a 46-digit face count made it
-/// ask for 7.6 GB (found by fuzzing). So the counts (the first two numbers after the optional
-/// "OFF"-like keyword and '#' comments) must be at most 10 digits and fit in the file (at least
-/// one byte per vertex or face). Throws InputError.
+/// ask for 7.6 GB, and "OFF555555555555555" (no space after the keyword) 18 GB (both found by
+/// fuzzing). So, not relying on how assimp splits tokens: the first three runs of decimal digits
+/// outside '#' comments (the counts, or a digit of a keyword such as "4OFF" and two counts) must
+/// each be at most 10 digits and fit in the file (at least one byte per vertex or face).
+/// Throws InputError.
 void checkOffHeader(const std::string& path, const std::string& head, std::uintmax_t file_size) {
   std::size_t pos = 0;
-  const auto next_token = [&]() {
-    for (;;) {
-      while (pos < head.size() && std::isspace(static_cast<unsigned char>(head[pos]))) ++pos;
-      if (pos < head.size() && head[pos] == '#') {  // a comment line
-        while (pos < head.size() && head[pos] != '\n') ++pos;
-        continue;
-      }
-      break;
+  bool line_start = true;
+  for (int run = 0; run < 3 && pos < head.size();) {
+    const char c = head[pos];
+    if (line_start && c == '#') {  // a comment line
+      while (pos < head.size() && head[pos] != '\n') ++pos;
+      continue;
     }
-    const std::size_t start = pos;
-    while (pos < head.size() && !std::isspace(static_cast<unsigned char>(head[pos]))) ++pos;
-    return head.substr(start, pos - start);
-  };
-  std::string tok = next_token();
-  std::string upper = tok;
-  for (char& c : upper) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  if (upper.size() >= 3 && upper.compare(upper.size() - 3, 3, "OFF") == 0) tok = next_token();
-  for (const char* what : {"vertex", "face"}) {
-    // As assimp reads a count: its leading decimal digits.
-    std::size_t digits = 0;
-    while (digits < tok.size() && std::isdigit(static_cast<unsigned char>(tok[digits]))) ++digits;
-    const std::string count = tok.substr(0, digits);
-    if (count.size() > 10 || (!count.empty() && std::stoull(count) > file_size)) {
+    if (std::isspace(static_cast<unsigned char>(c))) {
+      line_start = line_start || c == '\n';
+      ++pos;
+      continue;
+    }
+    line_start = false;
+    if (!std::isdigit(static_cast<unsigned char>(c))) {
+      ++pos;
+      continue;
+    }
+    const std::size_t begin = pos;
+    while (pos < head.size() && std::isdigit(static_cast<unsigned char>(head[pos]))) ++pos;
+    const std::string count = head.substr(begin, pos - begin);
+    if (count.size() > 10 || std::stoull(count) > file_size) {
       throw InputError(path, kFileField,
-                       "malformed OFF header: the " + std::string(what) + " count '" + count.substr(0, 24) +
-                           (count.size() > 24 ? "..." : "") + "' does not fit in the file's " +
-                           std::to_string(file_size) + " bytes");
+                       "malformed OFF header: the count '" + count.substr(0, 24) + (count.size() > 24 ? "..." : "") +
+                           "' does not fit in the file's " + std::to_string(file_size) + " bytes");
     }
-    tok = next_token();
+    ++run;
   }
 }
 

@@ -327,10 +327,13 @@ TEST_F(MeshIoTest, ImportsOffAndRefusesHeaderCountsBeyondTheFile) {
   // for by a 307-byte file): counts beyond the file's size, or longer than 10 digits, are refused.
   write("huge_faces.off", "OFF\n8 1244444444444444444444444444 0\n0 0 0\n");
   expectInputError([&] { importMeshes(file("huge_faces.off")); }, file("huge_faces.off"), "<file>",
-                   "malformed OFF header: the face count '124444444444444444444444...'");
+                   "malformed OFF header: the count '124444444444444444444444...'");
   write("huge_vertices.off", "OFF 4000000000 6 0\n0 0 0\n");
   expectInputError([&] { importMeshes(file("huge_vertices.off")); }, file("huge_vertices.off"), "<file>",
-                   "the vertex count '4000000000' does not fit in the file's");
+                   "the count '4000000000' does not fit in the file's");
+  // No space after the keyword: assimp still reads the digits as the vertex count.
+  write("glued.off", "OFF555555555555555\n8 12 0\n0 0 0\n");
+  expectInputError([&] { importMeshes(file("glued.off")); }, file("glued.off"), "<file>", "malformed OFF header");
   // Recognised by its keyword whatever the extension (assimp's fallback for unknown ones).
   write("huge.mesh", "  off\n# comment\n8 99999999 0\n");
   expectInputError([&] { importMeshes(file("huge.mesh")); }, file("huge.mesh"), "<file>", "malformed OFF header");
