@@ -227,12 +227,15 @@ MeshWorld::MeshWorld(const std::vector<geometry::EngagementZone>& zones, const g
   {
     TriangleMesh tet{{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}};
     const auto bvh = buildBvh(tet, "self-test");
-    const detail::CompactObbTree tree(*bvh);
+    // The compact copy one node per FCL node (reading FCL's layout all the way down) and at the
+    // world's leaf size (here one leaf of all four triangles).
+    const detail::CompactObbTree per_node(*bvh, 1), tree(*bvh);
     const Segment through{{0.2, 0.2, -0.5}, {0.2, 0.2, 0.5}, options.min_capsule_radius, 0.0};
     const Segment away{{2.0, 2.0, -0.5}, {2.0, 2.0, 0.5}, options.min_capsule_radius, 0.0};
     if (!detail::capsuleTouchesMesh(*bvh, through.a, through.b, through.radius) ||
         detail::capsuleTouchesMesh(*bvh, away.a, away.b, away.radius) || !capsuleHitsMesh(through, tree, 0.0) ||
-        capsuleHitsMesh(away, tree, 0.0)) {
+        capsuleHitsMesh(away, tree, 0.0) || !capsuleHitsMesh(through, per_node, 0.0) ||
+        capsuleHitsMesh(away, per_node, 0.0)) {
       throw MeshError("mesh world self-test failed: capsule query over FCL's BVHModel<OBB> misreports a known case");
     }
   }

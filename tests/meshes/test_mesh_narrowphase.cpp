@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -110,6 +111,16 @@ TEST(MeshNarrowphase, CapsuleQueryOverBvhEqualsBruteForce) {
   const auto zone = geometry::EngagementZone::cardioid({0.4, 0.6}, 0.15);
   const TriangleMesh mesh = meshZone(zone, ZoneMeshOptions{1e-2}).mesh;
   const auto bvh = bvhOf(mesh);
+  // The compact copy at every leaf size gives the same answers as FCL's tree.
+  const detail::CompactObbTree one(*bvh, 1), four(*bvh), sixteen(*bvh, 16);
+  EXPECT_EQ(one.size(), static_cast<std::size_t>(bvh->getNumBVs()));  // FCL's nodes, one for one
+  EXPECT_LT(sixteen.size(), four.size());
+  EXPECT_LT(four.size(), one.size());
+  for (const auto* tree : {&one, &four, &sixteen}) {
+    EXPECT_EQ(tree->triangles(), mesh.triangles.size());
+  }
+  EXPECT_THROW(detail::CompactObbTree(*bvh, 0), std::invalid_argument);
+  EXPECT_THROW(detail::CompactObbTree(*bvh, 17), std::invalid_argument);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> ux(0.2, 0.6), uy(0.4, 0.8), uz(-0.1, 6.4), ul(-0.05, 0.05), ur(0.0, 3e-3);
   int touching = 0, clear = 0;
@@ -123,7 +134,9 @@ TEST(MeshNarrowphase, CapsuleQueryOverBvhEqualsBruteForce) {
                                   p, q, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]])));
     }
     const bool hit = detail::capsuleTouchesMesh(*bvh, p, q, r);
-    ASSERT_EQ(detail::CompactObbTree(*bvh).capsuleTouches(p, q, r), hit) << "case " << i;
+    for (const auto* tree : {&one, &four, &sixteen}) {
+      ASSERT_EQ(tree->capsuleTouches(p, q, r), hit) << "case " << i << ", " << tree->size() << " nodes";
+    }
     if (brute <= r) {
       ASSERT_TRUE(hit) << "missed a touching capsule, case " << i;
       ++touching;
@@ -144,8 +157,7 @@ TEST(MeshNarrowphase, CompactTreeEqualsBruteForceAtTheThreshold) {
     const auto zone = geometry::EngagementZone::cardioid(centre, 0.15);
     const TriangleMesh mesh = meshZone(zone, ZoneMeshOptions{1e-2}).mesh;
     const auto bvh = bvhOf(mesh);
-    const detail::CompactObbTree tree(*bvh);
-    EXPECT_EQ(tree.size(), static_cast<std::size_t>(bvh->getNumBVs()));
+    const detail::CompactObbTree tree(*bvh);  // the mesh world's leaf size
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> u(-0.2, 0.2), uz(-0.1, 6.4), ul(-0.05, 0.05);
     int in_reach = 0, out_of_reach = 0;
