@@ -21,7 +21,8 @@ enum ExitCode : int {
 /// Bad input: names the file (or "<default>", "<argument>"), the field (JSON-pointer-like path,
 /// e.g. "zones[3].r_max") and the reason. what() is the one-line message
 /// "FILE: FIELD: REASON" shown to the user: control characters in any part (a file name or a
-/// JSON key holding a newline) are escaped as \n, \r, \t or \xNN, so it is always one line.
+/// JSON key holding a newline) are escaped (a newline becomes a backslash and 'n', a byte
+/// without a short escape a backslash, 'x' and two hex digits), so it is always one line.
 class InputError : public std::runtime_error {
  public:
   /// what() becomes "FILE: FIELD: REASON".
