@@ -501,6 +501,21 @@ void checkPlyHeader(const std::string& path, const std::string& head, std::uintm
           tok[2].find_first_not_of("0123456789") != std::string::npos) {
         bad(where + ": expected 'element NAME COUNT'");
       }
+      // assimp may read digits inside the name as the count (found by fuzzing: the name
+      // "4444…4444vertex" made it ask for 11 GB): every run of digits on the line must fit too.
+      for (std::size_t i = 0; i < line.size();) {
+        if (!std::isdigit(static_cast<unsigned char>(line[i]))) {
+          ++i;
+          continue;
+        }
+        std::size_t j = i;
+        while (j < line.size() && std::isdigit(static_cast<unsigned char>(line[j]))) ++j;
+        if (j - i > 10 || std::stoull(line.substr(i, j - i)) > file_size) {
+          bad(where + ": the number '" + line.substr(i, std::min<std::size_t>(j - i, 24)) +
+              "' does not fit in the file's " + std::to_string(file_size) + " bytes");
+        }
+        i = j;
+      }
       elements += std::stoull(tok[2]);
       have_element = true;
     } else if (key == "property") {

@@ -334,6 +334,10 @@ TEST_F(MeshIoTest, ImportsOffAndRefusesHeaderCountsBeyondTheFile) {
   // No space after the keyword: assimp still reads the digits as the vertex count.
   write("glued.off", "OFF555555555555555\n8 12 0\n0 0 0\n");
   expectInputError([&] { importMeshes(file("glued.off")); }, file("glued.off"), "<file>", "malformed OFF header");
+  // PLY: digits inside an element's name count too (assimp may read them as the count).
+  write("digit_name.ply", "ply\nformat ascii 1.0\nelement 44444444444444444444vertex 8\nproperty float x\nend_header\n0\n");
+  expectInputError([&] { importMeshes(file("digit_name.ply")); }, file("digit_name.ply"), "<file>",
+                   "malformed PLY header: line 3");
   // Recognised by its keyword whatever the extension (assimp's fallback for unknown ones).
   write("huge.mesh", "  off\n# comment\n8 99999999 0\n");
   expectInputError([&] { importMeshes(file("huge.mesh")); }, file("huge.mesh"), "<file>", "malformed OFF header");
