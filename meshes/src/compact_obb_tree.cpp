@@ -48,6 +48,15 @@ CompactObbTree::CompactObbTree(const fcl::BVHModel<fcl::OBB<double>>& bvh, int l
   }
 }
 
+int CompactObbTree::checkedLeftChild(int src) const {
+  const auto& node = bvh_->getBV(src);
+  const int left = node.leftChild();
+  if (left <= src || node.rightChild() != left + 1 || node.rightChild() >= bvh_->getNumBVs()) {
+    throw MeshError("BVH node " + std::to_string(src) + " has children out of order or out of range");
+  }
+  return left;
+}
+
 void CompactObbTree::copySubtree(int src, std::size_t dst, int depth) {
   // FCL's trees here are a few tens of levels deep; far deeper means a corrupt tree.
   if (depth > 512) throw MeshError("BVH deeper than 512 levels");
@@ -92,10 +101,8 @@ void CompactObbTree::copySubtree(int src, std::size_t dst, int depth) {
     nodes_[dst].link = ~static_cast<std::int32_t>((first << 4) | (count - 1));
     return;
   }
-  const int left = node.leftChild(), right = node.rightChild();
-  if (left <= src || right != left + 1 || right >= bvh_->getNumBVs()) {
-    throw MeshError("BVH node " + std::to_string(src) + " has children out of order or out of range");
-  }
+  const int left = checkedLeftChild(src);
+  const int right = left + 1;
   // Children adjacent, allocated when their parent is visited: with leaf_triangles = 1 this is
   // FCL's own numbering.
   const std::size_t child = nodes_.size();
@@ -118,10 +125,8 @@ void CompactObbTree::collectTriangles(int src, int depth) {
     triangles_.push_back({bvh_->vertices[t[0]], bvh_->vertices[t[1]], bvh_->vertices[t[2]]});
     return;
   }
-  const int left = node.leftChild(), right = node.rightChild();
-  if (left <= src || right != left + 1 || right >= bvh_->getNumBVs()) {
-    throw MeshError("BVH node " + std::to_string(src) + " has children out of order or out of range");
-  }
+  const int left = checkedLeftChild(src);
+  const int right = left + 1;
   collectTriangles(left, depth + 1);
   collectTriangles(right, depth + 1);
 }

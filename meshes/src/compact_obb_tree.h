@@ -71,6 +71,9 @@ class CompactObbTree {
 
   /// Appends the copy of FCL node `src` as node `dst` (already allocated), and its subtree.
   void copySubtree(int src, std::size_t dst, int depth);
+  /// FCL internal node `src`'s first child (the second is the next index); throws MeshError
+  /// unless both lie after `src` and within the tree.
+  int checkedLeftChild(int src) const;
   /// Appends the triangles of FCL node `src`'s subtree to triangles_.
   void collectTriangles(int src, int depth);
 

@@ -446,6 +446,22 @@ void exportMeshes(const std::string& path, const std::vector<NamedMesh>& meshes,
 
 namespace {
 
+/// The run of decimal digits starting at `begin` in `text`, read as a count the way assimp reads
+/// header counts (it sizes arrays by them before reading the data): calls `fail` (which must
+/// throw) unless the run has at most 10 digits and its value fits in `file_size` bytes (at
+/// least one byte per element). Returns the position after the run.
+template <typename Fail>
+std::size_t checkCountFits(const std::string& text, std::size_t begin, std::uintmax_t file_size, Fail fail) {
+  std::size_t end = begin;
+  while (end < text.size() && std::isdigit(static_cast<unsigned char>(text[end]))) ++end;
+  const std::string count = text.substr(begin, end - begin);
+  if (count.size() > 10 || std::stoull(count) > file_size) {
+    fail("the count '" + count.substr(0, 24) + (count.size() > 24 ? "..." : "") + "' does not fit in the file's " +
+         std::to_string(file_size) + " bytes");
+  }
+  return end;
+}
+
 /// A strict check of a PLY header before assimp sees the file. assimp 5.2's PLY reader loops
 /// forever on some malformed headers (found by fuzzing: an "element" line with a non-numeric
 /// count), so a file that starts with "ply" must have a well-formed header: "ply", one "format"
@@ -508,13 +524,7 @@ void checkPlyHeader(const std::string& path, const std::string& head, std::uintm
           ++i;
           continue;
         }
-        std::size_t j = i;
-        while (j < line.size() && std::isdigit(static_cast<unsigned char>(line[j]))) ++j;
-        if (j - i > 10 || std::stoull(line.substr(i, j - i)) > file_size) {
-          bad(where + ": the number '" + line.substr(i, std::min<std::size_t>(j - i, 24)) +
-              "' does not fit in the file's " + std::to_string(file_size) + " bytes");
-        }
-        i = j;
+        i = checkCountFits(line, i, file_size, [&](const std::string& why) { bad(where + ": " + why); });
       }
       elements += std::stoull(tok[2]);
       have_element = true;
@@ -563,14 +573,9 @@ void checkOffHeader(const std::string& path, const std::string& head, std::uintm
       ++pos;
       continue;
     }
-    const std::size_t begin = pos;
-    while (pos < head.size() && std::isdigit(static_cast<unsigned char>(head[pos]))) ++pos;
-    const std::string count = head.substr(begin, pos - begin);
-    if (count.size() > 10 || std::stoull(count) > file_size) {
-      throw InputError(path, kFileField,
-                       "malformed OFF header: the count '" + count.substr(0, 24) + (count.size() > 24 ? "..." : "") +
-                           "' does not fit in the file's " + std::to_string(file_size) + " bytes");
-    }
+    pos = checkCountFits(head, pos, file_size, [&](const std::string& why) {
+      throw InputError(path, kFileField, "malformed OFF header: " + why);
+    });
     ++run;
   }
 }
