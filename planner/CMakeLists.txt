@@ -6,6 +6,8 @@ ezlift_add_module(planner
   src/dubins_motion_validator.cpp
   src/dubins_rrt_connect.cpp
   src/connect_then_rrtstar.cpp
+  src/seeded_informed_rrtstar.cpp
+  src/path_shortcut.cpp
   src/planner_factory.cpp
   src/plan.cpp
   src/path_io.cpp

@@ -1,12 +1,18 @@
 #include "ezlift/planner/connect_then_rrtstar.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
 
 #include "dubins_nearest_neighbors.h"
+#include "ezlift/planner/path_shortcut.h"
+#include "seeded_informed_rrtstar.h"
 
 namespace ezlift::planner {
 
@@ -16,7 +22,7 @@ namespace og = ompl::geometric;
 ConnectThenRRTstar::ConnectThenRRTstar(const ob::SpaceInformationPtr& si)
     : ob::Planner(si, "ConnectThenRRTstar"),
       connect_(std::make_shared<DubinsRRTConnect>(si)),
-      optimiser_(std::make_shared<og::InformedRRTstar>(si)) {
+      optimiser_(std::make_shared<SeededInformedRRTstar>(si)) {
   specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
   specs_.directed = true;
   specs_.optimizingPaths = true;
@@ -24,6 +30,12 @@ ConnectThenRRTstar::ConnectThenRRTstar(const ob::SpaceInformationPtr& si)
   specs_.canReportIntermediateSolutions = true;
   params().include(optimiser_->params());
   params().include(connect_->params(), "connect");
+  declareParam<unsigned int>("restarts", this, &ConnectThenRRTstar::setRestarts, &ConnectThenRRTstar::getRestarts, "0:1:64");
+}
+
+void ConnectThenRRTstar::setRestarts(unsigned int restarts) {
+  if (restarts > kMaxRestarts) throw std::invalid_argument("restarts must be at most " + std::to_string(kMaxRestarts));
+  restarts_ = restarts;
 }
 
 void ConnectThenRRTstar::setProblemDefinition(const ob::ProblemDefinitionPtr& pdef) {
@@ -65,13 +77,54 @@ ob::PlannerStatus ConnectThenRRTstar::solve(const ob::PlannerTerminationConditio
     ~Restore() { pdef.setIntermediateSolutionCallback(report); }
   } restore{*pdef_, report};
 
-  const ob::PlannerStatus first = connect_->solve(ptc);
+  // Termination checks counted: the restarts' allowance is measured in them, not in seconds, so
+  // an iteration-bounded run stays deterministic.
+  std::uint64_t evaluations = 0;
+  const ob::PlannerTerminationCondition counted([&] {
+    ++evaluations;
+    return ptc();
+  });
+  const ob::PlannerStatus first = connect_->solve(counted);
   if (ptc) return first;
+  if (first == ob::PlannerStatus::EXACT_SOLUTION) {
+    std::vector<og::PathGeometric> found{*connect_->lastSolutionPath()};
+    // Restarts: fresh RRT-Connect trees, each allowed kRestartFactor times the first search's
+    // effort (at least kMinRestartEvaluations), find paths in other homotopy classes that the
+    // informed RRT* then refines side by side.
+    const std::uint64_t allowance = std::max<std::uint64_t>(kMinRestartEvaluations, kRestartFactor * evaluations);
+    for (unsigned int r = 0; r < restarts_ && !ptc; ++r) {
+      connect_->clear();
+      const std::uint64_t until = evaluations + allowance;
+      const ob::PlannerTerminationCondition capped([&] { return counted() || evaluations > until; });
+      if (connect_->solve(capped) == ob::PlannerStatus::EXACT_SOLUTION) found.push_back(*connect_->lastSolutionPath());
+    }
+    seedOptimiser(found);
+  }
   const ob::PlannerStatus refined = optimiser_->solve(ptc);
   if (first == ob::PlannerStatus::EXACT_SOLUTION || refined == ob::PlannerStatus::EXACT_SOLUTION) {
     return ob::PlannerStatus::EXACT_SOLUTION;
   }
   return refined;
+}
+
+void ConnectThenRRTstar::seedOptimiser(std::vector<og::PathGeometric>& paths) {
+  const ob::OptimizationObjectivePtr& objective = pdef_->getOptimizationObjective();
+  for (og::PathGeometric& path : paths) {
+    if (objective) shortcutPath(*si_, *objective, path);
+    optimiser_->seed(std::vector<const ob::State*>(path.getStates().begin(), path.getStates().end()));
+    // Every RRT-Connect path was added to the problem definition already: add the shortened
+    // one too (the problem definition keeps the cheapest) and report it (the callback filters
+    // the costs that do not improve).
+    if (!objective) continue;
+    const ob::Cost cost = path.cost(objective);
+    ob::PlannerSolution solution(std::make_shared<og::PathGeometric>(path));
+    solution.setPlannerName(getName());
+    solution.setOptimized(objective, cost, objective->isSatisfied(cost));
+    pdef_->addSolutionPath(solution);
+    if (const auto& report = pdef_->getIntermediateSolutionCallback()) {
+      report(this, std::vector<const ob::State*>(path.getStates().begin(), path.getStates().end()), cost);
+    }
+  }
 }
 
 void ConnectThenRRTstar::getPlannerData(ob::PlannerData& data) const {

@@ -46,6 +46,10 @@ DubinsRRTConnect::DubinsRRTConnect(const ob::SpaceInformationPtr& si) : ob::Plan
   specs_.directed = true;
   specs_.approximateSolutions = false;
   declareParam<double>("range", this, &DubinsRRTConnect::setRange, &DubinsRRTConnect::getRange, "0.:0.01:10.");
+  declareParam<unsigned int>("backoffs", this, &DubinsRRTConnect::setBackoffs, &DubinsRRTConnect::getBackoffs, "0:1:10");
+  declareParam<unsigned int>("restart_after", this, &DubinsRRTConnect::setRestartAfter,
+                             &DubinsRRTConnect::getRestartAfter, "0:100:100000000");
+  declareParam<double>("primitive", this, &DubinsRRTConnect::setPrimitive, &DubinsRRTConnect::getPrimitive, "0.:0.05:1.");
   declareParam<bool>("intermediate_states", this, &DubinsRRTConnect::setIntermediateStates,
                      &DubinsRRTConnect::getIntermediateStates, "0,1");
 }
@@ -61,6 +65,27 @@ void DubinsRRTConnect::setRange(double range) {
     throw std::invalid_argument("range must be a finite length > 0");  // OMPL's setParam reports false
   }
   range_ = range;
+}
+
+void DubinsRRTConnect::setBackoffs(unsigned int backoffs) {
+  if (backoffs > kMaxBackoffs) {
+    throw std::invalid_argument("backoffs must be at most " + std::to_string(kMaxBackoffs));  // setParam reports false
+  }
+  backoffs_ = backoffs;
+}
+
+void DubinsRRTConnect::setRestartAfter(unsigned int iterations) {
+  if (iterations > kMaxRestartAfter) {
+    throw std::invalid_argument("restart_after must be at most " + std::to_string(kMaxRestartAfter));
+  }
+  restart_after_ = iterations;
+}
+
+void DubinsRRTConnect::setPrimitive(double probability) {
+  if (!(probability >= 0.0 && probability <= 1.0)) {
+    throw std::invalid_argument("primitive must be a probability in [0, 1]");  // setParam reports false
+  }
+  primitive_ = probability;
 }
 
 void DubinsRRTConnect::setup() {
@@ -82,6 +107,7 @@ void DubinsRRTConnect::setup() {
 }
 
 void DubinsRRTConnect::freeTree(Tree& tree) {
+  (&tree == &start_tree_ ? start_nodes_ : goal_nodes_).clear();
   if (!tree) return;
   std::vector<Motion*> motions;
   tree->list(motions);
@@ -90,6 +116,23 @@ void DubinsRRTConnect::freeTree(Tree& tree) {
     delete m;
   }
   tree->clear();
+}
+
+void DubinsRRTConnect::pruneToRoots(Tree& tree) {
+  std::vector<Motion*> motions;
+  tree->list(motions);
+  tree->clear();
+  std::vector<Motion*>& nodes = &tree == &start_tree_ ? start_nodes_ : goal_nodes_;
+  nodes.clear();
+  for (Motion* m : motions) {
+    if (m->next == nullptr) {
+      tree->add(m);
+      nodes.push_back(m);
+    } else {
+      si_->freeState(m->state);
+      delete m;
+    }
+  }
 }
 
 void DubinsRRTConnect::clear() {
@@ -102,7 +145,12 @@ void DubinsRRTConnect::clear() {
 void DubinsRRTConnect::addGoalRoot(const ob::State* goal) {
   auto* m = new Motion;
   m->state = si_->cloneState(goal);
-  goal_tree_->add(m);
+  addNode(false, m);
+}
+
+void DubinsRRTConnect::addNode(bool start_tree, Motion* m) {
+  (start_tree ? start_tree_ : goal_tree_)->add(m);
+  (start_tree ? start_nodes_ : goal_nodes_).push_back(m);
 }
 
 DubinsRRTConnect::Extension DubinsRRTConnect::extend(bool start_tree, const ob::State* target) {
@@ -111,15 +159,53 @@ DubinsRRTConnect::Extension DubinsRRTConnect::extend(bool start_tree, const ob::
   query.state = const_cast<ob::State*>(target);  // only read
   Tree& tree = start_tree ? start_tree_ : goal_tree_;
   Motion* near = tree->nearest(&query);
-  // Start tree: the path near → target, the new state `range` along it. Goal tree: the path
-  // target → near, the new state `range` before its end.
+  // Start tree: the path near → target, the new state `reach` along it. Goal tree: the path
+  // target → near, the new state `reach` before its end.
   const geometry::DubinsPath path = start_tree ? space.path(near->state, target) : space.path(target, near->state);
   const double length = path.length();
   if (length <= 0.0) return {Growth::kReached, near};  // the tree already holds the target
-  const bool reached = length <= range_;
+  // A blocked edge is tried again at half its length, up to backoffs_ times: in a narrow
+  // passage the full range rarely fits, and a shorter edge still makes progress.
+  double reach = std::min(range_, length);
+  for (unsigned int attempt = 0;; ++attempt) {
+    const Extension e = extendAlong(start_tree, path, near, target, reach);
+    if (e.growth != Growth::kTrapped || attempt >= backoffs_) return e;
+    reach *= 0.5;
+  }
+}
+
+DubinsRRTConnect::Extension DubinsRRTConnect::extendPrimitive(bool start_tree) {
+  const RobustDubinsStateSpace& space = dubinsSpace(si_);
+  const std::vector<Motion*>& nodes = start_tree ? start_nodes_ : goal_nodes_;
+  Motion* near = nodes[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(nodes.size()) - 1))];
+  // One maximum-rate turn or straight of a random length up to the range, flown forward from the
+  // node (start tree) or arriving at it (goal tree): the tree grows along the vehicle's own
+  // motions, which is how it follows a corridor.
+  const geometry::LiftedState n = RobustDubinsStateSpace::toLifted(near->state);
+  const double length = rng_.uniformReal(0.25, 1.0) * range_ * (start_tree ? 1.0 : -1.0);
+  const double kappa = static_cast<double>(rng_.uniformInt(-1, 1)) / space.turnRadius();
+  geometry::LiftedState t = n;
+  if (kappa == 0.0) {
+    t.x += length * std::cos(n.psi);
+    t.y += length * std::sin(n.psi);
+  } else {
+    t.psi = n.psi + kappa * length;
+    t.x += (std::sin(t.psi) - std::sin(n.psi)) / kappa;
+    t.y -= (std::cos(t.psi) - std::cos(n.psi)) / kappa;
+  }
+  RobustDubinsStateSpace::fromLifted(t, scratch_);
+  const geometry::DubinsPath path = start_tree ? space.path(near->state, scratch_) : space.path(scratch_, near->state);
+  if (path.length() <= 0.0) return {Growth::kTrapped, nullptr};
+  return extendAlong(start_tree, path, near, scratch_, range_);
+}
+
+DubinsRRTConnect::Extension DubinsRRTConnect::extendAlong(bool start_tree, const geometry::DubinsPath& path,
+                                                          Motion* near, const ob::State* target, double reach) {
+  const double length = path.length();
+  const bool reached = length <= reach;
   // The new edge's arc [begin, end] along `path`: near → new (start tree), new → near (goal tree).
-  const double begin = start_tree || reached ? 0.0 : length - range_;
-  const double end = !start_tree || reached ? length : range_;
+  const double begin = start_tree || reached ? 0.0 : length - reach;
+  const double end = !start_tree || reached ? length : reach;
   // Its states in flying order: the arc's ends and, with intermediate_states, the ends of the
   // Dubins path's pieces strictly inside it (each sub-edge is checked on its own).
   // At most four states (the ends and two piece ends): fixed arrays, no allocation per extension.
@@ -158,7 +244,7 @@ DubinsRRTConnect::Extension DubinsRRTConnect::extend(bool start_tree, const ob::
     m->state = states[k];
     states[k] = nullptr;
     m->next = last;
-    tree->add(m);
+    addNode(start_tree, m);
     last = m;
     ++added;
   }
@@ -176,10 +262,11 @@ ob::PlannerStatus DubinsRRTConnect::solve(const ob::PlannerTerminationCondition&
     OMPL_ERROR("%s: unknown type of goal", getName().c_str());
     return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
   }
+  if (!sampler_) sampler_ = si_->allocStateSampler();  // clear() drops it
   while (const ob::State* st = pis_.nextStart()) {
     auto* m = new Motion;
     m->state = si_->cloneState(st);
-    start_tree_->add(m);
+    addNode(true, m);
   }
   if (start_tree_->size() == 0) {
     OMPL_ERROR("%s: no valid start state", getName().c_str());
@@ -201,14 +288,29 @@ ob::PlannerStatus DubinsRRTConnect::solve(const ob::PlannerTerminationCondition&
   bool grow_start = true;
   Motion* start_end = nullptr;  // start-tree node of the connection
   Motion* goal_end = nullptr;   // goal-tree node with the same state
+  std::uint64_t restart_at = restart_after_;
+  std::uint64_t iteration_at_restart = 0;
   for (std::uint64_t iteration = 1; !ptc; ++iteration) {
+    if (restart_after_ > 0 && iteration == restart_at) {
+      // RRT-Connect's time to a first path is heavy-tailed: trees that grew into dead ends
+      // rarely get out. Start both over from their roots, with twice the allowance each time.
+      pruneToRoots(start_tree_);
+      pruneToRoots(goal_tree_);
+      restart_at = iteration + 2 * ((restart_at - iteration_at_restart));
+      iteration_at_restart = iteration;
+    }
     const unsigned int roots = pis_.getSampledGoalsCount();
     if (roots < kMaxGoalRoots && (iteration % kGoalRootEvery == 0 || roots < goal_tree_->size() / 4) &&
         pis_.haveMoreGoalStates()) {
       if (const ob::State* more = pis_.nextGoal()) addGoalRoot(more);
     }
-    sampler_->sampleUniform(scratch_);
-    const Extension e = extend(grow_start, scratch_);
+    Extension e;
+    if (rng_.uniform01() < primitive_) {
+      e = extendPrimitive(grow_start);
+    } else {
+      sampler_->sampleUniform(scratch_);
+      e = extend(grow_start, scratch_);
+    }
     if (e.growth != Growth::kTrapped) {
       // Connect: grow the other tree toward the new node until it gets there or is blocked.
       Extension c;
@@ -231,6 +333,7 @@ ob::PlannerStatus DubinsRRTConnect::solve(const ob::PlannerTerminationCondition&
   for (Motion* m = goal_end->next; m != nullptr; m = m->next) chain.push_back(m);
   auto path = std::make_shared<og::PathGeometric>(si_);
   for (const Motion* m : chain) path->append(m->state);
+  last_path_ = path;
   if (const auto& report = pdef_->getIntermediateSolutionCallback()) {
     std::vector<const ob::State*> states(path->getStates().begin(), path->getStates().end());
     report(this, states, ob::Cost(path->length()));

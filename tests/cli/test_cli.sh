@@ -114,6 +114,13 @@ check plan-iter-b 0 "$EZ" plan --iterations 3000 --seed 5 --output "$TMP/b.json"
 if cmp -s <(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(json.dumps(d["segments"]))' "$TMP/a.json") \
           <(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(json.dumps(d["segments"]))' "$TMP/b.json"); then
   pass=$((pass + 1)); else echo "FAIL --iterations not deterministic"; fail=$((fail + 1)); fi
+# connect-rrtstar's restarts are allowed termination checks, not seconds: deterministic too.
+CR=(plan --planner connect-rrtstar --iterations 2000 --seed 5 --param restarts=4 --param connect.primitive=0.5 --quiet)
+check plan-iter-connect-a 0 "$EZ" "${CR[@]}" --output "$TMP/ca.json"
+check plan-iter-connect-b 0 "$EZ" "${CR[@]}" --output "$TMP/cb.json"
+if cmp -s <(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(json.dumps(d["segments"]))' "$TMP/ca.json") \
+          <(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(json.dumps(d["segments"]))' "$TMP/cb.json"); then
+  pass=$((pass + 1)); else echo "FAIL connect-rrtstar --iterations not deterministic"; fail=$((fail + 1)); fi
 
 # verify: a tampered path fails with exit 5; a no_solution file and garbage are bad input
 python3 - "$TMP/p1.json" "$TMP/tampered.json" <<'PY'

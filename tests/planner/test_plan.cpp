@@ -379,6 +379,42 @@ TEST(RrtConnect, IntermediateStatesParameter) {
   EXPECT_THROW(planPath(small, world, opt), InputError);
 }
 
+TEST(RrtConnect, GrowthParameters) {
+  // Motion primitives (primitive), retries at half length (backoffs) and restarts from the roots
+  // (restart_after), at their extremes: paths still verify and end exactly at the goal.
+  GeneratorOptions g;
+  g.zones = 24;
+  g.seed = 4;
+  const Scenario dense = generateScenario(g);
+  const Scenario small = smallScenario();
+  PlanOptions opt;
+  opt.planner = "rrtconnect";
+  opt.time_budget_s = 5.0 * kTimeScale;  // an upper bound: it stops at its first solution
+  for (const auto& params : std::vector<std::vector<PlannerParam>>{{{"primitive", "1"}},
+                                                                   {{"primitive", "0"}, {"backoffs", "0"}},
+                                                                   {{"backoffs", "10"}},
+                                                                   {{"restart_after", "1"}},
+                                                                   {{"restart_after", "0"}}}) {
+    opt.params = params;
+    for (const Scenario* s : {&small, &dense}) {
+      const PlanResult r = planPath(*s, AnalyticChecker(s->zones, s->domain), opt);
+      ASSERT_TRUE(r.solved) << params.front().first << "=" << params.front().second << ": " << r.message;
+      EXPECT_TRUE(verifyPath(r.path, *s).valid) << params.front().first;
+      expectExactlyAtGoal(r, *s);
+    }
+  }
+  for (const auto& bad : std::vector<PlannerParam>{{"primitive", "1.5"},
+                                                   {"primitive", "-0.1"},
+                                                   {"backoffs", "11"},
+                                                   {"backoffs", "-1"},
+                                                   {"restart_after", "-1"},
+                                                   {"restart_after", "100000001"}}) {
+    opt.params = {bad};
+    EXPECT_THROW(planPath(small, AnalyticChecker(small.zones, small.domain), opt), InputError)
+        << bad.first << "=" << bad.second;
+  }
+}
+
 // connect-rrtstar (ConnectThenRRTstar): RRT-Connect's first path, then informed RRT*.
 namespace {
 
@@ -422,7 +458,7 @@ TEST(ConnectRrtStar, SolvesTheGuardedCornerQuicklyAndKeepsImproving) {
   }
 }
 
-TEST(ConnectRrtStar, ParametersOfBothPlannersAndDeterminism) {
+TEST(ConnectRrtStar, ParametersOfBothPlanners) {
   const Scenario s = defaultScenario();
   const AnalyticChecker checker(s.zones, s.domain);
   PlanOptions opt;
@@ -432,9 +468,43 @@ TEST(ConnectRrtStar, ParametersOfBothPlannersAndDeterminism) {
   const PlanResult r = planPath(s, checker, opt);
   ASSERT_TRUE(r.solved) << r.message;
   EXPECT_TRUE(verifyPath(r.path, s).valid);
-  for (const auto& bad : std::vector<PlannerParam>{{"connect.range", "-1"}, {"delay_collision_checking", "0"},
-                                                   {"connect.goal_bias", "0.1"}}) {
+  // Their new parameters (determinism with them: tests/cli/test_cli.sh, one run per process,
+  // as OMPL seeds once per process).
+  opt.params = {{"restarts", "4"}, {"connect.primitive", "0.5"}, {"connect.backoffs", "2"}};
+  const PlanResult a = planPath(s, checker, opt);
+  ASSERT_TRUE(a.solved) << a.message;
+  EXPECT_TRUE(verifyPath(a.path, s).valid);
+  for (const auto& bad : std::vector<PlannerParam>{{"connect.range", "-1"},
+                                                   {"delay_collision_checking", "0"},
+                                                   {"connect.goal_bias", "0.1"},
+                                                   {"restarts", "65"},
+                                                   {"restarts", "-1"},
+                                                   {"connect.primitive", "2"}}) {
     opt.params = {bad};
     EXPECT_THROW(planPath(s, checker, opt), InputError) << bad.first;
+  }
+}
+
+TEST(ConnectRrtStar, RestartsSeedRrtStarWithShortcutPaths) {
+  // With and without restarts: every reported path verifies, reported costs decrease, and the
+  // first RRT-Connect path is followed at once by its shortcut (the seed of RRT*'s tree).
+  const Scenario s = guardedCornerScenario();
+  const AnalyticChecker checker(s.zones, s.domain);
+  for (const char* restarts : {"0", "3", "16"}) {
+    PlanOptions opt;
+    opt.planner = "connect-rrtstar";
+    opt.iterations = 3000;
+    opt.keep_intermediate_paths = true;
+    opt.params = {{"restarts", restarts}};
+    const PlanResult r = planPath(s, checker, opt);
+    ASSERT_TRUE(r.solved) << restarts << ": " << r.message;
+    EXPECT_TRUE(verifyPath(r.path, s).valid) << restarts;
+    expectExactlyAtGoal(r, s);
+    ASSERT_GE(r.cost_history.size(), 2u) << restarts << ": RRT-Connect's path and a shorter one";
+    for (std::size_t i = 1; i < r.cost_history.size(); ++i) {
+      EXPECT_LT(r.cost_history[i].length, r.cost_history[i - 1].length) << restarts;
+    }
+    EXPECT_NEAR(r.length, r.cost_history.back().length, 1e-9);
+    for (const auto& p : r.intermediate_paths) EXPECT_TRUE(verifyPath(p, s).valid) << restarts;
   }
 }

@@ -4,14 +4,18 @@
 /// informed RRT*: RRT-Connect's backward goal tree finds a path in milliseconds where RRT*,
 /// growing one forward tree toward a goal state heading out of the domain, can need seconds.
 
+#include <cstdint>
 #include <memory>
+#include <vector>
+
+#include <ompl/geometric/PathGeometric.h>
 
 #include <ompl/base/Planner.h>
-#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
-
 #include "ezlift/planner/dubins_rrt_connect.h"
 
 namespace ezlift::planner {
+
+class SeededInformedRRTstar;
 
 /// `connect-rrtstar`: solve() first runs a DubinsRRTConnect until its first solution (or the
 /// termination condition), then an OMPL InformedRRTstar on the same problem until the
@@ -39,14 +43,31 @@ class ConnectThenRRTstar : public ompl::base::Planner {
   /// Passes the problem definition to both planners and sets them up (RRT* with ezlift's exact
   /// Dubins nearest-neighbour structure).
   void setup() override;
+  /// How many more RRT-Connect searches, each from fresh trees and allowed twice the first
+  /// search's termination checks (at least 256), run after the first solution; every path found
+  /// is shortcut and seeds RRT*'s tree (default 3). Throws std::invalid_argument above
+  /// kMaxRestarts.
+  void setRestarts(unsigned int restarts);
+  /// See setRestarts.
+  unsigned int getRestarts() const { return restarts_; }
+  /// The largest accepted number of restarts.
+  static constexpr unsigned int kMaxRestarts = 64;
   /// Both planners' graphs.
   void getPlannerData(ompl::base::PlannerData& data) const override;
   /// The problem definition, also given to both planners.
   void setProblemDefinition(const ompl::base::ProblemDefinitionPtr& pdef) override;
 
  private:
+  // Shortcuts each path (adding and reporting the shorter one) and hands it to the optimiser
+  // as a chain of its tree.
+  void seedOptimiser(std::vector<ompl::geometric::PathGeometric>& paths);
+
+  static constexpr std::uint64_t kRestartFactor = 2;
+  static constexpr std::uint64_t kMinRestartEvaluations = 256;
+  unsigned int restarts_ = 3;
+
   std::shared_ptr<DubinsRRTConnect> connect_;
-  std::shared_ptr<ompl::geometric::InformedRRTstar> optimiser_;
+  std::shared_ptr<SeededInformedRRTstar> optimiser_;
 };
 
 }  // namespace ezlift::planner

@@ -9,7 +9,11 @@
 
 #include <ompl/base/Planner.h>
 #include <ompl/base/StateSampler.h>
+#include <ompl/geometric/PathGeometric.h>
 #include <ompl/datastructures/NearestNeighbors.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "ezlift/geometry/dubins.h"
 
 namespace ezlift::planner {
 
@@ -23,6 +27,13 @@ namespace ezlift::planner {
 /// - after a node is added to one tree, the other tree is extended greedily toward it (forward
 ///   for the start tree, backward for the goal tree) until it reaches it or is blocked; reaching
 ///   it is a connection, i.e. a checked forward motion from a start-tree node to a goal-tree node.
+/// Three additions for the narrow passages of dense zone fields (Monte Carlo N = 24: the first
+/// path's time had a heavy tail, up to 0.85 s, and one feasible scenario went unsolved):
+/// - `primitive` (default 0.3): the probability that an iteration grows a random node by one
+///   maximum-rate turn or straight instead of toward a sample, so trees follow corridors;
+/// - `backoffs` (default 1): a blocked extension is retried at half its length;
+/// - `restart_after` (default 1000 iterations, doubling): without a path, both trees start over
+///   from their roots, which cuts the tail of trees grown into dead ends.
 /// The solution start … goal has every edge a forward Dubins motion checked in its own direction
 /// by the space information's motion validator; it stops at the first solution (not anytime).
 /// Parameters (OMPL's RRTConnect names): `range` (LU, default 0.3), the longest edge added in one
@@ -56,11 +67,37 @@ class DubinsRRTConnect : public ompl::base::Planner {
   /// 2 (edges node → its child toward the goal); roots as start / goal vertices.
   void getPlannerData(ompl::base::PlannerData& data) const override;
 
+  /// The path of the last solve() that found one (null before); clear() keeps it.
+  const std::shared_ptr<ompl::geometric::PathGeometric>& lastSolutionPath() const { return last_path_; }
+
   /// Longest edge added in one extension (LU). Throws std::invalid_argument unless finite and > 0
   /// (OMPL's setParam then returns false).
   void setRange(double range);
   /// The longest edge added in one extension (LU; default 0.3).
   double getRange() const { return range_; }
+  /// How many times a blocked extension is retried at half its previous length before the tree
+  /// counts as trapped (default 1: one retry at range / 2). Throws std::invalid_argument above
+  /// kMaxBackoffs.
+  void setBackoffs(unsigned int backoffs);
+  /// See setBackoffs.
+  unsigned int getBackoffs() const { return backoffs_; }
+  /// The largest accepted restart_after (OMPL reads "-1" for an unsigned parameter as 2^32 − 1).
+  static constexpr unsigned int kMaxRestartAfter = 100000000;
+  /// The largest accepted backoffs (an edge of range / 2^10).
+  static constexpr unsigned int kMaxBackoffs = 10;
+  /// Iterations after which a search without a path starts over from the trees' roots (start
+  /// and goal states kept, every other node dropped); each later allowance is twice the one
+  /// before (default 1000; 0 = never). Throws std::invalid_argument above kMaxRestartAfter.
+  void setRestartAfter(unsigned int iterations);
+  /// See setRestartAfter.
+  unsigned int getRestartAfter() const { return restart_after_; }
+  /// The probability that an iteration, instead of sampling a target, grows a random node of
+  /// the tree by one maximum-rate turn or straight (flown from it in the start tree, arriving at
+  /// it in the goal tree) of a random length in [range / 4, range] (default 0.3). Throws
+  /// std::invalid_argument outside [0, 1].
+  void setPrimitive(double probability);
+  /// See setPrimitive.
+  double getPrimitive() const { return primitive_; }
   /// Whether an extension also adds the ends of its Dubins pieces as nodes (default false).
   void setIntermediateStates(bool add) { intermediate_states_ = add; }
   /// See setIntermediateStates.
@@ -80,16 +117,35 @@ class DubinsRRTConnect : public ompl::base::Planner {
   };
 
   /// One extension of the start tree (forward) or the goal tree (backward) toward `target`.
+  /// Retries a blocked extension at half the length (backoffs_ times).
   Extension extend(bool start_tree, const ompl::base::State* target);
+  /// One attempt: a new edge of length min(reach, path length) along `path` (near → target for
+  /// the start tree, target → near for the goal tree), cut at the path's piece ends with
+  /// intermediate_states; the free prefix from `near` is kept.
+  Extension extendAlong(bool start_tree, const geometry::DubinsPath& path, Motion* near, const ompl::base::State* target,
+                        double reach);
   void addGoalRoot(const ompl::base::State* goal);
   void freeTree(Tree& tree);
+  /// Adds a node to a tree and to its node list.
+  void addNode(bool start_tree, Motion* m);
+  /// Grows a random node of a tree by one random motion primitive (see setPrimitive).
+  Extension extendPrimitive(bool start_tree);
+  /// Drops every node but the roots (the start states / goal roots).
+  void pruneToRoots(Tree& tree);
 
   ompl::base::StateSamplerPtr sampler_;
   Tree start_tree_;
   Tree goal_tree_;
+  std::vector<Motion*> start_nodes_;  // the trees' nodes, for picking one at random
+  std::vector<Motion*> goal_nodes_;
   double range_ = 0.3;
+  unsigned int backoffs_ = 1;
+  unsigned int restart_after_ = 1000;
+  double primitive_ = 0.3;
+  ompl::RNG rng_;
   bool intermediate_states_ = false;
   ompl::base::State* scratch_ = nullptr;
+  std::shared_ptr<ompl::geometric::PathGeometric> last_path_;
 };
 
 }  // namespace ezlift::planner

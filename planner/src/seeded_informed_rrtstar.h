@@ -1,0 +1,31 @@
+#pragma once
+/// \file seeded_informed_rrtstar.h
+/// Private to ezlift::planner (not installed): OMPL's informed RRT* with a way to hand it a path
+/// found by another planner, so that its informed sampling and pruning start from that path's
+/// cost instead of waiting for its own first solution.
+
+#include <vector>
+
+#include <ompl/base/State.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+
+namespace ezlift::planner {
+
+/// og::InformedRRTstar plus seed(). Everything else is OMPL's.
+class SeededInformedRRTstar : public ompl::geometric::InformedRRTstar {
+ public:
+  using ompl::geometric::InformedRRTstar::InformedRRTstar;
+
+  /// Adds `states` (start → goal, flying order) to the tree as a chain hanging from the start
+  /// motion equal to states.front(), with costs from the optimization objective; the last state
+  /// becomes a goal motion and, when it is cheaper than the tree's best, the best solution.
+  ///
+  /// Preconditions (the caller's, not checked again here): every motion
+  /// states[i] → states[i + 1] has been checked valid by this space information's motion
+  /// validator in that direction, and states.back() satisfies the goal. setup() has run.
+  /// Returns false, and changes nothing, when states.front() is not a start state of the
+  /// problem, the path has fewer than two states, or the last state does not satisfy the goal.
+  bool seed(const std::vector<const ompl::base::State*>& states);
+};
+
+}  // namespace ezlift::planner

@@ -1,0 +1,110 @@
+// shortcutPath on the real OMPL space information with ezlift's Dubins space and sound motion
+// validation: it only removes states, never makes a path invalid, and never makes it longer.
+#include <memory>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "ezlift/geometry/analytic_checker.h"
+#include "ezlift/geometry/scenario.h"
+#include "ezlift/planner/dubins_motion_validator.h"
+#include "ezlift/planner/path_shortcut.h"
+#include "ezlift/planner/robust_dubins_state_space.h"
+#include "ezlift/planner/zone_validity_checker.h"
+
+using namespace ezlift;
+using namespace ezlift::geometry;
+using namespace ezlift::planner;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+struct Problem {
+  explicit Problem(std::vector<EngagementZone> zones) : checker(zones, Domain{}) {
+    auto space = std::make_shared<RobustDubinsStateSpace>(0.1);
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0.0);
+    bounds.setHigh(1.0);
+    space->setBounds(bounds);
+    si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker(std::make_shared<ZoneValidityChecker>(si, checker));
+    si->setMotionValidator(std::make_shared<DubinsMotionValidator>(si, checker));
+    si->setup();
+    objective = std::make_shared<ob::PathLengthOptimizationObjective>(si);
+  }
+  og::PathGeometric path(const std::vector<LiftedState>& states) const {
+    og::PathGeometric p(si);
+    ob::State* s = si->allocState();
+    for (const LiftedState& l : states) {
+      RobustDubinsStateSpace::fromLifted(l, s);
+      p.append(s);
+    }
+    si->freeState(s);
+    return p;
+  }
+  bool everyMotionValid(const og::PathGeometric& p) const {
+    for (std::size_t i = 1; i < p.getStateCount(); ++i) {
+      if (!si->checkMotion(p.getState(i - 1), p.getState(i))) return false;
+    }
+    return true;
+  }
+  AnalyticChecker checker;
+  ob::SpaceInformationPtr si;
+  ob::OptimizationObjectivePtr objective;
+};
+
+}  // namespace
+
+TEST(PathShortcut, RemovesDetoursAndKeepsTheEnds) {
+  const Problem problem({});
+  og::PathGeometric p = problem.path({{0, 0, 0}, {0.3, 0.6, 2.0}, {0.6, 0.2, -1.0}, {0.5, 0.8, 1.5}, {1, 1, 0}});
+  ASSERT_TRUE(problem.everyMotionValid(p));
+  const double before = p.cost(problem.objective).value();
+  const std::size_t removed = shortcutPath(*problem.si, *problem.objective, p);
+  EXPECT_EQ(removed, 3u);  // nothing in the way: start → goal directly
+  ASSERT_EQ(p.getStateCount(), 2u);
+  EXPECT_TRUE(problem.si->equalStates(p.getState(0), problem.path({{0, 0, 0}}).getState(0)));
+  EXPECT_TRUE(problem.si->equalStates(p.getState(1), problem.path({{1, 1, 0}}).getState(0)));
+  EXPECT_LT(p.cost(problem.objective).value(), before);
+  EXPECT_TRUE(problem.everyMotionValid(p));
+  // Two states or fewer: nothing to remove.
+  EXPECT_EQ(shortcutPath(*problem.si, *problem.objective, p), 0u);
+}
+
+TEST(PathShortcut, NeverCutsThroughAZoneAndNeverLengthens) {
+  // A zone on the diagonal: the direct motion is blocked; random valid detours around it keep
+  // a valid, no longer path under shortcutting.
+  const Problem problem({EngagementZone::cardioid({0.5, 0.5}, 0.3, 0.1)});
+  ASSERT_FALSE(problem.si->checkMotion(problem.path({{0, 0, 0}}).getState(0), problem.path({{1, 1, 0}}).getState(0)));
+  ompl::RNG rng(7);
+  int tried = 0;
+  int shortened = 0;
+  for (int trial = 0; trial < 4000 && tried < 60; ++trial) {
+    std::vector<LiftedState> states{{0, 0, 0}};
+    const bool above = rng.uniform01() < 0.5;
+    for (int k = 1; k <= 4; ++k) {
+      const double t = k / 5.0 + rng.uniformReal(-0.05, 0.05);
+      const double off = rng.uniformReal(0.12, 0.28);
+      states.push_back({above ? t - off : t + off, above ? t + off : t - off, 0.785 + rng.uniformReal(-1.0, 1.0)});
+    }
+    states.push_back({1, 1, 0});
+    og::PathGeometric p = problem.path(states);
+    if (!problem.everyMotionValid(p)) continue;  // only valid detours are inputs
+    ++tried;
+    const double before = p.cost(problem.objective).value();
+    const std::size_t n = p.getStateCount();
+    const std::size_t removed = shortcutPath(*problem.si, *problem.objective, p);
+    EXPECT_EQ(p.getStateCount(), n - removed);
+    EXPECT_GE(p.getStateCount(), 3u) << "the zone blocks the direct motion";
+    EXPECT_TRUE(problem.everyMotionValid(p)) << trial;
+    EXPECT_LE(p.cost(problem.objective).value(), before) << trial;
+    if (removed > 0) ++shortened;
+  }
+  EXPECT_GE(tried, 20);
+  EXPECT_GT(shortened, 0);
+}
