@@ -55,8 +55,8 @@ DubinsRRTConnect::DubinsRRTConnect(const ob::SpaceInformationPtr& si) : ob::Plan
 }
 
 DubinsRRTConnect::~DubinsRRTConnect() {
-  freeTree(start_tree_);
-  freeTree(goal_tree_);
+  freeTree(true);
+  freeTree(false);
   if (scratch_ != nullptr) si_->freeState(scratch_);
 }
 
@@ -106,8 +106,9 @@ void DubinsRRTConnect::setup() {
   }
 }
 
-void DubinsRRTConnect::freeTree(Tree& tree) {
-  (&tree == &start_tree_ ? start_nodes_ : goal_nodes_).clear();
+void DubinsRRTConnect::freeTree(bool start_tree) {
+  Tree& tree = start_tree ? start_tree_ : goal_tree_;
+  (start_tree ? start_nodes_ : goal_nodes_).clear();
   if (!tree) return;
   std::vector<Motion*> motions;
   tree->list(motions);
@@ -118,12 +119,13 @@ void DubinsRRTConnect::freeTree(Tree& tree) {
   tree->clear();
 }
 
-void DubinsRRTConnect::pruneToRoots(Tree& tree) {
+void DubinsRRTConnect::pruneToRoots(bool start_tree) {
+  Tree& tree = start_tree ? start_tree_ : goal_tree_;
+  std::vector<Motion*>& nodes = start_tree ? start_nodes_ : goal_nodes_;
+  nodes.clear();
   std::vector<Motion*> motions;
   tree->list(motions);
   tree->clear();
-  std::vector<Motion*>& nodes = &tree == &start_tree_ ? start_nodes_ : goal_nodes_;
-  nodes.clear();
   for (Motion* m : motions) {
     if (m->next == nullptr) {
       tree->add(m);
@@ -138,8 +140,8 @@ void DubinsRRTConnect::pruneToRoots(Tree& tree) {
 void DubinsRRTConnect::clear() {
   ob::Planner::clear();
   if (sampler_) sampler_.reset();
-  freeTree(start_tree_);
-  freeTree(goal_tree_);
+  freeTree(true);
+  freeTree(false);
 }
 
 void DubinsRRTConnect::addGoalRoot(const ob::State* goal) {
@@ -288,16 +290,17 @@ ob::PlannerStatus DubinsRRTConnect::solve(const ob::PlannerTerminationCondition&
   bool grow_start = true;
   Motion* start_end = nullptr;  // start-tree node of the connection
   Motion* goal_end = nullptr;   // goal-tree node with the same state
-  std::uint64_t restart_at = restart_after_;
-  std::uint64_t iteration_at_restart = 0;
+  std::uint64_t allowance = restart_after_;
+  std::uint64_t restart_at = allowance;
   for (std::uint64_t iteration = 1; !ptc; ++iteration) {
     if (restart_after_ > 0 && iteration == restart_at) {
       // RRT-Connect's time to a first path is heavy-tailed: trees that grew into dead ends
-      // rarely get out. Start both over from their roots, with twice the allowance each time.
-      pruneToRoots(start_tree_);
-      pruneToRoots(goal_tree_);
-      restart_at = iteration + 2 * ((restart_at - iteration_at_restart));
-      iteration_at_restart = iteration;
+      // rarely get out. Start both over from their roots, with twice the allowance each time
+      // (capped far beyond any budget, so the sum cannot wrap).
+      pruneToRoots(true);
+      pruneToRoots(false);
+      allowance = std::min<std::uint64_t>(2 * allowance, std::uint64_t{1} << 62);
+      restart_at = iteration + allowance;
     }
     const unsigned int roots = pis_.getSampledGoalsCount();
     if (roots < kMaxGoalRoots && (iteration % kGoalRootEvery == 0 || roots < goal_tree_->size() / 4) &&

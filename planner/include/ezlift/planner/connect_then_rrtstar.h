@@ -8,9 +8,9 @@
 #include <memory>
 #include <vector>
 
+#include <ompl/base/Planner.h>
 #include <ompl/geometric/PathGeometric.h>
 
-#include <ompl/base/Planner.h>
 #include "ezlift/planner/dubins_rrt_connect.h"
 
 namespace ezlift::planner {
@@ -18,17 +18,24 @@ namespace ezlift::planner {
 class SeededInformedRRTstar;
 
 /// `connect-rrtstar`: solve() first runs a DubinsRRTConnect until its first solution (or the
-/// termination condition), then an OMPL InformedRRTstar on the same problem until the
-/// termination condition. Both add their solutions to the problem definition, which keeps the
-/// cheapest; the intermediate-solution callback sees RRT-Connect's path and then only RRT*'s
-/// solutions that improve on the best so far (so reported costs decrease, as for RRT* alone).
-/// Every edge of either path is a forward Dubins motion checked in its flying direction.
+/// termination condition), then `restarts` more RRT-Connect searches from fresh trees (each
+/// allowed twice the first search's termination checks, at least 256: paths in other homotopy
+/// classes), then an OMPL informed RRT* on the same problem until the termination condition.
+/// Every RRT-Connect path is shortcut (shortcutPath) and seeds RRT*'s tree as a chain from the
+/// start, so RRT*'s informed sampling and pruning start at the best seed's cost. All solutions
+/// go to the problem definition, which keeps the cheapest; the intermediate-solution callback
+/// sees a strictly decreasing sequence of costs (RRT-Connect's first path, then only what
+/// improves on the best so far). Every edge of every path is a forward Dubins motion checked in
+/// its flying direction (RRT-Connect's and the shortcuts' by the motion validator, RRT*'s as
+/// usual; the seeds satisfy SeededInformedRRTstar::seed's precondition).
 ///
 /// Parameters: InformedRRTstar's under their OMPL names (`range`, `goal_bias`, ...; ezlift's
-/// RRT* defaults apply) and RRT-Connect's with the prefix `connect.` (`connect.range`,
-/// `connect.intermediate_states`). Budget: like RRT*'s, only through the termination condition,
-/// so one run with budget B passes through the state of a run with budget b < B (the Monte
-/// Carlo tool reads every budget off one run). Not thread-safe (one solve at a time).
+/// RRT* defaults apply), `restarts`, and RRT-Connect's with the prefix `connect.`
+/// (`connect.range`, `connect.primitive`, ...). Budget: like RRT*'s, only through the
+/// termination condition, and the restarts' allowance is counted in termination checks, so an
+/// iteration-bounded run is deterministic and one run with budget B passes through the state of
+/// a run with budget b < B (the Monte Carlo tool reads every budget off one run). Not
+/// thread-safe (one solve at a time).
 class ConnectThenRRTstar : public ompl::base::Planner {
  public:
   /// The state space must be a RobustDubinsStateSpace (checked at setup()).

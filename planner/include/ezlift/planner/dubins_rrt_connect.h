@@ -125,13 +125,14 @@ class DubinsRRTConnect : public ompl::base::Planner {
   Extension extendAlong(bool start_tree, const geometry::DubinsPath& path, Motion* near, const ompl::base::State* target,
                         double reach);
   void addGoalRoot(const ompl::base::State* goal);
-  void freeTree(Tree& tree);
+  /// Frees every node of the start tree (true) or the goal tree (false).
+  void freeTree(bool start_tree);
   /// Adds a node to a tree and to its node list.
   void addNode(bool start_tree, Motion* m);
   /// Grows a random node of a tree by one random motion primitive (see setPrimitive).
   Extension extendPrimitive(bool start_tree);
-  /// Drops every node but the roots (the start states / goal roots).
-  void pruneToRoots(Tree& tree);
+  /// Drops every node of a tree but its roots (the start states / goal roots).
+  void pruneToRoots(bool start_tree);
 
   ompl::base::StateSamplerPtr sampler_;
   Tree start_tree_;
