@@ -8,6 +8,7 @@ ezlift_add_module(planner
   src/connect_then_rrtstar.cpp
   src/seeded_informed_rrtstar.cpp
   src/path_shortcut.cpp
+  src/waypoint_perturbation.cpp
   src/planner_factory.cpp
   src/plan.cpp
   src/path_io.cpp

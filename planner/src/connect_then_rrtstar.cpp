@@ -12,6 +12,8 @@
 
 #include "dubins_nearest_neighbors.h"
 #include "ezlift/planner/path_shortcut.h"
+#include "ezlift/planner/robust_dubins_state_space.h"
+#include "ezlift/planner/waypoint_perturbation.h"
 #include "seeded_informed_rrtstar.h"
 
 namespace ezlift::planner {
@@ -31,11 +33,20 @@ ConnectThenRRTstar::ConnectThenRRTstar(const ob::SpaceInformationPtr& si)
   params().include(optimiser_->params());
   params().include(connect_->params(), "connect");
   declareParam<unsigned int>("restarts", this, &ConnectThenRRTstar::setRestarts, &ConnectThenRRTstar::getRestarts, "0:1:64");
+  declareParam<unsigned int>("perturbation_rounds", this, &ConnectThenRRTstar::setPerturbationRounds,
+                             &ConnectThenRRTstar::getPerturbationRounds, "0:10:1000");
 }
 
 void ConnectThenRRTstar::setRestarts(unsigned int restarts) {
   if (restarts > kMaxRestarts) throw std::invalid_argument("restarts must be at most " + std::to_string(kMaxRestarts));
   restarts_ = restarts;
+}
+
+void ConnectThenRRTstar::setPerturbationRounds(unsigned int rounds) {
+  if (rounds > kMaxPerturbationRounds) {
+    throw std::invalid_argument("perturbation_rounds must be at most " + std::to_string(kMaxPerturbationRounds));
+  }
+  perturbation_rounds_ = rounds;
 }
 
 void ConnectThenRRTstar::setProblemDefinition(const ob::ProblemDefinitionPtr& pdef) {
@@ -110,7 +121,15 @@ ob::PlannerStatus ConnectThenRRTstar::solve(const ob::PlannerTerminationConditio
 void ConnectThenRRTstar::seedOptimiser(std::vector<og::PathGeometric>& paths) {
   const ob::OptimizationObjectivePtr& objective = pdef_->getOptimizationObjective();
   for (og::PathGeometric& path : paths) {
-    if (objective) shortcutPath(*si_, *objective, path);
+    if (objective) {
+      shortcutPath(*si_, *objective, path);
+      if (perturbation_rounds_ > 0) {
+        const double radius = dynamic_cast<const RobustDubinsStateSpace&>(*si_->getStateSpace()).turnRadius();
+        if (perturbWaypoints(*si_, *objective, path, rng_, perturbation_rounds_, 0.5 * radius, radius) > 0) {
+          shortcutPath(*si_, *objective, path);
+        }
+      }
+    }
     optimiser_->seed(std::vector<const ob::State*>(path.getStates().begin(), path.getStates().end()));
     // Every RRT-Connect path was added to the problem definition already: add the shortened
     // one too (the problem definition keeps the cheapest) and report it (the callback filters

@@ -479,6 +479,7 @@ TEST(ConnectRrtStar, ParametersOfBothPlanners) {
                                                    {"connect.goal_bias", "0.1"},
                                                    {"restarts", "65"},
                                                    {"restarts", "-1"},
+                                                   {"perturbation_rounds", "1001"},
                                                    {"connect.primitive", "2"}}) {
     opt.params = {bad};
     EXPECT_THROW(planPath(s, checker, opt), InputError) << bad.first;
@@ -490,12 +491,12 @@ TEST(ConnectRrtStar, RestartsSeedRrtStarWithShortcutPaths) {
   // first RRT-Connect path is followed at once by its shortcut (the seed of RRT*'s tree).
   const Scenario s = guardedCornerScenario();
   const AnalyticChecker checker(s.zones, s.domain);
-  for (const char* restarts : {"0", "3", "16"}) {
+  for (const char* restarts : {"0", "3", "16"}) {  // with and without perturbation (below)
     PlanOptions opt;
     opt.planner = "connect-rrtstar";
     opt.iterations = 3000;
     opt.keep_intermediate_paths = true;
-    opt.params = {{"restarts", restarts}};
+    opt.params = {{"restarts", restarts}, {"perturbation_rounds", restarts[0] == '0' ? "0" : "40"}};
     const PlanResult r = planPath(s, checker, opt);
     ASSERT_TRUE(r.solved) << restarts << ": " << r.message;
     EXPECT_TRUE(verifyPath(r.path, s).valid) << restarts;

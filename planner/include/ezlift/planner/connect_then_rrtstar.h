@@ -10,6 +10,7 @@
 
 #include <ompl/base/Planner.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include "ezlift/planner/dubins_rrt_connect.h"
 
@@ -21,7 +22,8 @@ class SeededInformedRRTstar;
 /// termination condition), then `restarts` more RRT-Connect searches from fresh trees (each
 /// allowed twice the first search's termination checks, at least 256: paths in other homotopy
 /// classes), then an OMPL informed RRT* on the same problem until the termination condition.
-/// Every RRT-Connect path is shortcut (shortcutPath) and seeds RRT*'s tree as a chain from the
+/// Every RRT-Connect path is shortcut (shortcutPath), locally optimised (perturbWaypoints, then
+/// shortcut again) and seeds RRT*'s tree as a chain from the
 /// start, so RRT*'s informed sampling and pruning start at the best seed's cost. All solutions
 /// go to the problem definition, which keeps the cheapest; the intermediate-solution callback
 /// sees a strictly decreasing sequence of costs (RRT-Connect's first path, then only what
@@ -30,7 +32,7 @@ class SeededInformedRRTstar;
 /// usual; the seeds satisfy SeededInformedRRTstar::seed's precondition).
 ///
 /// Parameters: InformedRRTstar's under their OMPL names (`range`, `goal_bias`, ...; ezlift's
-/// RRT* defaults apply), `restarts`, and RRT-Connect's with the prefix `connect.`
+/// RRT* defaults apply), `restarts`, `perturbation_rounds`, and RRT-Connect's with the prefix `connect.`
 /// (`connect.range`, `connect.primitive`, ...). Budget: like RRT*'s, only through the
 /// termination condition, and the restarts' allowance is counted in termination checks, so an
 /// iteration-bounded run is deterministic and one run with budget B passes through the state of
@@ -59,6 +61,14 @@ class ConnectThenRRTstar : public ompl::base::Planner {
   unsigned int getRestarts() const { return restarts_; }
   /// The largest accepted number of restarts.
   static constexpr unsigned int kMaxRestarts = 64;
+  /// Passes of perturbWaypoints over each shortcut seed path (steps of R / 2, R the turn
+  /// radius), followed by another shortcut (default 40; 0 = none). Throws std::invalid_argument
+  /// above kMaxPerturbationRounds.
+  void setPerturbationRounds(unsigned int rounds);
+  /// See setPerturbationRounds.
+  unsigned int getPerturbationRounds() const { return perturbation_rounds_; }
+  /// The largest accepted number of perturbation rounds.
+  static constexpr unsigned int kMaxPerturbationRounds = 1000;
   /// Both planners' graphs.
   void getPlannerData(ompl::base::PlannerData& data) const override;
   /// The problem definition, also given to both planners.
@@ -72,6 +82,8 @@ class ConnectThenRRTstar : public ompl::base::Planner {
   static constexpr std::uint64_t kRestartFactor = 2;
   static constexpr std::uint64_t kMinRestartEvaluations = 256;
   unsigned int restarts_ = 3;
+  unsigned int perturbation_rounds_ = 40;
+  ompl::RNG rng_;
 
   std::shared_ptr<DubinsRRTConnect> connect_;
   std::shared_ptr<SeededInformedRRTstar> optimiser_;

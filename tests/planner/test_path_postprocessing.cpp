@@ -1,6 +1,8 @@
-// shortcutPath on the real OMPL space information with ezlift's Dubins space and sound motion
-// validation: it only removes states, never makes a path invalid, and never makes it longer.
+// shortcutPath and perturbWaypoints on the real OMPL space information with ezlift's Dubins space
+// and sound motion validation: they never make a path invalid, never make it longer and never
+// move its ends.
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -14,6 +16,7 @@
 #include "ezlift/planner/dubins_motion_validator.h"
 #include "ezlift/planner/path_shortcut.h"
 #include "ezlift/planner/robust_dubins_state_space.h"
+#include "ezlift/planner/waypoint_perturbation.h"
 #include "ezlift/planner/zone_validity_checker.h"
 
 using namespace ezlift;
@@ -107,4 +110,28 @@ TEST(PathShortcut, NeverCutsThroughAZoneAndNeverLengthens) {
   }
   EXPECT_GE(tried, 20);
   EXPECT_GT(shortened, 0);
+}
+
+TEST(WaypointPerturbation, ShortensAroundAZoneAndKeepsEveryMotionValid) {
+  const Problem problem({EngagementZone::cardioid({0.5, 0.5}, 0.3, 0.1)});
+  // A detour far above the zone: shortcutting cannot pass it (the direct motion is blocked),
+  // moving its states toward the zone can.
+  og::PathGeometric p = problem.path({{0, 0, 0}, {0.15, 0.75, 1.2}, {0.6, 0.95, 0.0}, {1, 1, 0}});
+  ASSERT_TRUE(problem.everyMotionValid(p));
+  const double before = p.cost(problem.objective).value();
+  ompl::RNG rng(3);
+  const std::size_t moves = perturbWaypoints(*problem.si, *problem.objective, p, rng, 200, 0.05, 0.1);
+  EXPECT_GT(moves, 0u);
+  EXPECT_EQ(p.getStateCount(), 4u);  // states move, none is added or removed
+  EXPECT_LT(p.cost(problem.objective).value(), before - 0.01);
+  EXPECT_TRUE(problem.everyMotionValid(p));
+  EXPECT_TRUE(problem.si->equalStates(p.getState(0), problem.path({{0, 0, 0}}).getState(0)));
+  EXPECT_TRUE(problem.si->equalStates(p.getState(3), problem.path({{1, 1, 0}}).getState(0)));
+  // Deterministic for a given generator state; bad steps are refused.
+  og::PathGeometric q = problem.path({{0, 0, 0}, {0.15, 0.75, 1.2}, {0.6, 0.95, 0.0}, {1, 1, 0}});
+  ompl::RNG same(3);
+  perturbWaypoints(*problem.si, *problem.objective, q, same, 200, 0.05, 0.1);
+  for (std::size_t i = 0; i < p.getStateCount(); ++i) EXPECT_TRUE(problem.si->equalStates(p.getState(i), q.getState(i)));
+  EXPECT_THROW(perturbWaypoints(*problem.si, *problem.objective, q, rng, 1, 0.0, 0.1), std::invalid_argument);
+  EXPECT_THROW(perturbWaypoints(*problem.si, *problem.objective, q, rng, 1, 0.05, -1.0), std::invalid_argument);
 }
