@@ -14,6 +14,8 @@
 #include <ompl/geometric/PathGeometric.h>
 
 #include "dubins_nearest_neighbors.h"
+#include "ezlift/geometry/angle.h"
+#include "ezlift/geometry/motion_piece.h"
 #include "ezlift/planner/robust_dubins_state_space.h"
 
 namespace ezlift::planner {
@@ -183,18 +185,18 @@ DubinsRRTConnect::Extension DubinsRRTConnect::extendPrimitive(bool start_tree) {
   // One maximum-rate turn or straight of a random length up to the range, flown forward from the
   // node (start tree) or arriving at it (goal tree): the tree grows along the vehicle's own
   // motions, which is how it follows a corridor.
-  const geometry::LiftedState n = RobustDubinsStateSpace::toLifted(near->state);
-  const double length = rng_.uniformReal(0.25, 1.0) * range_ * (start_tree ? 1.0 : -1.0);
-  const double kappa = static_cast<double>(rng_.uniformInt(-1, 1)) / space.turnRadius();
-  geometry::LiftedState t = n;
-  if (kappa == 0.0) {
-    t.x += length * std::cos(n.psi);
-    t.y += length * std::sin(n.psi);
-  } else {
-    t.psi = n.psi + kappa * length;
-    t.x += (std::sin(t.psi) - std::sin(n.psi)) / kappa;
-    t.y -= (std::cos(t.psi) - std::cos(n.psi)) / kappa;
-  }
+  // The goal tree's motion arriving at the node is a forward motion from the node with its
+  // heading reversed and the turn mirrored, flown back: the same geometry::MotionPiece serves.
+  constexpr std::array<geometry::Turn, 3> kTurns{geometry::Turn::Left, geometry::Turn::Straight, geometry::Turn::Right};
+  const int k = rng_.uniformInt(0, 2);
+  geometry::MotionPiece piece;
+  piece.start = RobustDubinsStateSpace::toLifted(near->state);
+  piece.turn = kTurns[static_cast<std::size_t>(start_tree ? k : 2 - k)];
+  piece.length = rng_.uniformReal(0.25, 1.0) * range_;
+  piece.turn_radius = space.turnRadius();
+  if (!start_tree) piece.start.psi += geometry::kPi;
+  geometry::LiftedState t = piece.end();
+  if (!start_tree) t.psi -= geometry::kPi;
   RobustDubinsStateSpace::fromLifted(t, scratch_);
   const geometry::DubinsPath path = start_tree ? space.path(near->state, scratch_) : space.path(scratch_, near->state);
   if (path.length() <= 0.0) return {Growth::kTrapped, nullptr};
