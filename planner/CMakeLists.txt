@@ -4,6 +4,7 @@ ezlift_add_module(planner
   src/robust_dubins_state_space.cpp
   src/zone_validity_checker.cpp
   src/dubins_motion_validator.cpp
+  src/dubins_hybrid_astar.cpp
   src/dubins_rrt_connect.cpp
   src/connect_then_rrtstar.cpp
   src/seeded_informed_rrtstar.cpp

@@ -47,6 +47,7 @@ target_include_directories(test_mesh_narrowphase PRIVATE ${PROJECT_SOURCE_DIR}/m
 
 # ---- planner ----
 ezlift_add_test(test_path_postprocessing planner/test_path_postprocessing.cpp LIBS ezlift::planner)
+ezlift_add_test(test_hybrid_astar planner/test_hybrid_astar.cpp LIBS ezlift::planner ezlift::meshes)
 ezlift_add_test(test_plan planner/test_plan.cpp planner/asan_slow_unwind.cpp LIBS ezlift::planner ezlift::meshes)
 ezlift_add_test(test_monte_carlo planner/test_monte_carlo.cpp LIBS ezlift::planner ezlift::geometry)
 # Plans and queries from several threads on shared worlds (also run under ThreadSanitizer).

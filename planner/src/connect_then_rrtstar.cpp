@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -24,6 +25,7 @@ namespace og = ompl::geometric;
 ConnectThenRRTstar::ConnectThenRRTstar(const ob::SpaceInformationPtr& si)
     : ob::Planner(si, "ConnectThenRRTstar"),
       connect_(std::make_shared<DubinsRRTConnect>(si)),
+      astar_(std::make_shared<DubinsHybridAStar>(si)),
       optimiser_(std::make_shared<SeededInformedRRTstar>(si)) {
   specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
   specs_.directed = true;
@@ -32,6 +34,8 @@ ConnectThenRRTstar::ConnectThenRRTstar(const ob::SpaceInformationPtr& si)
   specs_.canReportIntermediateSolutions = true;
   params().include(optimiser_->params());
   params().include(connect_->params(), "connect");
+  params().include(astar_->params(), "astar");
+  declareParam<bool>("hybrid_astar", this, &ConnectThenRRTstar::setHybridAStar, &ConnectThenRRTstar::getHybridAStar, "0,1");
   declareParam<unsigned int>("restarts", this, &ConnectThenRRTstar::setRestarts, &ConnectThenRRTstar::getRestarts, "0:1:64");
   declareParam<unsigned int>("perturbation_rounds", this, &ConnectThenRRTstar::setPerturbationRounds,
                              &ConnectThenRRTstar::getPerturbationRounds, "0:10:1000");
@@ -52,6 +56,7 @@ void ConnectThenRRTstar::setPerturbationRounds(unsigned int rounds) {
 void ConnectThenRRTstar::setProblemDefinition(const ob::ProblemDefinitionPtr& pdef) {
   ob::Planner::setProblemDefinition(pdef);
   connect_->setProblemDefinition(pdef);
+  astar_->setProblemDefinition(pdef);
   optimiser_->setProblemDefinition(pdef);
 }
 
@@ -61,12 +66,14 @@ void ConnectThenRRTstar::setup() {
   // query); the planar grid comes from NearestNeighborGrid::forThisThread(), as for RRT*.
   optimiser_->setNearestNeighbors<DubinsNearestNeighbors>();
   connect_->setup();
+  astar_->setup();
   optimiser_->setup();
 }
 
 void ConnectThenRRTstar::clear() {
   ob::Planner::clear();
   connect_->clear();
+  astar_->clear();
   optimiser_->clear();
 }
 
@@ -95,27 +102,57 @@ ob::PlannerStatus ConnectThenRRTstar::solve(const ob::PlannerTerminationConditio
     ++evaluations;
     return ptc();
   });
-  const ob::PlannerStatus first = connect_->solve(counted);
-  if (ptc) return first;
-  if (first == ob::PlannerStatus::EXACT_SOLUTION) {
-    std::vector<og::PathGeometric> found{*connect_->lastSolutionPath()};
-    // Restarts: fresh RRT-Connect trees, each allowed kRestartFactor times the first search's
-    // effort (at least kMinRestartEvaluations), find paths in other homotopy classes that the
-    // informed RRT* then refines side by side.
-    const std::uint64_t allowance = std::max<std::uint64_t>(kMinRestartEvaluations, kRestartFactor * evaluations);
-    for (unsigned int r = 0; r < restarts_ && !ptc; ++r) {
-      connect_->clear();
-      const std::uint64_t until = evaluations + allowance;
-      const ob::PlannerTerminationCondition capped([&] { return counted() || evaluations > until; });
-      if (connect_->solve(capped) == ob::PlannerStatus::EXACT_SOLUTION) found.push_back(*connect_->lastSolutionPath());
+  // The first path: RRT-Connect and hybrid A* take turns, in slices of termination checks that
+  // double each round, until one finds a path. RRT-Connect is the faster of the two on most
+  // scenarios; hybrid A* gets through narrow passages (corridors along the domain edge) that
+  // random trees reach only by luck, and its path is usually the shorter. Each search resumes
+  // where its last slice stopped, so the pair costs at most about twice the faster one.
+  std::vector<og::PathGeometric> found;
+  bool astar_live = hybrid_astar_;  // false once hybrid A* has exhausted its grid
+  bool astar_found = false;
+  for (std::uint64_t slice = kFirstSlice; found.empty() && !ptc; slice = std::min(2 * slice, kMaxSlice)) {
+    const std::uint64_t until = evaluations + slice;
+    const ob::PlannerTerminationCondition capped([&] { return counted() || evaluations > until; });
+    const ob::PlannerStatus c = connect_->solve(capped);
+    if (c == ob::PlannerStatus::EXACT_SOLUTION) {
+      found.push_back(*connect_->lastSolutionPath());
+      break;
     }
-    seedOptimiser(found);
+    if (c != ob::PlannerStatus::TIMEOUT) return c;  // no valid start or goal state, or no known goal type
+    if (!astar_live || ptc) continue;
+    const std::uint64_t astar_until = evaluations + slice;
+    const ob::PlannerTerminationCondition astar_capped([&] { return counted() || evaluations > astar_until; });
+    const ob::PlannerStatus a = astar_->solve(astar_capped);
+    if (a == ob::PlannerStatus::EXACT_SOLUTION) {
+      found.push_back(*astar_->lastSolutionPath());
+      astar_found = true;
+    } else if (a != ob::PlannerStatus::TIMEOUT) {
+      astar_live = false;
+    }
   }
-  const ob::PlannerStatus refined = optimiser_->solve(ptc);
-  if (first == ob::PlannerStatus::EXACT_SOLUTION || refined == ob::PlannerStatus::EXACT_SOLUTION) {
-    return ob::PlannerStatus::EXACT_SOLUTION;
+  if (ptc || found.empty()) return found.empty() ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::EXACT_SOLUTION;
+  // More paths, in other homotopy classes, for the informed RRT* to refine side by side: the
+  // search that did not find the first path gets to finish, then `restarts` fresh RRT-Connect
+  // searches; each is allowed kRestartFactor times the first path's effort (at least
+  // kMinRestartEvaluations).
+  const std::uint64_t allowance = std::max<std::uint64_t>(kMinRestartEvaluations, kRestartFactor * evaluations);
+  const auto withAllowance = [&](const std::function<ob::PlannerStatus(const ob::PlannerTerminationCondition&)>& run) {
+    const std::uint64_t until = evaluations + allowance;
+    return run(ob::PlannerTerminationCondition([&] { return counted() || evaluations > until; }));
+  };
+  if (astar_live && !astar_found &&
+      withAllowance([&](const auto& c) { return astar_->solve(c); }) == ob::PlannerStatus::EXACT_SOLUTION) {
+    found.push_back(*astar_->lastSolutionPath());
   }
-  return refined;
+  for (unsigned int r = 0; r < restarts_ && !ptc; ++r) {
+    connect_->clear();
+    if (withAllowance([&](const auto& c) { return connect_->solve(c); }) == ob::PlannerStatus::EXACT_SOLUTION) {
+      found.push_back(*connect_->lastSolutionPath());
+    }
+  }
+  seedOptimiser(found);
+  optimiser_->solve(ptc);
+  return ob::PlannerStatus::EXACT_SOLUTION;
 }
 
 void ConnectThenRRTstar::seedOptimiser(std::vector<og::PathGeometric>& paths) {
@@ -149,6 +186,7 @@ void ConnectThenRRTstar::seedOptimiser(std::vector<og::PathGeometric>& paths) {
 void ConnectThenRRTstar::getPlannerData(ob::PlannerData& data) const {
   ob::Planner::getPlannerData(data);
   connect_->getPlannerData(data);
+  astar_->getPlannerData(data);
   optimiser_->getPlannerData(data);
 }
 

@@ -142,6 +142,7 @@ void DubinsRRTConnect::pruneToRoots(bool start_tree) {
 void DubinsRRTConnect::clear() {
   ob::Planner::clear();
   if (sampler_) sampler_.reset();
+  iteration_ = 0;
   freeTree(true);
   freeTree(false);
 }
@@ -292,17 +293,22 @@ ob::PlannerStatus DubinsRRTConnect::solve(const ob::PlannerTerminationCondition&
   bool grow_start = true;
   Motion* start_end = nullptr;  // start-tree node of the connection
   Motion* goal_end = nullptr;   // goal-tree node with the same state
-  std::uint64_t allowance = restart_after_;
-  std::uint64_t restart_at = allowance;
-  for (std::uint64_t iteration = 1; !ptc; ++iteration) {
-    if (restart_after_ > 0 && iteration == restart_at) {
+  // The iteration count and the restart schedule persist between calls until clear(), so a
+  // search run in slices (ConnectThenRRTstar) restarts as one run would.
+  if (iteration_ == 0) {
+    allowance_ = restart_after_;
+    restart_at_ = allowance_;
+  }
+  while (!ptc) {
+    const std::uint64_t iteration = ++iteration_;
+    if (restart_after_ > 0 && iteration == restart_at_) {
       // RRT-Connect's time to a first path is heavy-tailed: trees that grew into dead ends
       // rarely get out. Start both over from their roots, with twice the allowance each time
       // (capped far beyond any budget, so the sum cannot wrap).
       pruneToRoots(true);
       pruneToRoots(false);
-      allowance = std::min<std::uint64_t>(2 * allowance, std::uint64_t{1} << 62);
-      restart_at = iteration + allowance;
+      allowance_ = std::min<std::uint64_t>(2 * allowance_, std::uint64_t{1} << 62);
+      restart_at_ = iteration + allowance_;
     }
     const unsigned int roots = pis_.getSampledGoalsCount();
     if (roots < kMaxGoalRoots && (iteration % kGoalRootEvery == 0 || roots < goal_tree_->size() / 4) &&

@@ -18,6 +18,7 @@
 
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/planner/connect_then_rrtstar.h"
+#include "ezlift/planner/dubins_hybrid_astar.h"
 #include "ezlift/planner/dubins_rrt_connect.h"
 
 namespace ezlift::planner {
@@ -41,6 +42,7 @@ const std::map<std::string, Maker>& makers() {
       {"prmstar", [](const auto& si) { return std::make_shared<og::PRMstar>(si); }},
       {"rrtconnect", [](const auto& si) { return std::make_shared<DubinsRRTConnect>(si); }},
       {"connect-rrtstar", [](const auto& si) { return std::make_shared<ConnectThenRRTstar>(si); }},
+      {"hybrid-astar", [](const auto& si) { return std::make_shared<DubinsHybridAStar>(si); }},
   };
   return m;
 }
@@ -63,11 +65,12 @@ bool isFalseValue(const std::string& v) { return v == "0" || v == "false" || v =
 
 const std::vector<std::string>& plannerNames() {
   static const std::vector<std::string> names = {"rrtstar", "informed-rrtstar", "sorrtstar", "bitstar", "abitstar",
-                                                 "aitstar", "fmtstar",          "prmstar",   "rrtconnect", "connect-rrtstar"};
+                                                 "aitstar", "fmtstar",          "prmstar",   "rrtconnect", "connect-rrtstar",
+                                                 "hybrid-astar"};
   return names;
 }
 
-bool isAnytimePlanner(const std::string& name) { return name != "rrtconnect" && name != "fmtstar"; }
+bool isAnytimePlanner(const std::string& name) { return name != "rrtconnect" && name != "fmtstar" && name != "hybrid-astar"; }
 
 ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si,
                            const std::vector<PlannerParam>& params) {

@@ -474,16 +474,50 @@ TEST(ConnectRrtStar, ParametersOfBothPlanners) {
   const PlanResult a = planPath(s, checker, opt);
   ASSERT_TRUE(a.solved) << a.message;
   EXPECT_TRUE(verifyPath(a.path, s).valid);
+  for (const auto& params : std::vector<std::vector<PlannerParam>>{{{"hybrid_astar", "0"}},
+                                                                   {{"astar.step", "0.02"}, {"astar.headings", "48"}}}) {
+    opt.params = params;
+    const PlanResult h = planPath(s, checker, opt);
+    ASSERT_TRUE(h.solved) << params.front().first << ": " << h.message;
+    EXPECT_TRUE(verifyPath(h.path, s).valid) << params.front().first;
+  }
   for (const auto& bad : std::vector<PlannerParam>{{"connect.range", "-1"},
                                                    {"delay_collision_checking", "0"},
                                                    {"connect.goal_bias", "0.1"},
                                                    {"restarts", "65"},
                                                    {"restarts", "-1"},
                                                    {"perturbation_rounds", "1001"},
-                                                   {"connect.primitive", "2"}}) {
+                                                   {"connect.primitive", "2"},
+                                                   {"hybrid_astar", "2"},
+                                                   {"astar.step", "0"},
+                                                   {"astar.weight", "0.9"}}) {
     opt.params = {bad};
     EXPECT_THROW(planPath(s, checker, opt), InputError) << bad.first;
   }
+}
+
+TEST(ConnectRrtStar, HybridAStarFindsTheLeftEdgeCorridor) {
+  // Monte Carlo scenario 47 of N = 24 (study seed 1): the only known path runs along the domain's
+  // left edge in a corridor a few hundredths wide. connect-rrtstar without hybrid A* needed 5.7 s
+  // for its first path in the 100-scenario study; with it, the first path comes within the
+  // first few thousand termination checks (deterministic: hybrid A* draws no random numbers, and
+  // the turns are counted in termination checks), and RRT* then refines it.
+  GeneratorOptions g;
+  g.zones = 24;
+  g.seed = 3637797554469299318ull;
+  const Scenario s = generateScenario(g);
+  PlanOptions opt;
+  opt.planner = "connect-rrtstar";
+  opt.iterations = 20000;
+  opt.keep_intermediate_paths = true;
+  const PlanResult r = planPath(s, AnalyticChecker(s.zones, s.domain), opt);
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_TRUE(verifyPath(r.path, s).valid);
+  expectExactlyAtGoal(r, s);
+  ASSERT_FALSE(r.cost_history.empty());
+  EXPECT_LT(r.cost_history.front().iteration, 5000u);
+  for (std::size_t i = 1; i < r.cost_history.size(); ++i) EXPECT_LT(r.cost_history[i].length, r.cost_history[i - 1].length);
+  for (const auto& p : r.intermediate_paths) EXPECT_TRUE(verifyPath(p, s).valid);
 }
 
 TEST(ConnectRrtStar, RestartsSeedRrtStarWithShortcutPaths) {

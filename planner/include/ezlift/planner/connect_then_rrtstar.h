@@ -12,18 +12,21 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "ezlift/planner/dubins_hybrid_astar.h"
 #include "ezlift/planner/dubins_rrt_connect.h"
 
 namespace ezlift::planner {
 
 class SeededInformedRRTstar;
 
-/// `connect-rrtstar`: solve() first runs a DubinsRRTConnect until its first solution (or the
-/// termination condition), then `restarts` more RRT-Connect searches from fresh trees (each
-/// allowed twice the first search's termination checks, at least 256: paths in other homotopy
-/// classes), then an OMPL informed RRT* on the same problem until the termination condition.
-/// Every RRT-Connect path is shortcut (shortcutPath), locally optimised (perturbWaypoints, then
-/// shortcut again) and seeds RRT*'s tree as a chain from the
+/// `connect-rrtstar`: solve() first runs a DubinsRRTConnect and (with `hybrid_astar`, the
+/// default) a DubinsHybridAStar by turns, in slices of 64, 128, ... termination checks each,
+/// until one of them finds a path (or the termination condition holds). Then the other search
+/// may finish, and `restarts` more RRT-Connect searches run from fresh trees (each of these
+/// allowed twice the termination checks spent so far, at least 256: paths in other homotopy
+/// classes). Then an OMPL informed RRT* runs on the same problem until the termination
+/// condition. Every path found is shortcut (shortcutPath), locally optimised (perturbWaypoints,
+/// then shortcut again) and seeds RRT*'s tree as a chain from the
 /// start, so RRT*'s informed sampling and pruning start at the best seed's cost. All solutions
 /// go to the problem definition, which keeps the cheapest; the intermediate-solution callback
 /// sees a strictly decreasing sequence of costs (RRT-Connect's first path, then only what
@@ -32,8 +35,9 @@ class SeededInformedRRTstar;
 /// usual; the seeds satisfy SeededInformedRRTstar::seed's precondition).
 ///
 /// Parameters: InformedRRTstar's under their OMPL names (`range`, `goal_bias`, ...; ezlift's
-/// RRT* defaults apply), `restarts`, `perturbation_rounds`, and RRT-Connect's with the prefix `connect.`
-/// (`connect.range`, `connect.primitive`, ...). Budget: like RRT*'s, only through the
+/// RRT* defaults apply), `restarts`, `perturbation_rounds`, `hybrid_astar`, RRT-Connect's with
+/// the prefix `connect.` (`connect.range`, `connect.primitive`, ...) and hybrid A*'s with the
+/// prefix `astar.` (`astar.step`, `astar.cell`, ...). Budget: like RRT*'s, only through the
 /// termination condition, and the restarts' allowance is counted in termination checks, so an
 /// iteration-bounded run is deterministic and one run with budget B passes through the state of
 /// a run with budget b < B (the Monte Carlo tool reads every budget off one run). Not
@@ -43,9 +47,9 @@ class ConnectThenRRTstar : public ompl::base::Planner {
   /// The state space must be a RobustDubinsStateSpace (checked at setup()).
   explicit ConnectThenRRTstar(const ompl::base::SpaceInformationPtr& si);
 
-  /// RRT-Connect to its first solution, then informed RRT* until `ptc`. EXACT_SOLUTION when
-  /// either found a path (the cheapest is the problem definition's solution), otherwise the
-  /// status of the last planner run.
+  /// The first-path searches, then informed RRT* until `ptc`. EXACT_SOLUTION when a path was
+  /// found (the cheapest is the problem definition's solution); TIMEOUT when none was;
+  /// RRT-Connect's status when it found no valid start or goal state.
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   /// Clears both planners.
   void clear() override;
@@ -69,7 +73,12 @@ class ConnectThenRRTstar : public ompl::base::Planner {
   unsigned int getPerturbationRounds() const { return perturbation_rounds_; }
   /// The largest accepted number of perturbation rounds.
   static constexpr unsigned int kMaxPerturbationRounds = 1000;
-  /// Both planners' graphs.
+  /// Whether hybrid A* takes turns with RRT-Connect for the first path and adds its path to the
+  /// seeds (default true).
+  void setHybridAStar(bool use) { hybrid_astar_ = use; }
+  /// See setHybridAStar.
+  bool getHybridAStar() const { return hybrid_astar_; }
+  /// The planners' graphs.
   void getPlannerData(ompl::base::PlannerData& data) const override;
   /// The problem definition, also given to both planners.
   void setProblemDefinition(const ompl::base::ProblemDefinitionPtr& pdef) override;
@@ -81,11 +90,15 @@ class ConnectThenRRTstar : public ompl::base::Planner {
 
   static constexpr std::uint64_t kRestartFactor = 2;
   static constexpr std::uint64_t kMinRestartEvaluations = 256;
+  static constexpr std::uint64_t kFirstSlice = 64;
+  static constexpr std::uint64_t kMaxSlice = std::uint64_t{1} << 40;
+  bool hybrid_astar_ = true;
   unsigned int restarts_ = 3;
   unsigned int perturbation_rounds_ = 40;
   ompl::RNG rng_;
 
   std::shared_ptr<DubinsRRTConnect> connect_;
+  std::shared_ptr<DubinsHybridAStar> astar_;
   std::shared_ptr<SeededInformedRRTstar> optimiser_;
 };
 

@@ -4,6 +4,7 @@
 /// grows *backward* (its edges end at its nodes), so a goal heading out of the domain (the
 /// paper's (1, 1, 0) at the domain's corner) does not trap the goal tree.
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -56,7 +57,7 @@ class DubinsRRTConnect : public ompl::base::Planner {
   /// definition and reported to its intermediate-solution callback; TIMEOUT when `ptc` ended
   /// the search; INVALID_START / INVALID_GOAL when no valid start / goal state is available;
   /// UNRECOGNIZED_GOAL_TYPE unless the goal is a GoalSampleableRegion (GoalState included).
-  /// Trees persist between calls until clear().
+  /// Trees, the iteration count and the restart schedule persist between calls until clear().
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
   /// Drops both trees and the input states taken so far.
   void clear() override;
@@ -144,6 +145,9 @@ class DubinsRRTConnect : public ompl::base::Planner {
   unsigned int restart_after_ = 1000;
   double primitive_ = 0.3;
   ompl::RNG rng_;
+  std::uint64_t iteration_ = 0;   // iterations since clear()
+  std::uint64_t allowance_ = 0;   // iterations until the next restart, after the last one
+  std::uint64_t restart_at_ = 0;  // the iteration of the next restart
   bool intermediate_states_ = false;
   ompl::base::State* scratch_ = nullptr;
   std::shared_ptr<ompl::geometric::PathGeometric> last_path_;

@@ -1,0 +1,130 @@
+#pragma once
+/// \file dubins_hybrid_astar.h
+/// Hybrid A* (Dolgov, Thrun, Montemerlo, Diebel 2008) on the forward-only Dubins space: a
+/// best-first search over maximum-rate turns and straights with one continuous state per cell
+/// of an (x, y, ψ) grid, and exact Dubins "shots" to the goal. It finds a first path through
+/// the narrow passages of dense zone fields (corridors along the domain edge, gaps between
+/// zones) that random trees reach only by luck.
+
+#include <cstdint>
+#include <memory>
+#include <functional>
+#include <queue>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+#include <ompl/geometric/PathGeometric.h>
+
+namespace ezlift::planner {
+
+/// Weighted hybrid A* on a RobustDubinsStateSpace:
+/// - a node is a continuous state; it is expanded by three motion primitives, a left turn, a
+///   straight and a right turn at the maximum rate, each of arc length `step`; a child is kept
+///   only when its motion passes the space information's motion validator (in its flying
+///   direction) and it is the cheapest state found so far in its grid cell (cell `cell` LU in x
+///   and y, 2π / `headings` in ψ);
+/// - nodes are expanded in order of g + weight · h, with g the arc length flown from the start
+///   and h the length of the shortest obstacle-free Dubins path to the nearest goal state (a
+///   lower bound of the remaining length; weight > 1 trades optimality for speed);
+/// - a *shot*, the exact Dubins motion from the node to a goal state, checked by the motion
+///   validator, is tried for every `shot_every`-th expanded node and for every node whose h is
+///   at most 3 · step; the first free shot ends the search. So the path ends exactly at a goal
+///   state; with a free-heading goal region, up to 16 goal states drawn from it are the targets.
+/// The path start … goal has every edge a forward Dubins motion checked in its own direction. The
+/// search is deterministic (no random numbers). It is resolution complete only: when the open
+/// list empties (no path at this grid), solve() returns ABORT. It stops at the first solution
+/// (not anytime); ConnectThenRRTstar refines its path. Not thread-safe (one solve at a time).
+class DubinsHybridAStar : public ompl::base::Planner {
+ public:
+  /// The state space must be a RobustDubinsStateSpace (throws std::invalid_argument otherwise at
+  /// setup()). Declares the parameters `step`, `cell`, `headings`, `weight` and `shot_every`.
+  explicit DubinsHybridAStar(const ompl::base::SpaceInformationPtr& si);
+  ~DubinsHybridAStar() override;
+
+  /// Searches until a shot reaches a goal state (EXACT_SOLUTION; the path is added to the
+  /// problem definition and reported to its intermediate-solution callback), `ptc` holds
+  /// (TIMEOUT; the next call resumes the search where it stopped) or every reachable cell is
+  /// expanded (ABORT). After EXACT_SOLUTION or ABORT the next call searches afresh from the
+  /// first start state. INVALID_START / INVALID_GOAL without a valid start / goal state;
+  /// UNRECOGNIZED_GOAL_TYPE unless the goal is a GoalSampleableRegion.
+  ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
+  /// Drops the search and the input states taken so far.
+  void clear() override;
+  /// Checks the state space (throws std::invalid_argument unless RobustDubinsStateSpace).
+  void setup() override;
+  /// The search tree: the start as start vertex, every kept node with the edge from its parent.
+  void getPlannerData(ompl::base::PlannerData& data) const override;
+
+  /// The path of the last solve() that found one (null before); clear() keeps it.
+  const std::shared_ptr<ompl::geometric::PathGeometric>& lastSolutionPath() const { return last_path_; }
+  /// Nodes expanded by the current (or last) search, over all its solve() calls.
+  std::uint64_t expandedNodes() const { return expanded_; }
+
+  /// Arc length of one motion primitive (LU, default 0.03). Throws std::invalid_argument unless
+  /// finite and > 0.
+  void setStep(double step);
+  /// See setStep.
+  double getStep() const { return step_; }
+  /// Side of a grid cell in x and y (LU, default 0.015). Throws std::invalid_argument unless
+  /// finite and > 0.
+  void setCell(double cell);
+  /// See setCell.
+  double getCell() const { return cell_; }
+  /// Heading cells per turn (default 32). Throws std::invalid_argument outside [1, kMaxHeadings].
+  void setHeadings(unsigned int headings);
+  /// See setHeadings.
+  unsigned int getHeadings() const { return headings_; }
+  /// Weight of the heuristic (default 1.5). Throws std::invalid_argument unless finite and in
+  /// [1, kMaxWeight].
+  void setWeight(double weight);
+  /// See setWeight.
+  double getWeight() const { return weight_; }
+  /// A shot to the goal every this many expansions (default 16; nodes near the goal always try
+  /// one). Throws std::invalid_argument outside [1, kMaxShotEvery].
+  void setShotEvery(unsigned int every);
+  /// See setShotEvery.
+  unsigned int getShotEvery() const { return shot_every_; }
+
+  /// The largest accepted number of heading cells.
+  static constexpr unsigned int kMaxHeadings = 4096;
+  /// The largest accepted heuristic weight.
+  static constexpr double kMaxWeight = 100.0;
+  /// The largest accepted shot_every.
+  static constexpr unsigned int kMaxShotEvery = 1000000;
+
+ private:
+  struct Node {
+    ompl::base::State* state = nullptr;
+    std::size_t parent = 0;  // index into nodes_ (the start is its own parent)
+    double g = 0.0;          // LU flown from the start
+    std::size_t goal = 0;    // index into goals_ of the goal state nearest to it
+  };
+  using Entry = std::pair<double, std::size_t>;  // (g + weight · h, node index); ties: lower index first
+
+  /// Takes the start and goal states (once) and opens a search at the start. False without them.
+  bool beginSearch(const ompl::base::PlannerTerminationCondition& ptc);
+  /// Adds a node (owning `state`) as the best of its cell and opens it.
+  void push(ompl::base::State* state, std::size_t parent, double g, std::uint64_t key);
+  void freeNodes();
+  std::uint64_t cellKey(const ompl::base::State* state) const;
+  /// min over the goal states of the Dubins distance state → goal (LU), and which goal.
+  double heuristic(const ompl::base::State* state, std::size_t* goal_index) const;
+
+  std::vector<Node> nodes_;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_;
+  bool searching_ = false;
+  ompl::base::State* start_ = nullptr;
+  std::unordered_map<std::uint64_t, std::size_t> best_in_cell_;  // cell → node index
+  std::vector<ompl::base::State*> goals_;
+  double step_ = 0.03;
+  double cell_ = 0.015;
+  unsigned int headings_ = 32;
+  double weight_ = 1.5;
+  unsigned int shot_every_ = 16;
+  std::uint64_t expanded_ = 0;
+  std::shared_ptr<ompl::geometric::PathGeometric> last_path_;
+};
+
+}  // namespace ezlift::planner

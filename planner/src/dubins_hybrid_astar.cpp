@@ -1,0 +1,255 @@
+#include "ezlift/planner/dubins_hybrid_astar.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <optional>
+#include <queue>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+
+#include "ezlift/geometry/angle.h"
+#include "ezlift/geometry/motion_piece.h"
+#include "ezlift/planner/robust_dubins_state_space.h"
+
+namespace ezlift::planner {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+// Goal states drawn from a goal region that gives many (a free-heading goal).
+constexpr unsigned int kMaxGoalStates = 16;
+
+const RobustDubinsStateSpace& dubinsSpace(const ob::SpaceInformationPtr& si) {
+  const auto* space = dynamic_cast<const RobustDubinsStateSpace*>(si->getStateSpace().get());
+  if (space == nullptr) throw std::invalid_argument("DubinsHybridAStar needs a RobustDubinsStateSpace");
+  return *space;
+}
+
+void requirePositiveLength(double value, const char* name) {
+  if (!(std::isfinite(value) && value > 0.0)) {
+    throw std::invalid_argument(std::string(name) + " must be a finite length > 0");  // setParam reports false
+  }
+}
+
+}  // namespace
+
+DubinsHybridAStar::DubinsHybridAStar(const ob::SpaceInformationPtr& si) : ob::Planner(si, "DubinsHybridAStar") {
+  specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
+  specs_.directed = true;
+  specs_.approximateSolutions = false;
+  declareParam<double>("step", this, &DubinsHybridAStar::setStep, &DubinsHybridAStar::getStep, "0.005:0.005:0.3");
+  declareParam<double>("cell", this, &DubinsHybridAStar::setCell, &DubinsHybridAStar::getCell, "0.005:0.005:0.1");
+  declareParam<unsigned int>("headings", this, &DubinsHybridAStar::setHeadings, &DubinsHybridAStar::getHeadings, "1:1:4096");
+  declareParam<double>("weight", this, &DubinsHybridAStar::setWeight, &DubinsHybridAStar::getWeight, "1.:0.1:100.");
+  declareParam<unsigned int>("shot_every", this, &DubinsHybridAStar::setShotEvery, &DubinsHybridAStar::getShotEvery,
+                             "1:1:1000000");
+}
+
+DubinsHybridAStar::~DubinsHybridAStar() { clear(); }
+
+void DubinsHybridAStar::setStep(double step) {
+  requirePositiveLength(step, "step");
+  step_ = step;
+}
+
+void DubinsHybridAStar::setCell(double cell) {
+  requirePositiveLength(cell, "cell");
+  cell_ = cell;
+}
+
+void DubinsHybridAStar::setHeadings(unsigned int headings) {
+  if (headings < 1 || headings > kMaxHeadings) {
+    throw std::invalid_argument("headings must lie in [1, " + std::to_string(kMaxHeadings) + "]");
+  }
+  headings_ = headings;
+}
+
+void DubinsHybridAStar::setWeight(double weight) {
+  if (!(std::isfinite(weight) && weight >= 1.0 && weight <= kMaxWeight)) {
+    throw std::invalid_argument("weight must lie in [1, 100]");
+  }
+  weight_ = weight;
+}
+
+void DubinsHybridAStar::setShotEvery(unsigned int every) {
+  if (every < 1 || every > kMaxShotEvery) {
+    throw std::invalid_argument("shot_every must lie in [1, " + std::to_string(kMaxShotEvery) + "]");
+  }
+  shot_every_ = every;
+}
+
+void DubinsHybridAStar::setup() {
+  ob::Planner::setup();
+  dubinsSpace(si_);
+}
+
+void DubinsHybridAStar::freeNodes() {
+  for (Node& n : nodes_) si_->freeState(n.state);
+  nodes_.clear();
+  best_in_cell_.clear();
+  open_ = {};
+  searching_ = false;
+}
+
+void DubinsHybridAStar::clear() {
+  ob::Planner::clear();
+  freeNodes();
+  for (ob::State* g : goals_) si_->freeState(g);
+  goals_.clear();
+  if (start_ != nullptr) si_->freeState(start_);
+  start_ = nullptr;
+}
+
+std::uint64_t DubinsHybridAStar::cellKey(const ob::State* state) const {
+  const geometry::LiftedState s = RobustDubinsStateSpace::toLifted(state);
+  // 24 bits per position index (offset so that states slightly outside the domain still key
+  // uniquely), 16 for the heading.
+  constexpr std::int64_t kOffset = std::int64_t{1} << 23;
+  const auto index = [](double v, double size) {
+    const double i = std::floor(v / size);
+    return static_cast<std::int64_t>(std::clamp(i, -static_cast<double>(kOffset), static_cast<double>(kOffset - 1)));
+  };
+  const auto ix = static_cast<std::uint64_t>(index(s.x, cell_) + kOffset);
+  const auto iy = static_cast<std::uint64_t>(index(s.y, cell_) + kOffset);
+  const double per_cell = geometry::kTwoPi / headings_;
+  auto ih = static_cast<std::uint64_t>(std::floor(geometry::wrapToTwoPi(s.psi) / per_cell));
+  if (ih >= headings_) ih = 0;  // ψ rounding to 2π
+  return (ix << 40) | (iy << 16) | ih;
+}
+
+double DubinsHybridAStar::heuristic(const ob::State* state, std::size_t* goal_index) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < goals_.size(); ++i) {
+    const double d = si_->distance(state, goals_[i]);
+    if (d < best) {
+      best = d;
+      *goal_index = i;
+    }
+  }
+  return best;
+}
+
+bool DubinsHybridAStar::beginSearch(const ob::PlannerTerminationCondition& ptc) {
+  if (const ob::State* s = pis_.nextStart()) {
+    if (start_ == nullptr) start_ = si_->cloneState(s);
+  }
+  if (start_ == nullptr) return false;
+  if (goals_.empty()) {
+    if (const ob::State* g = pis_.nextGoal(ptc)) goals_.push_back(si_->cloneState(g));
+    while (!goals_.empty() && goals_.size() < kMaxGoalStates && pis_.haveMoreGoalStates() && !ptc) {
+      if (const ob::State* g = pis_.nextGoal()) goals_.push_back(si_->cloneState(g));
+    }
+  }
+  if (goals_.empty()) return false;
+  freeNodes();
+  push(si_->cloneState(start_), 0, 0.0, cellKey(start_));
+  expanded_ = 0;
+  searching_ = true;
+  return true;
+}
+
+void DubinsHybridAStar::push(ob::State* state, std::size_t parent, double g, std::uint64_t key) {
+  std::size_t goal_index = 0;
+  const double h = heuristic(state, &goal_index);
+  nodes_.push_back({state, parent, g, goal_index});
+  best_in_cell_[key] = nodes_.size() - 1;
+  open_.emplace(g + weight_ * h, nodes_.size() - 1);
+}
+
+ob::PlannerStatus DubinsHybridAStar::solve(const ob::PlannerTerminationCondition& ptc) {
+  checkValidity();
+  const RobustDubinsStateSpace& space = dubinsSpace(si_);
+  if (dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get()) == nullptr) {
+    OMPL_ERROR("%s: unknown type of goal", getName().c_str());
+    return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+  }
+  if (!searching_ && !beginSearch(ptc)) {
+    if (start_ == nullptr) {
+      OMPL_ERROR("%s: no valid start state", getName().c_str());
+      return ob::PlannerStatus::INVALID_START;
+    }
+    OMPL_ERROR("%s: no valid goal state", getName().c_str());
+    return ob::PlannerStatus::INVALID_GOAL;
+  }
+
+  constexpr std::array<geometry::Turn, 3> kTurns{geometry::Turn::Left, geometry::Turn::Straight, geometry::Turn::Right};
+  std::optional<std::size_t> reached;
+  ob::State* child = si_->allocState();
+  while (!open_.empty() && !ptc) {
+    const std::size_t i = open_.top().second;
+    open_.pop();
+    if (best_in_cell_[cellKey(nodes_[i].state)] != i) continue;  // superseded by a cheaper state in its cell
+    ++expanded_;
+    const ob::State* goal_state = goals_[nodes_[i].goal];
+    const bool near_goal = si_->distance(nodes_[i].state, goal_state) <= 3.0 * step_;
+    if ((near_goal || (expanded_ - 1) % shot_every_ == 0) && si_->checkMotion(nodes_[i].state, goal_state)) {
+      reached = i;
+      break;
+    }
+    geometry::MotionPiece piece;
+    piece.start = RobustDubinsStateSpace::toLifted(nodes_[i].state);
+    piece.length = step_;
+    piece.turn_radius = space.turnRadius();
+    for (const geometry::Turn turn : kTurns) {
+      piece.turn = turn;
+      RobustDubinsStateSpace::fromLifted(piece.end(), child);
+      const double g = nodes_[i].g + si_->distance(nodes_[i].state, child);
+      const std::uint64_t child_key = cellKey(child);
+      const auto best = best_in_cell_.find(child_key);
+      if (best != best_in_cell_.end() && nodes_[best->second].g <= g) continue;
+      if (!si_->checkMotion(nodes_[i].state, child)) continue;
+      push(child, i, g, child_key);
+      child = si_->allocState();
+    }
+  }
+  si_->freeState(child);
+  if (!reached) {
+    if (!open_.empty()) return ob::PlannerStatus::TIMEOUT;  // the search resumes at the next call
+    searching_ = false;
+    OMPL_INFORM("%s: no path at this resolution (%llu nodes expanded)", getName().c_str(),
+                static_cast<unsigned long long>(expanded_));
+    return ob::PlannerStatus::ABORT;
+  }
+
+  std::vector<const ob::State*> chain{goals_[nodes_[*reached].goal]};
+  for (std::size_t k = *reached;; k = nodes_[k].parent) {
+    chain.push_back(nodes_[k].state);
+    if (k == 0) break;
+  }
+  std::reverse(chain.begin(), chain.end());
+  auto path = std::make_shared<og::PathGeometric>(si_);
+  for (const ob::State* s : chain) path->append(s);
+  last_path_ = path;
+  open_ = {};
+  searching_ = false;  // the next call searches afresh
+  if (const auto& report = pdef_->getIntermediateSolutionCallback()) report(this, chain, ob::Cost(path->length()));
+  ob::PlannerSolution solution(path);
+  solution.setPlannerName(getName());
+  if (const ob::OptimizationObjectivePtr& objective = pdef_->getOptimizationObjective()) {
+    solution.setOptimized(objective, path->cost(objective), objective->isSatisfied(path->cost(objective)));
+  }
+  pdef_->addSolutionPath(solution);
+  return ob::PlannerStatus::EXACT_SOLUTION;
+}
+
+void DubinsHybridAStar::getPlannerData(ob::PlannerData& data) const {
+  ob::Planner::getPlannerData(data);
+  if (nodes_.empty()) return;
+  data.addStartVertex(ob::PlannerDataVertex(nodes_.front().state));
+  for (std::size_t k = 1; k < nodes_.size(); ++k) {
+    data.addEdge(ob::PlannerDataVertex(nodes_[nodes_[k].parent].state), ob::PlannerDataVertex(nodes_[k].state));
+  }
+}
+
+}  // namespace ezlift::planner

@@ -1,0 +1,213 @@
+// ezlift's hybrid A* (DubinsHybridAStar, planner `hybrid-astar`) on the real OMPL space
+// information with ezlift's Dubins space and both checkers: every path passes the verifier and
+// ends exactly at the goal; the search is deterministic, resumes across solve() calls, and
+// reports an exhausted grid (ABORT) instead of a path that does not exist.
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
+
+#include "ezlift/geometry/analytic_checker.h"
+#include "ezlift/geometry/angle.h"
+#include "ezlift/geometry/input_error.h"
+#include "ezlift/geometry/path_verifier.h"
+#include "ezlift/geometry/scenario_generator.h"
+#include "ezlift/meshes/mesh_world.h"
+#include "ezlift/planner/dubins_hybrid_astar.h"
+#include "ezlift/planner/dubins_motion_validator.h"
+#include "ezlift/planner/plan.h"
+#include "ezlift/planner/robust_dubins_state_space.h"
+#include "ezlift/planner/zone_validity_checker.h"
+
+using namespace ezlift;
+using namespace ezlift::geometry;
+using namespace ezlift::planner;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace {
+
+Scenario smallScenario() {
+  Scenario s;
+  s.zones = {EngagementZone::cardioid({0.5, 0.5}, 0.15), EngagementZone::cardioid({0.3, 0.7}, 0.15),
+             EngagementZone::cardioid({0.7, 0.3}, 0.15)};
+  return s;
+}
+
+Scenario generated(int zones, std::uint64_t seed) {
+  GeneratorOptions g;
+  g.zones = zones;
+  g.seed = seed;
+  return generateScenario(g);
+}
+
+/// Monte Carlo scenario 47 of N = 24 (study seed 1): the only path found runs along the domain's
+/// left edge, in a corridor a few hundredths of a unit wide; RRT-Connect found it in 3 of 6
+/// ten-second runs, the 100-scenario study's connect-rrtstar only after 5.7 s.
+Scenario leftEdgeCorridorScenario() { return generated(24, 3637797554469299318ull); }
+
+void expectExactlyAtGoal(const PlanResult& r, const Scenario& s) {
+  const LiftedState e = r.path.end();
+  EXPECT_NEAR(e.x, s.goal.position.x(), 1e-9);
+  EXPECT_NEAR(e.y, s.goal.position.y(), 1e-9);
+  if (s.goal.heading) EXPECT_NEAR(std::abs(angleDifference(e.psi, *s.goal.heading)), 0.0, 1e-9);
+}
+
+PlanResult planAStar(const Scenario& s, const CollisionChecker& checker, std::vector<PlannerParam> params = {}) {
+  PlanOptions opt;
+  opt.planner = "hybrid-astar";
+  opt.iterations = 200000;  // an upper bound: it stops at its first solution or an exhausted grid
+  opt.params = std::move(params);
+  return planPath(s, checker, opt);
+}
+
+// The OMPL problem on ezlift's space, built by hand, for the planner's own API.
+struct Problem {
+  explicit Problem(const Scenario& s) : checker(s.zones, s.domain) {
+    auto space = std::make_shared<RobustDubinsStateSpace>(s.vehicle.turn_radius);
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0, s.domain.x_min);
+    bounds.setLow(1, s.domain.y_min);
+    bounds.setHigh(0, s.domain.x_max);
+    bounds.setHigh(1, s.domain.y_max);
+    space->setBounds(bounds);
+    si = std::make_shared<ob::SpaceInformation>(space);
+    si->setStateValidityChecker(std::make_shared<ZoneValidityChecker>(si, checker));
+    si->setMotionValidator(std::make_shared<DubinsMotionValidator>(si, checker));
+    si->setup();
+    pdef = std::make_shared<ob::ProblemDefinition>(si);
+    ob::ScopedState<> start(si), goal(si);
+    RobustDubinsStateSpace::fromLifted(s.start, start.get());
+    RobustDubinsStateSpace::fromLifted(s.goal.state(), goal.get());
+    pdef->setStartAndGoalStates(start, goal);
+    pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+  }
+  std::shared_ptr<DubinsHybridAStar> planner() const {
+    auto p = std::make_shared<DubinsHybridAStar>(si);
+    p->setProblemDefinition(pdef);
+    p->setup();
+    return p;
+  }
+  AnalyticChecker checker;
+  ob::SpaceInformationPtr si;
+  ob::ProblemDefinitionPtr pdef;
+};
+
+std::vector<LiftedState> states(const og::PathGeometric& p) {
+  std::vector<LiftedState> out;
+  for (std::size_t i = 0; i < p.getStateCount(); ++i) out.push_back(RobustDubinsStateSpace::toLifted(p.getState(i)));
+  return out;
+}
+
+}  // namespace
+
+TEST(HybridAStar, SolvesSmallAndDenseScenariosWithBothCheckers) {
+  const Scenario small = smallScenario();
+  const meshes::MeshWorld world(small.zones, small.domain);
+  for (const CollisionChecker* checker :
+       {static_cast<const CollisionChecker*>(&world), static_cast<const CollisionChecker*>(nullptr)}) {
+    const AnalyticChecker analytic(small.zones, small.domain);
+    const PlanResult r = planAStar(small, checker != nullptr ? *checker : analytic);
+    ASSERT_TRUE(r.solved) << r.message;
+    EXPECT_EQ(r.planner, "hybrid-astar");
+    EXPECT_TRUE(verifyPath(r.path, small).valid);
+    expectExactlyAtGoal(r, small);
+    EXPECT_GE(r.length, 1.4312 - 1e-4);  // the obstacle-free Dubins distance
+  }
+  for (const Scenario& s : {generated(24, 2), generated(24, 4), generated(24, 8), leftEdgeCorridorScenario()}) {
+    const PlanResult r = planAStar(s, AnalyticChecker(s.zones, s.domain));
+    ASSERT_TRUE(r.solved) << r.message;
+    EXPECT_TRUE(verifyPath(r.path, s).valid);
+    expectExactlyAtGoal(r, s);
+  }
+}
+
+TEST(HybridAStar, FreeGoalHeading) {
+  for (Scenario s : {smallScenario(), generated(24, 8)}) {
+    s.goal.heading.reset();
+    const PlanResult r = planAStar(s, AnalyticChecker(s.zones, s.domain));
+    ASSERT_TRUE(r.solved) << r.message;
+    EXPECT_TRUE(verifyPath(r.path, s).valid);
+    expectExactlyAtGoal(r, s);
+  }
+}
+
+TEST(HybridAStar, BoxedInStartExhaustsTheGrid) {
+  Scenario s;
+  for (int i = 0; i <= 12; ++i) {
+    const double a = i * kPi / 24;
+    s.zones.push_back(EngagementZone::cardioid({0.35 * std::cos(a), 0.35 * std::sin(a)}, 0.15, 0.149));
+  }
+  const PlanResult r = planAStar(s, AnalyticChecker(s.zones, s.domain));
+  EXPECT_FALSE(r.solved);
+  EXPECT_FALSE(r.message.empty());
+  // Through the planner's API: the open list empties long before the iteration bound.
+  const Problem problem(s);
+  const auto planner = problem.planner();
+  EXPECT_EQ(planner->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::ABORT);
+  EXPECT_GT(planner->expandedNodes(), 0u);
+  EXPECT_FALSE(problem.pdef->hasSolution());
+}
+
+TEST(HybridAStar, DeterministicAndResumesAcrossCalls) {
+  const Scenario s = leftEdgeCorridorScenario();
+  const Problem problem(s);
+  const auto once = problem.planner();
+  ASSERT_EQ(once->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
+  const std::vector<LiftedState> expected = states(*once->lastSolutionPath());
+  const std::uint64_t expanded = once->expandedNodes();
+  ASSERT_GT(expanded, 10u);
+  // The same search cut into slices of 7 termination checks gives the same path.
+  const Problem again(s);
+  const auto sliced = again.planner();
+  ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
+  int calls = 0;
+  while (status == ob::PlannerStatus::TIMEOUT) {
+    int checks = 0;
+    status = sliced->solve(ob::PlannerTerminationCondition([&] { return ++checks > 7; }));
+    ASSERT_LT(++calls, 1000000);
+  }
+  ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_GT(calls, 1);
+  EXPECT_EQ(sliced->expandedNodes(), expanded);
+  const std::vector<LiftedState> got = states(*sliced->lastSolutionPath());
+  ASSERT_EQ(got.size(), expected.size());
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    EXPECT_EQ(got[i].x, expected[i].x);
+    EXPECT_EQ(got[i].y, expected[i].y);
+    EXPECT_EQ(got[i].psi, expected[i].psi);
+  }
+  // Every edge is a checked forward motion.
+  const og::PathGeometric& p = *sliced->lastSolutionPath();
+  for (std::size_t i = 1; i < p.getStateCount(); ++i) EXPECT_TRUE(again.si->checkMotion(p.getState(i - 1), p.getState(i)));
+}
+
+TEST(HybridAStar, Parameters) {
+  const Scenario s = generated(24, 4);
+  const AnalyticChecker checker(s.zones, s.domain);
+  for (const auto& params : std::vector<std::vector<PlannerParam>>{{{"step", "0.02"}, {"cell", "0.01"}},
+                                                                   {{"headings", "64"}, {"weight", "1"}},
+                                                                   {{"weight", "5"}, {"shot_every", "1"}}}) {
+    const PlanResult r = planAStar(s, checker, params);
+    ASSERT_TRUE(r.solved) << params.front().first << ": " << r.message;
+    EXPECT_TRUE(verifyPath(r.path, s).valid) << params.front().first;
+    expectExactlyAtGoal(r, s);
+  }
+  for (const auto& bad : std::vector<PlannerParam>{{"step", "0"},
+                                                   {"step", "-0.1"},
+                                                   {"cell", "nan"},
+                                                   {"headings", "0"},
+                                                   {"headings", "4097"},
+                                                   {"weight", "0.5"},
+                                                   {"weight", "101"},
+                                                   {"shot_every", "0"},
+                                                   {"range", "0.3"}}) {
+    EXPECT_THROW(planAStar(s, checker, {bad}), InputError) << bad.first << "=" << bad.second;
+  }
+}
