@@ -52,6 +52,8 @@ DubinsHybridAStar::DubinsHybridAStar(const ob::SpaceInformationPtr& si) : ob::Pl
   declareParam<double>("cell", this, &DubinsHybridAStar::setCell, &DubinsHybridAStar::getCell, "0.005:0.005:0.1");
   declareParam<unsigned int>("headings", this, &DubinsHybridAStar::setHeadings, &DubinsHybridAStar::getHeadings, "1:1:4096");
   declareParam<double>("weight", this, &DubinsHybridAStar::setWeight, &DubinsHybridAStar::getWeight, "1.:0.1:100.");
+  declareParam<unsigned int>("refinements", this, &DubinsHybridAStar::setRefinements, &DubinsHybridAStar::getRefinements,
+                             "0:1:8");
   declareParam<unsigned int>("shot_every", this, &DubinsHybridAStar::setShotEvery, &DubinsHybridAStar::getShotEvery,
                              "1:1:1000000");
 }
@@ -87,6 +89,13 @@ void DubinsHybridAStar::setShotEvery(unsigned int every) {
     throw std::invalid_argument("shot_every must lie in [1, " + std::to_string(kMaxShotEvery) + "]");
   }
   shot_every_ = every;
+}
+
+void DubinsHybridAStar::setRefinements(unsigned int refinements) {
+  if (refinements > kMaxRefinements) {
+    throw std::invalid_argument("refinements must be at most " + std::to_string(kMaxRefinements));
+  }
+  refinements_ = refinements;
 }
 
 void DubinsHybridAStar::setup() {
@@ -155,9 +164,12 @@ bool DubinsHybridAStar::beginSearch(const ob::PlannerTerminationCondition& ptc) 
   freeNodes();
   push(si_->cloneState(start_), 0, 0.0, cellKey(start_));
   expanded_ = 0;
+  level_ = 0;
   searching_ = true;
   return true;
 }
+
+double DubinsHybridAStar::currentStep() const { return step_ * std::pow(kRefinementFactor, static_cast<double>(level_)); }
 
 void DubinsHybridAStar::push(ob::State* state, std::size_t parent, double g, std::uint64_t key) {
   std::size_t goal_index = 0;
@@ -186,20 +198,39 @@ ob::PlannerStatus DubinsHybridAStar::solve(const ob::PlannerTerminationCondition
   constexpr std::array<geometry::Turn, 3> kTurns{geometry::Turn::Left, geometry::Turn::Straight, geometry::Turn::Right};
   std::optional<std::size_t> reached;
   ob::State* child = si_->allocState();
-  while (!open_.empty() && !ptc) {
+  double step = currentStep();
+  bool exhausted = false;
+  while (!ptc) {
+    if (open_.empty()) {
+      // The grid is exhausted. One state per cell can prune the only state that fits a narrow
+      // passage: search again with shorter primitives (finer in position and heading).
+      if (level_ >= refinements_) {
+        exhausted = true;
+        break;
+      }
+      const unsigned int level = level_ + 1;
+      const std::uint64_t expanded = expanded_;
+      freeNodes();
+      push(si_->cloneState(start_), 0, 0.0, cellKey(start_));
+      searching_ = true;
+      level_ = level;
+      expanded_ = expanded;
+      step = currentStep();
+      continue;
+    }
     const std::size_t i = open_.top().second;
     open_.pop();
     if (best_in_cell_[cellKey(nodes_[i].state)] != i) continue;  // superseded by a cheaper state in its cell
     ++expanded_;
     const ob::State* goal_state = goals_[nodes_[i].goal];
-    const bool near_goal = si_->distance(nodes_[i].state, goal_state) <= 3.0 * step_;
+    const bool near_goal = si_->distance(nodes_[i].state, goal_state) <= 3.0 * step;
     if ((near_goal || (expanded_ - 1) % shot_every_ == 0) && si_->checkMotion(nodes_[i].state, goal_state)) {
       reached = i;
       break;
     }
     geometry::MotionPiece piece;
     piece.start = RobustDubinsStateSpace::toLifted(nodes_[i].state);
-    piece.length = step_;
+    piece.length = step;
     piece.turn_radius = space.turnRadius();
     for (const geometry::Turn turn : kTurns) {
       piece.turn = turn;
@@ -215,9 +246,9 @@ ob::PlannerStatus DubinsHybridAStar::solve(const ob::PlannerTerminationCondition
   }
   si_->freeState(child);
   if (!reached) {
-    if (!open_.empty()) return ob::PlannerStatus::TIMEOUT;  // the search resumes at the next call
+    if (!exhausted) return ob::PlannerStatus::TIMEOUT;  // the search resumes at the next call
     searching_ = false;
-    OMPL_INFORM("%s: no path at this resolution (%llu nodes expanded)", getName().c_str(),
+    OMPL_INFORM("%s: no path at the finest grid (%llu nodes expanded)", getName().c_str(),
                 static_cast<unsigned long long>(expanded_));
     return ob::PlannerStatus::ABORT;
   }

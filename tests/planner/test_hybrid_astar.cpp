@@ -156,36 +156,53 @@ TEST(HybridAStar, BoxedInStartExhaustsTheGrid) {
 }
 
 TEST(HybridAStar, DeterministicAndResumesAcrossCalls) {
-  const Scenario s = leftEdgeCorridorScenario();
-  const Problem problem(s);
-  const auto once = problem.planner();
-  ASSERT_EQ(once->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
-  const std::vector<LiftedState> expected = states(*once->lastSolutionPath());
-  const std::uint64_t expanded = once->expandedNodes();
-  ASSERT_GT(expanded, 10u);
-  // The same search cut into slices of 7 termination checks gives the same path.
-  const Problem again(s);
-  const auto sliced = again.planner();
-  ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
-  int calls = 0;
-  while (status == ob::PlannerStatus::TIMEOUT) {
-    int checks = 0;
-    status = sliced->solve(ob::PlannerTerminationCondition([&] { return ++checks > 7; }));
-    ASSERT_LT(++calls, 1000000);
+  // Scenario 47 is solved on the first grid, scenario 63 of N = 20 only after a refinement (see
+  // below): the slices cross the refinement too.
+  for (const Scenario& s : {leftEdgeCorridorScenario(), generated(20, 7476548434308481137ull)}) {
+    const Problem problem(s);
+    const auto once = problem.planner();
+    ASSERT_EQ(once->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
+    const std::vector<LiftedState> expected = states(*once->lastSolutionPath());
+    const std::uint64_t expanded = once->expandedNodes();
+    ASSERT_GT(expanded, 10u);
+    // The same search cut into slices of 7 termination checks gives the same path.
+    const Problem again(s);
+    const auto sliced = again.planner();
+    ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
+    int calls = 0;
+    while (status == ob::PlannerStatus::TIMEOUT) {
+      int checks = 0;
+      status = sliced->solve(ob::PlannerTerminationCondition([&] { return ++checks > 7; }));
+      ASSERT_LT(++calls, 1000000);
+    }
+    ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
+    EXPECT_GT(calls, 1);
+    EXPECT_EQ(sliced->expandedNodes(), expanded);
+    const std::vector<LiftedState> got = states(*sliced->lastSolutionPath());
+    ASSERT_EQ(got.size(), expected.size());
+    for (std::size_t i = 0; i < got.size(); ++i) {
+      EXPECT_EQ(got[i].x, expected[i].x);
+      EXPECT_EQ(got[i].y, expected[i].y);
+      EXPECT_EQ(got[i].psi, expected[i].psi);
+    }
+    // Every edge is a checked forward motion.
+    const og::PathGeometric& p = *sliced->lastSolutionPath();
+    for (std::size_t i = 1; i < p.getStateCount(); ++i) EXPECT_TRUE(again.si->checkMotion(p.getState(i - 1), p.getState(i)));
   }
-  ASSERT_EQ(status, ob::PlannerStatus::EXACT_SOLUTION);
-  EXPECT_GT(calls, 1);
-  EXPECT_EQ(sliced->expandedNodes(), expanded);
-  const std::vector<LiftedState> got = states(*sliced->lastSolutionPath());
-  ASSERT_EQ(got.size(), expected.size());
-  for (std::size_t i = 0; i < got.size(); ++i) {
-    EXPECT_EQ(got[i].x, expected[i].x);
-    EXPECT_EQ(got[i].y, expected[i].y);
-    EXPECT_EQ(got[i].psi, expected[i].psi);
-  }
-  // Every edge is a checked forward motion.
-  const og::PathGeometric& p = *sliced->lastSolutionPath();
-  for (std::size_t i = 1; i < p.getStateCount(); ++i) EXPECT_TRUE(again.si->checkMotion(p.getState(i - 1), p.getState(i)));
+}
+
+TEST(HybridAStar, RefinedGridFindsWhatTheFirstGridPruned) {
+  // Monte Carlo scenario 63 of N = 20 (study seed 1): at the default grid the search prunes the
+  // one state per cell that would fit the corridor along the left edge and exhausts its open
+  // list; the refinement (primitives 2/3 as long) finds a path.
+  const Scenario s = generated(20, 7476548434308481137ull);
+  const AnalyticChecker checker(s.zones, s.domain);
+  const PlanResult coarse = planAStar(s, checker, {{"refinements", "0"}});
+  EXPECT_FALSE(coarse.solved);
+  const PlanResult refined = planAStar(s, checker);
+  ASSERT_TRUE(refined.solved) << refined.message;
+  EXPECT_TRUE(verifyPath(refined.path, s).valid);
+  expectExactlyAtGoal(refined, s);
 }
 
 TEST(HybridAStar, Parameters) {
@@ -193,7 +210,8 @@ TEST(HybridAStar, Parameters) {
   const AnalyticChecker checker(s.zones, s.domain);
   for (const auto& params : std::vector<std::vector<PlannerParam>>{{{"step", "0.02"}, {"cell", "0.01"}},
                                                                    {{"headings", "64"}, {"weight", "1"}},
-                                                                   {{"weight", "5"}, {"shot_every", "1"}}}) {
+                                                                   {{"weight", "5"}, {"shot_every", "1"}},
+                                                                   {{"refinements", "0"}}}) {
     const PlanResult r = planAStar(s, checker, params);
     ASSERT_TRUE(r.solved) << params.front().first << ": " << r.message;
     EXPECT_TRUE(verifyPath(r.path, s).valid) << params.front().first;
@@ -207,6 +225,7 @@ TEST(HybridAStar, Parameters) {
                                                    {"weight", "0.5"},
                                                    {"weight", "101"},
                                                    {"shot_every", "0"},
+                                                   {"refinements", "9"},
                                                    {"range", "0.3"}}) {
     EXPECT_THROW(planAStar(s, checker, {bad}), InputError) << bad.first << "=" << bad.second;
   }

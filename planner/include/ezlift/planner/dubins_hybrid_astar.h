@@ -34,12 +34,15 @@ namespace ezlift::planner {
 ///   state; with a free-heading goal region, up to 16 goal states drawn from it are the targets.
 /// The path start … goal has every edge a forward Dubins motion checked in its own direction. The
 /// search is deterministic (no random numbers). It is resolution complete only: when the open
-/// list empties (no path at this grid), solve() returns ABORT. It stops at the first solution
+/// list empties, the search starts over with primitives 2/3 as long, up to `refinements` times
+/// (one state per cell can prune the one state that fits a narrow passage; another grid
+/// keeps another); when the finest grid is exhausted too, solve() returns ABORT. It stops at the first solution
 /// (not anytime); ConnectThenRRTstar refines its path. Not thread-safe (one solve at a time).
 class DubinsHybridAStar : public ompl::base::Planner {
  public:
   /// The state space must be a RobustDubinsStateSpace (throws std::invalid_argument otherwise at
-  /// setup()). Declares the parameters `step`, `cell`, `headings`, `weight` and `shot_every`.
+  /// setup()). Declares the parameters `step`, `cell`, `headings`, `weight`, `shot_every` and
+  /// `refinements`.
   explicit DubinsHybridAStar(const ompl::base::SpaceInformationPtr& si);
   ~DubinsHybridAStar() override;
 
@@ -59,7 +62,7 @@ class DubinsHybridAStar : public ompl::base::Planner {
 
   /// The path of the last solve() that found one (null before); clear() keeps it.
   const std::shared_ptr<ompl::geometric::PathGeometric>& lastSolutionPath() const { return last_path_; }
-  /// Nodes expanded by the current (or last) search, over all its solve() calls.
+  /// Nodes expanded by the current (or last) search, over all its solve() calls and grids.
   std::uint64_t expandedNodes() const { return expanded_; }
 
   /// Arc length of one motion primitive (LU, default 0.03). Throws std::invalid_argument unless
@@ -87,6 +90,15 @@ class DubinsHybridAStar : public ompl::base::Planner {
   /// See setShotEvery.
   unsigned int getShotEvery() const { return shot_every_; }
 
+  /// How many times an exhausted search starts over with primitives 2/3 as long (default 1).
+  /// Throws std::invalid_argument above kMaxRefinements.
+  void setRefinements(unsigned int refinements);
+  /// See setRefinements.
+  unsigned int getRefinements() const { return refinements_; }
+  /// The largest accepted number of refinements.
+  static constexpr unsigned int kMaxRefinements = 8;
+  /// The factor of the primitive length at each refinement.
+  static constexpr double kRefinementFactor = 2.0 / 3.0;
   /// The largest accepted number of heading cells.
   static constexpr unsigned int kMaxHeadings = 4096;
   /// The largest accepted heuristic weight.
@@ -108,6 +120,8 @@ class DubinsHybridAStar : public ompl::base::Planner {
   /// Adds a node (owning `state`) as the best of its cell and opens it.
   void push(ompl::base::State* state, std::size_t parent, double g, std::uint64_t key);
   void freeNodes();
+  /// The primitive length at the current refinement level (LU).
+  double currentStep() const;
   std::uint64_t cellKey(const ompl::base::State* state) const;
   /// min over the goal states of the Dubins distance state → goal (LU), and which goal.
   double heuristic(const ompl::base::State* state, std::size_t* goal_index) const;
@@ -123,6 +137,8 @@ class DubinsHybridAStar : public ompl::base::Planner {
   unsigned int headings_ = 32;
   double weight_ = 1.5;
   unsigned int shot_every_ = 16;
+  unsigned int refinements_ = 1;
+  unsigned int level_ = 0;  // refinements done in the current search
   std::uint64_t expanded_ = 0;
   std::shared_ptr<ompl::geometric::PathGeometric> last_path_;
 };
