@@ -79,7 +79,7 @@ void ConnectThenRRTstar::clear() {
 
 ob::PlannerStatus ConnectThenRRTstar::solve(const ob::PlannerTerminationCondition& ptc) {
   checkValidity();
-  // The caller's callback sees a decreasing sequence of costs: RRT-Connect's path, then RRT*'s
+  // The caller's callback sees a decreasing sequence of costs: the first path, then RRT*'s
   // solutions only where they improve on the best so far.
   const ob::ReportIntermediateSolutionFn report = pdef_->getIntermediateSolutionCallback();
   double best = std::numeric_limits<double>::infinity();

@@ -99,8 +99,8 @@ check verify-analytic 0 "$EZ" verify --path "$TMP/p1.json"
 check plan-mesh 0 "$EZ" plan --checker mesh --time 0.5 --output "$TMP/p2.json" --mesh-output "$TMP/lifted.glb"
 check verify-mesh 0 "$EZ" verify --path "$TMP/p2.json"
 # every planner name plans the default scenario into a verified path (rrtconnect: ezlift's own,
-# backward goal tree; --param with its OMPL name)
-for pl in rrtconnect informed-rrtstar bitstar; do
+# backward goal tree; hybrid-astar: ezlift's hybrid A*; --param with its OMPL name)
+for pl in rrtconnect hybrid-astar informed-rrtstar bitstar; do
   check "plan-$pl" 0 "$EZ" plan --planner "$pl" --time 1 --output "$TMP/pl-$pl.json" --quiet
   check "verify-$pl" 0 "$EZ" verify --path "$TMP/pl-$pl.json"
   python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); sys.exit(0 if d["planner"] == sys.argv[2] and d["status"] == "solved" else 1)' \

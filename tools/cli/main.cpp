@@ -81,7 +81,7 @@ int main(int argc, char** argv) {
   cli::PlanCommandOptions plan;
   auto* plan_cmd = app.add_subcommand("plan", "Plan a minimum-time path from start to goal around the engagement zones");
   plan_cmd->add_option("--scenario", plan.scenario, "Scenario JSON file (default: the embedded default scenario)");
-  plan_cmd->add_option("--planner", plan.planner, "rrtstar (default), informed-rrtstar, sorrtstar, bitstar, abitstar, aitstar, fmtstar, prmstar, rrtconnect");
+  plan_cmd->add_option("--planner", plan.planner, "rrtstar (default), informed-rrtstar, sorrtstar, bitstar, abitstar, aitstar, fmtstar, prmstar, rrtconnect, hybrid-astar, connect-rrtstar");
   plan_cmd->add_option("--checker", plan.checker, "Collision checker: analytic (default) or mesh");
   plan_cmd->add_option("--time", plan.time_s, "Computation budget in seconds (default 1)")->check(kNonEmpty);
   plan_cmd->add_option("--iterations", plan.iterations, "Bound by planner iterations instead of time (deterministic for a seed)")

@@ -32,12 +32,14 @@ namespace ezlift::planner {
 ///   validator, is tried for every `shot_every`-th expanded node and for every node whose h is
 ///   at most 3 · step; the first free shot ends the search. So the path ends exactly at a goal
 ///   state; with a free-heading goal region, up to 16 goal states drawn from it are the targets.
-/// The path start … goal has every edge a forward Dubins motion checked in its own direction. The
-/// search is deterministic (no random numbers). It is resolution complete only: when the open
-/// list empties, the search starts over with primitives 2/3 as long, up to `refinements` times
-/// (one state per cell can prune the one state that fits a narrow passage; another grid
-/// keeps another); when the finest grid is exhausted too, solve() returns ABORT. It stops at the first solution
-/// (not anytime); ConnectThenRRTstar refines its path. Not thread-safe (one solve at a time).
+/// The path start … goal has every edge a forward Dubins motion checked in its own direction.
+/// The search draws no random numbers: for a given problem it is deterministic (with a
+/// free-heading goal region, given the headings the region samples). It is resolution complete
+/// only: when the open list empties, the search starts over with primitives 2/3 as long, up to
+/// `refinements` times (one state per cell can prune the one state that fits a narrow passage;
+/// another grid keeps another); when the finest grid is exhausted too, solve() returns ABORT.
+/// It stops at the first solution (not anytime); ConnectThenRRTstar refines its path. Not
+/// thread-safe (one solve at a time).
 class DubinsHybridAStar : public ompl::base::Planner {
  public:
   /// The state space must be a RobustDubinsStateSpace (throws std::invalid_argument otherwise at
