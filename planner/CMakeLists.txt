@@ -7,6 +7,7 @@ ezlift_add_module(planner
   src/dubins_hybrid_astar.cpp
   src/dubins_rrt_connect.cpp
   src/connect_then_rrtstar.cpp
+  src/publish_solution.cpp
   src/seeded_informed_rrtstar.cpp
   src/path_shortcut.cpp
   src/waypoint_perturbation.cpp

@@ -15,6 +15,7 @@
 #include "ezlift/planner/path_shortcut.h"
 #include "ezlift/planner/robust_dubins_state_space.h"
 #include "ezlift/planner/waypoint_perturbation.h"
+#include "publish_solution.h"
 #include "seeded_informed_rrtstar.h"
 
 namespace ezlift::planner {
@@ -120,7 +121,7 @@ ob::PlannerStatus ConnectThenRRTstar::solve(const ob::PlannerTerminationConditio
     }
     if (c != ob::PlannerStatus::TIMEOUT) return c;  // no valid start or goal state, or no known goal type
     if (!astar_live || ptc) continue;
-    const std::uint64_t astar_until = evaluations + slice;
+    const std::uint64_t astar_until = evaluations + kAStarSliceFactor * slice;
     const ob::PlannerTerminationCondition astar_capped([&] { return counted() || evaluations > astar_until; });
     const ob::PlannerStatus a = astar_->solve(astar_capped);
     if (a == ob::PlannerStatus::EXACT_SOLUTION) {
@@ -168,18 +169,10 @@ void ConnectThenRRTstar::seedOptimiser(std::vector<og::PathGeometric>& paths) {
       }
     }
     optimiser_->seed(std::vector<const ob::State*>(path.getStates().begin(), path.getStates().end()));
-    // Every RRT-Connect path was added to the problem definition already: add the shortened
-    // one too (the problem definition keeps the cheapest) and report it (the callback filters
-    // the costs that do not improve).
-    if (!objective) continue;
-    const ob::Cost cost = path.cost(objective);
-    ob::PlannerSolution solution(std::make_shared<og::PathGeometric>(path));
-    solution.setPlannerName(getName());
-    solution.setOptimized(objective, cost, objective->isSatisfied(cost));
-    pdef_->addSolutionPath(solution);
-    if (const auto& report = pdef_->getIntermediateSolutionCallback()) {
-      report(this, std::vector<const ob::State*>(path.getStates().begin(), path.getStates().end()), cost);
-    }
+    // Every path found was added to the problem definition already: add the shortened one too
+    // (the problem definition keeps the cheapest) and report it (the callback filters the costs
+    // that do not improve).
+    if (objective) publishSolution(*this, *pdef_, std::make_shared<og::PathGeometric>(path));
   }
 }
 

@@ -19,6 +19,7 @@
 #include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/motion_piece.h"
 #include "ezlift/planner/robust_dubins_state_space.h"
+#include "publish_solution.h"
 
 namespace ezlift::planner {
 
@@ -201,26 +202,33 @@ ob::PlannerStatus DubinsHybridAStar::solve(const ob::PlannerTerminationCondition
   double step = currentStep();
   bool exhausted = false;
   while (!ptc) {
-    if (open_.empty()) {
-      // The grid is exhausted. One state per cell can prune the only state that fits a narrow
-      // passage: search again with shorter primitives (finer in position and heading).
-      if (level_ >= refinements_) {
-        exhausted = true;
-        break;
+    // The next node: the best open one that is still the cheapest of its cell (a superseded one
+    // is dropped without a termination check: one check per expansion, the unit of
+    // ConnectThenRRTstar's slices).
+    std::optional<std::size_t> next;
+    while (!next) {
+      if (open_.empty()) {
+        // The grid is exhausted. One state per cell can prune the only state that fits a narrow
+        // passage: search again with shorter primitives (finer in position and heading).
+        if (level_ >= refinements_) break;
+        const unsigned int level = level_ + 1;
+        const std::uint64_t expanded = expanded_;
+        freeNodes();
+        push(si_->cloneState(start_), 0, 0.0, cellKey(start_));
+        searching_ = true;
+        level_ = level;
+        expanded_ = expanded;
+        step = currentStep();
       }
-      const unsigned int level = level_ + 1;
-      const std::uint64_t expanded = expanded_;
-      freeNodes();
-      push(si_->cloneState(start_), 0, 0.0, cellKey(start_));
-      searching_ = true;
-      level_ = level;
-      expanded_ = expanded;
-      step = currentStep();
-      continue;
+      const std::size_t top = open_.top().second;
+      open_.pop();
+      if (best_in_cell_[cellKey(nodes_[top].state)] == top) next = top;
     }
-    const std::size_t i = open_.top().second;
-    open_.pop();
-    if (best_in_cell_[cellKey(nodes_[i].state)] != i) continue;  // superseded by a cheaper state in its cell
+    if (!next) {
+      exhausted = true;
+      break;
+    }
+    const std::size_t i = *next;
     ++expanded_;
     const ob::State* goal_state = goals_[nodes_[i].goal];
     const bool near_goal = si_->distance(nodes_[i].state, goal_state) <= 3.0 * step;
@@ -264,13 +272,7 @@ ob::PlannerStatus DubinsHybridAStar::solve(const ob::PlannerTerminationCondition
   last_path_ = path;
   open_ = {};
   searching_ = false;  // the next call searches afresh
-  if (const auto& report = pdef_->getIntermediateSolutionCallback()) report(this, chain, ob::Cost(path->length()));
-  ob::PlannerSolution solution(path);
-  solution.setPlannerName(getName());
-  if (const ob::OptimizationObjectivePtr& objective = pdef_->getOptimizationObjective()) {
-    solution.setOptimized(objective, path->cost(objective), objective->isSatisfied(path->cost(objective)));
-  }
-  pdef_->addSolutionPath(solution);
+  publishSolution(*this, *pdef_, path);
   return ob::PlannerStatus::EXACT_SOLUTION;
 }
 

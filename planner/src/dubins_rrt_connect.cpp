@@ -17,6 +17,7 @@
 #include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/motion_piece.h"
 #include "ezlift/planner/robust_dubins_state_space.h"
+#include "publish_solution.h"
 
 namespace ezlift::planner {
 
@@ -345,19 +346,7 @@ ob::PlannerStatus DubinsRRTConnect::solve(const ob::PlannerTerminationCondition&
   auto path = std::make_shared<og::PathGeometric>(si_);
   for (const Motion* m : chain) path->append(m->state);
   last_path_ = path;
-  if (const auto& report = pdef_->getIntermediateSolutionCallback()) {
-    std::vector<const ob::State*> states(path->getStates().begin(), path->getStates().end());
-    report(this, states, ob::Cost(path->length()));
-  }
-  // With an optimization objective, the solution carries its cost, so that the problem
-  // definition ranks it against other planners' solutions by cost (OMPL compares a solution that
-  // has a cost with one that has none as equal).
-  ob::PlannerSolution solution(path);
-  solution.setPlannerName(getName());
-  if (const ob::OptimizationObjectivePtr& objective = pdef_->getOptimizationObjective()) {
-    solution.setOptimized(objective, path->cost(objective), objective->isSatisfied(path->cost(objective)));
-  }
-  pdef_->addSolutionPath(solution);
+  publishSolution(*this, *pdef_, path);
   return ob::PlannerStatus::EXACT_SOLUTION;
 }
 

@@ -88,8 +88,9 @@ struct Problem {
     pdef->setStartAndGoalStates(start, goal);
     pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
   }
-  std::shared_ptr<DubinsHybridAStar> planner() const {
+  std::shared_ptr<DubinsHybridAStar> planner(double step = 0.02) const {
     auto p = std::make_shared<DubinsHybridAStar>(si);
+    p->setStep(step);
     p->setProblemDefinition(pdef);
     p->setup();
     return p;
@@ -156,18 +157,20 @@ TEST(HybridAStar, BoxedInStartExhaustsTheGrid) {
 }
 
 TEST(HybridAStar, DeterministicAndResumesAcrossCalls) {
-  // Scenario 47 is solved on the first grid, scenario 63 of N = 20 only after a refinement (see
-  // below): the slices cross the refinement too.
-  for (const Scenario& s : {leftEdgeCorridorScenario(), generated(20, 7476548434308481137ull)}) {
+  // Scenario 47 is solved on the first grid; scenario 63 of N = 20 with primitives of 0.03 LU
+  // only after a refinement (see below): there the slices cross the refinement too.
+  const std::vector<std::pair<Scenario, double>> cases{{leftEdgeCorridorScenario(), 0.02},
+                                                       {generated(20, 7476548434308481137ull), 0.03}};
+  for (const auto& [s, step] : cases) {
     const Problem problem(s);
-    const auto once = problem.planner();
+    const auto once = problem.planner(step);
     ASSERT_EQ(once->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
     const std::vector<LiftedState> expected = states(*once->lastSolutionPath());
     const std::uint64_t expanded = once->expandedNodes();
     ASSERT_GT(expanded, 10u);
     // The same search cut into slices of 7 termination checks gives the same path.
     const Problem again(s);
-    const auto sliced = again.planner();
+    const auto sliced = again.planner(step);
     ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
     int calls = 0;
     while (status == ob::PlannerStatus::TIMEOUT) {
@@ -192,14 +195,14 @@ TEST(HybridAStar, DeterministicAndResumesAcrossCalls) {
 }
 
 TEST(HybridAStar, RefinedGridFindsWhatTheFirstGridPruned) {
-  // Monte Carlo scenario 63 of N = 20 (study seed 1): at the default grid the search prunes the
-  // one state per cell that would fit the corridor along the left edge and exhausts its open
-  // list; the refinement (primitives 2/3 as long) finds a path.
+  // Monte Carlo scenario 63 of N = 20 (study seed 1): with primitives of 0.03 LU the search
+  // prunes the one state per cell that would fit the gaps its paths thread, and exhausts its open
+  // list; the refinement (primitives 2/3 as long, 0.02 LU: the default grid) finds a path.
   const Scenario s = generated(20, 7476548434308481137ull);
   const AnalyticChecker checker(s.zones, s.domain);
-  const PlanResult coarse = planAStar(s, checker, {{"refinements", "0"}});
+  const PlanResult coarse = planAStar(s, checker, {{"step", "0.03"}, {"refinements", "0"}});
   EXPECT_FALSE(coarse.solved);
-  const PlanResult refined = planAStar(s, checker);
+  const PlanResult refined = planAStar(s, checker, {{"step", "0.03"}});
   ASSERT_TRUE(refined.solved) << refined.message;
   EXPECT_TRUE(verifyPath(refined.path, s).valid);
   expectExactlyAtGoal(refined, s);

@@ -20,7 +20,8 @@ namespace ezlift::planner {
 class SeededInformedRRTstar;
 
 /// `connect-rrtstar`: solve() first runs a DubinsRRTConnect and (with `hybrid_astar`, the
-/// default) a DubinsHybridAStar by turns, in slices of 64, 128, ... termination checks each,
+/// default) a DubinsHybridAStar by turns, in slices of 64, 128, ... termination checks for
+/// RRT-Connect and 8 times as many for hybrid A*,
 /// until one of them finds a path (or the termination condition holds). Then the other search
 /// may finish, and `restarts` more RRT-Connect searches run from fresh trees (each of these
 /// allowed twice the termination checks spent so far, at least 256: paths in other homotopy
@@ -91,6 +92,14 @@ class ConnectThenRRTstar : public ompl::base::Planner {
   static constexpr std::uint64_t kRestartFactor = 2;
   static constexpr std::uint64_t kMinRestartEvaluations = 256;
   static constexpr std::uint64_t kFirstSlice = 64;
+  // Hybrid A*'s slice is this many times RRT-Connect's. A hybrid A* expansion (one termination
+  // check) takes about half the time of an RRT-Connect termination check on N = 20 and 24
+  // scenarios, so hybrid A* gets about 4/5 of the time. Measured at 1 s, 6 seeds each, on
+  // hard scenarios (Monte Carlo N = 20 scenario 63, N = 24 scenarios 47, 51, 83): first paths at
+  // 0.05–0.41 s, against 0.07–0.74 s with a factor of 2; on 22 N = 24 scenarios the median first
+  // path took 27 ms, against 13 ms without hybrid A*, and the mean length at 1 s fell from
+  // 1.6897 to 1.6659 LU.
+  static constexpr std::uint64_t kAStarSliceFactor = 8;
   static constexpr std::uint64_t kMaxSlice = std::uint64_t{1} << 40;
   bool hybrid_astar_ = true;
   unsigned int restarts_ = 3;

@@ -67,7 +67,7 @@ class DubinsHybridAStar : public ompl::base::Planner {
   /// Nodes expanded by the current (or last) search, over all its solve() calls and grids.
   std::uint64_t expandedNodes() const { return expanded_; }
 
-  /// Arc length of one motion primitive (LU, default 0.03). Throws std::invalid_argument unless
+  /// Arc length of one motion primitive (LU, default 0.02). Throws std::invalid_argument unless
   /// finite and > 0.
   void setStep(double step);
   /// See setStep.
@@ -134,7 +134,7 @@ class DubinsHybridAStar : public ompl::base::Planner {
   ompl::base::State* start_ = nullptr;
   std::unordered_map<std::uint64_t, std::size_t> best_in_cell_;  // cell → node index
   std::vector<ompl::base::State*> goals_;
-  double step_ = 0.03;
+  double step_ = 0.02;
   double cell_ = 0.015;
   unsigned int headings_ = 32;
   double weight_ = 1.5;
