@@ -21,19 +21,19 @@ class SeededInformedRRTstar;
 
 /// `connect-rrtstar`: solve() first runs a DubinsRRTConnect and (with `hybrid_astar`, the
 /// default) a DubinsHybridAStar by turns, in slices of 64, 128, ... termination checks for
-/// RRT-Connect and 8 times as many for hybrid A*,
-/// until one of them finds a path (or the termination condition holds). Then the other search
-/// may finish, and `restarts` more RRT-Connect searches run from fresh trees (each of these
-/// allowed twice the termination checks spent so far, at least 256: paths in other homotopy
-/// classes). Then an OMPL informed RRT* runs on the same problem until the termination
-/// condition. Every path found is shortcut (shortcutPath), locally optimised (perturbWaypoints,
-/// then shortcut again) and seeds RRT*'s tree as a chain from the
-/// start, so RRT*'s informed sampling and pruning start at the best seed's cost. All solutions
-/// go to the problem definition, which keeps the cheapest; the intermediate-solution callback
-/// sees a strictly decreasing sequence of costs (RRT-Connect's first path, then only what
-/// improves on the best so far). Every edge of every path is a forward Dubins motion checked in
-/// its flying direction (RRT-Connect's and the shortcuts' by the motion validator, RRT*'s as
-/// usual; the seeds satisfy SeededInformedRRTstar::seed's precondition).
+/// RRT-Connect and 8 times as many for hybrid A*, until one of them finds a path (or the
+/// termination condition holds). Then the other search may finish, and `restarts` more
+/// RRT-Connect searches run from fresh trees (each of these allowed twice the termination checks
+/// spent so far, at least 256: paths in other homotopy classes). Then an OMPL informed RRT* runs
+/// on the same problem until the termination condition. Every path found is shortcut
+/// (shortcutPath), locally optimised (perturbWaypoints, then shortcut again) and seeds RRT*'s
+/// tree as a chain from the start, so RRT*'s informed sampling and pruning start at the best
+/// seed's cost. All solutions go to the problem definition, which keeps the cheapest; the
+/// intermediate-solution callback sees a strictly decreasing sequence of costs (the first path,
+/// then only what improves on the best so far). Every edge of every path is a forward Dubins
+/// motion checked in its flying direction (RRT-Connect's, hybrid A*'s and the shortcuts' by the
+/// motion validator, RRT*'s as usual; the seeds satisfy SeededInformedRRTstar::seed's
+/// precondition).
 ///
 /// Parameters: InformedRRTstar's under their OMPL names (`range`, `goal_bias`, ...; ezlift's
 /// RRT* defaults apply), `restarts`, `perturbation_rounds`, `hybrid_astar`, RRT-Connect's with
@@ -52,9 +52,9 @@ class ConnectThenRRTstar : public ompl::base::Planner {
   /// found (the cheapest is the problem definition's solution); TIMEOUT when none was;
   /// RRT-Connect's status when it found no valid start or goal state.
   ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition& ptc) override;
-  /// Clears both planners.
+  /// Clears the three planners.
   void clear() override;
-  /// Passes the problem definition to both planners and sets them up (RRT* with ezlift's exact
+  /// Passes the problem definition to the three planners and sets them up (RRT* with ezlift's exact
   /// Dubins nearest-neighbour structure).
   void setup() override;
   /// How many more RRT-Connect searches, each from fresh trees and allowed twice the first
@@ -81,7 +81,7 @@ class ConnectThenRRTstar : public ompl::base::Planner {
   bool getHybridAStar() const { return hybrid_astar_; }
   /// The planners' graphs.
   void getPlannerData(ompl::base::PlannerData& data) const override;
-  /// The problem definition, also given to both planners.
+  /// The problem definition, also given to the three planners.
   void setProblemDefinition(const ompl::base::ProblemDefinitionPtr& pdef) override;
 
  private:
