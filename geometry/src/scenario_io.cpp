@@ -214,6 +214,18 @@ void checkStart(const LiftedState& s, const Domain& d, const std::string& src) {
   checkInDomain(s.x, s.y, d, src, "start");
 }
 
+// After the start and goal are read: an R so small that rounding of their positions becomes
+// heading errors cannot be planned (kMinTurnRadiusPerScale).
+void checkTurnRadiusForEndpoints(const Scenario& s, const std::string& src) {
+  const double min_radius = minTurnRadiusFor(s.start, s.goal.position);
+  if (s.vehicle.turn_radius < min_radius) {
+    fail(src, "vehicle.turn_radius",
+         formatNumber(s.vehicle.turn_radius) + " is too small for the start and goal: below " +
+             formatNumber(kMinTurnRadiusPerScale) + " times their largest coordinate or distance (" +
+             formatNumber(min_radius) + " LU), rounding of positions becomes heading errors no planned path survives");
+  }
+}
+
 void checkGoal(const Goal& g, const Domain& d, const std::string& src) {
   if (!std::isfinite(g.position.x())) fail(src, "goal[0]", "must be finite");
   if (!std::isfinite(g.position.y())) fail(src, "goal[1]", "must be finite");
@@ -334,6 +346,7 @@ Scenario parseScenario(const std::string& json_text, const std::string& source_n
     s.goal.heading = goal[2];
   }
   checkGoal(s.goal, s.domain, source_name);
+  checkTurnRadiusForEndpoints(s, source_name);
 
   const Json& zones = root["zones"];
   if (!zones.is_array()) r.fail("zones", "expected an array of zones, got " + typeName(zones));
@@ -347,11 +360,18 @@ Scenario loadScenario(const std::string& path) {
   return parseScenario(readTextFile(path, kMaxScenarioFileBytes), path);
 }
 
+double minTurnRadiusFor(const LiftedState& start, const Eigen::Vector2d& goal) {
+  const double scale = std::max({std::abs(start.x), std::abs(start.y), std::abs(goal.x()), std::abs(goal.y()),
+                                 std::hypot(goal.x() - start.x, goal.y() - start.y)});
+  return kMinTurnRadiusPerScale * scale;
+}
+
 void validateScenario(const Scenario& s, const std::string& source_name) {
   checkDomain(s.domain, source_name);
   checkVehicle(s.vehicle, s.domain, source_name);
   checkStart(s.start, s.domain, source_name);
   checkGoal(s.goal, s.domain, source_name);
+  checkTurnRadiusForEndpoints(s, source_name);
   checkZoneCount(s.zones.size(), source_name);
   for (std::size_t i = 0; i < s.zones.size(); ++i) {
     const EngagementZone& z = s.zones[i];

@@ -95,6 +95,7 @@ put("start_eq_goal_position", start=[0.5, 0.5, 0.0], goal=[0.5, 0.5, 3.14159])
 put("zero_area", domain={"x": [0, 1], "y": [0.5, 0.5]}, start=[0, 0.5, 0], goal=[1, 0.5, 0])
 put("r_max_zero", zones=[{"center": [0.5, 0.5], "r_max": 0.0}])
 put("tiny_turn_radius", vehicle={"speed": 1.0, "turn_radius": 1e-310})
+put("unplannable_turn_radius", vehicle={"speed": 1.0, "turn_radius": 1e-300})
 put("huge_domain", domain={"x": [-1e300, 1e300], "y": [-1e300, 1e300]})
 put("large_domain", domain={"x": [-1e100, 1e100], "y": [-1e100, 1e100]})
 put("small_domain", domain={"x": [0, 1e-5], "y": [0, 1e-5]}, start=[0, 0, 0], goal=[1e-5, 1e-5, 0])
@@ -204,6 +205,10 @@ run_case plan-huge-domain 0 "$EZ" plan --scenario "$TMP/huge_domain.json" --iter
 run_case plan-below-min-domain 2 "$EZ" plan --scenario "$TMP/below_min_domain.json" --iterations 500
 run_case plan-tiny-domain 2 "$EZ" plan --scenario "$TMP/tiny_domain.json" --iterations 500
 run_case plan-tiny-turn-radius 2 "$EZ" plan --scenario "$TMP/tiny_turn_radius.json" --iterations 500
+# Normal, but planners' paths then missed the goal heading (exit 3 "path ends with heading 0.785"):
+# refused as input instead.
+run_case plan-unplannable-turn-radius 2 "$EZ" plan --scenario "$TMP/unplannable_turn_radius.json" --iterations 500
+expect_in_err plan-unplannable-turn-radius "vehicle.turn_radius"
 rm -f "$OUT"/*
 
 # ---- verify ----

@@ -338,7 +338,15 @@ TEST(ScenarioIo, TurnRadiusMustKeepTheDubinsSolverFinite) {
   const std::string wide = replaced(kValid, "\"x\": [0, 1]", "\"x\": [0, 1e300]");
   expectParseError(replaced(wide, "\"turn_radius\": 0.1", "\"turn_radius\": 1e-10"), "vehicle.turn_radius",
                    "is too small for the domain");
-  EXPECT_NO_THROW(parseScenario(replaced(kValid, "\"turn_radius\": 0.1", "\"turn_radius\": 1e-300"), "t"));
+  // Normal, but so small that rounding of positions becomes heading errors (1e-300 and 1e-12
+  // were accepted, and the planners' paths then failed verification at the goal heading).
+  for (const char* tiny : {"1e-300", "1e-12", "1.4e-8"}) {
+    expectParseError(replaced(kValid, "\"turn_radius\": 0.1", std::string("\"turn_radius\": ") + tiny),
+                     "vehicle.turn_radius", "is too small for the start and goal: below 1e-08 times");
+  }
+  EXPECT_NO_THROW(parseScenario(replaced(kValid, "\"turn_radius\": 0.1", "\"turn_radius\": 1.5e-8"), "t"));
+  EXPECT_DOUBLE_EQ(minTurnRadiusFor({0.0, 0.0, 0.0}, {1.0, 1.0}), 1e-8 * std::sqrt(2.0));
+  EXPECT_DOUBLE_EQ(minTurnRadiusFor({1e6, 0.0, 0.0}, {1e6 + 1.0, -5.0}), 1e-2 + 1e-8);
   // A huge R made a turn's length 2πR overflow (found by fuzzing the Dubins solver).
   expectParseError(replaced(kValid, "\"turn_radius\": 0.1", "\"turn_radius\": 1.7e308"), "vehicle.turn_radius",
                    "must be at most");
@@ -509,9 +517,9 @@ TEST(ScenarioIo, RoundTripOfAwkwardDoublesIsBitExact) {
     s.goal.position = Eigen::Vector2d(std::fmod(b, 1.0), -0.0);
     s.goal.heading = (trial % 3 == 0) ? std::optional<double>() : std::optional<double>(b);
     s.vehicle.speed = std::abs(a) > 0 ? std::abs(a) : 1.0;
-    // Any radius the Dubins solver accepts, [DBL_MIN, DBL_MAX / 16], small enough that the
+    // Any radius a scenario accepts, [minTurnRadiusFor(start, goal), DBL_MAX / 16], small enough that the
     // domain's diagonal plus 6πR stays below DBL_MAX / 2.
-    s.vehicle.turn_radius = std::clamp(std::abs(b), kMinDubinsTurnRadius, kMaxDubinsTurnRadius / 8);
+    s.vehicle.turn_radius = std::clamp(std::abs(b), minTurnRadiusFor(s.start, s.goal.position), kMaxDubinsTurnRadius / 8);
     const double rmax = std::abs(b) > 0 ? std::abs(b) : 0.5;
     s.zones.push_back(EngagementZone::cardioid({a, b}, rmax, rmax * 0.3));
     s.zones.push_back(EngagementZone::cardioid({-0.0, 5e-324}, rmax, 0.0));

@@ -27,7 +27,8 @@
 /// - domain.x = [x_min, x_max] with x_min < x_max (likewise y), and the width, height and centre
 ///   must be finite (positive, finite area).
 /// - The domain's width and height are at least kMinDomainExtent = 1e-6 LU.
-/// - vehicle.speed > 0 and vehicle.turn_radius > 0.
+/// - vehicle.speed > 0 and vehicle.turn_radius > 0, with turn_radius at least
+///   minTurnRadiusFor(start, goal) (and within the Dubins solver's range, see dubins.h).
 /// - start and goal positions lie in the closed domain (the boundary is inside).
 /// - r_max > 0: **a zone with r_max = 0 is rejected** (it would be a degenerate zone threatening
 ///   only its centre point, which the meshing and the certified checks are not designed for;
@@ -55,6 +56,17 @@ inline constexpr std::size_t kMaxScenarioZones = 100000;
 /// extent is near machine epsilon, and the verifier's absolute tolerances (1e-6 LU at start and
 /// goal, 1e-9 LU at the boundary) assume lengths far above them.
 inline constexpr double kMinDomainExtent = 1e-6;
+/// Smallest turn radius, relative to the scale of the start and goal positions (their largest
+/// coordinate or their distance), that can be planned and verified: positions carry rounding
+/// errors of about 1e-16 times that scale, and in units of R those become heading errors.
+/// Measured: with R = 1e-12 from (0, 0) to (1, 1) connect-rrtstar's and hybrid-astar's paths
+/// ended 2.6e-5 rad off the goal heading (below about 1e-200 LU every planner's did), while R =
+/// 1e-9 planned and verified with every planner, also at start and goal near (10^6, 10^6).
+inline constexpr double kMinTurnRadiusPerScale = 1e-8;
+
+/// kMinTurnRadiusPerScale · max(|start.x|, |start.y|, |goal.x|, |goal.y|, |goal − start|) (LU).
+double minTurnRadiusFor(const LiftedState& start, const Eigen::Vector2d& goal);
+
 /// Maximum size of a scenario file read by loadScenario (64 MiB).
 inline constexpr std::size_t kMaxScenarioFileBytes = std::size_t{64} << 20;
 
