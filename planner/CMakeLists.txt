@@ -11,7 +11,9 @@ ezlift_add_module(planner
   src/seeded_informed_rrtstar.cpp
   src/path_shortcut.cpp
   src/waypoint_perturbation.cpp
+  src/planner_param_bounds.cpp
   src/planner_factory.cpp
+  src/free_heading_goal.cpp
   src/plan.cpp
   src/path_io.cpp
   src/monte_carlo_protocol.cpp

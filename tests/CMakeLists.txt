@@ -46,6 +46,10 @@ target_include_directories(test_mesh_narrowphase PRIVATE ${PROJECT_SOURCE_DIR}/m
 # (helpers add mesh tests above this line)
 
 # ---- planner ----
+ezlift_add_test(test_planner_factory planner/test_planner_factory.cpp LIBS ezlift::planner)
+# White-box: the free-heading goal (planner/src, not installed).
+ezlift_add_test(test_free_heading_goal planner/test_free_heading_goal.cpp LIBS ezlift::planner)
+target_include_directories(test_free_heading_goal PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 ezlift_add_test(test_path_postprocessing planner/test_path_postprocessing.cpp LIBS ezlift::planner)
 ezlift_add_test(test_hybrid_astar planner/test_hybrid_astar.cpp LIBS ezlift::planner ezlift::meshes)
 ezlift_add_test(test_plan planner/test_plan.cpp planner/asan_slow_unwind.cpp LIBS ezlift::planner ezlift::meshes)
@@ -79,6 +83,9 @@ set_tests_properties(cli_figures PROPERTIES TIMEOUT 600)
 # Bad input for every subcommand and option (files, outputs, budgets, degenerate geometry).
 add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_bad_input.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(cli_bad_input PROPERTIES TIMEOUT 900)
+# Every planner, with a time and an iteration budget, on three scenarios: ends in time, within memory.
+add_test(NAME cli_planners COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_planners.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data ${EZLIFT_TEST_TIME_SCALE})
+set_tests_properties(cli_planners PROPERTIES TIMEOUT 900)
 # (CLI tests above this line)
 
 # ---- API reference: doxygen over the installed headers, failing on any warning ----

@@ -179,19 +179,20 @@ std::vector<BudgetOutcome> bestAcceptedByBudget(const PlanResult& result, const 
                                                 int* rejected) {
   struct Candidate {
     double at;  // seconds or iterations at which it was reported
-    const geometry::ControlPath* path;
+    const PlannedPath* path;
     int accepted;  // -1 unknown, 0 no, 1 yes
   };
   const auto when = [&](const CostSample& c) { return unit == BudgetUnit::kSeconds ? c.time_s : static_cast<double>(c.iteration); };
   std::vector<Candidate> candidates;
   const std::size_t n = std::min(result.cost_history.size(), result.intermediate_paths.size());
   for (std::size_t i = 0; i < n; ++i) candidates.push_back({when(result.cost_history[i]), &result.intermediate_paths[i], -1});
+  const PlannedPath final_path{result.path, result.path_pieces};
   if (!result.path.segments.empty() && !result.cost_history.empty()) {
     // The final path: found when its cost was last reported (planPath appends it otherwise).
-    candidates.push_back({when(result.cost_history.back()), &result.path, result.solved ? 1 : 0});
+    candidates.push_back({when(result.cost_history.back()), &final_path, result.solved ? 1 : 0});
   } else if (!result.path.segments.empty()) {
     candidates.push_back({unit == BudgetUnit::kSeconds ? result.planning_s : static_cast<double>(result.iterations),
-                          &result.path, result.solved ? 1 : 0});
+                          &final_path, result.solved ? 1 : 0});
   }
   int rejected_count = result.solved || result.path.segments.empty() ? 0 : 1;
   std::vector<BudgetOutcome> out;
@@ -207,7 +208,7 @@ std::vector<BudgetOutcome> bestAcceptedByBudget(const PlanResult& result, const 
           if (!c.accepted) ++rejected_count;
         }
         if (c.accepted) {
-          const double len = c.path->length();
+          const double len = c.path->controls.length();
           if (!o.length || len < *o.length) o.length = len;
           break;  // improving solutions: the newest accepted one is the best
         }

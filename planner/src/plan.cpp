@@ -25,6 +25,8 @@
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/planner/dubins_motion_validator.h"
 #include "dubins_nearest_neighbors.h"
+#include "free_heading_goal.h"
+#include "planar_heuristic_path_length.h"
 #include "ezlift/planner/robust_dubins_state_space.h"
 #include "ezlift/planner/zone_validity_checker.h"
 
@@ -37,27 +39,6 @@ using geometry::LiftedState;
 
 namespace {
 
-// Goal = the goal position with any heading. Satisfied only at the exact position.
-class FreeHeadingGoal : public ob::GoalSampleableRegion {
- public:
-  FreeHeadingGoal(const ob::SpaceInformationPtr& si, Eigen::Vector2d position)
-      : ob::GoalSampleableRegion(si), position_(std::move(position)) {
-    setThreshold(1e-9);
-  }
-  double distanceGoal(const ob::State* st) const override {
-    const LiftedState s = RobustDubinsStateSpace::toLifted(st);
-    return std::hypot(s.x - position_.x(), s.y - position_.y());
-  }
-  void sampleGoal(ob::State* st) const override {
-    RobustDubinsStateSpace::fromLifted({position_.x(), position_.y(), rng_.uniformReal(-geometry::kPi, geometry::kPi)}, st);
-  }
-  unsigned int maxSampleCount() const override { return std::numeric_limits<unsigned int>::max(); }
-
- private:
-  Eigen::Vector2d position_;
-  mutable ompl::RNG rng_;
-};
-
 double seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
@@ -69,20 +50,23 @@ std::vector<LiftedState> toLifted(const std::vector<const ob::State*>& states) {
   return out;
 }
 
-// The forward Dubins pieces through `states` (start → goal, as the planner gave them), completed
-// with the exact start when the planner left it out and an exact connection to the goal when
-// the last state is not exactly on it (OMPL's goal test has a tolerance; RRT*'s intermediate
-// solutions leave out both end states).
-std::vector<geometry::MotionPiece> piecesToGoal(std::vector<LiftedState> states, const geometry::Scenario& scenario) {
+// The forward Dubins pieces through `states` (start → goal, as the planner gave them), each
+// edge's pieces from that edge's exact start state, as the motion validator checked them,
+// completed with the exact start when the planner left it out and an exact connection to the
+// goal when the last state is not exactly on it (OMPL's goal test has a tolerance; RRT*'s
+// intermediate solutions leave out both end states).
+PlannedPath plannedPathThrough(std::vector<LiftedState> states, const geometry::Scenario& scenario) {
   const double radius = scenario.vehicle.turn_radius;
   const auto same_position = [](const LiftedState& a, const LiftedState& b) { return a.x == b.x && a.y == b.y; };
   if (states.empty() || !same_position(states.front(), scenario.start)) {
     states.insert(states.begin(), scenario.start);
   }
   states.front() = scenario.start;  // exact, heading included
-  std::vector<geometry::MotionPiece> pieces;
+  PlannedPath planned;
   for (std::size_t i = 1; i < states.size(); ++i) {
-    for (const auto& p : geometry::shortestDubinsPath(states[i - 1], states[i], radius).pieces()) pieces.push_back(p);
+    for (const auto& p : geometry::shortestDubinsPath(states[i - 1], states[i], radius).pieces()) {
+      planned.pieces.push_back(p);
+    }
   }
   const LiftedState last = states.back();
   const bool at_goal = last.x == scenario.goal.position.x() && last.y == scenario.goal.position.y() &&
@@ -91,17 +75,12 @@ std::vector<geometry::MotionPiece> piecesToGoal(std::vector<LiftedState> states,
     const geometry::DubinsPath tail = scenario.goal.heading
                                           ? geometry::shortestDubinsPath(last, scenario.goal.state(), radius)
                                           : geometry::shortestDubinsPathToPoint(last, scenario.goal.position, radius);
-    for (const auto& p : tail.pieces()) pieces.push_back(p);
+    for (const auto& p : tail.pieces()) planned.pieces.push_back(p);
   }
-  return pieces;
-}
-
-ControlPath controlPathOf(const std::vector<geometry::MotionPiece>& pieces, const geometry::Scenario& scenario) {
-  ControlPath path;
-  path.start = scenario.start;
-  path.turn_radius = scenario.vehicle.turn_radius;
-  path.append(pieces);
-  return path;
+  planned.controls.start = scenario.start;
+  planned.controls.turn_radius = radius;
+  planned.controls.append(planned.pieces);
+  return planned;
 }
 
 }  // namespace
@@ -127,11 +106,14 @@ void requireFreeEndpoints(const geometry::Scenario& scenario, const std::string&
   }
 }
 
-std::string checkPlannedPath(const ControlPath& path, const geometry::Scenario& scenario,
-                             const geometry::CollisionChecker& checker, geometry::VerificationReport* report) {
-  // Every piece in its own (forward) direction with the planner's checker: whatever the planner
-  // did (PRM* connects in one direction and travels either), no edge goes unchecked.
-  const std::vector<geometry::MotionPiece> pieces = path.pieces();
+namespace {
+
+// Every piece in its own (forward) direction with the planner's checker: whatever the planner
+// did (PRM* connects in one direction and travels either), no edge goes unchecked. Then the
+// independent verifier on the control sequence.
+std::string recheckPiecesAndVerify(const std::vector<geometry::MotionPiece>& pieces, const ControlPath& controls,
+                                   const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
+                                   geometry::VerificationReport* report) {
   for (std::size_t i = 0; i < pieces.size(); ++i) {
     const geometry::CollisionResult r = checker.checkPiece(pieces[i]);
     if (!r.free) {
@@ -141,11 +123,23 @@ std::string checkPlannedPath(const ControlPath& path, const geometry::Scenario& 
              " at s = " + std::to_string(r.arc_length) + ")";
     }
   }
-  geometry::VerificationReport verification = geometry::verifyPath(path, scenario);
+  geometry::VerificationReport verification = geometry::verifyPath(controls, scenario);
   const bool valid = verification.valid;
   std::string problem = valid ? "" : "the planner's path failed verification: " + verification.problems.front();
   if (report) *report = std::move(verification);
   return problem;
+}
+
+}  // namespace
+
+std::string checkPlannedPath(const PlannedPath& path, const geometry::Scenario& scenario,
+                             const geometry::CollisionChecker& checker, geometry::VerificationReport* report) {
+  return recheckPiecesAndVerify(path.pieces, path.controls, scenario, checker, report);
+}
+
+std::string checkPlannedPath(const ControlPath& path, const geometry::Scenario& scenario,
+                             const geometry::CollisionChecker& checker, geometry::VerificationReport* report) {
+  return recheckPiecesAndVerify(path.pieces(), path, scenario, checker, report);
 }
 
 PlanResult planPath(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
@@ -205,9 +199,21 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
     g->setThreshold(1e-9);
     pdef->setGoal(g);
   } else {
-    pdef->setGoal(std::make_shared<FreeHeadingGoal>(si, scenario.goal.position));
+    auto g = std::make_shared<FreeHeadingGoal>(si, scenario.goal.position);
+    if (g->maxSampleCount() == 0) {
+      // Some heading is free (requireFreeEndpoints), but too narrow a band for the scan; no
+      // planner is run on a goal with no valid state (FMT* would crash on it).
+      result.message = "no valid goal heading among " + std::to_string(kFreeHeadingGoalScan) +
+                       " evenly spaced ones (the " + checker.name() + " checker blocks the others)";
+      return result;
+    }
+    pdef->setGoal(g);
   }
-  pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+  if (needsPlanarCostHeuristic(options.planner)) {
+    pdef->setOptimizationObjective(std::make_shared<PlanarHeuristicPathLength>(si, scenario.goal.position));
+  } else {
+    pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+  }
 
   const auto t0 = std::chrono::steady_clock::now();
   std::atomic<std::uint64_t> iteration_count{0};
@@ -227,7 +233,7 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
           if (lifted.size() > 1 && to_start(lifted.back()) < to_start(lifted.front())) {
             std::reverse(lifted.begin(), lifted.end());
           }
-          result.intermediate_paths.push_back(controlPathOf(piecesToGoal(lifted, scenario), scenario));
+          result.intermediate_paths.push_back(plannedPathThrough(lifted, scenario));
         }
       });
 
@@ -273,15 +279,15 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
   auto* geometric = pdef->getSolutionPath()->as<og::PathGeometric>();
   std::vector<LiftedState> states;
   for (const ob::State* s : geometric->getStates()) states.push_back(RobustDubinsStateSpace::toLifted(s));
-  ControlPath path = controlPathOf(piecesToGoal(states, scenario), scenario);
-  result.piece_checks += path.pieces().size();
-  const std::string rejected = checkPlannedPath(path, scenario, checker, &result.verification);
+  PlannedPath planned = plannedPathThrough(states, scenario);
+  result.piece_checks += planned.pieces.size();
+  const std::string rejected = checkPlannedPath(planned, scenario, checker, &result.verification);
+  result.path = std::move(planned.controls);  // when rejected: kept for diagnosis
+  result.path_pieces = std::move(planned.pieces);
   if (!rejected.empty()) {
     result.message = rejected;
-    result.path = std::move(path);  // kept for diagnosis
     return result;
   }
-  result.path = std::move(path);
   result.length = result.path.length();
   result.solved = true;
   if (!result.first_solution_s) result.first_solution_s = result.planning_s;

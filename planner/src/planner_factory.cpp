@@ -20,6 +20,7 @@
 #include "ezlift/planner/connect_then_rrtstar.h"
 #include "ezlift/planner/dubins_hybrid_astar.h"
 #include "ezlift/planner/dubins_rrt_connect.h"
+#include "ezlift/planner/planner_param_bounds.h"
 
 namespace ezlift::planner {
 
@@ -72,6 +73,8 @@ const std::vector<std::string>& plannerNames() {
 
 bool isAnytimePlanner(const std::string& name) { return name != "rrtconnect" && name != "fmtstar" && name != "hybrid-astar"; }
 
+bool needsPlanarCostHeuristic(const std::string& name) { return name == "aitstar" || name == "sorrtstar"; }
+
 ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si,
                            const std::vector<PlannerParam>& params) {
   const auto it = makers().find(name);
@@ -97,22 +100,19 @@ ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPt
       for (const auto& k : keys) known += (known.empty() ? "" : ", ") + k;
       throw InputError("<argument>", "--param", "planner '" + name + "' has no parameter '" + key + "' (has: " + known + ")");
     }
-    // A value that reads as a number must be a finite one (OMPL would take inf), and a range
-    // (maximum motion length) must be positive.
-    char* end = nullptr;
-    const double number = std::strtod(value.c_str(), &end);
-    const bool numeric = !value.empty() && end == value.c_str() + value.size();
-    if (numeric && !std::isfinite(number)) {
-      throw InputError("<argument>", "--param", key + "=" + value + ": the value must be finite");
-    }
-    if (key == "range" && !(numeric && number > 0.0)) {
-      throw InputError("<argument>", "--param", "range=" + value + ": must be a number > 0 (LU)");
-    }
-    // OMPL reads any text but "1"/"true" as false for a boolean (range "0,1"): no silent false.
+    // Every numeric parameter has a declared range (planner_param_bounds.h); OMPL's booleans
+    // (range suggestion "0,1") read any text but "1"/"true" as false: no silent false.
     const auto param = planner->params().getParams().find(key);
-    if (param != planner->params().getParams().end() && param->second->getRangeSuggestion() == "0,1" &&
-        value != "0" && value != "1" && value != "true" && value != "false") {
-      throw InputError("<argument>", "--param", key + "=" + value + ": must be 0, 1, true or false");
+    const bool boolean = param != planner->params().getParams().end() && param->second->getRangeSuggestion() == "0,1";
+    if (boolean) {
+      if (value != "0" && value != "1" && value != "true" && value != "false") {
+        throw InputError("<argument>", "--param", key + "=" + value + ": must be 0, 1, true or false");
+      }
+    } else if (plannerParamBound(key)) {
+      checkPlannerParamValue(key, value);
+    } else {
+      throw InputError("<argument>", "--param",
+                       "planner '" + name + "' parameter '" + key + "' has no declared range in ezlift (not settable)");
     }
     bool accepted = false;
     try {

@@ -26,8 +26,10 @@ geometry::LiftedState RobustDubinsStateSpace::toLifted(const ob::State* state) {
 void RobustDubinsStateSpace::fromLifted(const geometry::LiftedState& lifted, ob::State* state) {
   auto* s = state->as<ob::SE2StateSpace::StateType>();
   s->setXY(lifted.x, lifted.y);
-  // OMPL's SO(2) convention is (−π, π].
-  s->setYaw(geometry::wrapToPi(lifted.psi));
+  // OMPL's SO(2) range is [−π, π): wrapToPi gives (−π, π], and π itself is out of bounds
+  // (a goal sample with heading π was skipped as "invalid bounds").
+  const double yaw = geometry::wrapToPi(lifted.psi);
+  s->setYaw(yaw >= geometry::kPi ? -geometry::kPi : yaw);
 }
 
 geometry::DubinsPath RobustDubinsStateSpace::path(const ob::State* from, const ob::State* to) const {

@@ -14,6 +14,7 @@
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 
 #include "ezlift/geometry/analytic_checker.h"
+#include "ezlift/geometry/default_scenario.h"
 #include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/path_verifier.h"
@@ -127,6 +128,29 @@ TEST(HybridAStar, SolvesSmallAndDenseScenariosWithBothCheckers) {
     EXPECT_TRUE(verifyPath(r.path, s).valid);
     expectExactlyAtGoal(r, s);
   }
+}
+
+TEST(HybridAStar, PathToTheFarCornerOfALargeDomainIsAccepted) {
+  // The default zones in a 10^4 LU domain, goal at its far corner (10^4, 10^4, 0): the path
+  // was thrown away ("failed the forward re-check of its piece 62 (leaves the domain)")
+  // because the re-check re-integrated the merged control sequence from the start: rounding over
+  // 14 000 LU moved the last turn, which ends exactly in the corner, past the boundary. The
+  // re-check now checks the pieces the planner validated (PlannedPath::pieces).
+  Scenario s = defaultScenario();
+  s.domain = Domain{0.0, 1e4, 0.0, 1e4};
+  s.goal.position = {1e4, 1e4};
+  const AnalyticChecker checker(s.zones, s.domain);
+  const PlanResult r = planAStar(s, checker);
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_TRUE(verifyPath(r.path, s).valid);
+  expectExactlyAtGoal(r, s);
+  // The validated pieces and the control sequence describe the same motion.
+  double pieces_length = 0.0;
+  for (const auto& p : r.path_pieces) pieces_length += p.length;
+  EXPECT_NEAR(pieces_length, r.length, 1e-9);
+  EXPECT_TRUE(checkPlannedPath(PlannedPath{r.path, r.path_pieces}, s, checker).empty());
+  // The re-integrated control sequence is what the old re-check saw.
+  EXPECT_NE(checkPlannedPath(r.path, s, checker).find("leaves the domain"), std::string::npos);
 }
 
 TEST(HybridAStar, FreeGoalHeading) {

@@ -166,7 +166,7 @@ TEST(MonteCarloTrial, BudgetsReadOffOneRunUseTheNewestAcceptedPath) {
   const geometry::ControlPath invalid = pathThrough({s.start, {0.9, 0.9, 0.0}});
   const geometry::ControlPath best = pathThrough({s.start, s.goal.state()});
   r.cost_history = {{0.01, detour.length(), 10}, {0.02, invalid.length(), 50}};
-  r.intermediate_paths = {detour, invalid};
+  r.intermediate_paths = {{detour, detour.pieces()}, {invalid, invalid.pieces()}};
   r.iterations = 300;
   const auto budgets = parseBudgets("5,20,100", BudgetUnit::kIterations);
   int rejected = -1;

@@ -235,9 +235,9 @@ TEST(Plan, IntermediateSolutionsAreCompleteVerifiedPaths) {
   ASSERT_TRUE(r.solved) << r.message;
   ASSERT_FALSE(r.intermediate_paths.empty());
   for (std::size_t i = 0; i < r.intermediate_paths.size(); ++i) {
-    const auto report = verifyPath(r.intermediate_paths[i], s);
+    const auto report = verifyPath(r.intermediate_paths[i].controls, s);
     EXPECT_TRUE(report.valid) << i << ": " << (report.problems.empty() ? "" : report.problems.front());
-    EXPECT_NEAR(r.intermediate_paths[i].length(), r.cost_history[i].length, 1e-6);
+    EXPECT_NEAR(r.intermediate_paths[i].controls.length(), r.cost_history[i].length, 1e-6);
   }
 }
 
@@ -454,7 +454,7 @@ TEST(ConnectRrtStar, SolvesTheGuardedCornerQuicklyAndKeepsImproving) {
     }
     // The returned path is the cheapest of both planners' solutions.
     EXPECT_NEAR(r.length, r.cost_history.back().length, 1e-9);
-    for (const auto& p : r.intermediate_paths) EXPECT_TRUE(verifyPath(p, s).valid);
+    for (const auto& p : r.intermediate_paths) EXPECT_TRUE(verifyPath(p.controls, s).valid);
   }
 }
 
@@ -517,7 +517,7 @@ TEST(ConnectRrtStar, HybridAStarFindsTheLeftEdgeCorridor) {
   ASSERT_FALSE(r.cost_history.empty());
   EXPECT_LT(r.cost_history.front().iteration, 5000u);
   for (std::size_t i = 1; i < r.cost_history.size(); ++i) EXPECT_LT(r.cost_history[i].length, r.cost_history[i - 1].length);
-  for (const auto& p : r.intermediate_paths) EXPECT_TRUE(verifyPath(p, s).valid);
+  for (const auto& p : r.intermediate_paths) EXPECT_TRUE(verifyPath(p.controls, s).valid);
 }
 
 TEST(ConnectRrtStar, RestartsSeedRrtStarWithShortcutPaths) {
@@ -540,6 +540,6 @@ TEST(ConnectRrtStar, RestartsSeedRrtStarWithShortcutPaths) {
       EXPECT_LT(r.cost_history[i].length, r.cost_history[i - 1].length) << restarts;
     }
     EXPECT_NEAR(r.length, r.cost_history.back().length, 1e-9);
-    for (const auto& p : r.intermediate_paths) EXPECT_TRUE(verifyPath(p, s).valid) << restarts;
+    for (const auto& p : r.intermediate_paths) EXPECT_TRUE(verifyPath(p.controls, s).valid) << restarts;
   }
 }

@@ -12,6 +12,7 @@
 #include "ezlift/geometry/control_path.h"
 #include "ezlift/geometry/path_verifier.h"
 #include "ezlift/geometry/scenario.h"
+#include "ezlift/planner/planned_path.h"
 #include "ezlift/planner/planner_factory.h"
 
 namespace ezlift::planner {
@@ -66,10 +67,12 @@ struct PlanResult {
   /// The path when solved; when a candidate path was found but rejected by the final re-check
   /// or the verifier, that candidate (for diagnosis); otherwise empty.
   geometry::ControlPath path;
+  /// The same path as the pieces the planner validated (see PlannedPath::pieces).
+  std::vector<geometry::MotionPiece> path_pieces;
   double length = 0.0;          ///< LU (= flight time at v = 1)
   std::optional<double> first_solution_s;  ///< s until the planner's first solution, if any
   std::vector<CostSample> cost_history;    ///< every improvement reported by the planner
-  std::vector<geometry::ControlPath> intermediate_paths;  ///< with keep_intermediate_paths
+  std::vector<PlannedPath> intermediate_paths;  ///< with keep_intermediate_paths
   std::uint64_t state_checks = 0;   ///< state validity queries
   std::uint64_t motion_checks = 0;  ///< motion checks (edges)
   std::uint64_t piece_checks = 0;   ///< piece queries inside motion checks
@@ -103,12 +106,21 @@ void requireFreeEndpoints(const geometry::Scenario& scenario, const std::string&
 PlanResult planPath(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
                     const PlanOptions& options = {});
 
-/// The acceptance test planPath applies to the path it returns: every piece re-checked in its own
-/// (forward) direction with `checker`, then the independent verifier. Returns an empty string
-/// when the path is accepted, otherwise why not (one line). Thread-safe if `checker` is.
-std::string checkPlannedPath(const geometry::ControlPath& path, const geometry::Scenario& scenario,
+/// The acceptance test planPath applies to the path it returns: every piece the planner validated
+/// (PlannedPath::pieces, each from its own exact start state) re-checked in its own (forward)
+/// direction with `checker`, then the independent verifier on PlannedPath::controls. Returns an
+/// empty string when the path is accepted, otherwise why not (one line). Thread-safe if
+/// `checker` is.
+std::string checkPlannedPath(const PlannedPath& path, const geometry::Scenario& scenario,
                              const geometry::CollisionChecker& checker,
                              geometry::VerificationReport* report = nullptr);
 
+/// The same for a bare control sequence (e.g. read from a path file): its own pieces,
+/// re-integrated from its start, re-checked with `checker`, then the verifier. Stricter than
+/// the overload above: re-integration moves the pieces' junctions by rounding, and a
+/// conservative checker may tell a merged piece from the validated ones it replaced.
+std::string checkPlannedPath(const geometry::ControlPath& path, const geometry::Scenario& scenario,
+                             const geometry::CollisionChecker& checker,
+                             geometry::VerificationReport* report = nullptr);
 
 }  // namespace ezlift::planner

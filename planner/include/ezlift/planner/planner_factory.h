@@ -23,6 +23,13 @@ const std::vector<std::string>& plannerNames();
 /// True if the planner keeps improving its solution until the budget is spent.
 bool isAnytimePlanner(const std::string& name);
 
+/// True for a planner that needs planar-distance heuristics instead of Dubins lengths on this
+/// space: aitstar (its reverse search reads the motion heuristic backwards and OMPL 1.5.2 then
+/// aborts on an assertion) and sorrtstar (its ordered sampler loops, ignoring the budget, once no
+/// sample can beat the best cost under the exact heuristic). planPath gives them the objective
+/// of planner/src/planar_heuristic_path_length.h; the others get the exact forward Dubins length.
+bool needsPlanarCostHeuristic(const std::string& name);
+
 /// Creates the named planner on `si` and applies `params` (after ezlift's defaults for this
 /// problem). Throws ezlift::InputError (field "--planner" or "--param") for an unknown planner,
 /// an unknown parameter, a value OMPL rejects, or a setting that is unsound on the forward-only

@@ -38,7 +38,8 @@ class RobustDubinsStateSpace : public ompl::base::DubinsStateSpace {
 
   /// An SE(2) state of this space as a lifted state (x, y LU; ψ = the yaw as stored, rad).
   static geometry::LiftedState toLifted(const ompl::base::State* state);
-  /// Writes a lifted state into an SE(2) state of this space (yaw wrapped to (−π, π]).
+  /// Writes a lifted state into an SE(2) state of this space, yaw wrapped to [−π, π): OMPL's
+  /// SO(2) bounds (SO2StateSpace::satisfiesBounds refuses a yaw of exactly π).
   static void fromLifted(const geometry::LiftedState& lifted, ompl::base::State* state);
 };
 
