@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# Every planner on three scenarios (the embedded default, a free goal heading, no zones), each
+# with a time budget and with an iteration budget: the run must end with exit 0 (solved) or 3
+# (no solution) within a small multiple of its budget, under a memory cap, and a solved path
+# file must verify. Usage: test_cli_planners.sh EZLIFT DATA_DIR TIME_SCALE
+# TIME_SCALE (1 plain, 6 under sanitizers) stretches the wall-clock limits only; the memory cap
+# is set only when TIME_SCALE is 1 (AddressSanitizer reserves terabytes of address space).
+set -uo pipefail
+E=$1
+DATA=$2
+SCALE=${3:-1}
+T=$(mktemp -d)
+trap 'rm -rf "$T"' EXIT
+fail=0
+bad() { echo "FAIL: $*" >&2; fail=1; }
+
+# The planners, as the command line itself names them (its error for an unknown planner).
+msg=$("$E" plan --planner no-such-planner --time 0.1 -q 2>&1 >/dev/null)
+planners=$(sed -n 's/.*(known: \(.*\)).*/\1/p' <<<"$msg" | tr -d ',')
+[ -n "$planners" ] || { echo "FAIL: no planner list in: $msg" >&2; exit 1; }
+count=$(wc -w <<<"$planners")
+[ "$count" -ge 11 ] || bad "only $count planners listed: $planners"
+
+cat >"$T/no_zones.json" <<'JSON'
+{"domain": {"x": [0, 1], "y": [0, 1]}, "vehicle": {"speed": 1, "turn_radius": 0.1},
+ "start": [0, 0, 0], "goal": [1, 1, 0], "zones": []}
+JSON
+scenarios=(default "$DATA/example_free_goal_heading.json" "$T/no_zones.json")
+# Budgets: the argument and the wall-clock limit (s) for the whole command at TIME_SCALE 1.
+budgets=("--time 0.1:4" "--iterations 300:8")
+memory_kb=$((3 * 1024 * 1024))
+
+runs=0
+for p in $planners; do
+  for s in "${scenarios[@]}"; do
+    scen=()
+    [ "$s" = default ] || scen=(--scenario "$s")
+    for b in "${budgets[@]}"; do
+      arg=${b%%:*}
+      limit=$(( ${b##*:} * SCALE ))
+      out="$T/path.json"
+      rm -f "$out"
+      start=$EPOCHREALTIME
+      (
+        [ "$SCALE" = 1 ] && ulimit -v "$memory_kb"
+        # shellcheck disable=SC2086
+        exec timeout -s KILL "$limit" "$E" plan "${scen[@]}" --planner "$p" $arg --seed 3 -q --output "$out"
+      ) 2>"$T/err"
+      code=$?
+      took=$(awk -v a="$start" -v b="$EPOCHREALTIME" 'BEGIN { printf "%.2f", b - a }')
+      runs=$((runs + 1))
+      what="$p ${s##*/} $arg"
+      if [ "$code" -ne 0 ] && [ "$code" -ne 3 ]; then
+        bad "$what: exit $code after ${took}s (limit ${limit}s): $(head -c 300 "$T/err")"
+        continue
+      fi
+      [ "$(wc -l <"$T/err")" -eq 0 ] || bad "$what: printed on stderr with -q: $(head -c 300 "$T/err")"
+      [ -s "$out" ] || { bad "$what: no path file"; continue; }
+      if [ "$code" -eq 0 ]; then
+        "$E" verify "${scen[@]}" --path "$out" -q || bad "$what: the solved path does not verify"
+      else
+        grep -q '"status": *"no_solution"' "$out" || bad "$what: exit 3 but the file says otherwise"
+      fi
+    done
+  done
+done
+# Regressions, each once defeating its budget or the process:
+regression() {  # regression NAME LIMIT_S EXPECTED_CODES ARGS...: exit code in EXPECTED_CODES within LIMIT_S
+  local name=$1 limit=$(( $2 * SCALE )) codes=$3 code
+  shift 3
+  (
+    [ "$SCALE" = 1 ] && ulimit -v "$memory_kb"
+    exec timeout -s KILL "$limit" "$E" plan "$@" -q --output "$T/reg.json"
+  ) 2>"$T/err"
+  code=$?
+  [[ " $codes " == *" $code "* ]] || bad "$name: exit $code, expected one of $codes: $(head -c 300 "$T/err")"
+}
+# AIT* aborted on an OMPL assertion (SIGABRT, exit 134) on the default scenario.
+regression aitstar-assertion 10 "0 3" --planner aitstar --iterations 500 --seed 1
+regression aitstar-assertion-time 10 "0 3" --planner aitstar --time 0.2 --seed 1
+# BIT* allocated a whole batch before looking at its budget (32 s, 6.8 GB): refused now.
+regression bitstar-huge-batch 10 "2" --planner bitstar --time 0.2 --param samples_per_batch=1000000000
+regression abitstar-huge-batch 10 "2" --planner abitstar --time 0.2 --param samples_per_batch=1000000000
+# SORRT*'s ordered sampler spun once its solution was optimal (300 iterations took 30 s).
+regression sorrtstar-optimal-spin 10 "0" --scenario "$T/no_zones.json" --planner sorrtstar --iterations 3000
+# connect-rrtstar with a free goal heading ran 15 s and grew to 4.2 GB for --time 0.1.
+regression connect-free-heading 5 "0 3" --scenario "$DATA/example_free_goal_heading.json" --planner connect-rrtstar --iterations 10
+
+echo "planners: $runs runs of $count planners"
+exit "$fail"
