@@ -16,6 +16,7 @@ ezlift_add_module(planner
   src/path_io.cpp
   src/monte_carlo_protocol.cpp
   src/monte_carlo_trial.cpp
+  src/monte_carlo_records.cpp
   src/trials_file.cpp
   src/child_process.cpp
   src/monte_carlo_study.cpp

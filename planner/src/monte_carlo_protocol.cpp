@@ -200,8 +200,17 @@ MonteCarloProtocol protocolFromJson(const std::string& text, const std::string& 
     if (unit == "seconds") p.unit = BudgetUnit::kSeconds;
     else if (unit == "iterations") p.unit = BudgetUnit::kIterations;
     else fail("budget_unit", "must be \"seconds\" or \"iterations\"");
-    p.zones = j.at("zones").get<std::vector<int>>();
-    p.scenarios = j.at("scenarios").get<int>();
+    // Whole numbers in range only: get<int> would turn 4.5 into 4 and 4294967300 into 4.
+    const auto integer = [&](const Json& v, const std::string& field) -> int {
+      if (!v.is_number_integer()) fail(field, "expected an integer");
+      const bool fits = v.is_number_unsigned() ? v.get<std::uint64_t>() <= 1000000000ull
+                                               : v.get<std::int64_t>() >= -1000000000ll && v.get<std::int64_t>() <= 1000000000ll;
+      if (!fits) fail(field, "integer out of range");
+      return v.get<int>();
+    };
+    if (!j.at("zones").is_array()) fail("zones", "expected an array of integers");
+    for (std::size_t i = 0; i < j.at("zones").size(); ++i) p.zones.push_back(integer(j.at("zones")[i], "zones[" + std::to_string(i) + "]"));
+    p.scenarios = integer(j.at("scenarios"), "scenarios");
     for (const auto& b : j.at("budgets")) {
       const std::string key = b.get<std::string>();
       p.budgets.push_back(parseOneBudget(key, p.unit, "budgets"));

@@ -26,6 +26,7 @@
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/text_file.h"
 #include "ezlift/planner/child_process.h"
+#include "ezlift/planner/monte_carlo_records.h"
 #include "ezlift/planner/trials_file.h"
 
 namespace ezlift::planner {
@@ -34,6 +35,7 @@ using detail::ChildResult;
 using detail::DirectoryLock;
 using detail::readTrialsFile;
 using detail::runChildProcess;
+using detail::syncDirectoryOf;
 using detail::TrialsFileAppender;
 using detail::TrialsFileContents;
 
@@ -57,13 +59,14 @@ bool exists(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0;
 }
 
-bool isEmptyDirectory(const std::string& path) {
+// True when the directory holds nothing but (optionally) `ignored`.
+bool isEmptyDirectory(const std::string& path, const std::string& ignored = "") {
   DIR* d = ::opendir(path.c_str());
   if (!d) return false;
   bool empty = true;
   while (const dirent* e = ::readdir(d)) {
     const std::string name = e->d_name;
-    if (name != "." && name != "..") {
+    if (name != "." && name != ".." && name != ignored) {
       empty = false;
       break;
     }
@@ -74,9 +77,13 @@ bool isEmptyDirectory(const std::string& path) {
 
 void makeDirectory(const std::string& dir) {
   if (isDirectory(dir)) return;
-  if (::mkdir(dir.c_str(), 0755) != 0 && !isDirectory(dir)) {
-    throw InputError(dir, "(directory)", std::string("cannot create: ") + std::strerror(errno));
+  if (::mkdir(dir.c_str(), 0755) != 0) {
+    const int e = errno;  // before isDirectory's stat (ENOENT) overwrites it
+    if (e == EEXIST && isDirectory(dir)) return;  // another process made it meanwhile
+    if (e == EEXIST) throw InputError(dir, "(directory)", "exists and is not a directory");
+    throw InputError(dir, "(directory)", std::string("cannot create: ") + std::strerror(e));
   }
+  syncDirectoryOf(dir);  // the new directory's entry in its parent
 }
 
 std::string directoryJson(const MonteCarloProtocol& p, const Shard& s) {
@@ -265,7 +272,10 @@ void prepareStudyDirectory(const std::string& dir, const MonteCarloProtocol& pro
 std::pair<MonteCarloProtocol, Shard> readStudyDirectory(const std::string& dir) {
   const std::string path = protocolPath(dir);
   if (!isDirectory(dir)) throw InputError(dir, "(directory)", "not a directory");
-  const std::string text = geometry::readTextFile(path, 1 << 20);
+  return parseStudyDirectoryJson(geometry::readTextFile(path, 1 << 20), path);
+}
+
+std::pair<MonteCarloProtocol, Shard> parseStudyDirectoryJson(const std::string& text, const std::string& path) {
   Json j;
   try {
     j = Json::parse(text);
@@ -274,6 +284,10 @@ std::pair<MonteCarloProtocol, Shard> readStudyDirectory(const std::string& dir) 
   }
   if (!j.is_object() || !j.contains("format") || j["format"] != kFormat) {
     throw InputError(path, "format", std::string("expected \"") + kFormat + "\"");
+  }
+  for (const auto& [k, v] : j.items()) {
+    (void)v;
+    if (k != "format" && k != "protocol" && k != "shard") throw InputError(path, k, "unknown key");
   }
   if (!j.contains("protocol") || !j["protocol"].is_object()) throw InputError(path, "protocol", "missing");
   if (!j.contains("shard") || !j["shard"].is_string()) throw InputError(path, "shard", "missing");
@@ -292,48 +306,40 @@ std::pair<MonteCarloProtocol, Shard> readStudyDirectory(const std::string& dir) 
   return {p, s};
 }
 
-std::vector<TrialRecord> readTrialRecords(const std::string& dir) {
-  std::vector<TrialRecord> out;
-  const TrialsFileContents c = readTrialsFile(trialsPath(dir));
-  for (std::size_t i = 0; i < c.lines.size(); ++i) {
-    out.push_back(trialFromJsonLine(c.lines[i], trialsPath(dir) + ": line " + std::to_string(i + 1)));
-  }
-  return out;
+StudyRecords readStudyRecords(const std::string& dir) {
+  const auto [protocol, shard] = readStudyDirectory(dir);
+  return parseStudyRecords(protocol, shard, readTrialsFile(filterPath(dir)).lines, filterPath(dir),
+                           readTrialsFile(trialsPath(dir)).lines, trialsPath(dir));
 }
 
-std::vector<FilterRecord> readFilterRecords(const std::string& dir) {
-  std::vector<FilterRecord> out;
-  const TrialsFileContents c = readTrialsFile(filterPath(dir));
-  for (std::size_t i = 0; i < c.lines.size(); ++i) {
-    out.push_back(filterFromJsonLine(c.lines[i], filterPath(dir) + ": line " + std::to_string(i + 1)));
-  }
-  return out;
-}
+std::vector<TrialRecord> readTrialRecords(const std::string& dir) { return readStudyRecords(dir).trials; }
+
+std::vector<FilterRecord> readFilterRecords(const std::string& dir) { return readStudyRecords(dir).filters; }
 
 StudyReport runStudy(const MonteCarloProtocol& protocol, const StudyOptions& options) {
   validateProtocol(protocol);
   if (options.jobs < 1 || options.jobs > 256) throw InputError("<argument>", "--jobs", "must be in [1, 256]");
   if (!options.executor) throw std::invalid_argument("runStudy: no executor");
   const auto t0 = std::chrono::steady_clock::now();
-  prepareStudyDirectory(options.dir, protocol, options.shard);
+  // The lock before anything is written: a second run (another protocol or the same one) is
+  // refused before it can touch protocol.json, which this run's workers read.
+  makeDirectory(options.dir);
   const DirectoryLock lock(options.dir);
+  prepareStudyDirectory(options.dir, protocol, options.shard);
   TrialsFileAppender filter_file(filterPath(options.dir));
   TrialsFileAppender trials_file(trialsPath(options.dir));
+  // Resume only from records this protocol's runs could have written (monte_carlo_records.h).
+  const StudyRecords existing = parseStudyRecords(protocol, options.shard, filter_file.existing().lines, filterPath(options.dir),
+                                                  trials_file.existing().lines, trialsPath(options.dir));
 
   const std::vector<ScenarioRef> scenarios = studyScenarios(protocol, options.shard);
   std::set<std::string> in_shard;
   for (const auto& s : scenarios) in_shard.insert(filterKeyString(s.zones, s.index));
 
   std::map<std::string, FilterRecord> filters;
-  for (std::size_t i = 0; i < filter_file.existing().lines.size(); ++i) {
-    FilterRecord f = filterFromJsonLine(filter_file.existing().lines[i], filterPath(options.dir) + ": line " + std::to_string(i + 1));
-    filters.emplace(filterKeyString(f.zones, f.scenario), f);
-  }
+  for (const auto& f : existing.filters) filters.emplace(filterKeyString(f.zones, f.scenario), f);
   std::set<std::string> done;
-  for (std::size_t i = 0; i < trials_file.existing().lines.size(); ++i) {
-    const TrialRecord t = trialFromJsonLine(trials_file.existing().lines[i], trialsPath(options.dir) + ": line " + std::to_string(i + 1));
-    done.insert(trialKeyString(t.key));
-  }
+  for (const auto& t : existing.trials) done.insert(trialKeyString(t.key));
 
   const std::vector<TrialKey> trials = studyTrials(protocol, scenarios);
   StudyReport report;
@@ -362,6 +368,12 @@ StudyReport runStudy(const MonteCarloProtocol& protocol, const StudyOptions& opt
   std::atomic<std::size_t> failed{0}, trials_run{0}, filters_run{0}, trials_left{0};
 
   const auto recordTrial = [&](const TrialRecord& r) {
+    try {
+      checkTrialRecord(protocol, options.shard, r, "trial record of " + trialKeyString(r.key));
+    } catch (const InputError& e) {
+      // Never write a line that summary and resume would refuse; a bug, not bad input.
+      throw std::logic_error(std::string("ezlift montecarlo: refusing to record an invalid trial: ") + e.what());
+    }
     trials_file.append(trialToJsonLine(r));
     ++trials_run;
     progress.trialDone(r);
@@ -423,8 +435,10 @@ StudyReport runStudy(const MonteCarloProtocol& protocol, const StudyOptions& opt
         for (const auto& indices : runs) {
           WorkUnit u{WorkUnit::Kind::kTrial, t.zones, t.scenario, t.planner, t.checker, indices};
           try {
-            results.push_back(trialFromJsonLine(options.executor(u), "trial output of '" + workUnitToString(u) + "'"));
+            const std::string source = "trial output of '" + workUnitToString(u) + "'";
+            results.push_back(trialFromJsonLine(options.executor(u), source));
             if (!(results.back().key == t)) throw std::runtime_error("the trial process answered for another trial");
+            checkTrialRecord(protocol, options.shard, results.back(), source, indices);
           } catch (const std::exception& e) {
             error = e.what();
             break;
@@ -447,8 +461,10 @@ StudyReport runStudy(const MonteCarloProtocol& protocol, const StudyOptions& opt
         WorkUnit u{WorkUnit::Kind::kFilter, s.zones, s.index, "", "", {}};
         bool filtered = true;
         try {
-          f = filterFromJsonLine(options.executor(u), "filter output of '" + workUnitToString(u) + "'");
+          const std::string source = "filter output of '" + workUnitToString(u) + "'";
+          f = filterFromJsonLine(options.executor(u), source);
           if (f.zones != s.zones || f.scenario != s.index) throw std::runtime_error("the filter process answered for another scenario");
+          checkFilterRecord(protocol, options.shard, f, source);
         } catch (const std::exception& e) {
           // Not recorded: deciding feasibility from a crash would bias the study. The scenario's
           // trials stay undone and a resumed run retries its reference run.
@@ -516,7 +532,7 @@ StudyReport runStudy(const MonteCarloProtocol& protocol, const StudyOptions& opt
 
 MergeReport mergeStudies(const std::string& out, const std::vector<std::string>& dirs) {
   if (dirs.empty()) throw InputError("<argument>", "DIR", "expected at least one study directory to merge");
-  if (exists(out) && !(isDirectory(out) && isEmptyDirectory(out))) {
+  if (exists(out) && !(isDirectory(out) && isEmptyDirectory(out, "lock"))) {
     throw InputError(out, "(directory)", "exists and is not empty: merge into a new directory");
   }
   const auto [protocol, first_shard] = readStudyDirectory(dirs.front());
@@ -536,16 +552,12 @@ MergeReport mergeStudies(const std::string& out, const std::vector<std::string>&
     if (!shard_dirs.emplace(shard.index, dir).second) {
       throw InputError(protocolPath(dir), "shard", "shard " + shardToString(shard) + " is also in " + shard_dirs[shard.index]);
     }
-    std::set<std::string> own;
-    for (const auto& s : studyScenarios(protocol, shard)) own.insert(filterKeyString(s.zones, s.index));
-    for (const auto& f : readFilterRecords(dir)) {
-      const std::string k = filterKeyString(f.zones, f.scenario);
-      if (!own.count(k)) throw InputError(filterPath(dir), k, "scenario outside the directory's shard");
-      filter_lines[k] = filterToJsonLine(f);
-    }
-    for (const auto& t : readTrialRecords(dir)) {
+    // Every record checked against its directory's protocol and shard (monte_carlo_records.h).
+    const StudyRecords records = parseStudyRecords(p, shard, readTrialsFile(filterPath(dir)).lines, filterPath(dir),
+                                                   readTrialsFile(trialsPath(dir)).lines, trialsPath(dir));
+    for (const auto& f : records.filters) filter_lines[filterKeyString(f.zones, f.scenario)] = filterToJsonLine(f);
+    for (const auto& t : records.trials) {
       const std::string k = trialKeyString(t.key);
-      if (!own.count(filterKeyString(t.key.zones, t.key.scenario))) throw InputError(trialsPath(dir), k, "trial outside the directory's shard");
       if (trial_source.count(k)) throw InputError(trialsPath(dir), k, "trial also in " + trial_source[k]);
       trial_source[k] = dir;
       trial_lines[k] = trialToJsonLine(t);
@@ -574,6 +586,9 @@ MergeReport mergeStudies(const std::string& out, const std::vector<std::string>&
     }
   }
   makeDirectory(out);
+  // Two merges into one new directory: the second is refused instead of mixing its files in.
+  const DirectoryLock lock(out);
+  if (!isEmptyDirectory(out, "lock")) throw InputError(out, "(directory)", "exists and is not empty: merge into a new directory");
   if (!filters_text.empty()) geometry::writeTextFileAtomically(filterPath(out), filters_text);
   if (!trials_text.empty()) geometry::writeTextFileAtomically(trialsPath(out), trials_text);
   geometry::writeTextFileAtomically(protocolPath(out), directoryJson(protocol, Shard{}));

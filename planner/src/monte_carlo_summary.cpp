@@ -59,12 +59,15 @@ double studentT975(std::size_t dof) {
 }
 
 StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vector<TrialRecord>& trials,
-                            const std::vector<FilterRecord>& filters) {
+                            const std::vector<FilterRecord>& filters, const Shard& shard) {
   StudySummary s;
   s.protocol = protocol;
   s.trials_present = trials.size();
-  s.trials_expected = static_cast<std::size_t>(protocol.scenarios) * protocol.zones.size() * protocol.planners.size() *
-                      protocol.checkers.size();
+  // The shard's scenarios are the positions p < total with p mod n == i (counted, not listed).
+  const std::size_t total = protocol.zones.size() * static_cast<std::size_t>(protocol.scenarios);
+  const auto index = static_cast<std::size_t>(shard.index), count = static_cast<std::size_t>(shard.count);
+  const std::size_t in_shard = index < total ? (total - index + count - 1) / count : 0;
+  s.trials_expected = in_shard * protocol.planners.size() * protocol.checkers.size();
   for (int n : protocol.zones) {
     ZoneCountSummary z;
     z.zones = n;

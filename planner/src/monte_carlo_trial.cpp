@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 
 #include <nlohmann/json.hpp>
@@ -37,7 +38,18 @@ class LineReader {
   int integer(const std::string& k) const {
     const Json& v = at(k);
     if (!v.is_number_integer()) fail(k, "expected an integer");
+    // Range first: get<int> would wrap 4294967300 to 4.
+    if (v.is_number_unsigned() ? v.get<std::uint64_t>() > static_cast<std::uint64_t>(std::numeric_limits<int>::max())
+                               : (v.get<std::int64_t>() < std::numeric_limits<int>::min() ||
+                                  v.get<std::int64_t>() > std::numeric_limits<int>::max())) {
+      fail(k, "integer out of range");
+    }
     return v.get<int>();
+  }
+  std::uint32_t seed(const std::string& k) const {
+    const std::uint64_t v = count(k);
+    if (v > std::numeric_limits<std::uint32_t>::max()) fail(k, "an OMPL seed is at most 4294967295");
+    return static_cast<std::uint32_t>(v);
   }
   std::uint64_t count(const std::string& k) const {
     const Json& v = at(k);
@@ -113,7 +125,7 @@ TrialRecord trialFromJsonLine(const std::string& line, const std::string& source
   r.key.planner = rd.text("planner");
   r.key.checker = rd.text("checker");
   r.scenario_seed = rd.count("scenario_seed");
-  r.seed = static_cast<std::uint32_t>(rd.count("seed"));
+  r.seed = rd.seed("seed");
   r.feasible = rd.flag("feasible");
   r.planned = rd.flag("planned");
   const Json& b = rd.at("budgets");
@@ -163,7 +175,7 @@ FilterRecord filterFromJsonLine(const std::string& line, const std::string& sour
   r.zones = rd.integer("zones");
   r.scenario = rd.integer("scenario");
   r.scenario_seed = rd.count("scenario_seed");
-  r.seed = static_cast<std::uint32_t>(rd.count("seed"));
+  r.seed = rd.seed("seed");
   r.feasible = rd.flag("feasible");
   r.length = rd.optionalNumber("length");
   r.planning_s = rd.number("planning_s");

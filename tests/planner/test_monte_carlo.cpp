@@ -1,9 +1,11 @@
 // Monte Carlo study library: protocol, seeds and shards, reading budgets off one anytime run,
 // records, the crash-safe trials file, the summary statistics (recomputed by hand), merging.
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <fstream>
 #include <set>
@@ -390,11 +392,17 @@ TEST(MonteCarloStudy, FailedUnitsAreRecordedOrRetriedNeverGuessed) {
   // Scenario 0's reference run crashes; scenario 1's trial prints garbage.
   o.executor = [&](const WorkUnit& u) -> std::string {
     if (u.kind == WorkUnit::Kind::kFilter && u.scenario == 0) throw std::runtime_error("killed by signal 6");
-    if (u.kind == WorkUnit::Kind::kFilter) {
+    if (u.kind == WorkUnit::Kind::kFilter) {  // a valid verdict (checked against the protocol)
+      const ScenarioRef s = scenarioRef(p, u.zones, u.scenario);
       FilterRecord f;
       f.zones = u.zones;
       f.scenario = u.scenario;
+      f.scenario_seed = s.scenario_seed;
+      f.seed = s.planner_seed;
       f.feasible = true;
+      f.length = 1.5;
+      f.planner = p.filter_planner;
+      f.budget = p.filter_budget.key;
       return filterToJsonLine(f);
     }
     return "not json";
@@ -420,5 +428,289 @@ TEST(MonteCarloStudy, FailedUnitsAreRecordedOrRetriedNeverGuessed) {
   ASSERT_EQ(trials.size(), 2u);
   EXPECT_EQ(trials[1].key.scenario, 0);
   EXPECT_EQ(readFilterRecords(dir).size(), 2u);
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+namespace {
+
+FilterRecord validFilter(const MonteCarloProtocol& p, int zones, int k, bool feasible) {
+  const ScenarioRef s = scenarioRef(p, zones, k);
+  FilterRecord f;
+  f.zones = zones;
+  f.scenario = k;
+  f.scenario_seed = s.scenario_seed;
+  f.seed = s.planner_seed;
+  f.feasible = feasible;
+  if (feasible) f.length = 1.48;
+  f.planning_s = 0.01;
+  f.planner = p.filter_planner;
+  f.budget = p.filter_budget.key;
+  return f;
+}
+
+TrialRecord validTrial(const MonteCarloProtocol& p, int zones, int k, const std::string& planner, bool feasible) {
+  TrialRecord t = infeasibleTrial(p, {zones, k, planner, "analytic"});
+  if (feasible) {
+    t.feasible = t.planned = true;
+    t.budgets = {{"100", {true, 1.52}}, {"300", {true, 1.49}}};
+    t.first_solution_s = 0.001;
+    t.verified = true;
+    t.runs = 1;
+    t.planning_s = 0.02;
+    t.message.clear();
+  }
+  return t;
+}
+
+// Expects parseStudyRecords to refuse with InputError(source, field, ...).
+void expectRefused(const MonteCarloProtocol& p, const Shard& shard, const std::vector<std::string>& filters,
+                   const std::vector<std::string>& trials, const std::string& source, const std::string& field,
+                   const std::string& reason_part = "") {
+  try {
+    parseStudyRecords(p, shard, filters, "filter.jsonl", trials, "trials.jsonl");
+    ADD_FAILURE() << "accepted; expected " << source << ": " << field;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), source) << e.what();
+    EXPECT_EQ(e.field(), field) << e.what();
+    EXPECT_NE(e.reason().find(reason_part), std::string::npos) << e.what();
+  }
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from << " not in " << s;
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+}  // namespace
+
+// Issue 21 (11): duplicated lines, scenarios outside the protocol, negative lengths and records
+// of other protocols were counted by the summary and resumed from; each is refused, naming the
+// file, the line and the field.
+TEST(MonteCarloRecords, EveryRecordIsCheckedAgainstTheProtocol) {
+  const MonteCarloProtocol p = smallProtocol();
+  const std::vector<std::string> filters = {filterToJsonLine(validFilter(p, 4, 0, true)),
+                                            filterToJsonLine(validFilter(p, 4, 1, false))};
+  const std::string feasible = trialToJsonLine(validTrial(p, 4, 0, "rrtstar", true));
+  const std::string infeasible = trialToJsonLine(validTrial(p, 4, 1, "rrtstar", false));
+  const std::vector<std::string> trials = {feasible, infeasible};
+  const StudyRecords ok = parseStudyRecords(p, {}, filters, "filter.jsonl", trials, "trials.jsonl");
+  ASSERT_EQ(ok.filters.size(), 2u);
+  ASSERT_EQ(ok.trials.size(), 2u);
+  EXPECT_EQ(summarizeStudy(p, ok.trials, ok.filters).trials_present, 2u);
+
+  const auto withTrial = [&](const std::string& line) { return std::vector<std::string>{feasible, infeasible, line}; };
+  // A duplicated line ("42 of 40 trials present").
+  expectRefused(p, {}, filters, withTrial(feasible), "trials.jsonl: line 3", "(record)", "also on line 1");
+  // A scenario outside the protocol, a zone count outside it (also one that would wrap to 4).
+  TrialRecord t = validTrial(p, 4, 0, "rrtstar", true);
+  t.key.scenario = 77;
+  expectRefused(p, {}, filters, withTrial(trialToJsonLine(t)), "trials.jsonl: line 3", "scenario", "outside");
+  t = validTrial(p, 4, 0, "rrtstar", true);
+  t.key.zones = 12;
+  expectRefused(p, {}, filters, withTrial(trialToJsonLine(t)), "trials.jsonl: line 3", "zones");
+  expectRefused(p, {}, filters, withTrial(replaced(feasible, "\"zones\":4", "\"zones\":4294967300")), "trials.jsonl: line 3",
+                "zones", "out of range");
+  // A negative length, a budget of another protocol, a missing budget.
+  expectRefused(p, {}, filters, {replaced(feasible, "1.52", "-5"), infeasible}, "trials.jsonl: line 1", "budgets.100.length");
+  expectRefused(p, {}, filters, {replaced(feasible, "\"100\":", "\"100.0\":"), infeasible}, "trials.jsonl: line 1",
+                "budgets.100.0", "not a budget");
+  t = validTrial(p, 4, 0, "rrtstar", true);
+  t.budgets.pop_back();
+  expectRefused(p, {}, filters, {trialToJsonLine(t), infeasible}, "trials.jsonl: line 1", "budgets.300", "missing");
+  // Records of another study seed (two runs mixed in one directory).
+  MonteCarloProtocol other = p;
+  other.seed = 2;
+  t = validTrial(other, 4, 0, "rrtstar", true);
+  expectRefused(p, {}, filters, {trialToJsonLine(t), infeasible}, "trials.jsonl: line 1", "scenario_seed");
+  t = validTrial(p, 4, 0, "rrtstar", true);
+  t.seed += 1;
+  expectRefused(p, {}, filters, {trialToJsonLine(t), infeasible}, "trials.jsonl: line 1", "seed");
+  // Planners and checkers of the protocol only.
+  expectRefused(p, {}, filters, {replaced(feasible, "\"rrtstar\"", "\"rrtconnect\""), infeasible}, "trials.jsonl: line 1",
+                "planner");
+  expectRefused(p, {}, filters, {replaced(feasible, "\"analytic\"", "\"mesh\""), infeasible}, "trials.jsonl: line 1", "checker");
+  // Feasibility consistent with the verdicts ("40/41 against 39 feasible").
+  t = validTrial(p, 4, 1, "rrtstar+discrete", true);
+  expectRefused(p, {}, filters, withTrial(trialToJsonLine(t)), "trials.jsonl: line 3", "feasible", "infeasible");
+  t = validTrial(p, 8, 0, "rrtstar", true);
+  expectRefused(p, {}, filters, withTrial(trialToJsonLine(t)), "trials.jsonl: line 3", "feasible", "no verdict");
+  t = validTrial(p, 4, 1, "rrtstar+discrete", false);
+  t.budgets[0].second = {true, 1.5};
+  expectRefused(p, {}, filters, withTrial(trialToJsonLine(t)), "trials.jsonl: line 3", "budgets.100.solved");
+  t = validTrial(p, 4, 0, "rrtstar+discrete", true);
+  t.error = "killed by signal 6";
+  expectRefused(p, {}, filters, withTrial(trialToJsonLine(t)), "trials.jsonl: line 3", "budgets.100.solved");
+  t = validTrial(p, 4, 0, "rrtstar+discrete", true);
+  t.planned = false;
+  expectRefused(p, {}, filters, withTrial(trialToJsonLine(t)), "trials.jsonl: line 3", "planned");
+  // Filter lines: once per scenario, the protocol's reference planner and budget, a length iff feasible.
+  expectRefused(p, {}, {filters[0], filters[1], filters[0]}, trials, "filter.jsonl: line 3", "(record)", "also decided on line 1");
+  FilterRecord f = validFilter(p, 4, 0, true);
+  f.planner = "rrtconnect";
+  expectRefused(p, {}, {filterToJsonLine(f), filters[1]}, trials, "filter.jsonl: line 1", "planner");
+  f = validFilter(p, 4, 0, true);
+  f.budget = "10";
+  expectRefused(p, {}, {filterToJsonLine(f), filters[1]}, trials, "filter.jsonl: line 1", "budget");
+  f = validFilter(p, 4, 0, true);
+  f.length.reset();
+  expectRefused(p, {}, {filterToJsonLine(f), filters[1]}, trials, "filter.jsonl: line 1", "length");
+  // The directory's shard only: 4/0 is at position 0, not in shard 1/2.
+  expectRefused(p, {1, 2}, filters, trials, "filter.jsonl: line 1", "scenario", "shard 1/2");
+  // A seed above 2^32 - 1 is not truncated into another.
+  expectRefused(p, {}, filters, {replaced(feasible, "\"seed\":", "\"seed\":4294967296"), infeasible}, "trials.jsonl: line 1", "seed");
+}
+
+// Issue 21 (11): `montecarlo summary` (readStudyRecords) and a resume refuse such a directory the
+// same way; a torn last line from a killed run stays tolerated.
+TEST(MonteCarloStudy, SummaryAndResumeRefuseInvalidRecords) {
+  const std::string dir = tempDir("invalid");
+  MonteCarloProtocol p = smallProtocol();
+  p.zones = {4};
+  p.scenarios = 2;
+  p.planners = {"rrtstar"};
+  ASSERT_EQ(::mkdir(dir.c_str(), 0755), 0);
+  prepareStudyDirectory(dir, p, {});
+  const std::string filters = filterToJsonLine(validFilter(p, 4, 0, true)) + "\n" + filterToJsonLine(validFilter(p, 4, 1, true)) + "\n";
+  const std::string trial = trialToJsonLine(validTrial(p, 4, 0, "rrtstar", true));
+  writeFile(dir + "/filter.jsonl", filters);
+  writeFile(dir + "/trials.jsonl", trial + "\n" + trial.substr(0, 40));  // torn last line: fine
+  EXPECT_EQ(readStudyRecords(dir).trials.size(), 1u);
+  writeFile(dir + "/trials.jsonl", trial + "\n" + trial + "\n");
+  StudyOptions o;
+  o.dir = dir;
+  o.executor = [](const WorkUnit&) -> std::string {
+    ADD_FAILURE() << "a refused directory ran a unit";
+    return "";
+  };
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    try {
+      if (attempt == 0) {
+        readStudyRecords(dir);
+      } else {
+        runStudy(p, o);
+      }
+      ADD_FAILURE() << "duplicate trial accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), dir + "/trials.jsonl: line 2") << e.what();
+      EXPECT_EQ(e.field(), "(record)") << e.what();
+    }
+  }
+  EXPECT_EQ(readFile(dir + "/trials.jsonl"), trial + "\n" + trial + "\n");  // left as it was
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+// Issue 21 (4): the protocol was written before the lock was taken, so a second run of another
+// protocol overwrote protocol.json under the first one's workers. Now a run that cannot take the
+// lock writes nothing, whatever its protocol; the directory stays the holder's.
+TEST(MonteCarloStudy, TheLockIsTakenBeforeAnythingIsWritten) {
+  const std::string dir = tempDir("lock");
+  const MonteCarloProtocol p = smallProtocol();
+  MonteCarloProtocol q = p;
+  q.zones = {8};
+  ASSERT_EQ(::mkdir(dir.c_str(), 0755), 0);
+  StudyOptions o;
+  o.dir = dir;
+  o.executor = [](const WorkUnit&) -> std::string {
+    ADD_FAILURE() << "a refused run ran a unit";
+    return "";
+  };
+  const auto expectLockRefused = [&](const MonteCarloProtocol& protocol) {
+    try {
+      runStudy(protocol, o);
+      ADD_FAILURE() << "a second run was let in";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "(lock)") << e.what();
+      EXPECT_NE(e.reason().find("pid " + std::to_string(::getpid())), std::string::npos) << e.what();
+    }
+  };
+  {
+    const DirectoryLock holder(dir);  // the first run
+    expectLockRefused(q);
+    struct stat st {};
+    EXPECT_NE(::stat((dir + "/protocol.json").c_str(), &st), 0) << "the refused run wrote protocol.json";
+    prepareStudyDirectory(dir, p, {});  // the holder's protocol
+    const std::string before = readFile(dir + "/protocol.json");
+    expectLockRefused(q);
+    expectLockRefused(p);  // the same protocol at the same time: refused too (no waiting)
+    EXPECT_EQ(readFile(dir + "/protocol.json"), before);
+    EXPECT_NE(::stat((dir + "/trials.jsonl").c_str(), &st), 0);
+    // A merge into a directory another process is using is refused as well.
+    const std::string out = dir + "/merged";
+    ASSERT_EQ(::mkdir(out.c_str(), 0755), 0);
+    const DirectoryLock merging(out);
+    try {
+      mergeStudies(out, {dir});
+      ADD_FAILURE() << "merge into a locked directory";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "(lock)") << e.what();
+    }
+  }
+  // Afterwards the other protocol is refused by the stored one, never mixed in.
+  try {
+    runStudy(q, o);
+    ADD_FAILURE() << "mixed protocols";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "protocol.zones") << e.what();
+  }
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+// Issue 21 (12): a failing mkdir reported the errno of a later stat ("No such file or
+// directory" for a read-only parent). Every failing call reports its own errno.
+TEST(MonteCarloStudy, ErrorsReportTheFailingCallsOwnErrno) {
+  const std::string base = tempDir("errno");
+  ASSERT_EQ(::mkdir(base.c_str(), 0755), 0);
+  StudyOptions o;
+  o.executor = [](const WorkUnit&) -> std::string { return ""; };
+  const auto expectError = [&](const std::string& dir, const std::string& reason) {
+    o.dir = dir;
+    try {
+      runStudy(smallProtocol(), o);
+      ADD_FAILURE() << dir << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(e.reason().find(reason), std::string::npos) << e.what();
+    }
+  };
+  writeFile(base + "/file", "x");
+  expectError(base + "/file", "exists and is not a directory");
+  expectError(base + "/file/sub", "Not a directory");
+  if (::geteuid() != 0) {  // root passes permission bits (the CLI test drops to nobody for this)
+    ASSERT_EQ(::mkdir((base + "/ro").c_str(), 0555), 0);
+    expectError(base + "/ro/study", "cannot create: Permission denied");
+    ASSERT_EQ(::mkdir((base + "/ro2").c_str(), 0755), 0);
+    writeFile(base + "/ro2/trials.jsonl", "");
+    ASSERT_EQ(::chmod((base + "/ro2/trials.jsonl").c_str(), 0), 0);
+    EXPECT_THROW(readTrialsFile(base + "/ro2/trials.jsonl"), InputError);  // was: silently no records
+  }
+  // Not a regular file: an error, not an empty study.
+  ASSERT_EQ(::mkdir((base + "/d.jsonl").c_str(), 0755), 0);
+  EXPECT_THROW(readTrialsFile(base + "/d.jsonl"), InputError);
+  std::system(("chmod -R u+rwx '" + base + "'; rm -rf '" + base + "'").c_str());
+}
+
+// A write that fails half-way (a full disk; here the file size limit) must not leave a torn line
+// that later appends would bury in the middle of the file (which no resume could get past).
+TEST(TrialsFile, AFailedAppendLeavesNoTornLineBehind) {
+  const std::string dir = tempDir("full");
+  ASSERT_EQ(::mkdir(dir.c_str(), 0755), 0);
+  const std::string path = dir + "/t.jsonl";
+  const std::string record = "{\"a\":\"" + std::string(50, 'x') + "\"}";  // 58 bytes + newline
+  struct rlimit old {};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
+  const auto previous = std::signal(SIGXFSZ, SIG_IGN);  // EFBIG instead of the signal
+  {
+    TrialsFileAppender f(path);
+    struct rlimit small = old;
+    small.rlim_cur = 100;  // room for one record and part of a second
+    ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+    f.append(record);
+    EXPECT_THROW(f.append(record), InputError);
+    ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &old), 0);
+    EXPECT_THROW(f.append(record), InputError);  // refused after a failure
+  }
+  std::signal(SIGXFSZ, previous);
+  EXPECT_EQ(readFile(path), record + "\n");
   std::system(("rm -rf '" + dir + "'").c_str());
 }

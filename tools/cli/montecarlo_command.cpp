@@ -2,8 +2,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <sstream>
 
@@ -129,16 +131,20 @@ int runMonteCarloMerge(const MonteCarloMergeOptions& o) {
 
 int runMonteCarloSummary(const MonteCarloSummaryOptions& o) {
   const auto [protocol, shard] = planner::readStudyDirectory(o.dir);
-  (void)shard;
-  const std::vector<planner::TrialRecord> trials = planner::readTrialRecords(o.dir);
-  const planner::StudySummary summary = planner::summarizeStudy(protocol, trials, planner::readFilterRecords(o.dir));
+  // Every record checked against the protocol and shard before anything is counted.
+  const planner::StudyRecords records = planner::readStudyRecords(o.dir);
+  const std::vector<planner::TrialRecord>& trials = records.trials;
+  const planner::StudySummary summary = planner::summarizeStudy(protocol, trials, records.filters, shard);
   std::cout << planner::summaryTable(summary);
   geometry::writeTextFileAtomically(o.dir + "/summary.csv", planner::summaryCsv(summary));
   char host[256] = {0};
   if (::gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
   const std::string log_dir = o.dir + "/ompl";
-  if (::access(log_dir.c_str(), F_OK) != 0 && ::mkdir(log_dir.c_str(), 0755) != 0) {
-    throw InputError(log_dir, "(directory)", "cannot create");
+  if (::mkdir(log_dir.c_str(), 0755) != 0) {
+    const int e = errno;
+    struct stat st {};
+    if (e != EEXIST) throw InputError(log_dir, "(directory)", std::string("cannot create: ") + std::strerror(e));
+    if (::stat(log_dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) throw InputError(log_dir, "(directory)", "exists and is not a directory");
   }
   std::vector<std::string> logs;
   for (const auto& [name, text] : planner::omplBenchmarkLogs(summary, trials, host)) {
@@ -155,11 +161,16 @@ int runMonteCarloSummary(const MonteCarloSummaryOptions& o) {
     argv.push_back("-d");
     argv.push_back(tmp);
     const planner::detail::ChildResult r = planner::detail::runChildProcess(argv);
-    if (r.ok() && std::rename(tmp.c_str(), db.c_str()) == 0) {
-      outputs += ", " + db;
-    } else {
+    if (!r.ok()) {
       std::remove(tmp.c_str());
       std::cerr << "ezlift montecarlo summary: ompl_benchmark_statistics failed (" << r.describe() << "); no database written\n";
+    } else if (std::rename(tmp.c_str(), db.c_str()) != 0) {
+      const int e = errno;  // the rename's own error, not the child's status
+      std::remove(tmp.c_str());
+      std::cerr << "ezlift montecarlo summary: cannot rename " << tmp << " to " << db << ": " << std::strerror(e)
+                << "; no database written\n";
+    } else {
+      outputs += ", " + db;
     }
   } else if (!o.quiet) {
     std::cerr << "ezlift montecarlo summary: ompl_benchmark_statistics not found (Debian package ompl-demos): no Planner Arena database\n";

@@ -10,9 +10,12 @@
 /// - filter.jsonl: one line per scenario whose feasibility was decided (the cache that lets a
 ///   resumed run skip the reference run), see monte_carlo_trial.h.
 /// - trials.jsonl: one line per finished trial, appended and flushed as it ends.
-/// - lock: flock'ed while a run uses the directory.
-/// Resuming (the same command again) skips every trial already in trials.jsonl, drops a partial
-/// last line, and runs the rest: a killed run loses at most the trials in flight.
+/// - lock: flock'ed while a run (or a merge into it) uses the directory, taken before anything
+///   is written there; a second run at the same time, of any protocol, is refused at once
+///   (InputError, naming the holder's pid) and leaves the directory as it was.
+/// Resuming (the same command again) checks every record against the protocol
+/// (monte_carlo_records.h), skips every trial already in trials.jsonl, drops a partial last line,
+/// and runs the rest: a killed run loses at most the trials in flight.
 ///
 /// ## Processes
 /// Every filter run and trial runs through a WorkExecutor; childProcessExecutor runs each in a
@@ -25,6 +28,7 @@
 #include <vector>
 
 #include "ezlift/planner/monte_carlo_protocol.h"
+#include "ezlift/planner/monte_carlo_records.h"
 #include "ezlift/planner/monte_carlo_trial.h"
 
 namespace ezlift::planner {
@@ -83,10 +87,13 @@ struct StudyReport {
 };
 
 /// Prepares DIR for `protocol` and `shard` (creating protocol.json, or checking it matches).
-/// Throws InputError(DIR/protocol.json, field, reason) on a mismatch or a corrupt file.
+/// Throws InputError(DIR/protocol.json, field, reason) on a mismatch or a corrupt file. With
+/// other processes about, call it holding detail::DirectoryLock(DIR) (runStudy does).
 void prepareStudyDirectory(const std::string& dir, const MonteCarloProtocol& protocol, const Shard& shard);
 /// Reads DIR/protocol.json. Throws InputError when it is missing or corrupt.
 std::pair<MonteCarloProtocol, Shard> readStudyDirectory(const std::string& dir);
+/// Parses the text of a protocol.json (`path` names it in errors). Pure.
+std::pair<MonteCarloProtocol, Shard> parseStudyDirectoryJson(const std::string& text, const std::string& path);
 
 /// Runs (or resumes) the study's shard into options.dir. Throws InputError for a bad directory
 /// or jobs value; an error while recording (e.g. a full disk) stops the run and is rethrown after
@@ -104,12 +111,17 @@ struct MergeReport {
 /// Merges shard directories of one protocol into `out` (which must not exist or be empty) as a
 /// complete directory (shard 0/1; resuming it runs whatever the shards left undone). Throws
 /// InputError for mixed protocols, shards given twice or of different counts, a trial present
-/// in two inputs, or records outside their directory's shard.
+/// in two inputs, or any record its directory's protocol and shard refuse (parseStudyRecords).
+/// A merge into `out` holds its DirectoryLock while writing.
 MergeReport mergeStudies(const std::string& out, const std::vector<std::string>& dirs);
 
-/// Reads the records of a study directory (the partial last line of a killed run ignored).
+/// Reads DIR/protocol.json, DIR/filter.jsonl and DIR/trials.jsonl and checks every record
+/// against the protocol and shard (parseStudyRecords; the partial last line of a killed run
+/// ignored). Throws InputError("DIR/trials.jsonl: line K", field, reason) for a bad record.
+StudyRecords readStudyRecords(const std::string& dir);
+/// readStudyRecords(dir).trials.
 std::vector<TrialRecord> readTrialRecords(const std::string& dir);
-/// Same for DIR/filter.jsonl.
+/// readStudyRecords(dir).filters.
 std::vector<FilterRecord> readFilterRecords(const std::string& dir);
 
 }  // namespace ezlift::planner

@@ -53,16 +53,19 @@ struct StudySummary {
   std::vector<ZoneCountSummary> per_zone_count;  ///< protocol order
   std::vector<SummaryRow> rows;  ///< N, planner, checker as listed; budgets in increasing value
   std::size_t trials_present = 0;   ///< trial records summarised
-  std::size_t trials_expected = 0;  ///< trials of the whole protocol
+  std::size_t trials_expected = 0;  ///< trials of the protocol's shard (the whole protocol for shard 0/1)
 };
 
 /// Student's t quantile t(0.975, dof), dof >= 1 (table to 30, Cornish–Fisher expansion beyond;
 /// |error| < 1e-4).
 double studentT975(std::size_t dof);
 
-/// Summarises the records of a study (see the statistics above). Pure.
+/// Summarises the records of a study (see the statistics above). Pure. The records are taken as
+/// they are: give it checked ones (readStudyRecords / parseStudyRecords, which refuse duplicates,
+/// records outside the protocol and impossible values). `shard`: the directory's shard, whose
+/// trials are the expected ones (trials_expected).
 StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vector<TrialRecord>& trials,
-                            const std::vector<FilterRecord>& filters);
+                            const std::vector<FilterRecord>& filters, const Shard& shard = {});
 
 /// The success rates the paper reports (its text; lengths are only plotted), one line.
 std::string paperReferenceText();

@@ -1,0 +1,59 @@
+#pragma once
+/// \file monte_carlo_records.h
+/// Checking the records of a study directory against its protocol and shard, so that a summary,
+/// a resume or a merge never counts a record that no run of that protocol could have written (a
+/// duplicated line, a scenario outside the protocol, a negative length, a budget of another
+/// protocol, records of another seed). Every check names the file, the line and the field:
+/// InputError("DIR/trials.jsonl: line 7", "budgets.0.5.length", reason).
+///
+/// ## What a valid directory holds
+/// - filter.jsonl: at most one line per scenario; each scenario is one of the protocol's (N
+///   listed, 0 <= k < scenarios) and of the directory's shard; `scenario_seed` and `seed` are
+///   the ones the protocol derives (scenarioSeed, plannerSeed); `planner` and `budget` are the
+///   protocol's reference planner and budget; a feasible verdict has a finite length >= 0, an
+///   infeasible one null; `planning_s` finite >= 0.
+/// - trials.jsonl: at most one line per trial (N/k/planner/checker); scenario, seeds as above;
+///   planner and checker among the protocol's; `budgets` holds exactly the protocol's budget
+///   keys as written, each solved with a finite length >= 0 or unsolved with null; `planned`
+///   equals `feasible`; an infeasible trial or one whose process failed (`error`) solves
+///   nothing; `first_solution_s`, `reference_length` null or finite >= 0, `planning_s` finite
+///   >= 0, `rejected_paths` and `runs` >= 0; the trial's scenario has a filter line and the
+///   trial's `feasible` is that line's verdict (a study records the verdict before any trial of
+///   the scenario).
+/// The torn last line of a killed run is not a record (trials_file.h): it is ignored here, as
+/// on resume, where it is cut off and redone.
+
+#include <string>
+#include <vector>
+
+#include "ezlift/planner/monte_carlo_protocol.h"
+#include "ezlift/planner/monte_carlo_trial.h"
+
+namespace ezlift::planner {
+
+/// The checked records of a study directory.
+struct StudyRecords {
+  std::vector<FilterRecord> filters;  ///< filter.jsonl, in file order
+  std::vector<TrialRecord> trials;    ///< trials.jsonl, in file order
+};
+
+/// Throws InputError(source, field, reason) unless `record` is a valid filter line of the
+/// protocol's shard (see the file comment).
+void checkFilterRecord(const MonteCarloProtocol& protocol, const Shard& shard, const FilterRecord& record,
+                       const std::string& source);
+
+/// Throws InputError(source, field, reason) unless `record` is a valid trial line of the
+/// protocol's shard on its own (everything but the filter verdict, see the file comment).
+/// `budget_indices` (indices into protocol.budgets; empty = all) are the budgets the record must
+/// hold exactly: a run of a planner without the prefix property answers for one budget.
+void checkTrialRecord(const MonteCarloProtocol& protocol, const Shard& shard, const TrialRecord& record,
+                      const std::string& source, const std::vector<std::size_t>& budget_indices = {});
+
+/// Parses and checks the complete lines of filter.jsonl and trials.jsonl (readTrialsFile's
+/// lines): every record on its own, no scenario or trial twice, every trial's verdict that of its
+/// scenario's filter line. Errors: InputError("PATH: line K", field, reason), K counted from 1.
+StudyRecords parseStudyRecords(const MonteCarloProtocol& protocol, const Shard& shard,
+                               const std::vector<std::string>& filter_lines, const std::string& filter_path,
+                               const std::vector<std::string>& trial_lines, const std::string& trial_path);
+
+}  // namespace ezlift::planner
