@@ -129,6 +129,87 @@ sed -i '3s/.*/garbage/' "$TMP/damaged/trials.jsonl"
 run damaged-trials 2 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/damaged"
 run summary-missing 2 "$EZ" montecarlo summary "$TMP/nowhere"
 run merge-no-dirs 2 "$EZ" montecarlo merge --out "$TMP/m5"
+# ---- issue 21 (11): records no run of the protocol writes are refused by summary and resume ----
+# (file, line and field named; exit 2). A torn last line stays tolerated (study-resume above).
+python3 - "$TMP/a" "$TMP" <<'PY'
+import json, os, shutil, sys
+src, tmp = sys.argv[1], sys.argv[2]
+lines = open(src + "/trials.jsonl").read().splitlines()
+solved = next(i for i, l in enumerate(lines) if json.loads(l)["budgets"]["100"]["solved"])
+def variant(name, edit):
+    d = os.path.join(tmp, name)
+    shutil.copytree(src, d)
+    open(d + "/trials.jsonl", "w").write("\n".join(edit(list(lines))) + "\n")
+def dup(ls): return ls + [ls[0]]
+def scen77(ls):
+    j = json.loads(ls[0]); j["scenario"] = 77; ls[0] = json.dumps(j); return ls
+def neglen(ls):
+    j = json.loads(ls[solved]); j["budgets"]["100"]["length"] = -5; ls[solved] = json.dumps(j); return ls
+variant("rec_dup", dup); variant("rec_scen77", scen77); variant("rec_neglen", neglen)
+open(tmp + "/neglen_line", "w").write(str(solved + 1))
+PY
+for v in dup:"line 17: (record)" scen77:"line 1: scenario" neglen:"line $(cat "$TMP/neglen_line"): budgets.100.length"; do
+  name=${v%%:*} want=${v#*:}
+  before=$(md5sum <"$TMP/rec_$name/trials.jsonl")
+  run "records-$name-summary" 2 "$EZ" montecarlo summary "$TMP/rec_$name"
+  grep -qF "rec_$name/trials.jsonl: $want" "$TMP/err" && ok || bad "records-$name-summary: $(cat "$TMP/err")"
+  run "records-$name-resume" 2 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/rec_$name"
+  grep -qF "rec_$name/trials.jsonl: $want" "$TMP/err" && ok || bad "records-$name-resume: $(cat "$TMP/err")"
+  [ "$(md5sum <"$TMP/rec_$name/trials.jsonl")" = "$before" ] && ok || bad "records-$name: the refused resume changed trials.jsonl"
+done
+
+# ---- issue 21 (4): one run per directory at a time; the lock comes before any write ----
+SMALL=(--scenarios 2 --budgets 100 --iterations --filter-budget 150 --planners rrtstar --checkers analytic)
+mkdir -p "$TMP/locked"
+# Another process holds DIR/lock (flock(1)): another protocol and the same one are both refused
+# at once, and nothing is written.
+run lock-other-protocol 2 flock -n "$TMP/locked/lock" "$EZ" montecarlo --zones 8 "${SMALL[@]}" --out "$TMP/locked"
+grep -q "(lock): another ezlift montecarlo process" "$TMP/err" && ok || bad "lock message: $(cat "$TMP/err")"
+run lock-same-protocol 2 flock -n "$TMP/locked/lock" "$EZ" montecarlo --zones 4 "${SMALL[@]}" --out "$TMP/locked"
+{ [ -e "$TMP/locked/protocol.json" ] || [ -e "$TMP/locked/trials.jsonl" ]; } && bad "a refused run wrote into the directory" || ok
+# Two runs started at the same moment (the reported race: --zones 4 against 8, --seed 1 against
+# 2): one finishes (0), the other is refused (2), and the directory resumes with the winner's command.
+race() {  # race NAME ARGS_A... -- ARGS_B...
+  local name="$1" d="$TMP/race_$1"
+  shift
+  local -a A=() B=()
+  while [ "$1" != "--" ]; do A+=("$1"); shift; done
+  shift
+  B=("$@")
+  "$EZ" montecarlo "${A[@]}" "${SMALL[@]}" --out "$d" --quiet 2>"$TMP/race_a" &
+  local pa=$!
+  "$EZ" montecarlo "${B[@]}" "${SMALL[@]}" --out "$d" --quiet 2>"$TMP/race_b" &
+  local pb=$!
+  wait $pa; local ca=$?
+  wait $pb; local cb=$?
+  local -a W=()
+  if [ $ca -eq 0 ] && [ $cb -eq 2 ]; then W=("${A[@]}"); elif [ $ca -eq 2 ] && [ $cb -eq 0 ]; then W=("${B[@]}"); else
+    bad "race-$name: exit codes $ca and $cb (expected 0 and 2): $(cat "$TMP/race_a" "$TMP/race_b")"; return
+  fi
+  ok
+  run "race-$name-resume" 0 "$EZ" montecarlo "${W[@]}" "${SMALL[@]}" --out "$d"
+  grep -q "(0 now, 2 from earlier runs" "$TMP/err" && ok || bad "race-$name: the winner's study is incomplete: $(cat "$TMP/err")"
+  run "race-$name-summary" 0 "$EZ" montecarlo summary "$d"
+}
+race zones --zones 4 -- --zones 8
+race seeds --zones 4 --seed 1 -- --zones 4 --seed 2
+
+# ---- issue 21 (12): each failing call reports its own errno ----
+chmod 755 "$TMP"
+NOBODY=()
+if [ "$(id -u)" -eq 0 ]; then NOBODY=(setpriv --reuid=65534 --regid=65534 --clear-groups); fi
+if [ "$(id -u)" -ne 0 ] || command -v setpriv >/dev/null; then
+  mkdir -p "$TMP/ro" && chmod 555 "$TMP/ro"
+  run readonly-out 2 "${NOBODY[@]}" "$EZ" montecarlo --zones 4 "${SMALL[@]}" --out "$TMP/ro/study"
+  grep -q "ro/study: (directory): cannot create: Permission denied" "$TMP/err" && ok || bad "readonly-out: $(cat "$TMP/err")"
+  cp -r "$TMP/a" "$TMP/unreadable" && chmod 000 "$TMP/unreadable/trials.jsonl"
+  run unreadable-trials 2 "${NOBODY[@]}" "$EZ" montecarlo summary "$TMP/unreadable"
+  grep -q "unreadable/trials.jsonl: (file): cannot open for reading: Permission denied" "$TMP/err" && ok ||
+    bad "unreadable-trials (was: silently no trials): $(cat "$TMP/err")"
+else
+  echo "SKIP readonly-out, unreadable-trials: root without setpriv"
+fi
+
 # The Slurm script checks the study's arguments before submitting anything.
 SLURM_SCRIPT="$(dirname "$0")/../../tools/slurm_montecarlo.sh"
 run slurm-bad-planner 2 bash "$SLURM_SCRIPT" --shards 2 --out "$TMP/sl" --ezlift "$EZ" -- --zones 4 --budgets 1 --planners warp

@@ -5,11 +5,12 @@
 #      build-asan/bin/fuzz_NAME -max_total_time=60 NEW_CORPUS_DIR tests/fuzz/corpus/NAME
 #  - always: ctest "fuzz_corpus_NAME" replays the corpus once (libFuzzer's -runs=0, or
 #    replay_main.cpp in builds without libFuzzer), so every past crash stays a test.
-set(EZLIFT_FUZZ_TARGETS scenario path_file mesh_import dubins)
+set(EZLIFT_FUZZ_TARGETS scenario path_file mesh_import dubins trial_records)
 set(fuzz_libs_scenario ezlift::geometry ezlift::planner)
 set(fuzz_libs_path_file ezlift::planner ezlift::geometry)
 set(fuzz_libs_mesh_import ezlift::meshes)
 set(fuzz_libs_dubins ezlift::geometry)
+set(fuzz_libs_trial_records ezlift::planner ezlift::geometry)
 
 foreach(t ${EZLIFT_FUZZ_TARGETS})
   if(EZLIFT_FUZZ)
