@@ -126,7 +126,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string table = summaryTable(s);
   const std::string csv = summaryCsv(s);
   FUZZ_CHECK(!table.empty() && !csv.empty(), "empty summary");
-  (void)omplBenchmarkLogs(s, records.trials, "fuzz");
+  // One log per (N, budget), each holding the protocol: a valid protocol of hundreds of zone
+  // counts and budgets (a few KB of input) asks for 10^5 logs of work proportional to that, not
+  // a defect; the harness keeps to realistic sizes.
+  if (protocol.zones.size() * protocol.budgets.size() <= 256) (void)omplBenchmarkLogs(s, records.trials, "fuzz");
   if (trace) std::fprintf(stderr, "summary: %zu filters, %zu of %zu trials\n", records.filters.size(), s.trials_present, s.trials_expected);
   return 0;
 }

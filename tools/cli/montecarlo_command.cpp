@@ -8,6 +8,7 @@
 #include <cstring>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 
 #include "commands.h"
 #include "ezlift/geometry/input_error.h"
@@ -109,6 +110,8 @@ int runMonteCarloWorker(const std::string& dir, const std::string& unit) {
   (void)shard;
   const std::string line = planner::runWorkUnit(protocol, planner::workUnitFromString(unit));
   std::cout << line << "\n" << std::flush;
+  // The parent reads the record from this pipe: a lost one must not look like success.
+  if (!std::cout) throw std::runtime_error("montecarlo worker: cannot write the record to stdout");
   return kExitOk;
 }
 
@@ -154,7 +157,9 @@ int runMonteCarloSummary(const MonteCarloSummaryOptions& o) {
   std::string outputs = o.dir + "/summary.csv, " + log_dir + "/*.log";
   const std::string stats = findOnPath("ompl_benchmark_statistics");
   if (!stats.empty()) {
-    const std::string db = o.dir + "/benchmark.db", tmp = db + ".tmp";
+    // A name of this process's own: two summaries of one directory at once (summary takes no
+    // lock, so that a running study can be summarised) must not write one temporary file.
+    const std::string db = o.dir + "/benchmark.db", tmp = db + ".tmp." + std::to_string(::getpid());
     std::remove(tmp.c_str());
     std::vector<std::string> argv = {stats};
     argv.insert(argv.end(), logs.begin(), logs.end());
