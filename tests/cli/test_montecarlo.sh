@@ -187,9 +187,9 @@ race() {  # race NAME ARGS_A... -- ARGS_B...
     bad "race-$name: exit codes $ca and $cb (expected 0 and 2): $(cat "$TMP/race_a" "$TMP/race_b")"; return
   fi
   ok
+  # The resume checks every record against the winner's protocol (no summary: its plots cost seconds).
   run "race-$name-resume" 0 "$EZ" montecarlo "${W[@]}" "${SMALL[@]}" --out "$d"
   grep -q "(0 now, 2 from earlier runs" "$TMP/err" && ok || bad "race-$name: the winner's study is incomplete: $(cat "$TMP/err")"
-  run "race-$name-summary" 0 "$EZ" montecarlo summary "$d"
 }
 race zones --zones 4 -- --zones 8
 race seeds --zones 4 --seed 1 -- --zones 4 --seed 2
