@@ -76,6 +76,11 @@ set_tests_properties(figures PROPERTIES TIMEOUT 600 ENVIRONMENT
   "EZLIFT_BINARY=$<TARGET_FILE:ezlift>;EZLIFT_TEST_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data;EZLIFT_FIGURES_DIR=${PROJECT_SOURCE_DIR}/tools/figures")
 add_test(NAME cli_figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_figures.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(cli_figures PROPERTIES TIMEOUT 600)
+# ---- the viewer (ezlift view): the CLI in every build, the page in a real browser (release) ----
+add_test(NAME cli_view COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_view.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(cli_view PROPERTIES TIMEOUT 600)
+add_test(NAME viewer_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_viewer_browser.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(viewer_browser PROPERTIES TIMEOUT 300)
 # Bad input for every subcommand and option (files, outputs, budgets, degenerate geometry).
 add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_bad_input.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(cli_bad_input PROPERTIES TIMEOUT 900)

@@ -23,7 +23,7 @@ JOBS=$(nproc)
 # Not run under ASan: the Slurm cluster test (daemons, no ezlift code beyond what montecarlo_cli
 # covers), doxygen and the consumer package test (no ezlift code runs; the latter is not built in
 # sanitizer builds), and the Python figure tests (matplotlib's run time, not ezlift's).
-ASAN_EXCLUDE='^(montecarlo_slurm|doxygen|figures)$'
+ASAN_EXCLUDE='^(montecarlo_slurm|doxygen|figures|viewer_browser)$'
 TSAN_TESTS='^(Concurrency\.|MeshWorld\.Concurrent|PointInMesh\.FastAndThreadSafe)'
 TSAN_TARGETS=(test_concurrency test_mesh_world test_point_in_mesh)
 

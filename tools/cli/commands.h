@@ -49,6 +49,7 @@ struct PlanCommandOptions {
   std::optional<std::string> mesh_output;  ///< also export the zone meshes and the path
   bool baseline = false;                ///< OMPL's discrete motion validator (the paper's set-up)
   std::optional<std::string> figure;    ///< also draw the plan view: FILE.png and FILE.svg
+  std::optional<std::string> view;      ///< also write the interactive page FILE.html (ezlift view)
   bool quiet = false;
 };
 int runPlan(const PlanCommandOptions& options);
@@ -142,5 +143,31 @@ int drawPlanFigure(const std::string& figure, const geometry::Scenario& scenario
                    const planner::PathRecord& record);
 /// Throws InputError unless `figure` ends in .png/.svg and its directory exists and is writable.
 void checkFigureOutput(const std::string& figure);
+
+struct ViewOptions {
+  std::optional<std::string> scenario;  ///< none: the embedded default scenario
+  std::vector<std::string> paths;       ///< path JSON files, shown together
+  double mesh_max_error = 1e-2;         ///< LU, tolerance of the zone meshes in the page
+  std::optional<std::string> title;     ///< none: "ezlift view: SCENARIO"
+  std::string output;                   ///< FILE.html
+  bool quiet = false;
+};
+int runView(const ViewOptions& options);
+
+/// A path record (not owned) and the name the page's legend gives it.
+struct NamedPathRecord {
+  std::string name;
+  const planner::PathRecord* record = nullptr;
+};
+/// Writes the interactive page (tools/viewer, three.js inlined) of `scenario` and `paths`
+/// (solved, planned for it) to `output`. Returns 0, or kExitMissingDependency when the viewer's
+/// files or three.js are missing (one line printed); throws InputError for bad input.
+int writeViewPage(const std::string& output, const geometry::Scenario& scenario, const std::string& source,
+                  const std::vector<NamedPathRecord>& paths, double mesh_max_error, const std::string& title);
+/// Throws InputError(output, option, ...) unless `output` ends in .html (or is a device or FIFO)
+/// and its directory exists and is writable.
+void checkViewOutput(const std::string& output, const std::string& option);
+/// Standard base64 of `bytes`.
+std::string base64(const std::string& bytes);
 
 }  // namespace ezlift::cli

@@ -93,6 +93,7 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--mesh-output", plan.mesh_output, "Also export the zone meshes and the path (.obj .stl .ply .gltf .glb)");
   plan_cmd->add_flag("--baseline", plan.baseline, "The paper's set-up: OMPL's discrete motion validator (not sound)");
   plan_cmd->add_option("--figure", plan.figure, "Also draw the plan view: FILE.png and FILE.svg (matplotlib)");
+  plan_cmd->add_option("--view", plan.view, "Also write the interactive page FILE.html (as ezlift view)");
   addCommon(*plan_cmd, plan.quiet);
 
   cli::VerifyOptions verify;
@@ -175,6 +176,15 @@ int main(int argc, char** argv) {
   sample_cmd->add_option("-o,--output", sample.output, "Write the CSV here (default: stdout)");
   addCommon(*sample_cmd, sample.quiet);
 
+  cli::ViewOptions view;
+  auto* view_cmd = app.add_subcommand("view", "Write one self-contained HTML page: the lifted space in 3D, the plan view over time, the heading slices");
+  view_cmd->add_option("--scenario", view.scenario, "Scenario JSON file (default: the embedded default scenario)");
+  view_cmd->add_option("--path", view.paths, "Path JSON file written by ezlift plan (repeatable: shown together)");
+  view_cmd->add_option("--mesh-max-error", view.mesh_max_error, "Tolerance in LU of the zone meshes in the page (default 1e-2)")->check(kNonEmpty);
+  view_cmd->add_option("--title", view.title, "Page title (default: ezlift view: SCENARIO)");
+  view_cmd->add_option("-o,--output", view.output, "Output page FILE.html")->required();
+  addCommon(*view_cmd, view.quiet);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -201,6 +211,7 @@ int main(int argc, char** argv) {
     if (mc_cmd->parsed()) return cli::runMonteCarlo(mc);
     if (figs_cmd->parsed()) return cli::runFigures(figs);
     if (sample_cmd->parsed()) return cli::runSample(sample);
+    if (view_cmd->parsed()) return cli::runView(view);
   } catch (const InputError& e) {
     std::cerr << "ezlift: " << e.what() << "\n";
     return kExitBadInput;

@@ -1,4 +1,5 @@
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -43,6 +44,7 @@ int runPlan(const PlanCommandOptions& o) {
   }
   if (o.mesh_output) (void)meshes::meshFormatForPath(*o.mesh_output);
   if (o.figure) checkFigureOutput(*o.figure);
+  if (o.view) checkViewOutput(*o.view, "--view");
   const std::string source = o.scenario.value_or("<default>");
   const geometry::Scenario scenario = o.scenario ? geometry::loadScenario(*o.scenario) : geometry::defaultScenario();
   planner::requireFreeEndpoints(scenario, source);
@@ -89,6 +91,13 @@ int runPlan(const PlanCommandOptions& o) {
     const int code = drawPlanFigure(*o.figure, scenario, record);
     if (code != kExitOk) return code;
   }
+  if (o.view) {
+    // The interactive page of the plan (no path when none was found), as `ezlift view` writes it.
+    std::vector<NamedPathRecord> shown;
+    if (result.solved) shown.push_back({o.output ? std::filesystem::path(*o.output).stem().string() : std::string("plan"), &record});
+    const int code = writeViewPage(*o.view, scenario, source, shown, ViewOptions{}.mesh_max_error, "ezlift plan: " + o.planner);
+    if (code != kExitOk) return code;
+  }
   if (!o.quiet) {
     std::cerr << "ezlift plan: " << (result.solved ? "solved" : "no_solution");
     if (result.solved) std::cerr << ", length " << result.length << " LU";
@@ -99,6 +108,7 @@ int runPlan(const PlanCommandOptions& o) {
     if (!result.solved) std::cerr << ": " << result.message;
     if (o.output) std::cerr << " -> " << *o.output;
     if (o.figure) std::cerr << ", plan view -> " << *o.figure;
+    if (o.view) std::cerr << ", page -> " << *o.view;
     std::cerr << "\n";
   }
   return result.solved ? kExitOk : kExitNoSolution;

@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# The viewer page in a real browser: headless Chromium (Debian's `chromium`, installed by
+# tools/setup.sh) loads pages written by `ezlift view` from disk (file://, no network, no
+# server), runs their scripts and WebGL (SwiftShader), and
+#   - the page's own status element #ezlift-status (read from the DOM, --dump-dom) says
+#     "ok: 16 zones, 1 path" (and "2 paths", "0 zones, 0 paths" for the other pages);
+#   - a page whose three.js is broken reports "error: ..." there (the status is live);
+#   - a screenshot of each view (lifted 3D, plan view at t, heading slice) is not blank and has
+#     the zones' red and the path's blue (and the highlighted zone's orange in the plan view);
+#   - the browser logs no console message at all (the page logs nothing when all is well).
+# A missing chromium is a failure, not a skip. Usage: test_viewer_browser.sh EZLIFT_BINARY DATA_DIR
+set -uo pipefail
+EZ="$1"
+DATA="$2"
+HERE="$(cd "$(dirname "$0")" && pwd)"
+TMP=$(mktemp -d)
+trap 'rm -rf "$TMP"' EXIT
+PY=python3
+pass=0
+fail=0
+ok() { pass=$((pass + 1)); }
+bad() { echo "FAIL $*"; fail=$((fail + 1)); }
+
+CHROMIUM=$(command -v chromium || command -v chromium-browser || true)
+if [ -z "$CHROMIUM" ]; then
+  echo "FAIL: chromium is not installed (run tools/setup.sh: it installs Debian's chromium)"
+  exit 1
+fi
+
+# chromium [EXTRA_ARGS...] URL: stdout and stderr into $TMP/dom, $TMP/log
+browse() {
+  local url="${*: -1}"
+  timeout 90 "$CHROMIUM" --headless --no-sandbox --disable-gpu --use-gl=swiftshader --enable-unsafe-swiftshader \
+    --no-first-run --no-default-browser-check --disable-extensions --user-data-dir="$TMP/profile" \
+    --enable-logging=stderr --v=0 --virtual-time-budget=8000 "${@:1:$#-1}" "$url" >"$TMP/dom" 2>"$TMP/log"
+}
+status_of() {  # the text of #ezlift-status in $TMP/dom
+  sed -n 's/.*<span id="ezlift-status"[^>]*>\([^<]*\)<\/span>.*/\1/p' "$TMP/dom" | head -1
+}
+no_console() {  # NAME: no console message in the browser's log
+  if grep -q 'CONSOLE' "$TMP/log"; then bad "$1: console messages:"; grep 'CONSOLE' "$TMP/log" | head -5 | sed 's/^/  | /'
+  else ok; fi
+}
+expect_status() {  # NAME FILE EXPECTED
+  browse --dump-dom "file://$2"
+  local got; got=$(status_of)
+  if [ "$got" = "$3" ]; then ok; else bad "$1: status '$got', expected '$3'"; grep -v '^$' "$TMP/log" | tail -5 | sed 's/^/  | /'; fi
+  no_console "$1"
+}
+
+# Two paths on the default scenario (fast, deterministic planners) and the pages.
+"$EZ" plan -q --planner hybrid-astar --output "$TMP/hybrid.json" || bad "plan hybrid-astar"
+"$EZ" plan -q --planner rrtconnect --seed 3 --iterations 20000 --output "$TMP/connect.json" || bad "plan rrtconnect"
+"$EZ" view -q --path "$TMP/hybrid.json" --output "$TMP/one.html" || bad "view one path"
+"$EZ" view -q --path "$TMP/hybrid.json" --path "$TMP/connect.json" --output "$TMP/two.html" || bad "view two paths"
+"$EZ" view -q --scenario "$DATA/example_no_zones.json" --output "$TMP/empty.html" || bad "view no zones"
+
+size=$(stat -c %s "$TMP/one.html")
+[ "$size" -le 5000000 ] && ok || bad "page size $size bytes > 5 MB"
+# Self-contained: no URL the browser would fetch (scripts, styles, images) outside data: URLs.
+if grep -Eo '(src|href)="[^"]*"' "$TMP/one.html" | grep -v '"data:' | grep -q .; then bad "page references outside files"; else ok; fi
+
+expect_status one "$TMP/one.html" "ok: 16 zones, 1 path"
+expect_status two "$TMP/two.html" "ok: 16 zones, 2 paths"
+expect_status empty "$TMP/empty.html" "ok: 0 zones, 0 paths"
+
+# A page whose three.js throws: the status must say so (the "ok" above is not a constant).
+mkdir -p "$TMP/broken-three"
+echo "throw new Error('broken three for the test');" >"$TMP/broken-three/three.module.min.js"
+cp "$HERE/../../third_party/three/OrbitControls.js" "$TMP/broken-three/" 2>/dev/null ||
+  echo "export class OrbitControls {}" >"$TMP/broken-three/OrbitControls.js"
+EZLIFT_THREE_DIR="$TMP/broken-three" "$EZ" view -q --path "$TMP/hybrid.json" --output "$TMP/broken.html" || bad "view broken"
+browse --dump-dom "file://$TMP/broken.html"
+case "$(status_of)" in
+  "error: broken three for the test"*) ok ;;
+  *) bad "broken page: status '$(status_of)', expected 'error: broken three for the test ...'" ;;
+esac
+
+# One screenshot per view, each checked for its colours.
+shot() {  # NAME HASH COLOUR:MIN...
+  local name="$1" hash="$2"; shift 2
+  browse --window-size=1000,750 --screenshot="$TMP/$name.png" "file://$TMP/two.html#$hash"
+  if [ ! -s "$TMP/$name.png" ]; then bad "$name: no screenshot"; grep -v '^$' "$TMP/log" | tail -5; return; fi
+  if $PY "$HERE/check_screenshot.py" "$TMP/$name.png" "$@"; then ok; else bad "$name: colours"; fi
+  no_console "$name"
+  [ -n "${EZLIFT_VIEWER_SCREENSHOTS:-}" ] && cp "$TMP/$name.png" "$EZLIFT_VIEWER_SCREENSHOTS/"
+}
+shot lifted "view=lifted&psi=2.5" red:3000 blue:150 green:150 dark:200
+shot plan "view=plan&t=0.45" red:1500 orange:200 blue:150 green:150 dark:200
+shot slice "view=slice&psi=1.2" red:1500 blue:150 green:150 dark:200
+shot all "view=all&t=0.45&psi=2.5" red:3000 blue:300 dark:300
+
+echo "viewer browser tests: $pass passed, $fail failed"
+[ "$fail" -eq 0 ]

@@ -1,0 +1,377 @@
+// `ezlift view` and the page step of `ezlift plan --view`: one self-contained HTML page of the
+// lifted space, the plan view over time and the heading slices. The page's code is
+// tools/viewer/ (viewer.html, ezlift_viewer.js; installed under share/ezlift/viewer); three.js is
+// the pinned npm package that tools/setup.sh unpacks into third_party/three/. This file checks
+// the inputs with the library's strict parsers, computes what the page shows with the library
+// (zone meshes, sampled range tables, the paths' exact states and their closest zones) and fills
+// the template: three.js as data: URLs in an import map, the scene as JSON with little-endian
+// base64 arrays, the viewer module inline. The page needs no network and no server.
+#include <unistd.h>
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "ezlift/geometry/angle.h"
+#include "ezlift/geometry/cardioid_range.h"
+#include "ezlift/geometry/default_scenario.h"
+#include "ezlift/geometry/input_error.h"
+#include "ezlift/geometry/scenario_io.h"
+#include "ezlift/geometry/text_file.h"
+#include "ezlift/meshes/zone_meshes.h"
+#include "ezlift/planner/path_io.h"
+
+namespace ezlift::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kThreeVersion = "0.169.0";  // tools/setup.sh pins the same
+/// Samples of each zone's range table ρ(α), α ∈ [0, 2π).
+constexpr int kRangeSamples = 360;
+/// Zone triangles a page may hold (~40 bytes each in the page: ~80 MB): beyond, browsers choke.
+constexpr std::size_t kMaxViewTriangles = 2000000;
+/// Most samples per path (a path is sampled every R/25 of arc, at least 200 times).
+constexpr std::size_t kMaxPathSamples = 20000;
+
+/// The directory named by $ENV, else BIN/../share/ezlift/viewer[/SUB] if it holds `probe`, else `fallback`.
+fs::path findDir(const char* env, const char* sub, const char* probe, const fs::path& fallback) {
+  if (const char* e = std::getenv(env); e && *e) return e;
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    fs::path installed = exe.parent_path().parent_path() / EZLIFT_VIEWER_INSTALL_SUBDIR;
+    if (*sub) installed /= sub;
+    if (fs::is_regular_file(installed / probe, ec)) return installed;
+  }
+  return fallback;
+}
+
+fs::path viewerDir() {
+  return findDir("EZLIFT_VIEWER_DIR", "", "viewer.html", EZLIFT_VIEWER_SOURCE_DIR);
+}
+fs::path threeDir() {
+  return findDir("EZLIFT_THREE_DIR", "three", "three.module.min.js", EZLIFT_THREE_SOURCE_DIR);
+}
+
+/// Little-endian bytes of each value, base64.
+template <typename T>
+std::string base64Array(const std::vector<T>& values) {
+  static_assert(sizeof(T) == 4, "4-byte values");
+  std::string bytes;
+  bytes.reserve(values.size() * 4);
+  for (T v : values) {
+    std::uint32_t u = 0;
+    std::memcpy(&u, &v, 4);
+    for (int b = 0; b < 4; ++b) bytes.push_back(static_cast<char>((u >> (8 * b)) & 0xffu));
+  }
+  return base64(bytes);
+}
+
+bool isDeviceOrFifo(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 && (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode));
+}
+
+std::string htmlEscape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&#39;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+/// JSON text safe inside a <script> element: "</" never appears (JSON reads "<\/" as "</").
+std::string scriptSafeJson(const nlohmann::json& j) {
+  std::string text = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    out += text[i];
+    if (text[i] == '<' && i + 1 < text.size() && text[i + 1] == '/') out += '\\';
+  }
+  return out;
+}
+
+/// Replaces the one occurrence of `slot` in `page` (every occurrence when `all`).
+void fill(std::string& page, const std::string& slot, const std::string& value, bool all = false) {
+  std::size_t at = page.find(slot);
+  if (at == std::string::npos) throw std::runtime_error("viewer.html has no slot " + slot);
+  while (at != std::string::npos) {
+    page.replace(at, slot.size(), value);
+    if (!all) break;
+    at = page.find(slot, at + value.size());
+  }
+}
+
+/// The model's parameters, for the page's tooltips.
+nlohmann::json modelParams(const geometry::RangeModel& range) {
+  if (const auto* c = dynamic_cast<const geometry::CardioidRange*>(&range)) {
+    return {{"r_max", c->rMax()}, {"r_min", c->minRange()}};
+  }
+  return {{"max_range", range.maxRange()}, {"min_range", range.minRange()}};
+}
+
+nlohmann::json zonesJson(const geometry::Scenario& scenario, double max_error) {
+  const std::vector<meshes::NamedMesh> meshed = meshes::meshZones(scenario.zones, {max_error});
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t i = 0; i < scenario.zones.size(); ++i) {
+    const geometry::EngagementZone& z = scenario.zones[i];
+    std::vector<float> rho(kRangeSamples);
+    for (int k = 0; k < kRangeSamples; ++k) {
+      rho[static_cast<std::size_t>(k)] = static_cast<float>(z.range().range(2.0 * M_PI * k / kRangeSamples));
+    }
+    std::vector<float> positions;
+    positions.reserve(meshed[i].mesh.vertices.size() * 3);
+    for (const auto& v : meshed[i].mesh.vertices) {
+      for (int c = 0; c < 3; ++c) positions.push_back(static_cast<float>(v[c]));
+    }
+    std::vector<std::uint32_t> indices;
+    indices.reserve(meshed[i].mesh.triangles.size() * 3);
+    for (const auto& t : meshed[i].mesh.triangles) {
+      for (int c : t) indices.push_back(static_cast<std::uint32_t>(c));
+    }
+    out.push_back({{"name", meshed[i].name},
+                   {"model", z.range().name()},
+                   {"center", {z.center().x(), z.center().y()}},
+                   {"params", modelParams(z.range())},
+                   {"max_range", z.maxRange()},
+                   {"rho", base64Array(rho)},
+                   {"mesh", {{"triangles", meshed[i].mesh.triangles.size()},
+                             {"positions", base64Array(positions)},
+                             {"indices", base64Array(indices)}}}});
+  }
+  return out;
+}
+
+nlohmann::json pathJson(const NamedPathRecord& named, const geometry::Scenario& scenario) {
+  const geometry::ControlPath& path = named.record->path;
+  const double length = path.length();
+  const double v = scenario.vehicle.speed;
+  const double step = std::min(path.turn_radius / 25.0, length / 200.0);
+  std::size_t count = 2;
+  if (step > 0.0) count = static_cast<std::size_t>(std::min<double>(std::ceil(length / step) + 1.0, kMaxPathSamples));
+  std::vector<float> states;
+  std::vector<std::int32_t> closest_zone;
+  std::vector<float> closest_ratio;
+  for (std::size_t k = 0; k < count; ++k) {
+    const double s = length * static_cast<double>(k) / static_cast<double>(count - 1);
+    const geometry::LiftedState q = path.stateAt(s);
+    for (double c : {s / v, q.x, q.y, q.psi}) states.push_back(static_cast<float>(c));
+    // The zone the aircraft is closest to in the threat's own measure: the smallest d/ρ(ψ − λ)
+    // (≤ 1 inside). A zone farther than best·ρ_max cannot beat the best so far.
+    std::int32_t best = -1;
+    double best_ratio = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < scenario.zones.size(); ++i) {
+      const geometry::EngagementZone& z = scenario.zones[i];
+      const double d = z.distance(q);
+      if (best >= 0 && d > best_ratio * z.maxRange()) continue;
+      const double rho = z.threatRange(q);
+      const double ratio = d == 0.0 ? 0.0 : (rho > 0.0 ? d / rho : std::numeric_limits<double>::infinity());
+      if (best < 0 || ratio < best_ratio) {
+        best = static_cast<std::int32_t>(i);
+        best_ratio = ratio;
+      }
+    }
+    closest_zone.push_back(best);
+    closest_ratio.push_back(static_cast<float>(best_ratio));
+  }
+  return {{"name", named.name},
+          {"planner", named.record->planner},
+          {"checker", named.record->checker},
+          {"length", length},
+          {"duration", length / v},
+          {"margin", nullptr},  // no path file carries a margin yet; the page shows one when set
+          {"samples", count},
+          {"states", base64Array(states)},
+          {"closest_zone", base64Array(closest_zone)},
+          {"closest_ratio", base64Array(closest_ratio)}};
+}
+
+/// Throws InputError(file, FIELD, ...) unless the record was planned for `scenario`.
+void requireMatchingScenario(const planner::PathRecord& record, const geometry::Scenario& scenario,
+                             const std::string& file) {
+  const auto near = [](double a, double b) { return std::abs(a - b) <= 1e-6 * std::max(1.0, std::abs(b)); };
+  const auto same_heading = [](double a, double b) {
+    return std::abs(geometry::wrapToPi(a - b)) <= 1e-9;
+  };
+  const geometry::LiftedState& s = record.path.start;
+  if (!near(s.x, scenario.start.x) || !near(s.y, scenario.start.y) || !same_heading(s.psi, scenario.start.psi)) {
+    throw InputError(file, "start", "is not the scenario's start: the path was planned for another scenario");
+  }
+  const geometry::Goal& g = record.goal;
+  if (!near(g.position.x(), scenario.goal.position.x()) || !near(g.position.y(), scenario.goal.position.y()) ||
+      g.heading.has_value() != scenario.goal.heading.has_value() ||
+      (g.heading && !same_heading(*g.heading, *scenario.goal.heading))) {
+    throw InputError(file, "goal", "is not the scenario's goal: the path was planned for another scenario");
+  }
+  if (!near(record.path.turn_radius, scenario.vehicle.turn_radius)) {
+    throw InputError(file, "turn_radius", "is not the scenario's turn radius: the path was planned for another scenario");
+  }
+}
+
+}  // namespace
+
+std::string base64(const std::string& bytes) {
+  static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((bytes.size() + 2) / 3 * 4);
+  std::size_t i = 0;
+  for (; i + 2 < bytes.size(); i += 3) {
+    const std::uint32_t n = (static_cast<unsigned char>(bytes[i]) << 16) |
+                            (static_cast<unsigned char>(bytes[i + 1]) << 8) | static_cast<unsigned char>(bytes[i + 2]);
+    for (int s = 18; s >= 0; s -= 6) out += k[(n >> s) & 63u];
+  }
+  if (i < bytes.size()) {
+    std::uint32_t n = static_cast<unsigned char>(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) n |= static_cast<unsigned char>(bytes[i + 1]) << 8;
+    out += k[(n >> 18) & 63u];
+    out += k[(n >> 12) & 63u];
+    out += i + 1 < bytes.size() ? k[(n >> 6) & 63u] : '=';
+    out += '=';
+  }
+  return out;
+}
+
+void checkViewOutput(const std::string& output, const std::string& option) {
+  if (isDeviceOrFifo(output)) return;  // written in place
+  const fs::path p(output);
+  const std::string ext = p.extension().string();
+  if (ext != ".html" && ext != ".htm") throw InputError(output, option, "must end in .html");
+  std::error_code ec;
+  if (fs::is_directory(p, ec)) throw InputError(output, option, "is a directory");
+  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  if (!fs::is_directory(dir, ec)) throw InputError(output, option, "directory does not exist");
+  if (::access(dir.c_str(), W_OK) != 0) throw InputError(output, option, "directory is not writable");
+}
+
+int writeViewPage(const std::string& output, const geometry::Scenario& scenario, const std::string& source,
+                  const std::vector<NamedPathRecord>& paths, double mesh_max_error, const std::string& title) {
+  if (!std::isfinite(mesh_max_error) || mesh_max_error <= 0.0) {
+    throw InputError("<argument>", "--mesh-max-error", "must be a finite number > 0");
+  }
+  const meshes::ZoneMeshOptions mesh_options{mesh_max_error};
+  meshes::requireMeshableZones(scenario.zones, mesh_options, source);
+  if (!scenario.zones.empty()) {
+    const std::size_t triangles = meshes::estimateZoneMeshTriangles(scenario.zones, mesh_options);
+    if (triangles > kMaxViewTriangles) {
+      throw InputError(source, "zones", "the page would hold about " + std::to_string(triangles) +
+                                            " triangles (at most " + std::to_string(kMaxViewTriangles) +
+                                            "): raise --mesh-max-error");
+    }
+  }
+
+  // The page's code and three.js: a missing file is a missing dependency (exit 6), not bad input.
+  const fs::path viewer = viewerDir();
+  const fs::path three = threeDir();
+  std::error_code ec;
+  for (const fs::path& f : {viewer / "viewer.html", viewer / "ezlift_viewer.js"}) {
+    if (!fs::is_regular_file(f, ec)) {
+      std::cerr << "ezlift: view: the viewer is not installed (" << f.string()
+                << " is missing; set EZLIFT_VIEWER_DIR to the directory of viewer.html)\n";
+      return kExitMissingDependency;
+    }
+  }
+  for (const fs::path& f : {three / "three.module.min.js", three / "OrbitControls.js"}) {
+    if (!fs::is_regular_file(f, ec)) {
+      std::cerr << "ezlift: view: three.js is missing (" << f.string() << "): run tools/setup.sh, which fetches three@"
+                << kThreeVersion << " with npm (or set EZLIFT_THREE_DIR)\n";
+      return kExitMissingDependency;
+    }
+  }
+  std::string page = geometry::readTextFile((viewer / "viewer.html").string());
+  const std::string module = geometry::readTextFile((viewer / "ezlift_viewer.js").string());
+  std::string lower = module;
+  std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (lower.find("</script") != std::string::npos) throw std::runtime_error("ezlift_viewer.js contains </script");
+  const nlohmann::json import_map = {
+      {"imports",
+       {{"three", "data:text/javascript;base64," + base64(geometry::readTextFile((three / "three.module.min.js").string()))},
+        {"three/addons/controls/OrbitControls.js",
+         "data:text/javascript;base64," + base64(geometry::readTextFile((three / "OrbitControls.js").string()))}}}};
+
+  const auto state = [](const geometry::LiftedState& q) { return nlohmann::json{q.x, q.y, q.psi}; };
+  nlohmann::json goal = {scenario.goal.position.x(), scenario.goal.position.y(), nullptr};
+  if (scenario.goal.heading) goal[2] = *scenario.goal.heading;
+  nlohmann::json data = {
+      {"generator", std::string("ezlift ") + EZLIFT_VERSION},
+      {"title", title},
+      {"scenario", source},
+      {"domain", {{"x", {scenario.domain.x_min, scenario.domain.x_max}}, {"y", {scenario.domain.y_min, scenario.domain.y_max}}}},
+      {"vehicle", {{"speed", scenario.vehicle.speed}, {"turn_radius", scenario.vehicle.turn_radius}}},
+      {"start", state(scenario.start)},
+      {"goal", goal},
+      {"mesh_max_error", mesh_max_error},
+      {"range_samples", kRangeSamples},
+      {"zones", zonesJson(scenario, mesh_max_error)},
+      {"paths", nlohmann::json::array()}};
+  for (const auto& p : paths) data["paths"].push_back(pathJson(p, scenario));
+
+  fill(page, "@GENERATOR@", std::string("ezlift ") + EZLIFT_VERSION + " view, three.js " + kThreeVersion);
+  fill(page, "@TITLE@", htmlEscape(title), true);
+  fill(page, "@IMPORTMAP@", scriptSafeJson(import_map));
+  fill(page, "@DATA@", scriptSafeJson(data));
+  fill(page, "@VIEWER@", module);  // last: nothing is substituted inside the module's text
+  geometry::writeTextFileAtomically(output, page);
+  return kExitOk;
+}
+
+int runView(const ViewOptions& o) {
+  checkViewOutput(o.output, "--output");
+  if (!std::isfinite(o.mesh_max_error) || o.mesh_max_error <= 0.0) {
+    throw InputError("<argument>", "--mesh-max-error", "must be a finite number > 0");
+  }
+  const std::string source = o.scenario.value_or("<default>");
+  const geometry::Scenario scenario = o.scenario ? geometry::loadScenario(*o.scenario) : geometry::defaultScenario();
+  std::vector<planner::PathRecord> records;
+  std::vector<std::string> names;
+  std::map<std::string, int> seen;
+  for (const std::string& file : o.paths) {
+    planner::PathRecord record = planner::loadPathRecord(file);
+    if (record.status != "solved") {
+      throw InputError(file, "status", "the path file holds no path (status \"" + record.status + "\")");
+    }
+    requireMatchingScenario(record, scenario, file);
+    std::string name = fs::path(file).stem().string();
+    if (name.empty()) name = "path";
+    if (const int n = seen[name]++; n > 0) name += " (" + std::to_string(n + 1) + ")";
+    records.push_back(std::move(record));
+    names.push_back(name);
+  }
+  std::vector<NamedPathRecord> paths;
+  for (std::size_t i = 0; i < records.size(); ++i) paths.push_back({names[i], &records[i]});
+  std::string title = o.title.value_or("");
+  if (title.empty()) {
+    title = "ezlift view: " + (o.scenario ? fs::path(*o.scenario).filename().string() : std::string("default scenario"));
+  }
+  const int code = writeViewPage(o.output, scenario, source, paths, o.mesh_max_error, title);
+  if (code == kExitOk && !o.quiet) {
+    std::cerr << "ezlift view: " << scenario.zones.size() << " zones, " << paths.size() << " path"
+              << (paths.size() == 1 ? "" : "s") << " -> " << o.output << "\n";
+  }
+  return code;
+}
+
+}  // namespace ezlift::cli
