@@ -248,7 +248,10 @@ class PlanCanvas {
       c.stroke();
     }
     c.font = 'bold 11px sans-serif';
-    c.fillText(label, u + 6, v + 14);
+    const right = u + 6 + c.measureText(label).width < this.canvas.clientWidth;
+    c.textAlign = right ? 'left' : 'right';
+    c.fillText(label, right ? u + 6 : u - 6, v + 14);
+    c.textAlign = 'left';
   }
   endpoints() {
     this.endpoint(data.start[0], data.start[1], data.start[2], 'start');
@@ -341,10 +344,21 @@ const lifted = (() => {
   const camera = new THREE.PerspectiveCamera(35, 1, L * 0.01, L * 100);
   camera.up.set(0, 0, 1);
   const cx = (dom.x[0] + dom.x[1]) / 2, cy = (dom.y[0] + dom.y[1]) / 2;
-  camera.position.set(cx + 1.5 * L, cy - 1.9 * L, Math.PI * zs + 1.2 * L);
   const controls = new OrbitControls(camera, renderer.domElement);
   controls.target.set(cx, cy, Math.PI * zs);
-  controls.update();
+  // Until the user moves the camera, it frames the whole box (domain × one turn of ψ) from the
+  // front-right, for the canvas's aspect.
+  let userMoved = false;
+  controls.addEventListener('start', () => { userMoved = true; });
+  function fitCamera() {
+    const radius = 0.5 * Math.hypot(sx, sy, TAU * zs);
+    const half = THREE.MathUtils.degToRad(camera.fov / 2);
+    const fit = Math.min(Math.tan(half), Math.tan(half) * camera.aspect);
+    const dist = 1.1 * radius / Math.sin(Math.atan(fit));
+    const dir = new THREE.Vector3(0.55, -0.7, 0.45).normalize();
+    camera.position.copy(controls.target).addScaledVector(dir, dist);
+    controls.update();
+  }
   scene.add(new THREE.AmbientLight(0xffffff, 0.9));
   const sun = new THREE.DirectionalLight(0xffffff, 1.6);
   sun.position.set(1, -2, 3);
@@ -486,6 +500,7 @@ const lifted = (() => {
     renderer.domElement.style.height = '100%';
     camera.aspect = w / h;
     camera.updateProjectionMatrix();
+    if (!userMoved) fitCamera();
   }
   new ResizeObserver(() => { resize(); render(); }).observe(host);
   function render() { renderer.render(scene, camera); }
