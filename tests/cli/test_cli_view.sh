@@ -68,9 +68,14 @@ check view-dev-null 0 "$EZ" view -q --scenario "$S" --path "$P" --output /dev/nu
 
 # Bad input: exit 2, one line, no page written, an existing page kept.
 echo old >"$TMP/keep.html"
-check view-mismatched-path 2 "$EZ" view --path "$P" --output "$TMP/keep.html"
-expect_in_err view-mismatched-path "planned for another scenario"
-grep -qx old "$TMP/keep.html" && pass=$((pass + 1)) || { echo "FAIL view-mismatched-path: page overwritten"; fail=$((fail + 1)); }
+check view-mismatched-start 2 "$EZ" view --scenario "$DATA/example_free_goal_heading.json" --path "$P" --output "$TMP/keep.html"
+expect_in_err view-mismatched-start "start"
+expect_in_err view-mismatched-start "planned for another scenario"
+check view-mismatched-domain 2 "$EZ" view --scenario "$DATA/example_rectangular_domain.json" --path "$P" --output "$TMP/keep.html"
+grep -qx old "$TMP/keep.html" && pass=$((pass + 1)) || { echo "FAIL view-mismatched: page overwritten"; fail=$((fail + 1)); }
+# Same endpoints, other zones: shown, with the verifier's verdict on the page.
+check view-verified 0 "$EZ" view -q --scenario "$S" --path "$P" --output "$TMP/ok.html"
+expect_count view-verified "$TMP/ok.html" '"verified":true' 1
 check view-missing-path 2 "$EZ" view --scenario "$S" --path "$TMP/nope.json" --output "$TMP/bad.html"
 expect_in_err view-missing-path "nope.json"
 echo '{"status": "solved"' >"$TMP/trunc.json"
@@ -111,7 +116,8 @@ expect_count plan-view-name "$TMP/pv.html" '"name":"pv","planner":"rrtstar"' 1
 check plan-view-ext 2 "$EZ" plan --scenario "$S" --iterations 1500 --view "$TMP/pv.svg"
 expect_in_err plan-view-ext "--view"
 check plan-view-no-dir 2 "$EZ" plan --scenario "$S" --iterations 1500 --view "$TMP/nodir/pv.html"
-check plan-view-no-solution 3 "$EZ" plan -q --scenario "$S" --iterations 1 --view "$TMP/ns.html"
+"$EZ" plan -q --scenario "$S" --iterations 1 --view "$TMP/ns.html"
+[ $? -eq 3 ] && pass=$((pass + 1)) || { echo "FAIL plan-view-no-solution: exit code"; fail=$((fail + 1)); }
 expect_count plan-view-no-solution "$TMP/ns.html" '"closest_zone":' 0
 expect_count plan-view-no-solution-zones "$TMP/ns.html" '"name":"ez_[0-9]+"' 6
 

@@ -6,7 +6,8 @@ Colours are classified by hue (the 3D view shades them), so "red" is any strongl
 red pixel: the zones; "blue" the first path; "green" the second; "orange" the highlighted zone;
 "dark" near-black pixels (domain outline, start/goal, text). Exit 0 when every colour has at
 least MIN_PIXELS pixels and the picture has at least 2 % non-white pixels; 1 otherwise, with
-the counts on stdout. Standard library only (a small PNG decoder: 8-bit RGB/RGBA, not interlaced).
+the counts on stdout. Uses Pillow when present, else its own small PNG decoder (8-bit RGB/RGBA,
+not interlaced).
 """
 import colorsys
 import struct
@@ -82,7 +83,15 @@ def main():
     for spec in sys.argv[2:]:
         name, n = spec.split(":")
         wanted[name] = int(n)
-    width, height, bpp, rows = read_png(path)
+    try:  # Pillow (Debian's python3-pil, a dependency of python3-matplotlib) decodes ten times faster
+        from PIL import Image
+        with Image.open(path) as im:
+            rgb = im.convert("RGB")
+            width, height, bpp = rgb.width, rgb.height, 3
+            flat = rgb.tobytes()
+            rows = [flat[y * width * 3:(y + 1) * width * 3] for y in range(height)]
+    except ImportError:
+        width, height, bpp, rows = read_png(path)
     counts = {k: 0 for k in ("red", "orange", "green", "blue", "dark")}
     non_white = 0
     cache = {}

@@ -7,7 +7,8 @@
 #   - a page whose three.js is broken reports "error: ..." there (the status is live);
 #   - a screenshot of each view (lifted 3D, plan view at t, heading slice) is not blank and has
 #     the zones' red and the path's blue (and the highlighted zone's orange in the plan view);
-#   - the browser logs no console message at all (the page logs nothing when all is well).
+#   - the browser logs no console message (the page logs nothing when all is well; only
+#     SwiftShader's performance notes about the browser's own read-back are ignored).
 # A missing chromium is a failure, not a skip. Usage: test_viewer_browser.sh EZLIFT_BINARY DATA_DIR
 set -uo pipefail
 EZ="$1"
@@ -16,6 +17,7 @@ HERE="$(cd "$(dirname "$0")" && pwd)"
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 PY=python3
+[ -x /usr/bin/python3 ] && PY=/usr/bin/python3  # Debian's, with Pillow (faster); any python3 works
 pass=0
 fail=0
 ok() { pass=$((pass + 1)); }
@@ -32,13 +34,16 @@ browse() {
   local url="${*: -1}"
   timeout 90 "$CHROMIUM" --headless --no-sandbox --disable-gpu --use-gl=swiftshader --enable-unsafe-swiftshader \
     --no-first-run --no-default-browser-check --disable-extensions --user-data-dir="$TMP/profile" \
-    --enable-logging=stderr --v=0 --virtual-time-budget=8000 "${@:1:$#-1}" "$url" >"$TMP/dom" 2>"$TMP/log"
+    --enable-logging=stderr --v=0 --virtual-time-budget=5000 "${@:1:$#-1}" "$url" >"$TMP/dom" 2>"$TMP/log"
 }
 status_of() {  # the text of #ezlift-status in $TMP/dom
   sed -n 's/.*<span id="ezlift-status"[^>]*>\([^<]*\)<\/span>.*/\1/p' "$TMP/dom" | head -1
 }
 no_console() {  # NAME: no console message in the browser's log
-  if grep -q 'CONSOLE' "$TMP/log"; then bad "$1: console messages:"; grep 'CONSOLE' "$TMP/log" | head -5 | sed 's/^/  | /'
+  # SwiftShader's "GL Driver Message (OpenGL, Performance, ...): GPU stall due to ReadPixels" comes
+  # from the headless browser reading the WebGL canvas back for its own compositing, not from the page.
+  if grep 'CONSOLE' "$TMP/log" | grep -v 'GL Driver Message (OpenGL, Performance,' | grep -q .; then
+    bad "$1: console messages:"; grep 'CONSOLE' "$TMP/log" | grep -v 'GL Driver Message (OpenGL, Performance,' | head -5 | sed 's/^/  | /'
   else ok; fi
 }
 expect_status() {  # NAME FILE EXPECTED
@@ -60,26 +65,34 @@ size=$(stat -c %s "$TMP/one.html")
 # Self-contained: no URL the browser would fetch (scripts, styles, images) outside data: URLs.
 if grep -Eo '(src|href)="[^"]*"' "$TMP/one.html" | grep -v '"data:' | grep -q .; then bad "page references outside files"; else ok; fi
 
+check_status() {  # NAME EXPECTED: the status in $TMP/dom
+  local got; got=$(status_of)
+  if [ "$got" = "$2" ]; then ok; else bad "$1: status '$got', expected '$2'"; grep -v '^$' "$TMP/log" | tail -5 | sed 's/^/  | /'; fi
+}
+expect_status() {  # NAME FILE EXPECTED
+  browse --dump-dom "file://$2"
+  check_status "$1" "$3"
+  no_console "$1"
+}
 expect_status one "$TMP/one.html" "ok: 16 zones, 1 path"
-expect_status two "$TMP/two.html" "ok: 16 zones, 2 paths"
 expect_status empty "$TMP/empty.html" "ok: 0 zones, 0 paths"
 
 # A page whose three.js throws: the status must say so (the "ok" above is not a constant).
 mkdir -p "$TMP/broken-three"
 echo "throw new Error('broken three for the test');" >"$TMP/broken-three/three.module.min.js"
-cp "$HERE/../../third_party/three/OrbitControls.js" "$TMP/broken-three/" 2>/dev/null ||
-  echo "export class OrbitControls {}" >"$TMP/broken-three/OrbitControls.js"
+echo "export class OrbitControls {}" >"$TMP/broken-three/OrbitControls.js"
 EZLIFT_THREE_DIR="$TMP/broken-three" "$EZ" view -q --path "$TMP/hybrid.json" --output "$TMP/broken.html" || bad "view broken"
 browse --dump-dom "file://$TMP/broken.html"
 case "$(status_of)" in
-  "error: broken three for the test"*) ok ;;
-  *) bad "broken page: status '$(status_of)', expected 'error: broken three for the test ...'" ;;
+  "error: "*"broken three for the test"*) ok ;;
+  *) bad "broken page: status '$(status_of)', expected 'error: ...broken three for the test...'" ;;
 esac
 
-# One screenshot per view, each checked for its colours.
+# One screenshot per view of the two-path page, each checked for its colours, and its status.
 shot() {  # NAME HASH COLOUR:MIN...
   local name="$1" hash="$2"; shift 2
-  browse --window-size=1000,750 --screenshot="$TMP/$name.png" "file://$TMP/two.html#$hash"
+  browse --window-size=1000,750 --dump-dom --screenshot="$TMP/$name.png" "file://$TMP/two.html#$hash"
+  check_status "$name" "ok: 16 zones, 2 paths"
   if [ ! -s "$TMP/$name.png" ]; then bad "$name: no screenshot"; grep -v '^$' "$TMP/log" | tail -5; return; fi
   if $PY "$HERE/check_screenshot.py" "$TMP/$name.png" "$@"; then ok; else bad "$name: colours"; fi
   no_console "$name"
@@ -88,7 +101,7 @@ shot() {  # NAME HASH COLOUR:MIN...
 shot lifted "view=lifted&psi=2.5" red:3000 blue:150 green:150 dark:200
 shot plan "view=plan&t=0.45" red:1500 orange:200 blue:150 green:150 dark:200
 shot slice "view=slice&psi=1.2" red:1500 blue:150 green:150 dark:200
-shot all "view=all&t=0.45&psi=2.5" red:3000 blue:300 dark:300
+shot all "view=all&t=0.45&psi=2.5" red:3000 orange:100 blue:300 green:100 dark:300
 
 echo "viewer browser tests: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

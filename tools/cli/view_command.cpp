@@ -30,6 +30,7 @@
 #include "ezlift/geometry/cardioid_range.h"
 #include "ezlift/geometry/default_scenario.h"
 #include "ezlift/geometry/input_error.h"
+#include "ezlift/geometry/path_verifier.h"
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/geometry/text_file.h"
 #include "ezlift/meshes/zone_meshes.h"
@@ -115,15 +116,33 @@ std::string scriptSafeJson(const nlohmann::json& j) {
   return out;
 }
 
-/// Replaces the one occurrence of `slot` in `page` (every occurrence when `all`).
-void fill(std::string& page, const std::string& slot, const std::string& value, bool all = false) {
-  std::size_t at = page.find(slot);
-  if (at == std::string::npos) throw std::runtime_error("viewer.html has no slot " + slot);
-  while (at != std::string::npos) {
-    page.replace(at, slot.size(), value);
-    if (!all) break;
-    at = page.find(slot, at + value.size());
+/// The template with every slot @NAME@ replaced by values[NAME], in one pass (a value is never
+/// scanned for slots). Every slot of `values` must occur at least once.
+std::string fillTemplate(const std::string& tmpl, const std::map<std::string, std::string>& values) {
+  std::string out;
+  std::map<std::string, int> used;
+  std::size_t pos = 0;
+  while (pos < tmpl.size()) {
+    const std::size_t at = tmpl.find('@', pos);
+    if (at == std::string::npos) break;
+    const std::size_t end = tmpl.find('@', at + 1);
+    if (end == std::string::npos) break;
+    const auto it = values.find(tmpl.substr(at + 1, end - at - 1));
+    if (it == values.end()) {  // a lone '@': keep it, look again from the next character
+      out.append(tmpl, pos, at + 1 - pos);
+      pos = at + 1;
+      continue;
+    }
+    out.append(tmpl, pos, at - pos);
+    out += it->second;
+    ++used[it->first];
+    pos = end + 1;
   }
+  out.append(tmpl, std::min(pos, tmpl.size()), std::string::npos);
+  for (const auto& [name, value] : values) {
+    if (used[name] == 0) throw std::runtime_error("viewer.html has no slot @" + name + "@");
+  }
+  return out;
 }
 
 /// The model's parameters, for the page's tooltips.
@@ -198,7 +217,12 @@ nlohmann::json pathJson(const NamedPathRecord& named, const geometry::Scenario& 
     closest_zone.push_back(best);
     closest_ratio.push_back(static_cast<float>(best_ratio));
   }
+  // The page says whether the path passes the independent verifier against this scenario (a
+  // path may be shown to see where it fails).
+  const geometry::VerificationReport report = geometry::verifyPath(path, scenario);
   return {{"name", named.name},
+          {"verified", report.valid},
+          {"problem", report.valid ? nlohmann::json(nullptr) : nlohmann::json(report.problems.front())},
           {"planner", named.record->planner},
           {"checker", named.record->checker},
           {"length", length},
@@ -301,7 +325,7 @@ int writeViewPage(const std::string& output, const geometry::Scenario& scenario,
       return kExitMissingDependency;
     }
   }
-  std::string page = geometry::readTextFile((viewer / "viewer.html").string());
+  const std::string tmpl = geometry::readTextFile((viewer / "viewer.html").string());
   const std::string module = geometry::readTextFile((viewer / "ezlift_viewer.js").string());
   std::string lower = module;
   std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -329,11 +353,12 @@ int writeViewPage(const std::string& output, const geometry::Scenario& scenario,
       {"paths", nlohmann::json::array()}};
   for (const auto& p : paths) data["paths"].push_back(pathJson(p, scenario));
 
-  fill(page, "@GENERATOR@", std::string("ezlift ") + EZLIFT_VERSION + " view, three.js " + kThreeVersion);
-  fill(page, "@TITLE@", htmlEscape(title), true);
-  fill(page, "@IMPORTMAP@", scriptSafeJson(import_map));
-  fill(page, "@DATA@", scriptSafeJson(data));
-  fill(page, "@VIEWER@", module);  // last: nothing is substituted inside the module's text
+  const std::string page = fillTemplate(
+      tmpl, {{"GENERATOR", std::string("ezlift ") + EZLIFT_VERSION + " view, three.js " + kThreeVersion},
+             {"TITLE", htmlEscape(title)},
+             {"IMPORTMAP", scriptSafeJson(import_map)},
+             {"DATA", scriptSafeJson(data)},
+             {"VIEWER", module}});
   geometry::writeTextFileAtomically(output, page);
   return kExitOk;
 }

@@ -40,6 +40,7 @@ const paths = data.paths.map((p, i) => {
   for (let k = 0; k < n; ++k) t[k] = st[4 * k];
   return {
     name: p.name, planner: p.planner, checker: p.checker, length: p.length, duration: p.duration,
+    verified: p.verified, problem: p.problem,
     margin: p.margin, states: st, t, n,
     closestZone: decode(p.closest_zone, Int32Array), closestRatio: decode(p.closest_ratio, Float32Array),
     color: PATH_COLORS[i % PATH_COLORS.length],
@@ -582,7 +583,9 @@ paths.forEach((p, i) => {
   const sw = document.createElement('span');
   sw.className = 'swatch';
   sw.style.background = p.color;
-  item.append(radio, sw, `${p.name} (${p.planner}, ${p.checker}; length ${fmt(p.length)} LU, ${fmt(p.duration)} TU)`);
+  item.append(radio, sw, `${p.name} (${p.planner}, ${p.checker}; length ${fmt(p.length)} LU, ${fmt(p.duration)} TU; ` +
+    `${p.verified ? 'verified' : 'FAILS verification: ' + p.problem})`);
+  if (!p.verified) item.style.color = '#b00';
   legend.append(item);
 });
 const zoneItem = document.createElement('span');
