@@ -187,7 +187,10 @@ class PlanCanvas {
     c.strokeRect(u0, v0, this.scale * (dom.x[1] - dom.x[0]), this.scale * (dom.y[1] - dom.y[0]));
     c.fillStyle = '#555';
     c.font = '11px sans-serif';
-    c.fillText(`x ∈ [${dom.x[0]}, ${dom.x[1]}] LU, y ∈ [${dom.y[0]}, ${dom.y[1]}] LU`, u0, v0 - 6);
+    c.textAlign = 'right';
+    c.fillText(`x ∈ [${dom.x[0]}, ${dom.x[1]}] LU, y ∈ [${dom.y[0]}, ${dom.y[1]}] LU`,
+      u0 + this.scale * (dom.x[1] - dom.x[0]), v0 + this.scale * (dom.y[1] - dom.y[0]) + 14);
+    c.textAlign = 'left';
   }
   discs() {
     const c = this.ctx;
