@@ -74,7 +74,6 @@ expect_status() {  # NAME FILE EXPECTED
   check_status "$1" "$3"
   no_console "$1"
 }
-expect_status one "$TMP/one.html" "ok: 16 zones, 1 path"
 expect_status empty "$TMP/empty.html" "ok: 0 zones, 0 paths"
 
 # A page whose three.js throws: the status must say so (the "ok" above is not a constant).
@@ -88,20 +87,22 @@ case "$(status_of)" in
   *) bad "broken page: status '$(status_of)', expected 'error: ...broken three for the test...'" ;;
 esac
 
-# One screenshot per view of the two-path page, each checked for its colours, and its status.
-shot() {  # NAME HASH COLOUR:MIN...
-  local name="$1" hash="$2"; shift 2
-  browse --window-size=1000,750 --dump-dom --screenshot="$TMP/$name.png" "file://$TMP/two.html#$hash"
-  check_status "$name" "ok: 16 zones, 2 paths"
+# One screenshot per view (of the two-path page; all three views of the one-path page), each
+# checked for its colours, and the page's status in the same run.
+shot() {  # NAME PAGE HASH STATUS COLOUR:MIN...
+  local name="$1" page="$2" hash="$3" status="$4"; shift 4
+  browse --window-size=1000,750 --dump-dom --screenshot="$TMP/$name.png" "file://$TMP/$page#$hash"
+  check_status "$name" "$status"
   if [ ! -s "$TMP/$name.png" ]; then bad "$name: no screenshot"; grep -v '^$' "$TMP/log" | tail -5; return; fi
   if $PY "$HERE/check_screenshot.py" "$TMP/$name.png" "$@"; then ok; else bad "$name: colours"; fi
   no_console "$name"
   [ -n "${EZLIFT_VIEWER_SCREENSHOTS:-}" ] && cp "$TMP/$name.png" "$EZLIFT_VIEWER_SCREENSHOTS/"
 }
-shot lifted "view=lifted&psi=2.5" red:3000 blue:150 green:150 dark:200
-shot plan "view=plan&t=0.45" red:1500 orange:200 blue:150 green:150 dark:200
-shot slice "view=slice&psi=1.2" red:1500 blue:150 green:150 dark:200
-shot all "view=all&t=0.45&psi=2.5" red:3000 orange:100 blue:300 green:100 dark:300
+two="ok: 16 zones, 2 paths"
+shot lifted two.html "view=lifted&psi=2.5" "$two" red:3000 blue:150 green:150 dark:200
+shot plan two.html "view=plan&t=0.45" "$two" red:1500 orange:200 blue:150 green:150 dark:200
+shot slice two.html "view=slice&psi=1.2" "$two" red:1500 blue:150 green:150 dark:200
+shot all one.html "view=all&t=0.45&psi=2.5" "ok: 16 zones, 1 path" red:3000 orange:100 blue:300 dark:300
 
 echo "viewer browser tests: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

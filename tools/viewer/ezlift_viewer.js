@@ -101,6 +101,7 @@ function zoneText(z) {
 // ---------------------------------------------------------------- shared state and controls
 
 const state = { t: 0, psi: 0, active: 0, playing: false, unwrap: false, cut: true, zones3d: true };
+const initialView = parseHash();  // #view=...&t=...&psi=...&path=...&unwrap=1
 const listeners = [];
 const changed = () => listeners.forEach((f) => f());
 const tooltip = document.getElementById('tooltip');
@@ -372,6 +373,9 @@ const lifted = (() => {
   scene.add(fill);
 
   const cutPlane = new THREE.Plane(new THREE.Vector3(0, 0, -1), 0);
+  // With ψ unwrapped, the solids' copies are cut to the paths' range of ψ.
+  const lowPlane = new THREE.Plane(new THREE.Vector3(0, 0, 1), 1e9);
+  const highPlane = new THREE.Plane(new THREE.Vector3(0, 0, -1), 1e9);
   const zoneGroup = new THREE.Group();
   zoneGroup.scale.set(1, 1, zs);
   scene.add(zoneGroup);
@@ -381,7 +385,7 @@ const lifted = (() => {
     g.setIndex(new THREE.BufferAttribute(z.indices, 1));
     g.computeVertexNormals();
     const m = new THREE.Mesh(g, new THREE.MeshPhongMaterial({
-      color: ZONE_COLOR, flatShading: true, side: THREE.DoubleSide, clippingPlanes: [cutPlane], shininess: 20,
+      color: ZONE_COLOR, flatShading: true, side: THREE.DoubleSide, clippingPlanes: [cutPlane, lowPlane, highPlane], shininess: 20,
     }));
     m.userData.zone = i;
     zoneGroup.add(m);
@@ -433,21 +437,38 @@ const lifted = (() => {
     new THREE.MeshPhongMaterial({ color: 0x000000 }));
   scene.add(aircraft);
 
+  // With ψ unwrapped the solids repeat every 2π (heading is periodic): copies sharing the meshes.
+  const zoneCopies = new THREE.Group();
+  scene.add(zoneCopies);
+  let raycastTargets = zoneMeshes;
+
   function rebuild() {
     frame.clear();
     pathGroup.clear();
+    zoneCopies.clear();
+    raycastTargets = zoneMeshes.slice();
     let lo = 0, hi = TAU;
     if (state.unwrap) {
       for (const p of paths) for (let k = 0; k < p.n; ++k) { lo = Math.min(lo, p.states[4 * k + 3]); hi = Math.max(hi, p.states[4 * k + 3]); }
+      for (let turn = Math.floor(lo / TAU); turn < Math.ceil(hi / TAU); ++turn) {
+        if (turn === 0) continue;
+        const copy = zoneGroup.clone();
+        copy.position.z = turn * TAU * zs;
+        zoneCopies.add(copy);
+        copy.traverse((o) => { if (o.isMesh) raycastTargets.push(o); });
+      }
     }
+    lowPlane.constant = state.unwrap ? -lo * zs : 1e9;
+    highPlane.constant = state.unwrap ? hi * zs : 1e9;
     const box = new THREE.LineSegments(new THREE.EdgesGeometry(new THREE.BoxGeometry(sx, sy, (hi - lo) * zs)),
       new THREE.LineBasicMaterial({ color: 0x888888 }));
     box.position.set(cx, cy, (lo + hi) / 2 * zs);
     frame.add(box);
     label('x', cx, dom.y[0] - 0.08 * L, lo * zs);
     label('y', dom.x[1] + 0.08 * L, cy, lo * zs);
-    label(state.unwrap ? `ψ ${fmt(lo, 2)}` : 'ψ = 0', dom.x[0] - 0.1 * L, dom.y[0], lo * zs);
-    label(state.unwrap ? `ψ ${fmt(hi, 2)}` : 'ψ = 2π', dom.x[0] - 0.1 * L, dom.y[0], hi * zs);
+    const rad = (v) => `ψ ${fmt(Math.abs(v) < 0.005 ? 0 : v, 2)}`;
+    label(state.unwrap ? rad(lo) : 'ψ = 0', dom.x[0] - 0.1 * L, dom.y[0], lo * zs);
+    label(state.unwrap ? rad(hi) : 'ψ = 2π', dom.x[0] - 0.1 * L, dom.y[0], hi * zs);
     for (const p of paths) {
       let run = [];
       let prevTurn = null;
@@ -483,6 +504,7 @@ const lifted = (() => {
       outline.add(new THREE.LineLoop(new THREE.BufferGeometry().setFromPoints(pts), outlineMaterial));
     }
     zoneGroup.visible = state.zones3d;
+    zoneCopies.visible = state.zones3d;
     const p = paths[state.active];
     aircraft.visible = Boolean(p);
     if (p) {
@@ -515,8 +537,9 @@ const lifted = (() => {
     const r = renderer.domElement.getBoundingClientRect();
     const ndc = new THREE.Vector2((ev.clientX - r.left) / r.width * 2 - 1, -((ev.clientY - r.top) / r.height) * 2 + 1);
     raycaster.setFromCamera(ndc, camera);
-    const hits = state.zones3d ? raycaster.intersectObjects(zoneMeshes, false) : [];
-    const hit = hits.find((h) => !state.cut || h.point.z <= state.psi * zs);
+    const hits = state.zones3d ? raycaster.intersectObjects(raycastTargets, false) : [];
+    const hit = hits.find((h) => (!state.cut || h.point.z <= state.psi * zs) &&
+      h.point.z >= -lowPlane.constant && h.point.z <= highPlane.constant);
     showTooltip(hit ? zoneText(zones[hit.object.userData.zone]) : null, ev);
   });
   renderer.domElement.addEventListener('pointerleave', () => showTooltip(null));
@@ -599,9 +622,8 @@ zoneItem.append(zsw, `${zones.length} zones (${[...new Set(zones.map((z) => z.mo
   `${data.mesh_max_error} LU); highlighted: the active aircraft's closest zone (smallest d/ρ) · hover a zone for its model`);
 legend.append(zoneItem);
 
-const view = parseHash();
 syncSliders();
-selectView(view);
+selectView(initialView);
 renderAll();
 if (!lifted.gl || lifted.gl.isContextLost()) throw new Error('no WebGL context');
 if (window.ezliftErrors.length === 0) {
