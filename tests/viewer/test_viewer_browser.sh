@@ -3,7 +3,7 @@
 # tools/setup.sh) loads pages written by `ezlift view` from disk (file://, no network, no
 # server), runs their scripts and WebGL (SwiftShader), and
 #   - the page's own status element #ezlift-status (read from the DOM, --dump-dom) says
-#     "ok: 16 zones, 1 path" (and "2 paths", "0 zones, 0 paths" for the other pages);
+#     "ok: 16 zones, 1 path" (and "2 paths", and another scenario's for the other pages);
 #   - a page whose three.js is broken reports "error: ..." there (the status is live);
 #   - a screenshot of each view (lifted 3D, plan view at t, heading slice) is not blank and has
 #     the zones' red and the path's blue (and the highlighted zone's orange in the plan view);
@@ -58,7 +58,10 @@ expect_status() {  # NAME FILE EXPECTED
 "$EZ" plan -q --planner rrtconnect --seed 3 --iterations 20000 --output "$TMP/connect.json" || bad "plan rrtconnect"
 "$EZ" view -q --path "$TMP/hybrid.json" --output "$TMP/one.html" || bad "view one path"
 "$EZ" view -q --path "$TMP/hybrid.json" --path "$TMP/connect.json" --output "$TMP/two.html" || bad "view two paths"
-"$EZ" view -q --scenario "$DATA/example_no_zones.json" --output "$TMP/empty.html" || bad "view no zones"
+# Another scenario: free goal heading (a vertical line in the lifted view), start heading π/4.
+F="$DATA/example_free_goal_heading.json"
+"$EZ" plan -q --scenario "$F" --planner hybrid-astar --output "$TMP/free.json" || bad "plan free goal heading"
+"$EZ" view -q --scenario "$F" --path "$TMP/free.json" --output "$TMP/free.html" || bad "view free goal heading"
 
 size=$(stat -c %s "$TMP/one.html")
 [ "$size" -le 5000000 ] && ok || bad "page size $size bytes > 5 MB"
@@ -74,7 +77,7 @@ expect_status() {  # NAME FILE EXPECTED
   check_status "$1" "$3"
   no_console "$1"
 }
-expect_status empty "$TMP/empty.html" "ok: 0 zones, 0 paths"
+expect_status free-goal-heading "$TMP/free.html" "ok: 3 zones, 1 path"
 
 # A page whose three.js throws: the status must say so (the "ok" above is not a constant).
 mkdir -p "$TMP/broken-three"

@@ -84,6 +84,24 @@ std::string base64Array(const std::vector<T>& values) {
   return base64(bytes);
 }
 
+/// The page's frame: positions are stored as float32 in units of the domain's larger side,
+/// from its lower-left corner, so that any domain the library accepts (1e-6 to 1e300 LU wide,
+/// anywhere) keeps float32's relative precision and the GPU sees numbers of order 1.
+struct PageFrame {
+  double x0 = 0.0, y0 = 0.0, scale = 1.0;
+  explicit PageFrame(const geometry::Domain& d)
+      : x0(d.x_min), y0(d.y_min), scale(std::max(d.width(), d.height())) {}
+  double x(double world) const { return (world - x0) / scale; }
+  double y(double world) const { return (world - y0) / scale; }
+  double length(double world) const { return world / scale; }
+};
+
+/// A float32 value (clamped: a double beyond float's range would be undefined behaviour).
+float toFloat(double v) {
+  constexpr double kMax = std::numeric_limits<float>::max();
+  return static_cast<float>(std::isnan(v) ? v : std::clamp(v, -kMax, kMax));
+}
+
 bool isDeviceOrFifo(const std::string& path) {
   struct stat st {};
   return ::stat(path.c_str(), &st) == 0 && (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode));
@@ -153,19 +171,21 @@ nlohmann::json modelParams(const geometry::RangeModel& range) {
   return {{"max_range", range.maxRange()}, {"min_range", range.minRange()}};
 }
 
-nlohmann::json zonesJson(const geometry::Scenario& scenario, double max_error) {
+nlohmann::json zonesJson(const geometry::Scenario& scenario, const PageFrame& frame, double max_error) {
   const std::vector<meshes::NamedMesh> meshed = meshes::meshZones(scenario.zones, {max_error});
   nlohmann::json out = nlohmann::json::array();
   for (std::size_t i = 0; i < scenario.zones.size(); ++i) {
     const geometry::EngagementZone& z = scenario.zones[i];
     std::vector<float> rho(kRangeSamples);
     for (int k = 0; k < kRangeSamples; ++k) {
-      rho[static_cast<std::size_t>(k)] = static_cast<float>(z.range().range(2.0 * M_PI * k / kRangeSamples));
+      rho[static_cast<std::size_t>(k)] = toFloat(frame.length(z.range().range(geometry::kTwoPi * k / kRangeSamples)));
     }
     std::vector<float> positions;
     positions.reserve(meshed[i].mesh.vertices.size() * 3);
     for (const auto& v : meshed[i].mesh.vertices) {
-      for (int c = 0; c < 3; ++c) positions.push_back(static_cast<float>(v[c]));
+      positions.push_back(toFloat(frame.x(v.x())));
+      positions.push_back(toFloat(frame.y(v.y())));
+      positions.push_back(toFloat(v.z()));
     }
     std::vector<std::uint32_t> indices;
     indices.reserve(meshed[i].mesh.triangles.size() * 3);
@@ -185,7 +205,7 @@ nlohmann::json zonesJson(const geometry::Scenario& scenario, double max_error) {
   return out;
 }
 
-nlohmann::json pathJson(const NamedPathRecord& named, const geometry::Scenario& scenario) {
+nlohmann::json pathJson(const NamedPathRecord& named, const geometry::Scenario& scenario, const PageFrame& frame) {
   const geometry::ControlPath& path = named.record->path;
   const double length = path.length();
   const double v = scenario.vehicle.speed;
@@ -198,7 +218,7 @@ nlohmann::json pathJson(const NamedPathRecord& named, const geometry::Scenario& 
   for (std::size_t k = 0; k < count; ++k) {
     const double s = length * static_cast<double>(k) / static_cast<double>(count - 1);
     const geometry::LiftedState q = path.stateAt(s);
-    for (double c : {s / v, q.x, q.y, q.psi}) states.push_back(static_cast<float>(c));
+    for (double c : {s / v, frame.x(q.x), frame.y(q.y), q.psi}) states.push_back(toFloat(c));
     // The zone the aircraft is closest to in the threat's own measure: the smallest d/ρ(ψ − λ)
     // (≤ 1 inside). A zone farther than best·ρ_max cannot beat the best so far.
     std::int32_t best = -1;
@@ -215,7 +235,7 @@ nlohmann::json pathJson(const NamedPathRecord& named, const geometry::Scenario& 
       }
     }
     closest_zone.push_back(best);
-    closest_ratio.push_back(static_cast<float>(best_ratio));
+    closest_ratio.push_back(toFloat(best_ratio));
   }
   // The page says whether the path passes the independent verifier against this scenario (a
   // path may be shown to see where it fails).
@@ -336,6 +356,7 @@ int writeViewPage(const std::string& output, const geometry::Scenario& scenario,
         {"three/addons/controls/OrbitControls.js",
          "data:text/javascript;base64," + base64(geometry::readTextFile((three / "OrbitControls.js").string()))}}}};
 
+  const PageFrame frame(scenario.domain);
   const auto state = [](const geometry::LiftedState& q) { return nlohmann::json{q.x, q.y, q.psi}; };
   nlohmann::json goal = {scenario.goal.position.x(), scenario.goal.position.y(), nullptr};
   if (scenario.goal.heading) goal[2] = *scenario.goal.heading;
@@ -348,10 +369,11 @@ int writeViewPage(const std::string& output, const geometry::Scenario& scenario,
       {"start", state(scenario.start)},
       {"goal", goal},
       {"mesh_max_error", mesh_max_error},
+      {"frame", {{"origin", {frame.x0, frame.y0}}, {"scale", frame.scale}}},
       {"range_samples", kRangeSamples},
-      {"zones", zonesJson(scenario, mesh_max_error)},
+      {"zones", zonesJson(scenario, frame, mesh_max_error)},
       {"paths", nlohmann::json::array()}};
-  for (const auto& p : paths) data["paths"].push_back(pathJson(p, scenario));
+  for (const auto& p : paths) data["paths"].push_back(pathJson(p, scenario, frame));
 
   const std::string page = fillTemplate(
       tmpl, {{"GENERATOR", std::string("ezlift ") + EZLIFT_VERSION + " view, three.js " + kThreeVersion},

@@ -27,8 +27,21 @@ function decode(base64, Type) {
 }
 
 const data = JSON.parse(document.getElementById('ezlift-data').textContent);
+// The page's frame: the arrays (meshes, range tables, paths) are in units of the domain's larger
+// side from its lower-left corner; everything is drawn in that frame, and shown in LU.
+const pageFrame = data.frame;
+const toLocal = (x, y) => [(x - pageFrame.origin[0]) / pageFrame.scale, (y - pageFrame.origin[1]) / pageFrame.scale];
+const toWorld = (u, v) => [pageFrame.origin[0] + u * pageFrame.scale, pageFrame.origin[1] + v * pageFrame.scale];
+const worldDomain = data.domain;
+const dom = {
+  x: [toLocal(worldDomain.x[0], 0)[0], toLocal(worldDomain.x[1], 0)[0]],
+  y: [toLocal(0, worldDomain.y[0])[1], toLocal(0, worldDomain.y[1])[1]],
+};
+const start = [...toLocal(data.start[0], data.start[1]), data.start[2]];
+const goal = [...toLocal(data.goal[0], data.goal[1]), data.goal[2]];
 const zones = data.zones.map((z) => ({
-  name: z.name, model: z.model, center: z.center, params: z.params, maxRange: z.max_range,
+  name: z.name, model: z.model, center: toLocal(z.center[0], z.center[1]), worldCenter: z.center,
+  params: z.params, maxRange: z.max_range / pageFrame.scale,
   rho: decode(z.rho, Float32Array),
   positions: decode(z.mesh.positions, Float32Array),
   indices: decode(z.mesh.indices, Uint32Array),
@@ -46,7 +59,6 @@ const paths = data.paths.map((p, i) => {
     color: PATH_COLORS[i % PATH_COLORS.length],
   };
 });
-const dom = data.domain;
 const duration = Math.max(0, ...paths.map((p) => p.duration));
 
 /// ρ(α) of zone z by linear interpolation in its periodic table.
@@ -95,7 +107,7 @@ const wrap = (a) => ((a % TAU) + TAU) % TAU;
 const fmt = (v, d = 3) => (Number.isFinite(v) ? v.toFixed(d) : '∞');
 function zoneText(z) {
   const params = Object.entries(z.params).map(([k, v]) => `${k} ${fmt(v, 4)}`).join(', ');
-  return `${z.name}: ${z.model}\ncentre (${fmt(z.center[0])}, ${fmt(z.center[1])})\n${params}`;
+  return `${z.name}: ${z.model}\ncentre (${fmt(z.worldCenter[0])}, ${fmt(z.worldCenter[1])}) LU\n${params}`;
 }
 
 // ---------------------------------------------------------------- shared state and controls
@@ -189,7 +201,7 @@ class PlanCanvas {
     c.fillStyle = '#555';
     c.font = '11px sans-serif';
     c.textAlign = 'right';
-    c.fillText(`x ∈ [${dom.x[0]}, ${dom.x[1]}] LU, y ∈ [${dom.y[0]}, ${dom.y[1]}] LU`,
+    c.fillText(`x ∈ [${worldDomain.x[0]}, ${worldDomain.x[1]}] LU, y ∈ [${worldDomain.y[0]}, ${worldDomain.y[1]}] LU`,
       u0 + this.scale * (dom.x[1] - dom.x[0]), v0 + this.scale * (dom.y[1] - dom.y[0]) + 14);
     c.textAlign = 'left';
   }
@@ -259,8 +271,8 @@ class PlanCanvas {
     c.textAlign = 'left';
   }
   endpoints() {
-    this.endpoint(data.start[0], data.start[1], data.start[2], 'start');
-    this.endpoint(data.goal[0], data.goal[1], data.goal[2], data.goal[2] === null ? 'goal (any ψ)' : 'goal');
+    this.endpoint(start[0], start[1], start[2], 'start');
+    this.endpoint(goal[0], goal[1], goal[2], goal[2] === null ? 'goal (any ψ)' : 'goal');
   }
 }
 
@@ -278,7 +290,7 @@ function zoneHover(x, y, psi) {
 const planReadout = document.getElementById('plan-readout');
 const plan = new PlanCanvas(document.getElementById('plan-canvas'), (pc) => {
   const p = paths[state.active];
-  const s = p ? stateAt(p, state.t) : { x: data.start[0], y: data.start[1], psi: data.start[2] ?? 0, k: 0 };
+  const s = p ? stateAt(p, state.t) : { x: start[0], y: start[1], psi: start[2], k: 0 };
   const hi = p ? p.closestZone[s.k] : -1;
   pc.discs();
   zones.forEach((z, i) => {
@@ -294,7 +306,8 @@ const plan = new PlanCanvas(document.getElementById('plan-canvas'), (pc) => {
   if (p) pc.aircraft(s.x, s.y, s.psi, p.color, 12);
   let text = `t = ${fmt(state.t)} / ${fmt(duration)} TU`;
   if (p) {
-    text += `   ${p.name}: (x, y) = (${fmt(s.x)}, ${fmt(s.y)}) LU, ψ = ${fmt(wrap(s.psi))} rad`;
+    const [wx, wy] = toWorld(s.x, s.y);
+    text += `   ${p.name}: (x, y) = (${fmt(wx)}, ${fmt(wy)}) LU, ψ = ${fmt(wrap(s.psi))} rad`;
     if (hi >= 0) {
       text += `\nclosest zone (smallest d/ρ): ${zones[hi].name} (${zones[hi].model}), d/ρ = ${fmt(p.closestRatio[s.k])}`;
     }
@@ -482,15 +495,16 @@ const lifted = (() => {
       }
       tube(run, p.color);
     }
-    ball(data.start[0], data.start[1], data.start[2], 0x000000);
-    if (data.goal[2] === null) {
+    const shownPsi = (psi) => (state.unwrap ? psi : wrap(psi));
+    ball(start[0], start[1], shownPsi(start[2]), 0x000000);
+    if (goal[2] === null) {
       const g = new THREE.Mesh(new THREE.CylinderGeometry(tubeRadius, tubeRadius, (hi - lo) * zs, 8),
         new THREE.MeshPhongMaterial({ color: 0x000000 }));
       g.rotation.x = Math.PI / 2;
-      g.position.set(data.goal[0], data.goal[1], (lo + hi) / 2 * zs);
+      g.position.set(goal[0], goal[1], (lo + hi) / 2 * zs);
       pathGroup.add(g);
     } else {
-      ball(data.goal[0], data.goal[1], data.goal[2], 0x000000);
+      ball(goal[0], goal[1], shownPsi(goal[2]), 0x000000);
     }
   }
 
@@ -568,7 +582,7 @@ timeSlider.addEventListener('input', () => { state.t = timeSlider.value / 1000 *
 psiSlider.addEventListener('input', () => { state.psi = psiSlider.value / 1000 * TAU; changed(); });
 const playButton = document.getElementById('play');
 let lastFrame = null;
-function frame(now) {
+function animate(now) {
   if (!state.playing) return;
   if (lastFrame !== null) {
     state.t += (now - lastFrame) / 1000 * duration / 10;  // the whole flight in 10 s
@@ -577,7 +591,7 @@ function frame(now) {
     changed();
   }
   lastFrame = now;
-  if (state.playing) requestAnimationFrame(frame);
+  if (state.playing) requestAnimationFrame(animate);
 }
 playButton.addEventListener('click', () => {
   state.playing = !state.playing;
@@ -585,7 +599,7 @@ playButton.addEventListener('click', () => {
   if (state.playing) {
     if (state.t >= duration) state.t = 0;
     lastFrame = null;
-    requestAnimationFrame(frame);
+    requestAnimationFrame(animate);
   }
 });
 for (const [id, key, rebuild] of [['unwrap', 'unwrap', true], ['cut', 'cut', false], ['zones3d', 'zones3d', false]]) {
