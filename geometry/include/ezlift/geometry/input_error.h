@@ -15,7 +15,7 @@ enum ExitCode : int {
   kExitNoSolution = 3,   ///< `plan`: no solution within the budget
   kExitDisagreement = 4,  ///< `compare`: the mesh missed a collision the analytic check found
   kExitInvalidPath = 5,   ///< `verify`: the path fails verification
-  kExitMissingDependency = 6  ///< `figures`, `plan --figure`: python3/matplotlib/numpy missing
+  kExitMissingDependency = 6  ///< `figures`, `plan --figure`: python3/matplotlib/numpy missing; `view`, `plan --view`: three.js or the viewer missing
 };
 
 /// Bad input: names the file (or "<default>", "<argument>"), the field (JSON-pointer-like path,
