@@ -116,6 +116,10 @@ expect_count plan-view-name "$TMP/pv.html" '"name":"pv","planner":"rrtstar"' 1
 check plan-view-ext 2 "$EZ" plan --scenario "$S" --iterations 1500 --view "$TMP/pv.svg"
 expect_in_err plan-view-ext "--view"
 check plan-view-no-dir 2 "$EZ" plan --scenario "$S" --iterations 1500 --view "$TMP/nodir/pv.html"
+# A scenario too big for a page fails before planning: no path file either.
+check plan-view-too-many-triangles 2 "$EZ" plan --scenario "$TMP/many.json" --iterations 10 --output "$TMP/many-path.json" --view "$TMP/many.html"
+expect_in_err plan-view-too-many-triangles "raise --mesh-max-error"
+expect_absent plan-view-too-many-triangles "$TMP/many-path.json"
 "$EZ" plan -q --scenario "$S" --iterations 1 --view "$TMP/ns.html"
 [ $? -eq 3 ] && pass=$((pass + 1)) || { echo "FAIL plan-view-no-solution: exit code"; fail=$((fail + 1)); }
 expect_count plan-view-no-solution "$TMP/ns.html" '"closest_zone":' 0

@@ -164,6 +164,9 @@ struct NamedPathRecord {
 /// files or three.js are missing (one line printed); throws InputError for bad input.
 int writeViewPage(const std::string& output, const geometry::Scenario& scenario, const std::string& source,
                   const std::vector<NamedPathRecord>& paths, double mesh_max_error, const std::string& title);
+/// Throws InputError unless writeViewPage can show `scenario` at `mesh_max_error` (a valid
+/// tolerance, and not more zone triangles than a page holds).
+void checkViewScenario(const geometry::Scenario& scenario, const std::string& source, double mesh_max_error);
 /// Throws InputError(output, option, ...) unless `output` ends in .html (or is a device or FIFO)
 /// and its directory exists and is writable.
 void checkViewOutput(const std::string& output, const std::string& option);

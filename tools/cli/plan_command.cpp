@@ -48,6 +48,7 @@ int runPlan(const PlanCommandOptions& o) {
   const std::string source = o.scenario.value_or("<default>");
   const geometry::Scenario scenario = o.scenario ? geometry::loadScenario(*o.scenario) : geometry::defaultScenario();
   planner::requireFreeEndpoints(scenario, source);
+  if (o.view) checkViewScenario(scenario, source, ViewOptions{}.mesh_max_error);
 
   planner::PlanOptions opt;
   opt.planner = o.planner;

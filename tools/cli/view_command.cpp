@@ -311,8 +311,7 @@ void checkViewOutput(const std::string& output, const std::string& option) {
   if (::access(dir.c_str(), W_OK) != 0) throw InputError(output, option, "directory is not writable");
 }
 
-int writeViewPage(const std::string& output, const geometry::Scenario& scenario, const std::string& source,
-                  const std::vector<NamedPathRecord>& paths, double mesh_max_error, const std::string& title) {
+void checkViewScenario(const geometry::Scenario& scenario, const std::string& source, double mesh_max_error) {
   if (!std::isfinite(mesh_max_error) || mesh_max_error <= 0.0) {
     throw InputError("<argument>", "--mesh-max-error", "must be a finite number > 0");
   }
@@ -326,6 +325,11 @@ int writeViewPage(const std::string& output, const geometry::Scenario& scenario,
                                             "): raise --mesh-max-error");
     }
   }
+}
+
+int writeViewPage(const std::string& output, const geometry::Scenario& scenario, const std::string& source,
+                  const std::vector<NamedPathRecord>& paths, double mesh_max_error, const std::string& title) {
+  checkViewScenario(scenario, source, mesh_max_error);
 
   // The page's code and three.js: a missing file is a missing dependency (exit 6), not bad input.
   const fs::path viewer = viewerDir();
