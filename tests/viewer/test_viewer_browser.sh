@@ -5,6 +5,8 @@
 #   - the page's own status element #ezlift-status (read from the DOM, --dump-dom) says
 #     "ok: 16 zones, 1 path" (and "2 paths", and another scenario's for the other pages);
 #   - a page whose three.js is broken reports "error: ..." there (the status is live);
+#   - the page's self-test (#selftest=1): hovering a zone in each view shows its model, and the
+#     play loop advances the time;
 #   - a screenshot of each view (lifted 3D, plan view at t, heading slice) is not blank and has
 #     the zones' red and the path's blue (and the highlighted zone's orange in the plan view);
 #   - the browser logs no console message (the page logs nothing when all is well; only
@@ -46,12 +48,6 @@ no_console() {  # NAME: no console message in the browser's log
     bad "$1: console messages:"; grep 'CONSOLE' "$TMP/log" | grep -v 'GL Driver Message (OpenGL, Performance,' | head -5 | sed 's/^/  | /'
   else ok; fi
 }
-expect_status() {  # NAME FILE EXPECTED
-  browse --dump-dom "file://$2"
-  local got; got=$(status_of)
-  if [ "$got" = "$3" ]; then ok; else bad "$1: status '$got', expected '$3'"; grep -v '^$' "$TMP/log" | tail -5 | sed 's/^/  | /'; fi
-  no_console "$1"
-}
 
 # Two paths on the default scenario (fast, deterministic planners) and the pages.
 "$EZ" plan -q --planner hybrid-astar --output "$TMP/hybrid.json" || bad "plan hybrid-astar"
@@ -72,12 +68,12 @@ check_status() {  # NAME EXPECTED: the status in $TMP/dom
   local got; got=$(status_of)
   if [ "$got" = "$2" ]; then ok; else bad "$1: status '$got', expected '$2'"; grep -v '^$' "$TMP/log" | tail -5 | sed 's/^/  | /'; fi
 }
-expect_status() {  # NAME FILE EXPECTED
-  browse --dump-dom "file://$2"
+expect_status() {  # NAME URL EXPECTED
+  browse --dump-dom "$2"
   check_status "$1" "$3"
   no_console "$1"
 }
-expect_status free-goal-heading "$TMP/free.html" "ok: 3 zones, 1 path"
+expect_status free-goal-heading "file://$TMP/free.html#selftest=1" "ok: 3 zones, 1 path (selftest passed)"
 
 # A page whose three.js throws: the status must say so (the "ok" above is not a constant).
 mkdir -p "$TMP/broken-three"
@@ -101,11 +97,13 @@ shot() {  # NAME PAGE HASH STATUS COLOUR:MIN...
   no_console "$name"
   [ -n "${EZLIFT_VIEWER_SCREENSHOTS:-}" ] && cp "$TMP/$name.png" "$EZLIFT_VIEWER_SCREENSHOTS/"
 }
+# The pages' self-test (#selftest=1, in ezlift_viewer.js) hovers zone 0 in each view shown and
+# expects its tooltip, and steps the play loop; it says "(selftest passed)" or fails the status.
 two="ok: 16 zones, 2 paths"
 shot lifted two.html "view=lifted&psi=2.5" "$two" red:3000 blue:150 green:150 dark:200
 shot plan two.html "view=plan&t=0.45" "$two" red:1500 orange:200 blue:150 green:150 dark:200
-shot slice two.html "view=slice&psi=1.2" "$two" red:1500 blue:150 green:150 dark:200
-shot all one.html "view=all&t=0.45&psi=2.5" "ok: 16 zones, 1 path" red:3000 orange:100 blue:300 dark:300
+shot slice two.html "view=slice&psi=1.2&selftest=1" "$two (selftest passed)" red:1500 blue:150 green:150 dark:200
+shot all one.html "view=all&t=0.45&psi=2.5&selftest=1" "ok: 16 zones, 1 path (selftest passed)" red:3000 orange:100 blue:300 dark:300
 
 echo "viewer browser tests: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

@@ -559,7 +559,13 @@ const lifted = (() => {
   renderer.domElement.addEventListener('pointerleave', () => showTooltip(null));
 
   rebuild();
-  return { rebuild, update, render, resize, gl: renderer.getContext() };
+  /// The pixel (client coordinates) of a point (x, y, ψ) of the lifted space.
+  function clientPoint(x, y, psi) {
+    const v = new THREE.Vector3(x, y, psi * zs).project(camera);
+    const r = renderer.domElement.getBoundingClientRect();
+    return [r.left + (v.x + 1) / 2 * r.width, r.top + (1 - v.y) / 2 * r.height];
+  }
+  return { rebuild, update, render, resize, clientPoint, canvas: renderer.domElement, gl: renderer.getContext() };
 })();
 
 // ---------------------------------------------------------------- wiring
@@ -638,11 +644,65 @@ legend.append(zoneItem);
 
 syncSliders();
 selectView(initialView);
+lifted.resize();
 renderAll();
 if (!lifted.gl || lifted.gl.isContextLost()) throw new Error('no WebGL context');
+
+/// With #selftest=1 (the browser tests): hovering zone 0 in each view shown gives its tooltip, and
+/// play advances the time. Returns the failures.
+async function selfTest() {
+  const failures = [];
+  if (state.cut && state.psi < 0.5) { state.psi = Math.PI; syncSliders(); changed(); }  // solids to hover
+  await new Promise((resolve) => requestAnimationFrame(() => requestAnimationFrame(resolve)));  // laid out
+  const z = zones[0];
+  const hover = (target, x, y) => {
+    target.dispatchEvent(new PointerEvent('pointermove', { clientX: x, clientY: y, bubbles: true }));
+    return tooltip.style.display === 'block' ? tooltip.textContent : '';
+  };
+  if (z) {
+    for (const [name, pc] of [['plan', plan], ['slice', slice]]) {
+      if (!pc.canvas.clientWidth) continue;  // not shown
+      const r = pc.canvas.getBoundingClientRect();
+      const [u, v] = pc.px(z.center[0], z.center[1]);
+      const text = hover(pc.canvas, r.left + u, r.top + v);
+      if (!text.startsWith(`${z.name}: ${z.model}`)) failures.push(`hover ${name}: '${text}'`);
+    }
+    // The lifted view: the ray to a point inside zone 0's solid (halfway up to the cut, half its
+    // widest range from the centre, opposite the cusp) hits a zone's solid.
+    if (lifted.canvas.clientWidth) {
+      const h = state.psi / 2, r = rhoAt(z, Math.PI) / 2;
+      const [x, y] = lifted.clientPoint(z.center[0] + r * Math.cos(h + Math.PI), z.center[1] + r * Math.sin(h + Math.PI), h);
+      const text = hover(lifted.canvas, x, y);
+      if (!/^ez_\d+: /.test(text)) failures.push(`hover lifted: '${text}'`);
+    }
+    showTooltip(null);
+  }
+  if (paths.length && duration > 0) {
+    const saved = state.t;
+    const t0 = state.t = 0;
+    playButton.click();
+    // Two animation frames 100 ms apart, called directly (headless browsers pace their frames
+    // as they please): the time and its slider advance by a hundredth of the flight.
+    animate(1000);
+    animate(1100);
+    if (state.playing) playButton.click();
+    if (!(state.t > t0) || Number(timeSlider.value) === 0) failures.push('play did not advance the time');
+    state.t = saved;
+    syncSliders();
+    changed();
+  }
+  return failures;
+}
+
+const plural = (n, w) => `${n} ${w}${n === 1 ? '' : 's'}`;
+let summary = `ok: ${plural(zones.length, 'zone')}, ${plural(paths.length, 'path')}`;
+if (new URLSearchParams(location.hash.slice(1)).get('selftest') === '1') {
+  const failures = await selfTest();
+  if (failures.length) throw new Error(`selftest: ${failures.join('; ')}`);
+  summary += ' (selftest passed)';
+}
 if (window.ezliftErrors.length === 0) {
-  const plural = (n, w) => `${n} ${w}${n === 1 ? '' : 's'}`;
   const status = document.getElementById('ezlift-status');
-  status.textContent = `ok: ${plural(zones.length, 'zone')}, ${plural(paths.length, 'path')}`;
+  status.textContent = summary;
   status.className = 'ok';
 }
