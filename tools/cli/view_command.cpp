@@ -30,6 +30,7 @@
 #include "ezlift/geometry/cardioid_range.h"
 #include "ezlift/geometry/default_scenario.h"
 #include "ezlift/geometry/input_error.h"
+#include "ezlift/geometry/motion_piece.h"
 #include "ezlift/geometry/path_verifier.h"
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/geometry/text_file.h"
@@ -215,9 +216,15 @@ nlohmann::json pathJson(const NamedPathRecord& named, const geometry::Scenario& 
   std::vector<float> states;
   std::vector<std::int32_t> closest_zone;
   std::vector<float> closest_ratio;
+  // The exact states, walking the pieces once (ControlPath::stateAt walks them from the start).
+  const std::vector<geometry::MotionPiece> pieces = path.pieces();
+  std::size_t piece = 0;
+  double piece_start = 0.0;
   for (std::size_t k = 0; k < count; ++k) {
     const double s = length * static_cast<double>(k) / static_cast<double>(count - 1);
-    const geometry::LiftedState q = path.stateAt(s);
+    while (piece + 1 < pieces.size() && s > piece_start + pieces[piece].length) piece_start += pieces[piece++].length;
+    const geometry::LiftedState q =
+        pieces.empty() ? path.start : pieces[piece].stateAt(std::clamp(s - piece_start, 0.0, pieces[piece].length));
     for (double c : {s / v, frame.x(q.x), frame.y(q.y), q.psi}) states.push_back(toFloat(c));
     // The zone the aircraft is closest to in the threat's own measure: the smallest d/ρ(ψ − λ)
     // (≤ 1 inside). A zone farther than best·ρ_max cannot beat the best so far.
