@@ -92,6 +92,8 @@ expect_in_err view-output-ext ".html"
 check view-output-no-dir 2 "$EZ" view --scenario "$S" --output "$TMP/nodir/bad.html"
 touch "$TMP/afile"
 check view-output-under-file 2 "$EZ" view --scenario "$S" --output "$TMP/afile/bad.html"
+# A directory nobody may create files in, even root (the tests may run as root).
+check view-output-unwritable 2 "$EZ" view --scenario "$S" --output /sys/ezlift-view-test.html
 mkdir -p "$TMP/dir.html"
 check view-output-is-dir 2 "$EZ" view --scenario "$S" --output "$TMP/dir.html"
 for e in 0 -1 nan inf "" 1e-9; do
