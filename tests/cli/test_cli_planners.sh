@@ -86,5 +86,12 @@ regression sorrtstar-optimal-spin 10 "0" --scenario "$T/no_zones.json" --planner
 # connect-rrtstar with a free goal heading ran 15 s and grew to 4.2 GB for --time 0.1.
 regression connect-free-heading 5 "0 3" --scenario "$DATA/example_free_goal_heading.json" --planner connect-rrtstar --iterations 10
 
+# ... and the same under compare --plan (its planning runs in a child process).
+(
+  [ "$SCALE" = 1 ] && ulimit -v "$memory_kb"
+  exec timeout -s KILL $((20 * SCALE)) "$E" compare --scenario "$DATA/example_free_goal_heading.json" --plan \
+    --planner connect-rrtstar --time 0.1 --states 50 --motions 50 --max-error 0.02 --output "$T/cmp.json" -q
+) 2>"$T/err" || bad "compare --plan with a free goal heading: exit $?: $(head -c 300 "$T/err")"
+
 echo "planners: $runs runs of $count planners"
 exit "$fail"
