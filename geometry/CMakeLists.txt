@@ -12,6 +12,7 @@ ezlift_add_module(geometry
   src/control_path.cpp
   src/path_verifier.cpp
   src/text_file.cpp
+  src/termination_cleanup.cpp
   src/strict_json.cpp
   src/dubins.cpp
   src/scenario_io.cpp

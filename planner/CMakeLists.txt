@@ -14,6 +14,7 @@ ezlift_add_module(planner
   src/planner_factory.cpp
   src/plan.cpp
   src/path_io.cpp
+  src/path_record_check.cpp
   src/monte_carlo_protocol.cpp
   src/monte_carlo_trial.cpp
   src/trials_file.cpp

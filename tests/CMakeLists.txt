@@ -33,6 +33,7 @@ ezlift_add_test(test_analytic_checker geometry/test_analytic_checker.cpp LIBS ez
 ezlift_add_test(test_dubins geometry/test_dubins.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_scenario_io geometry/test_scenario_io.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_scenario_generator geometry/test_scenario_generator.cpp LIBS ezlift::geometry)
+ezlift_add_test(test_termination_cleanup geometry/test_termination_cleanup.cpp LIBS ezlift::geometry)
 # (helpers add geometry tests above this line)
 
 # ---- meshes ----
@@ -79,6 +80,9 @@ set_tests_properties(cli_figures PROPERTIES TIMEOUT 600)
 # Bad input for every subcommand and option (files, outputs, budgets, degenerate geometry).
 add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_bad_input.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(cli_bad_input PROPERTIES TIMEOUT 900)
+# Output files, pipes, signals, cross-checked path files (outputs checked before the work).
+add_test(NAME cli_hardening COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_hardening.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data ${EZLIFT_TEST_TIME_SCALE})
+set_tests_properties(cli_hardening PROPERTIES TIMEOUT 600)
 # (CLI tests above this line)
 
 # ---- API reference: doxygen over the installed headers, failing on any warning ----

@@ -9,6 +9,7 @@ add_executable(ezlift
   cli/compare_command.cpp
   cli/montecarlo_command.cpp
   cli/figures_command.cpp
+  cli/output_checks.cpp
 )
 target_link_libraries(ezlift PRIVATE ezlift::compare ezlift::planner ezlift::meshes ezlift::geometry CLI11::CLI11)
 # The figure tools (Python + matplotlib) are found at run time: $EZLIFT_FIGURES_DIR, else

@@ -14,6 +14,7 @@
 
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/path_verifier.h"
+#include "ezlift/geometry/termination_cleanup.h"
 #include "ezlift/planner/plan.h"
 #include "ezlift/planner/planner_factory.h"
 
@@ -81,7 +82,9 @@ PlanRun runIsolated(const geometry::Scenario& scenario, const geometry::Collisio
   int fds[2];
   if (pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
   std::fflush(nullptr);
-  const pid_t pid = fork();
+  // The child dies with this process (PR_SET_PDEATHSIG, also after kill -9) and is terminated
+  // when this process gets SIGTERM/SIGINT/SIGHUP (geometry/termination_cleanup.h).
+  const pid_t pid = geometry::forkChildProcess();
   if (pid < 0) {
     close(fds[0]);
     close(fds[1]);
@@ -113,9 +116,8 @@ PlanRun runIsolated(const geometry::Scenario& scenario, const geometry::Collisio
     }
   }
   close(fds[0]);
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
+  const int status = geometry::waitChildProcess(pid);
+  if (status < 0) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
   if (WIFSIGNALED(status)) {
     run.message = "the planning process died with signal " + std::to_string(WTERMSIG(status)) +
                   (WTERMSIG(status) == SIGABRT ? " (abort, e.g. an OMPL assertion)" : "");

@@ -75,6 +75,33 @@ void AnalyticChecker::forCandidates(double x_min, double x_max, double y_min, do
   }
 }
 
+std::vector<int> AnalyticChecker::zonesNearPiece(const MotionPiece& piece, double margin) const {
+  double x0, x1, y0, y1;
+  if (piece.turn == Turn::Straight) {
+    const LiftedState e = piece.end();
+    x0 = std::min(piece.start.x, e.x);
+    x1 = std::max(piece.start.x, e.x);
+    y0 = std::min(piece.start.y, e.y);
+    y1 = std::max(piece.start.y, e.y);
+  } else {
+    const Eigen::Vector2d c = piece.turnCenter();
+    x0 = c.x() - piece.turn_radius;
+    x1 = c.x() + piece.turn_radius;
+    y0 = c.y() - piece.turn_radius;
+    y1 = c.y() + piece.turn_radius;
+  }
+  std::vector<int> out;
+  forCandidates(x0 - margin, x1 + margin, y0 - margin, y1 + margin, [&](int i) {
+    const auto& z = zones_[i];
+    const double r = z.maxRange() + margin;
+    // The exact box test (the grid's cells are coarser).
+    if (z.center().x() + r < x0 || z.center().x() - r > x1 || z.center().y() + r < y0 || z.center().y() - r > y1) return;
+    out.push_back(i);
+  });
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
 int AnalyticChecker::zoneContaining(const LiftedState& state) const {
   if (zones_.empty()) return -1;
   const double gx = (state.x - grid_x0_) / cell_, gy = (state.y - grid_y0_) / cell_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace ezlift::geometry {
 
@@ -40,6 +41,50 @@ std::vector<LiftedState> ControlPath::sample(double max_step) const {
   for (const auto& p : pieces()) {
     const int n = std::max(1, static_cast<int>(std::ceil(p.length / max_step)));
     for (int i = 1; i <= n; ++i) out.push_back(p.stateAt(p.length * i / n));
+  }
+  return out;
+}
+
+std::size_t ControlPath::sampleCount(double max_step) const {
+  const double limit = static_cast<double>(std::numeric_limits<std::size_t>::max() / 2);
+  double count = 1.0;
+  for (const auto& seg : segments) count += std::max(1.0, std::ceil(seg.length / max_step));
+  if (!(count < limit)) return std::numeric_limits<std::size_t>::max();
+  return static_cast<std::size_t>(count);
+}
+
+std::vector<LiftedState> ControlPath::statesAt(const std::vector<double>& arc_lengths) const {
+  std::vector<LiftedState> out;
+  out.reserve(arc_lengths.size());
+  if (segments.empty()) {
+    out.assign(arc_lengths.size(), start);
+    return out;
+  }
+  // starts[i]: the state where segment i starts (integrated as pieces() does); offsets[i]: the
+  // arc length before segment i.
+  std::vector<LiftedState> starts;
+  std::vector<double> offsets;
+  starts.reserve(segments.size());
+  offsets.reserve(segments.size());
+  LiftedState at = start;
+  double offset = 0.0;
+  for (const auto& seg : segments) {
+    starts.push_back(at);
+    offsets.push_back(offset);
+    at = MotionPiece{at, seg.turn, seg.length, turn_radius}.end();
+    offset += seg.length;
+  }
+  const std::size_t n = segments.size();
+  std::size_t i = 0;  // the cursor: the segment of the previous query
+  for (double s : arc_lengths) {
+    s = std::max(0.0, s);
+    if (s < offsets[i]) {  // out of order: binary search for the last segment starting at or before s
+      i = static_cast<std::size_t>(std::upper_bound(offsets.begin(), offsets.end(), s) - offsets.begin());
+      i = i == 0 ? 0 : i - 1;
+    }
+    while (i + 1 < n && s - offsets[i] > segments[i].length) ++i;
+    const ControlSegment& seg = segments[i];
+    out.push_back(MotionPiece{starts[i], seg.turn, seg.length, turn_radius}.stateAt(std::min(s - offsets[i], seg.length)));
   }
   return out;
 }

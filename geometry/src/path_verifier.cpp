@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/angle.h"
 
 namespace ezlift::geometry {
@@ -24,9 +25,10 @@ std::string stateText(const LiftedState& s) {
 VerificationReport verifyPath(const ControlPath& path, const Scenario& scenario,
                               const VerificationOptions& options) {
   VerificationReport report;
-  const auto problem = [&report](std::string text) {
+  const auto problem = [&report, &options](std::string text) {
     report.valid = false;
-    report.problems.push_back(std::move(text));
+    ++report.problem_count;
+    if (report.problems.size() < options.max_problems) report.problems.push_back(std::move(text));
   };
   if (!isFinite(path.start)) problem("start state is not finite");
   if (!(std::isfinite(path.turn_radius) && path.turn_radius > 0.0)) {
@@ -65,19 +67,27 @@ VerificationReport verifyPath(const ControlPath& path, const Scenario& scenario,
   domain.x_max += options.domain_tolerance;
   domain.y_min -= options.domain_tolerance;
   domain.y_max += options.domain_tolerance;
+  // The broadphase: only zones near a piece are checked. A zone threatens a point only inside
+  // its conservative disc, and the certified check reports a hit only within its tolerance of
+  // that disc (G ≤ tolerance·ρ_max needs d − ρ_max ≤ tolerance there), so the margin below keeps
+  // the answers identical to checking every zone.
+  const AnalyticChecker grid(scenario.zones, scenario.domain, options.check);
+  const double margin = 2.0 * options.check.tolerance + 1e-12;
   double s_offset = 0.0;
   const auto pieces = path.pieces();
   for (std::size_t i = 0; i < pieces.size(); ++i) {
     const MotionPiece& p = pieces[i];
     const double exit = firstDomainExitArcLength(p, domain, 0.0);
+    MotionPiece inside = p;  // the zones are checked up to where the piece leaves the domain
     if (exit >= 0.0) {
       problem("segment " + std::to_string(i) + " (" + turnLetter(p.turn) + ") leaves the domain at s = " +
               fmt(s_offset + exit) + " LU");
+      inside.length = exit;
     }
-    for (std::size_t z = 0; z < scenario.zones.size(); ++z) {
-      const double hit = firstThreatArcLength(p, scenario.zones[z], options.check);
+    for (int z : grid.zonesNearPiece(inside, margin)) {
+      const double hit = firstThreatArcLength(inside, scenario.zones[z], options.check);
       if (hit >= 0.0) {
-        const LiftedState at = p.stateAt(hit);
+        const LiftedState at = inside.stateAt(hit);
         problem("segment " + std::to_string(i) + " (" + turnLetter(p.turn) + ") enters zone " +
                 std::to_string(z) + " at s = " + fmt(s_offset + hit) + " LU, state " + stateText(at) +
                 " (g = " + fmt(scenario.zones[z].constraint(at)) + ")");

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ezlift/geometry/input_error.h"
+#include "ezlift/geometry/termination_cleanup.h"
 
 namespace ezlift::geometry {
 namespace {
@@ -99,24 +100,76 @@ void writeStream(const std::string& path, const std::string& text) {
 
 }  // namespace
 
-void writeTextFileAtomically(const std::string& path, const std::string& text) {
+OutputKind checkOutputFile(const std::string& path, const std::string& field) {
   namespace fs = std::filesystem;
+  const auto bad = [&](const std::string& reason) { throw InputError(path, field, reason); };
   const fs::path target(path);
-  if (path.empty() || !target.has_filename()) fail(path, "not a file name");
+  if (path.empty() || !target.has_filename() || target.filename() == "." || target.filename() == "..") {
+    bad("not a file name");
+  }
   std::error_code ec;
-  if (fs::is_directory(target, ec)) fail(path, "is a directory");
+  if (fs::is_directory(target, ec)) bad("is a directory");
   // Never rename over a device or a FIFO (as root that would replace /dev/null), nor over
   // anything in /dev or /proc (/dev/stdout is a symlink that may point at a regular file).
   struct stat st {};
   const bool exists = ::stat(path.c_str(), &st) == 0;
   const bool special_dir = path.rfind("/dev/", 0) == 0 || path.rfind("/proc/", 0) == 0;
   if (exists && (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode) || special_dir)) {
-    if (!S_ISREG(st.st_mode) && !S_ISCHR(st.st_mode) && !S_ISFIFO(st.st_mode)) fail(path, "is not a file");
+    if (!S_ISREG(st.st_mode) && !S_ISCHR(st.st_mode) && !S_ISFIFO(st.st_mode)) bad("is not a file");
+    return OutputKind::kInPlace;
+  }
+  if (exists && !S_ISREG(st.st_mode)) bad("is not a regular file");
+  if (special_dir) bad("cannot create a file in " + target.parent_path().string() + ": not done in /dev or /proc");
+  const fs::path dir = target.parent_path();
+  const std::string dir_text = dir.empty() ? std::string(".") : dir.string();
+  struct stat dst {};
+  if (::stat(dir_text.c_str(), &dst) != 0) {
+    bad("cannot create a file in " + dir_text + ": directory does not exist (" + errnoText(errno) + ")");
+  }
+  if (!S_ISDIR(dst.st_mode)) bad("cannot create a file in " + dir_text + ": not a directory");
+  if (::access(dir_text.c_str(), W_OK | X_OK) != 0) {
+    bad("cannot create a file in " + dir_text + ": directory is not writable (" + errnoText(errno) + ")");
+  }
+  return OutputKind::kReplace;
+}
+
+void writeFileInPlace(const std::string& path, const std::string& source_file) {
+  const int in = ::open(source_file.c_str(), O_RDONLY | O_CLOEXEC);
+  if (in < 0) fail(path, "cannot read " + source_file + ": " + errnoText(errno));
+  Fd in_guard(in);
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0) fail(path, "cannot open for writing: " + errnoText(errno));
+  Fd guard(fd);
+  const int flags = ::fcntl(fd, F_GETFL);
+  if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0) fail(path, "fcntl failed: " + errnoText(errno));
+  std::vector<char> buf(1 << 16);
+  for (;;) {
+    const ssize_t n = ::read(in, buf.data(), buf.size());
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      fail(path, "read failed: " + errnoText(errno));
+    }
+    if (n == 0) break;
+    std::size_t written = 0;
+    while (written < static_cast<std::size_t>(n)) {
+      const ssize_t w = ::write(fd, buf.data() + written, static_cast<std::size_t>(n) - written);
+      if (w < 0) {
+        if (errno == EINTR) continue;
+        fail(path, "write failed: " + errnoText(errno));
+      }
+      written += static_cast<std::size_t>(w);
+    }
+  }
+  if (guard.close() != 0) fail(path, "close failed: " + errnoText(errno));
+}
+
+void writeTextFileAtomically(const std::string& path, const std::string& text) {
+  namespace fs = std::filesystem;
+  if (checkOutputFile(path) == OutputKind::kInPlace) {
     writeStream(path, text);
     return;
   }
-  if (exists && !S_ISREG(st.st_mode)) fail(path, "is not a regular file");
-  if (special_dir) fail(path, "cannot create a file in " + target.parent_path().string() + ": not done in /dev or /proc");
+  const fs::path target(path);
   const fs::path dir = target.parent_path();
   const std::string dir_text = dir.empty() ? std::string(".") : dir.string();
 
@@ -132,6 +185,7 @@ void writeTextFileAtomically(const std::string& path, const std::string& text) {
   }
   if (fd < 0) fail(path, "cannot create a temporary file in " + dir_text);
   Fd guard(fd);
+  const TerminationCleanupPath cleanup(tmp);  // removed if a termination signal arrives now
   const auto abandon = [&](const std::string& what, int err) {
     if (guard.get() >= 0) guard.close();
     ::unlink(tmp.c_str());

@@ -25,6 +25,8 @@
 #include <assimp/scene.h>
 
 #include "ezlift/geometry/input_error.h"
+#include "ezlift/geometry/termination_cleanup.h"
+#include "ezlift/geometry/text_file.h"
 
 namespace ezlift::meshes {
 
@@ -340,25 +342,30 @@ TriangleMesh tubeAroundPolyline(const std::vector<Eigen::Vector3d>& points, doub
   return mesh;
 }
 
+MeshFormat checkMeshOutput(const std::string& path, const std::string& field) {
+  MeshFormat format;
+  try {
+    format = meshFormatForPath(path);
+  } catch (const InputError& e) {
+    throw InputError(path, field, e.reason());
+  }
+  // The same rule as every text output (geometry/text_file.h): a regular file is replaced
+  // through a temporary name, a device or FIFO is written in place, nothing new in /dev.
+  if (geometry::checkOutputFile(path, field) == geometry::OutputKind::kInPlace && format == MeshFormat::Gltf2) {
+    throw InputError(path, field, "a .gltf writes its buffers to a .bin file beside it: not possible for a device or FIFO (use .glb)");
+  }
+  return format;
+}
+
 void exportMeshes(const std::string& path, const std::vector<NamedMesh>& meshes,
                   const std::optional<PathGeometry>& path_geometry) {
-  const MeshFormat format = meshFormatForPath(path);
-
-  // ---- where to write
+  const MeshFormat format = checkMeshOutput(path, kOutputField);
+  const bool in_place = geometry::checkOutputFile(path, kOutputField) == geometry::OutputKind::kInPlace;
   const fs::path target(path);
   const fs::path file_name = target.filename();
   std::error_code ec;
-  if (file_name.empty() || file_name == "." || file_name == ".." || fs::is_directory(target, ec)) {
-    throw InputError(path, kOutputField, "is a directory");
-  }
-  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
-  const fs::file_status dir_status = fs::status(dir, ec);
-  if (!fs::exists(dir_status)) {
-    throw InputError(path, kOutputField, "directory '" + dir.string() + "' does not exist");
-  }
-  if (!fs::is_directory(dir_status)) {
-    throw InputError(path, kOutputField, "'" + dir.string() + "' is not a directory");
-  }
+  // In place (a device or FIFO): exported in a private directory, then copied into the target.
+  const fs::path dir = in_place ? fs::temp_directory_path(ec) : (target.has_parent_path() ? target.parent_path() : fs::path("."));
 
   // ---- what to write
   if (meshes.empty() && !path_geometry) throw MeshError("nothing to export: no meshes and no path");
@@ -416,6 +423,7 @@ void exportMeshes(const std::string& path, const std::vector<NamedMesh>& meshes,
                      "cannot write in directory '" + dir.string() + "': " + errnoText(err));
   }
   const TempDirGuard tmp{fs::path(buf.data())};
+  const geometry::TerminationCleanupPath cleanup(tmp.dir().string());  // removed on SIGTERM too
   const fs::path tmp_file = tmp.dir() / file_name;
 
   Assimp::Exporter exporter;
@@ -424,6 +432,10 @@ void exportMeshes(const std::string& path, const std::vector<NamedMesh>& meshes,
   }
   if (!fs::is_regular_file(tmp_file, ec)) {
     throw InputError(path, kOutputField, "cannot write: the exporter produced no file");
+  }
+  if (in_place) {
+    geometry::writeFileInPlace(path, tmp_file.string());
+    return;
   }
   // Side files (glTF's .bin) first, the main file last: a main file never refers to a missing
   // side file.

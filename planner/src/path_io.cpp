@@ -148,6 +148,7 @@ PathRecord parsePathRecord(const std::string& text, const std::string& source) {
     const Json& g = j["goal"];
     if (!g.is_array() || g.size() != 3) rd.fail("goal", "expected [x, y, psi or null]");
     r.goal.position = {rd.number(g[0], "goal[0]"), rd.number(g[1], "goal[1]")};
+    r.goal_stated = true;
     if (g[2].is_null()) r.goal.heading.reset(); else r.goal.heading = rd.number(g[2], "goal[2]");
   }
   if (j.contains("planner")) r.planner = rd.text(j["planner"], "planner");
@@ -158,11 +159,13 @@ PathRecord parsePathRecord(const std::string& text, const std::string& source) {
   if (j.contains("first_solution_s") && !j["first_solution_s"].is_null()) {
     r.first_solution_s = rd.number(j["first_solution_s"], "first_solution_s");
   }
-  if (j.contains("length") && !j["length"].is_null()) (void)rd.number(j["length"], "length");
+  if (j.contains("length") && !j["length"].is_null()) r.stated_length = rd.number(j["length"], "length");
   if (j.contains("waypoints")) {
     const Json& w = j["waypoints"];
     if (!w.is_array()) rd.fail("waypoints", "expected an array");
-    for (std::size_t i = 0; i < w.size(); ++i) (void)rd.state(w[i], "waypoints[" + std::to_string(i) + "]");
+    r.stated_waypoints.emplace();
+    r.stated_waypoints->reserve(w.size());
+    for (std::size_t i = 0; i < w.size(); ++i) r.stated_waypoints->push_back(rd.state(w[i], "waypoints[" + std::to_string(i) + "]"));
   }
   if (j.contains("cost_history")) {
     const Json& h = j["cost_history"];

@@ -1,5 +1,8 @@
 // Planning end to end with the real OMPL and both checkers; every result passes the verifier.
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -11,6 +14,7 @@
 #include "ezlift/geometry/scenario_generator.h"
 #include "ezlift/meshes/mesh_world.h"
 #include "ezlift/planner/path_io.h"
+#include "ezlift/planner/path_record_check.h"
 #include "ezlift/planner/plan.h"
 
 using namespace ezlift;
@@ -220,6 +224,165 @@ TEST(PathIo, RoundTripAndStrictness) {
     EXPECT_EQ(e.field(), "turn_radius");
     EXPECT_NE(std::string(e.reason()).find("duplicate key"), std::string::npos);
   }
+}
+
+// The verifier checks each piece against the zones of the analytic checker's grid near it: the
+// same verdict and the same problems as checking every zone (brute force, below) on random paths
+// through a dense field, including pieces that leave the domain.
+TEST(Verifier, BroadphaseAgreesWithEveryZone) {
+  GeneratorOptions g;
+  g.zones = 300;
+  g.seed = 7;
+  g.r_max = 0.05;
+  const Scenario s = generateScenario(g);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  VerificationOptions opt;
+  opt.max_problems = 100000;
+  int with_hits = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    ControlPath path;
+    path.start = s.start;
+    path.turn_radius = s.vehicle.turn_radius;
+    for (int k = 0; k < 12; ++k) path.segments.push_back({static_cast<Turn>(std::min(2, static_cast<int>(u(rng) * 3))), 0.3 * u(rng)});
+    const VerificationReport fast = verifyPath(path, s, opt);
+    // Brute force: every zone against every piece, up to where the piece leaves the domain.
+    Domain domain = s.domain;
+    domain.x_min -= opt.domain_tolerance;
+    domain.x_max += opt.domain_tolerance;
+    domain.y_min -= opt.domain_tolerance;
+    domain.y_max += opt.domain_tolerance;
+    std::size_t zone_hits = 0;
+    for (const MotionPiece& p : path.pieces()) {
+      MotionPiece inside = p;
+      const double exit = firstDomainExitArcLength(p, domain, 0.0);
+      if (exit >= 0.0) inside.length = exit;
+      for (const auto& z : s.zones) zone_hits += firstThreatArcLength(inside, z, opt.check) >= 0.0 ? 1 : 0;
+    }
+    std::size_t fast_zone_hits = 0;
+    for (const auto& p : fast.problems) fast_zone_hits += p.find("enters zone") != std::string::npos ? 1 : 0;
+    EXPECT_EQ(fast_zone_hits, zone_hits) << "trial " << trial;
+    with_hits += zone_hits > 0 ? 1 : 0;
+  }
+  EXPECT_GT(with_hits, 10);  // the comparison saw hits
+}
+
+TEST(Verifier, CapsTheProblemListAndCountsEveryProblem) {
+  Scenario s;
+  s.domain = {0.0, 1.0, -0.5, 0.5};
+  s.start = {0.0, 0.0, 0.0};
+  s.goal.position = {1.0, 0.0};
+  s.goal.heading = 0.0;
+  s.zones = {EngagementZone::cardioid({0.5, 0.0}, 0.3)};
+  ControlPath path;
+  path.turn_radius = 0.1;
+  for (int k = 0; k < 1000; ++k) path.segments.push_back({Turn::Straight, 1e-3});
+  const VerificationReport r = verifyPath(path, s);
+  EXPECT_FALSE(r.valid);
+  EXPECT_EQ(r.problems.size(), VerificationOptions{}.max_problems);
+  EXPECT_GT(r.problem_count, 300u);
+}
+
+// verify: every field a path file states must agree with its segments and the scenario.
+TEST(PathRecordCheck, EveryStatedFieldIsCrossChecked) {
+  const Scenario s = smallScenario();
+  const AnalyticChecker checker(s.zones, s.domain);
+  PlanOptions opt;
+  opt.iterations = 3000;
+  const PlanResult r = planPath(s, checker, opt);
+  ASSERT_TRUE(r.solved) << r.message;
+  const PathRecord good = parsePathRecord(pathRecordToJson(makePathRecord(r, s, opt)), "mem");
+  ASSERT_TRUE(good.stated_length && good.stated_waypoints && good.goal_stated);
+  {
+    const VerificationReport v = verifyPathRecord(good, s);
+    EXPECT_TRUE(v.valid) << (v.problems.empty() ? "" : v.problems.front());
+  }
+  const auto expectProblem = [&](const PathRecord& rec, const std::string& field) {
+    const VerificationReport v = verifyPathRecord(rec, s);
+    EXPECT_FALSE(v.valid) << field;
+    bool named = false;
+    for (const auto& p : v.problems) named |= p.rfind(field, 0) == 0;
+    EXPECT_TRUE(named) << field << ": " << (v.problems.empty() ? "(none)" : v.problems.front());
+  };
+  for (double len : {0.5, -1.0, 1e308}) {
+    PathRecord b = good;
+    b.stated_length = len;
+    expectProblem(b, "length");
+  }
+  PathRecord w = good;
+  w.stated_waypoints = std::vector<LiftedState>{{0, 0, 0}, {5, 5, 5}};
+  expectProblem(w, "waypoints");
+  w = good;
+  (*w.stated_waypoints)[1].y += 1e-4;
+  expectProblem(w, "waypoints[1]");
+  w = good;
+  w.stated_waypoints->back().psi += 0.1;
+  expectProblem(w, "waypoints[");
+  w = good;
+  w.stated_waypoints->back().psi += 2.0 * kPi;  // the same heading
+  EXPECT_TRUE(verifyPathRecord(w, s).valid);
+  PathRecord g = good;
+  g.goal.position = {0.5, 0.5};
+  expectProblem(g, "goal");
+  g = good;
+  g.goal.heading.reset();
+  expectProblem(g, "goal");
+  PathRecord t = good;
+  t.time_budget_s = 1.0;  // and iterations
+  expectProblem(t, "time_budget_s");
+  PathRecord c = good;
+  ASSERT_FALSE(c.cost_history.empty());
+  c.cost_history.back().length = 0.1;
+  expectProblem(c, "cost_history");
+  c = good;
+  c.cost_history.push_back({c.cost_history.back().time_s + 1.0, c.cost_history.back().length + 1.0});
+  expectProblem(c, "cost_history");
+  PathRecord f = good;
+  f.first_solution_s = 1e6;
+  expectProblem(f, "first_solution_s");
+  PathRecord k = good;
+  k.checker = "octree";
+  expectProblem(k, "checker");
+  PathRecord sd = good;
+  sd.seed = 1ull << 40;
+  expectProblem(sd, "seed");
+  // Absent fields are not checked: a file with segments alone verifies on those.
+  PathRecord bare = good;
+  bare.stated_length.reset();
+  bare.stated_waypoints.reset();
+  bare.goal_stated = false;
+  bare.goal = Goal{};
+  bare.cost_history.clear();
+  bare.first_solution_s.reset();
+  EXPECT_TRUE(verifyPathRecord(bare, s).valid);
+}
+
+TEST(ControlPathSampling, StatesAtWalksTheSegmentsLikeStateAt) {
+  ControlPath path;
+  path.start = {0.1, 0.2, 0.3};
+  path.turn_radius = 0.1;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < 500; ++k) path.segments.push_back({static_cast<Turn>(k % 3), 0.01 * u(rng)});
+  std::vector<double> s;
+  for (int k = 0; k <= 2000; ++k) s.push_back(path.length() * k / 2000.0);
+  s.push_back(path.length() * 2.0);  // clamped to the end
+  for (int k = 0; k < 200; ++k) s.push_back(path.length() * u(rng));  // out of order
+  s.push_back(-1.0);                                                   // clamped to the start
+  const std::vector<LiftedState> states = path.statesAt(s);
+  ASSERT_EQ(states.size(), s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const LiftedState e = path.stateAt(s[i]);
+    EXPECT_NEAR(states[i].x, e.x, 1e-12) << i;
+    EXPECT_NEAR(states[i].y, e.y, 1e-12) << i;
+    EXPECT_NEAR(states[i].psi, e.psi, 1e-10) << i;
+  }
+  EXPECT_EQ(path.sampleCount(0.004), path.sample(0.004).size());
+  ControlPath huge;
+  huge.segments = {{Turn::Left, 1e15}};
+  EXPECT_GT(huge.sampleCount(0.004), kMaxPathSamples);
+  huge.segments = {{Turn::Left, 1e308}, {Turn::Left, 1e308}};
+  EXPECT_EQ(huge.sampleCount(1e-300), std::numeric_limits<std::size_t>::max());
 }
 
 TEST(Plan, IntermediateSolutionsAreCompleteVerifiedPaths) {

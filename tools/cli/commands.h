@@ -140,7 +140,17 @@ int runFigureScript(const std::vector<std::string>& args);
 /// Draws the plan view of `scenario` and `record` (its path when solved) as FILE.png + FILE.svg.
 int drawPlanFigure(const std::string& figure, const geometry::Scenario& scenario,
                    const planner::PathRecord& record);
-/// Throws InputError unless `figure` ends in .png/.svg and its directory exists and is writable.
-void checkFigureOutput(const std::string& figure);
+/// Throws InputError(figure, "--figure", ...) unless `figure` ends in .png/.svg and both
+/// FILE.png and FILE.svg can be written (geometry::checkOutputFile). Returns the two files.
+std::vector<std::string> checkFigureOutput(const std::string& figure);
+
+/// An output file and the option that names it.
+struct NamedOutput {
+  std::string field;  ///< e.g. "--mesh-output"
+  std::string path;
+};
+/// Throws InputError(path, field, ...) when two outputs resolve to the same file (a character
+/// device such as /dev/null excepted).
+void requireDistinctOutputs(const std::vector<NamedOutput>& outputs);
 
 }  // namespace ezlift::cli

@@ -1,6 +1,3 @@
-#include <sys/stat.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -43,18 +40,6 @@ std::vector<double> parseMaxErrors(const std::string& text) {
   return out;
 }
 
-// Fails early (before minutes of work) when the report could not be written.
-void requireWritableDirectory(const std::string& path) {
-  const std::size_t slash = path.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
-  if (path.empty() || path.back() == '/') throw InputError(path, "(file)", "is a directory name, not a file");
-  struct stat st;
-  if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode)) throw InputError(path, "(file)", "is a directory");
-  if (access(dir.c_str(), W_OK | X_OK) != 0) {
-    throw InputError(path, "(file)", "directory '" + dir + "' does not exist or is not writable");
-  }
-}
-
 bool g_quiet = false;
 void progress(const std::string& line) {
   if (!g_quiet) std::cerr << "ezlift compare: " << line << "\n";
@@ -82,7 +67,8 @@ int runCompare(const CompareCommandOptions& o) {
     compare::validatePlanCompareOptions(plan_options);
     if (o.seed > 0xffffffffull) throw InputError("<argument>", "--seed", "must fit 32 bits with --plan");
   }
-  if (o.output) requireWritableDirectory(*o.output);
+  // Fails early (before minutes of work) when the report could not be written.
+  if (o.output) (void)geometry::checkOutputFile(*o.output, "--output");
   g_quiet = o.quiet;
 
   compare::ComparisonReport report;

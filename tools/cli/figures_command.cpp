@@ -3,18 +3,22 @@
 // share/ezlift/figures); this file validates the inputs with the library's strict parsers,
 // prepares the files the script reads (scenario, path, zone meshes) in a private temporary
 // directory, and runs the script without a shell.
-#include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -24,12 +28,11 @@
 #include "ezlift/geometry/default_scenario.h"
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/scenario_io.h"
+#include "ezlift/geometry/termination_cleanup.h"
 #include "ezlift/geometry/text_file.h"
 #include "ezlift/meshes/mesh_io.h"
 #include "ezlift/meshes/zone_meshes.h"
 #include "ezlift/planner/path_io.h"
-
-extern char** environ;
 
 namespace ezlift::cli {
 
@@ -75,6 +78,7 @@ class TempDir {
                        std::string("cannot create a temporary directory: ") + std::strerror(errno));
     }
     path_ = tmpl;
+    cleanup_ = std::make_unique<geometry::TerminationCleanupPath>(path_.string());  // removed on SIGTERM too
   }
   ~TempDir() {
     std::error_code ec;
@@ -86,20 +90,102 @@ class TempDir {
 
  private:
   fs::path path_;
+  std::unique_ptr<geometry::TerminationCleanupPath> cleanup_;
 };
 
-/// The scenario file to hand to the script: the user's file (validated), or the embedded
-/// default written into `tmp`.
+/// The scenario file to hand to the script: the user's file (or the embedded default) read
+/// once and validated here, its validated copy written into `tmp`. The script never reads the
+/// user's file itself: an input may be a pipe (`<(cat s.json)`), readable only once.
 std::string scenarioFile(const std::optional<std::string>& scenario, const TempDir& tmp,
                          geometry::Scenario& loaded) {
-  if (scenario) {
-    loaded = geometry::loadScenario(*scenario);
-    return *scenario;
-  }
-  loaded = geometry::defaultScenario();
+  loaded = scenario ? geometry::loadScenario(*scenario) : geometry::defaultScenario();
   const std::string file = (tmp.path() / "scenario.json").string();
   geometry::saveScenario(loaded, file);
   return file;
+}
+
+/// The figures sample the path every 0.004 LU at the finest (tools/figures/ezlift_figures:
+/// snapshots, plan view): bounded by kMaxPathSamples, as `sample --count` is.
+constexpr double kFigureSampleStep = 0.004;
+
+void requireDrawablePath(const geometry::ControlPath& path, const std::string& source) {
+  const std::size_t n = path.sampleCount(kFigureSampleStep);
+  if (n > geometry::kMaxPathSamples) {
+    std::ostringstream msg;
+    msg << "the path is " << path.length() << " LU long in " << path.segments.size()
+        << " segments: drawing it takes " << (n == SIZE_MAX ? std::string("too many") : std::to_string(n))
+        << " states at " << kFigureSampleStep << " LU, more than " << geometry::kMaxPathSamples;
+    throw InputError(source, "segments", msg.str());
+  }
+}
+
+/// `figures --mesh FILE` must hold the meshes of this scenario's zones: one closed mesh
+/// `ez_<i>` per zone i (as `ezlift mesh` writes them), each about its zone's centre (in its
+/// planar bounding box), and no other `ez_` mesh. Other meshes (`obstacle_...`) are drawn too.
+/// `copy` is the validated copy in the private directory (the user's file is read once).
+void requireMeshesOfScenario(const std::string& copy, const std::string& source, const geometry::Scenario& scenario,
+                             const std::string& scenario_source) {
+  std::vector<meshes::NamedMesh> loaded;
+  try {
+    loaded = meshes::importMeshes(copy);
+  } catch (const InputError& e) {
+    throw InputError(source, "--mesh", e.reason());
+  } catch (const meshes::MeshError& e) {
+    std::string what = e.what();
+    if (what.rfind(copy, 0) == 0) what = what.substr(copy.size() + (what.size() > copy.size() + 1 ? 2 : 0));
+    throw InputError(source, "--mesh", what);
+  }
+  std::vector<bool> seen(scenario.zones.size(), false);
+  for (const auto& m : loaded) {
+    if (m.name.rfind("ez_", 0) != 0) continue;
+    const std::string digits = m.name.substr(3);
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const std::size_t i = std::stoul(digits);
+    if (i >= scenario.zones.size()) {
+      throw InputError(source, "--mesh", "mesh '" + m.name + "': the scenario " + scenario_source + " has " +
+                                             std::to_string(scenario.zones.size()) + " zones");
+    }
+    if (seen[i]) throw InputError(source, "--mesh", "mesh '" + m.name + "' appears twice");
+    seen[i] = true;
+    double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
+    for (const auto& v : m.mesh.vertices) {
+      x0 = std::min(x0, v.x());
+      x1 = std::max(x1, v.x());
+      y0 = std::min(y0, v.y());
+      y1 = std::max(y1, v.y());
+    }
+    const auto c = scenario.zones[i].center();
+    if (!(c.x() >= x0 && c.x() <= x1 && c.y() >= y0 && c.y() <= y1)) {
+      throw InputError(source, "--mesh", "mesh '" + m.name + "' is not about zone " + std::to_string(i) +
+                                             "'s centre of " + scenario_source + ": the meshes of another scenario?");
+    }
+  }
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    if (!seen[i]) {
+      throw InputError(source, "--mesh", "no mesh 'ez_" + std::to_string(i) + "' for zone " + std::to_string(i) + " of " +
+                                             scenario_source + " (" + std::to_string(scenario.zones.size()) + " zones)");
+    }
+  }
+}
+
+/// `figures --out DIR`: an existing writable directory, or a new one in an existing writable
+/// directory (the script creates it). Checked before any work.
+void checkOutputDirectory(const std::string& out) {
+  struct stat st {};
+  if (out.empty()) throw InputError(out, "--out", "empty directory name");
+  if (::stat(out.c_str(), &st) == 0) {
+    if (!S_ISDIR(st.st_mode)) throw InputError(out, "--out", "exists and is not a directory");
+    if (::access(out.c_str(), W_OK | X_OK) != 0) throw InputError(out, "--out", "directory is not writable");
+    return;
+  }
+  fs::path parent = fs::path(out).lexically_normal();
+  if (!parent.has_filename()) parent = parent.parent_path();  // "a/b/" -> "a/b"
+  parent = parent.parent_path();
+  const std::string dir = parent.empty() ? std::string(".") : parent.string();
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
+    throw InputError(out, "--out", "cannot create directory: '" + dir + "' does not exist");
+  }
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) throw InputError(out, "--out", "cannot create directory: '" + dir + "' is not writable");
 }
 
 }  // namespace
@@ -114,22 +200,22 @@ int runFigureScript(const std::vector<std::string>& args) {
   }
   std::vector<std::string> argv_s{pythonInterpreter(), "-B", script.string()};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : argv_s) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = ::posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ);
-  if (rc != 0) {
-    std::cerr << "ezlift: figures: cannot run " << argv_s[0] << " (" << std::strerror(rc)
-              << "): install the Debian packages python3 and python3-matplotlib (tools/setup.sh)\n";
-    return kExitMissingDependency;
+  // A child that dies with ezlift (PR_SET_PDEATHSIG) and is terminated, with the temporary
+  // files removed, when ezlift gets SIGTERM/SIGINT/SIGHUP (geometry/termination_cleanup.h).
+  const pid_t pid = geometry::startChildProcess(argv_s);
+  if (pid < 0) {
+    std::cerr << "ezlift: internal error: cannot start " << argv_s[0] << ": " << std::strerror(errno) << "\n";
+    return kExitInternal;
   }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) {
-      std::cerr << "ezlift: internal error: waiting for the figure tools: " << std::strerror(errno) << "\n";
-      return kExitInternal;
-    }
+  const int status = geometry::waitChildProcess(pid);
+  if (status < 0) {
+    std::cerr << "ezlift: internal error: waiting for the figure tools: " << std::strerror(errno) << "\n";
+    return kExitInternal;
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
+    std::cerr << "ezlift: figures: cannot run " << argv_s[0]
+              << ": install the Debian packages python3 and python3-matplotlib (tools/setup.sh)\n";
+    return kExitMissingDependency;
   }
   if (!WIFEXITED(status)) {
     std::cerr << "ezlift: internal error: the figure tools were killed by signal " << WTERMSIG(status) << "\n";
@@ -147,23 +233,36 @@ int runFigures(const FiguresOptions& o) {
   if (!std::isfinite(o.mesh_max_error) || o.mesh_max_error <= 0.0) {
     throw InputError("<argument>", "--mesh-max-error", "must be a finite number > 0");
   }
+  checkOutputDirectory(o.out);  // before any work
+  struct stat mesh_st {};
+  const bool mesh_regular = o.mesh && ::stat(o.mesh->c_str(), &mesh_st) == 0 && S_ISREG(mesh_st.st_mode);
+  // A pipe (`--mesh <(cat Z.obj)`) has no extension to check: its copy is read as OBJ.
+  std::string mesh_ext = o.mesh ? fs::path(*o.mesh).extension().string() : std::string();
+  for (char& c : mesh_ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (mesh_regular && mesh_ext != ".obj") {
+    throw InputError(*o.mesh, "--mesh", "the lifted view reads .obj meshes (write them with ezlift mesh --output X.obj)");
+  }
   TempDir tmp;
   std::vector<std::string> written;
   if (o.path) {
+    // Every input is read once, here; the script reads the validated copies in `tmp`.
     geometry::Scenario scenario;
     const std::string scenario_file = scenarioFile(o.scenario, tmp, scenario);
     const planner::PathRecord record = planner::loadPathRecord(*o.path);
     if (record.status != "solved") {
       throw InputError(*o.path, "status", "the path file holds no path (status \"" + record.status + "\")");
     }
-    std::vector<std::string> args{"all", "--scenario", scenario_file, "--path", *o.path, "--out", o.out};
+    requireDrawablePath(record.path, *o.path);
+    const std::string path_file = (tmp.path() / "path.json").string();
+    planner::savePathRecord(record, path_file);
+    std::vector<std::string> args{"all", "--scenario", scenario_file, "--path", path_file, "--out", o.out};
     if (o.mesh) {
-      if (meshes::meshFormatForPath(*o.mesh) != meshes::MeshFormat::Obj) {
-        throw InputError(*o.mesh, "--mesh", "the lifted view reads .obj meshes (write them with ezlift mesh --output X.obj)");
-      }
-      (void)geometry::readTextFile(*o.mesh, std::size_t{1} << 30);  // exists, readable, non-empty
-      args.insert(args.end(), {"--mesh", *o.mesh});
+      const std::string mesh_file = (tmp.path() / "given_zones.obj").string();
+      geometry::writeTextFileAtomically(mesh_file, geometry::readTextFile(*o.mesh, std::size_t{1} << 30));
+      requireMeshesOfScenario(mesh_file, *o.mesh, scenario, o.scenario.value_or("<default>"));
+      args.insert(args.end(), {"--mesh", mesh_file});
     } else if (!scenario.zones.empty()) {
+      meshes::requireMeshableZones(scenario.zones, {o.mesh_max_error}, o.scenario.value_or("<default>"));
       const std::string mesh_file = (tmp.path() / "zones.obj").string();
       meshes::exportMeshes(mesh_file, meshes::meshZones(scenario.zones, {o.mesh_max_error}));
       args.insert(args.end(), {"--mesh", mesh_file});
@@ -195,19 +294,23 @@ int drawPlanFigure(const std::string& figure, const geometry::Scenario& scenario
   return runFigureScript({"plan", "--scenario", scenario_file, "--path", path_file, "--output", figure});
 }
 
-void checkFigureOutput(const std::string& figure) {
+std::vector<std::string> checkFigureOutput(const std::string& figure) {
   const fs::path p(figure);
   const std::string ext = p.extension().string();
   if (ext != ".png" && ext != ".svg") {
     throw InputError(figure, "--figure", "must end in .png or .svg (both are written)");
   }
-  std::error_code ec;
-  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
-  if (!fs::is_directory(dir, ec)) throw InputError(figure, "--figure", "directory does not exist");
-  if (::access(dir.c_str(), W_OK) != 0) throw InputError(figure, "--figure", "directory is not writable");
+  std::vector<std::string> files;
+  for (const char* e : {".png", ".svg"}) {
+    const std::string f = fs::path(p).replace_extension(e).string();
+    (void)geometry::checkOutputFile(f, "--figure");
+    files.push_back(f);
+  }
+  return files;
 }
 
 int runSample(const SampleOptions& o) {
+  if (o.output) (void)geometry::checkOutputFile(*o.output, "--output");  // before any work
   const geometry::Scenario scenario = o.scenario ? geometry::loadScenario(*o.scenario) : geometry::defaultScenario();
   const planner::PathRecord record = planner::loadPathRecord(o.path);
   if (record.status != "solved") {
@@ -217,10 +320,15 @@ int runSample(const SampleOptions& o) {
   const double total_t = record.path.length() / v;
   std::vector<double> times = o.times;
   if (o.count) {
-    if (*o.count < 1 || *o.count > 1000000) throw InputError("<argument>", "--count", "must be in [1, 1000000]");
+    if (*o.count < 1 || static_cast<std::size_t>(*o.count) > geometry::kMaxPathSamples) {
+      throw InputError("<argument>", "--count", "must be in [1, " + std::to_string(geometry::kMaxPathSamples) + "]");
+    }
     for (int k = 0; k < *o.count; ++k) times.push_back(*o.count == 1 ? 0.0 : total_t * k / (*o.count - 1));
   }
   if (times.empty()) throw InputError("<argument>", "--times", "give --times T1,T2,... or --count K");
+  if (times.size() > geometry::kMaxPathSamples) {
+    throw InputError("<argument>", "--times", "at most " + std::to_string(geometry::kMaxPathSamples) + " times");
+  }
   for (double t : times) {
     if (!std::isfinite(t) || t < 0.0 || t > total_t * (1.0 + 1e-12) + 1e-12) {
       throw InputError("<argument>", "--times", "every time must lie in [0, " + std::to_string(total_t) + "] TU");
@@ -228,10 +336,13 @@ int runSample(const SampleOptions& o) {
   }
   std::ostringstream out;
   out << std::setprecision(17) << "t,s,x,y,psi\n";
-  for (double t : times) {
-    const double s = t * v;
-    const geometry::LiftedState q = record.path.stateAt(s);
-    out << t << "," << s << "," << q.x << "," << q.y << "," << q.psi << "\n";
+  std::vector<double> arcs;
+  arcs.reserve(times.size());
+  for (double t : times) arcs.push_back(t * v);
+  const std::vector<geometry::LiftedState> states = record.path.statesAt(arcs);  // one pass, not a search per time
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    const geometry::LiftedState& q = states[k];
+    out << times[k] << "," << arcs[k] << "," << q.x << "," << q.y << "," << q.psi << "\n";
   }
   if (o.output) {
     geometry::writeTextFileAtomically(*o.output, out.str());

@@ -4,6 +4,7 @@
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/scenario_generator.h"
 #include "ezlift/geometry/scenario_io.h"
+#include "ezlift/geometry/text_file.h"
 
 namespace ezlift::cli {
 
@@ -12,6 +13,7 @@ int runGenerate(const GenerateOptions& options) {
     throw InputError("<argument>", "--zones",
                      "must be between 0 and " + std::to_string(geometry::kMaxScenarioZones));
   }
+  if (options.output) (void)geometry::checkOutputFile(*options.output, "--output");  // before the work
   geometry::GeneratorOptions gen;
   gen.zones = options.zones;
   gen.seed = options.seed;

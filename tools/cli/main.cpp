@@ -11,6 +11,7 @@
 
 #include "commands.h"
 #include "ezlift/geometry/input_error.h"
+#include "ezlift/geometry/termination_cleanup.h"
 #include "ezlift/meshes/triangle_mesh.h"
 
 #ifndef EZLIFT_VERSION
@@ -189,6 +190,8 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
 
+  // SIGTERM, SIGINT, SIGHUP: stop the children and remove the temporary files, then die of it.
+  geometry::installTerminationCleanup();
   try {
     if (mesh_cmd->parsed()) return cli::runMesh(mesh);
     if (gen_cmd->parsed()) return cli::runGenerate(gen);

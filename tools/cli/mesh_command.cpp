@@ -16,7 +16,7 @@ int runMesh(const MeshOptions& options) {
     throw InputError("<argument>", "--max-error", "must be a finite number > 0");
   }
   // Validate the output before the (possibly long) meshing.
-  (void)meshes::meshFormatForPath(options.output);
+  (void)meshes::checkMeshOutput(options.output, "--output");
   const geometry::Scenario scenario =
       options.scenario ? geometry::loadScenario(*options.scenario) : geometry::defaultScenario();
   meshes::requireMeshableZones(scenario.zones, {options.max_error}, options.scenario.value_or("<default>"));

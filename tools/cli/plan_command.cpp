@@ -1,4 +1,5 @@
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -7,13 +8,17 @@
 #include "ezlift/geometry/default_scenario.h"
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/scenario_io.h"
+#include "ezlift/geometry/text_file.h"
 #include "ezlift/meshes/mesh_io.h"
 #include "ezlift/meshes/mesh_world.h"
 #include "ezlift/meshes/zone_meshes.h"
 #include "ezlift/planner/path_io.h"
+#include "ezlift/planner/path_record_check.h"
 #include "ezlift/planner/plan.h"
 
 namespace ezlift::cli {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -41,8 +46,24 @@ int runPlan(const PlanCommandOptions& o) {
   if (!std::isfinite(o.max_error) || o.max_error <= 0.0) {
     throw InputError("<argument>", "--max-error", "must be a finite number > 0");
   }
-  if (o.mesh_output) (void)meshes::meshFormatForPath(*o.mesh_output);
-  if (o.figure) checkFigureOutput(*o.figure);
+  // Every output is checked before the planning budget is spent, each error naming its option.
+  std::vector<NamedOutput> outputs;
+  if (o.output) {
+    (void)geometry::checkOutputFile(*o.output, "--output");
+    outputs.push_back({"--output", *o.output});
+  }
+  if (o.mesh_output) {
+    if (meshes::checkMeshOutput(*o.mesh_output, "--mesh-output") == meshes::MeshFormat::Gltf2) {
+      outputs.push_back({"--mesh-output", *o.mesh_output});
+      outputs.push_back({"--mesh-output", fs::path(*o.mesh_output).replace_extension(".bin").string()});
+    } else {
+      outputs.push_back({"--mesh-output", *o.mesh_output});
+    }
+  }
+  if (o.figure) {
+    for (const auto& f : checkFigureOutput(*o.figure)) outputs.push_back({"--figure", f});
+  }
+  requireDistinctOutputs(outputs);
   const std::string source = o.scenario.value_or("<default>");
   const geometry::Scenario scenario = o.scenario ? geometry::loadScenario(*o.scenario) : geometry::defaultScenario();
   planner::requireFreeEndpoints(scenario, source);
@@ -67,7 +88,13 @@ int runPlan(const PlanCommandOptions& o) {
   const planner::PlanResult result = planner::planPath(scenario, used, opt);
 
   const planner::PathRecord record = planner::makePathRecord(result, scenario, opt);
-  if (o.output) planner::savePathRecord(record, *o.output);
+  if (o.output) {
+    try {
+      planner::savePathRecord(record, *o.output);
+    } catch (const InputError& e) {
+      throw InputError(e.file(), "--output", e.reason());
+    }
+  }
   if (o.mesh_output) {
     std::vector<meshes::NamedMesh> all;
     if (world) {
@@ -81,7 +108,11 @@ int runPlan(const PlanCommandOptions& o) {
       for (const auto& s : result.path.sample(0.005)) g.points.emplace_back(s.x, s.y, s.psi);
       path_geometry = g;
     }
-    meshes::exportMeshes(*o.mesh_output, all, path_geometry);
+    try {
+      meshes::exportMeshes(*o.mesh_output, all, path_geometry);
+    } catch (const InputError& e) {
+      throw InputError(e.file(), "--mesh-output", e.reason());  // exportMeshes names --output
+    }
   }
   if (o.figure) {
     // The plan view of the scenario and, when solved, the path; a no_solution plan still draws
@@ -110,12 +141,17 @@ int runVerify(const VerifyOptions& o) {
   if (record.status != "solved") {
     throw InputError(o.path, "status", "the path file holds no path (status \"" + record.status + "\")");
   }
-  const geometry::VerificationReport report = geometry::verifyPath(record.path, scenario);
+  // The control sequence and every other field the file states (length, waypoints, goal, ...).
+  const geometry::VerificationReport report = planner::verifyPathRecord(record, scenario);
   if (report.valid) {
     if (!o.quiet) std::cerr << "ezlift verify: valid, length " << report.length << " LU\n";
     return kExitOk;
   }
   for (const auto& p : report.problems) std::cerr << "ezlift verify: " << o.path << ": " << p << "\n";
+  if (report.problem_count > report.problems.size()) {
+    std::cerr << "ezlift verify: " << o.path << ": ... and " << report.problem_count - report.problems.size()
+              << " more problems (" << report.problem_count << " in all)\n";
+  }
   return kExitInvalidPath;
 }
 

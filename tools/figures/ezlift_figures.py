@@ -6,12 +6,21 @@ package to install (exit 6), not a traceback.
 """
 import importlib.util
 import os
+import signal
 import sys
 
 EXIT_MISSING_DEPENDENCY = 6
 
 
+def _exit_on_signal(signum, _frame):
+    # SIGTERM/SIGHUP (ezlift stopping this child, or `timeout`): unwind like an exception, so
+    # every temporary output is removed (AtomicOutputs' __exit__), then exit 128 + signal.
+    raise SystemExit(128 + signum)
+
+
 def main():
+    for sig in (signal.SIGTERM, signal.SIGHUP):
+        signal.signal(sig, _exit_on_signal)
     here = os.path.dirname(os.path.abspath(__file__))
     sys.path.insert(0, here)
     from ezlift_figures import cli  # plain Python: imports neither numpy nor matplotlib

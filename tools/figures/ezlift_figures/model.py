@@ -26,6 +26,11 @@ import numpy as np
 from .errors import FigureInputError
 
 MAX_INPUT_BYTES = 64 << 20
+# The most states drawn along one path at the finest step (FINEST_STEP LU): ezlift's
+# kMaxPathSamples (geometry/control_path.h), so a path file's numbers cannot make the work
+# unbounded (a segment 1e15 LU long).
+MAX_PATH_SAMPLES = 1000000
+FINEST_STEP = 0.004
 
 
 @dataclass(frozen=True)
@@ -311,6 +316,10 @@ def load_path(file_path, require_solved=True):
         segs.append(Segment(turn, _number(src, f"{where}.length", _get(src, s, "length", where), nonnegative=True)))
     if status == "solved" and not segs:
         raise FigureInputError(src, "segments", "a solved path needs at least one segment")
+    samples = 1 + sum(max(1.0, math.ceil(s.length / FINEST_STEP)) for s in segs)
+    if samples > MAX_PATH_SAMPLES:
+        raise FigureInputError(src, "segments", f"the path is {sum(s.length for s in segs):.9g} LU long in {len(segs)} segments: "
+                               f"drawing it takes {samples:.9g} states at {FINEST_STEP} LU, more than {MAX_PATH_SAMPLES}")
     goal = None
     if "goal" in j:
         goal = _vector(src, "goal", j["goal"], 3, allow_null_last=True)

@@ -44,6 +44,11 @@ class AnalyticChecker final : public CollisionChecker {
   CollisionResult checkPiece(const MotionPiece& piece) const override;
   std::string name() const override { return "analytic"; }
 
+  /// Indices (increasing) of every zone whose conservative disc comes within `margin` LU of the
+  /// planar bounding box of `piece` (for a turn, its whole turning circle's): a superset of the
+  /// zones that can threaten the piece or come within `margin` of it. The grid's broadphase.
+  std::vector<int> zonesNearPiece(const MotionPiece& piece, double margin) const;
+
  private:
   template <typename Visitor>
   void forCandidates(double x_min, double x_max, double y_min, double y_max, Visitor&& visit) const;

@@ -23,4 +23,24 @@ std::string readTextFile(const std::string& path, std::size_t max_bytes = std::s
 /// directory or other non-regular file as target, or any write failure.
 void writeTextFileAtomically(const std::string& path, const std::string& text);
 
+/// How an output file is written (the rule of writeTextFileAtomically, shared by every output
+/// of ezlift, mesh exports included).
+enum class OutputKind {
+  kReplace,  ///< a regular file (or none yet): written to a temporary name and renamed over it
+  kInPlace,  ///< an existing character device or FIFO, or anything under /dev/ or /proc/
+};
+
+/// Checks, without writing anything, that `path` can be written under the rules of
+/// writeTextFileAtomically, so that a command can refuse a bad output before its work. Throws
+/// ezlift::InputError(path, field, reason) for an empty or directory name, a directory, a
+/// non-regular file other than a device or FIFO, a new file under /dev/ or /proc/, or a missing,
+/// non-directory or unwritable parent directory. (A FIFO's reader is only checked when writing:
+/// opening it here would end the reader's input.)
+OutputKind checkOutputFile(const std::string& path, const std::string& field = "(file)");
+
+/// Copies the bytes of `source_file` into the existing device or FIFO `path` (an
+/// OutputKind::kInPlace target), in place; a FIFO without a reader is an error, not a wait.
+/// Throws ezlift::InputError(path, "(file)", reason) on failure.
+void writeFileInPlace(const std::string& path, const std::string& source_file);
+
 }  // namespace ezlift::geometry

@@ -45,6 +45,13 @@ enum class MeshFormat { Obj, StlBinary, Ply, Gltf2, Glb2 };
 /// InputError(path, "--output", "unsupported extension ...") otherwise.
 MeshFormat meshFormatForPath(const std::string& path);
 
+/// Checks, before any work, that exportMeshes could write `path`: a supported extension and
+/// the output rule of every ezlift output (geometry::checkOutputFile: a regular file or a new
+/// one in a writable directory is replaced through a temporary name, an existing device or FIFO
+/// is written in place, nothing is created under /dev/ or /proc/; a .gltf, which writes a .bin
+/// beside it, cannot go to a device or FIFO). Throws InputError(path, field, reason).
+MeshFormat checkMeshOutput(const std::string& path, const std::string& field = "--output");
+
 /// A path to export beside the obstacles: a polyline in the lifted frame.
 struct PathGeometry {
   std::vector<Eigen::Vector3d> points;  ///< lifted-frame polyline, at least two distinct points
@@ -62,7 +69,9 @@ inline constexpr const char* kPathMeshName = "path";
 /// "ez_<index>"), plus optionally the path (named "path"); coordinates are the unscaled lifted
 /// frame. Files are first written into a fresh temporary directory beside `path` (same file
 /// system) and then renamed into place, side files (the .bin of a .gltf) first, so no
-/// half-written file is left on failure and an existing file is replaced atomically.
+/// half-written file is left on failure (or on a termination signal, see
+/// geometry/termination_cleanup.h) and an existing file is replaced atomically. An existing
+/// device or FIFO is written in place (never replaced), as by checkMeshOutput.
 /// Throws InputError(path, "--output", ...) for an unsupported extension, a missing or
 /// unwritable directory, a directory as path, or a write failure; MeshError for an invalid mesh
 /// (one failing validateClosedMesh, e.g. empty; coordinates beyond float range), an invalid path

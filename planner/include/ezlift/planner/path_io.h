@@ -36,6 +36,11 @@ struct PathRecord {
   std::vector<CostSample> cost_history;     ///< anytime cost history
   std::uint64_t state_checks = 0;           ///< state validity queries
   std::uint64_t motion_checks = 0;          ///< motion checks
+  // What the file states besides the segments (parsePathRecord keeps them so that they can be
+  // checked against the segments, see path_record_check.h; pathRecordToJson recomputes them).
+  bool goal_stated = false;                           ///< the file has "goal"
+  std::optional<double> stated_length;                ///< "length" (null or absent: none)
+  std::optional<std::vector<geometry::LiftedState>> stated_waypoints;  ///< "waypoints"
 };
 
 /// A record of a planning result.

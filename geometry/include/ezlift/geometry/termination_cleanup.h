@@ -1,0 +1,69 @@
+#pragma once
+/// \file termination_cleanup.h
+/// What a termination signal must undo: a small registry of temporary files and directories
+/// and of child processes (forkChildProcess), emptied by a signal handler. A command killed with SIGTERM, SIGINT or
+/// SIGHUP (e.g. by `timeout`) then leaves no temporary file or directory behind and no child
+/// running. (SIGKILL cannot be caught: children started with startChildProcess() die with their
+/// parent through PR_SET_PDEATHSIG instead.)
+///
+/// Registration is thread-safe and async-signal-safe to read: a fixed table of
+/// kMaxTerminationCleanupEntries slots, claimed atomically. When the table is full a
+/// registration is dropped (the path is still removed normally, only not on a signal).
+
+#include <sys/types.h>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace ezlift::geometry {
+
+/// Slots of the registry (paths and children together).
+inline constexpr std::size_t kMaxTerminationCleanupEntries = 256;
+
+/// Seconds the handler waits for a child after SIGTERM before it sends SIGKILL.
+inline constexpr double kChildTerminationGraceSeconds = 3.0;
+
+/// Installs (idempotent, thread-safe) handlers for SIGTERM, SIGINT and SIGHUP that send SIGTERM
+/// to every registered child and wait for it (SIGKILL after kChildTerminationGraceSeconds),
+/// remove every registered path (a directory with everything in it), then terminate the process
+/// by re-raising the signal with its default action (so the exit status still says which
+/// signal). Only async-signal-safe calls run in the handler.
+void installTerminationCleanup();
+
+/// Registers `path` (a file or a directory) for removal on a termination signal while this
+/// object lives. The destructor only unregisters: removing the path normally stays the owner's
+/// job.
+class TerminationCleanupPath {
+ public:
+  explicit TerminationCleanupPath(const std::string& path);
+  ~TerminationCleanupPath();
+  TerminationCleanupPath(const TerminationCleanupPath&) = delete;
+  TerminationCleanupPath& operator=(const TerminationCleanupPath&) = delete;
+
+ private:
+  int slot_;
+};
+
+/// For the child side of a fork(): the signals get their default actions back and the
+/// inherited registry is forgotten (the parent's paths and children are not the child's to
+/// clean up). Async-signal-safe.
+void resetTerminationCleanupInChild();
+
+/// fork() for a child that dies with this process: the termination signals are blocked across
+/// the fork (one arriving meanwhile is handled once the child is registered); the child restores
+/// their defaults (resetTerminationCleanupInChild), sets PR_SET_PDEATHSIG(SIGKILL) and exits
+/// with status 127 if its parent died before that (getppid()). In the parent the child is
+/// registered, to be terminated on a termination signal, until waitChildProcess() reaps it.
+/// Returns as fork(): the pid in the parent, 0 in the child, -1 with errno set on failure.
+pid_t forkChildProcess();
+
+/// forkChildProcess() + execvp(argv[0], argv) (exit status 127 when exec fails). Returns the
+/// pid, or -1 with errno set.
+pid_t startChildProcess(const std::vector<std::string>& argv);
+
+/// waitpid() for a child of forkChildProcess() (retrying on EINTR), then unregisters it.
+/// Returns the wait status; -1 with errno set on failure.
+int waitChildProcess(pid_t pid);
+
+}  // namespace ezlift::geometry

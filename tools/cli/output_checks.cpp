@@ -1,0 +1,38 @@
+// Outputs are checked before a command's work ("outputs checked before work"): every output
+// of a command follows geometry::checkOutputFile's rule, and no two outputs name one file.
+#include <sys/stat.h>
+
+#include <filesystem>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "commands.h"
+#include "ezlift/geometry/input_error.h"
+
+namespace ezlift::cli {
+
+namespace fs = std::filesystem;
+
+void requireDistinctOutputs(const std::vector<NamedOutput>& outputs) {
+  std::vector<fs::path> resolved;
+  for (const auto& o : outputs) {
+    std::error_code ec;
+    fs::path p = fs::weakly_canonical(fs::absolute(o.path, ec), ec);
+    if (ec) p = fs::absolute(o.path).lexically_normal();
+    resolved.push_back(p);
+  }
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    // A character device (/dev/null) may take several outputs: nothing is replaced there.
+    struct stat st {};
+    if (::stat(outputs[i].path.c_str(), &st) == 0 && S_ISCHR(st.st_mode)) continue;
+    for (std::size_t j = 0; j < i; ++j) {
+      if (resolved[i] == resolved[j]) {
+        throw InputError(outputs[i].path, outputs[i].field,
+                         "the same file as " + outputs[j].field + " " + outputs[j].path + ": one would overwrite the other");
+      }
+    }
+  }
+}
+
+}  // namespace ezlift::cli
