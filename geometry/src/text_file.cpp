@@ -126,7 +126,7 @@ OutputKind checkOutputFile(const std::string& path, const std::string& field) {
   if (::stat(dir_text.c_str(), &dst) != 0) {
     bad("cannot create a file in " + dir_text + ": directory does not exist (" + errnoText(errno) + ")");
   }
-  if (!S_ISDIR(dst.st_mode)) bad("cannot create a file in " + dir_text + ": not a directory");
+  if (!S_ISDIR(dst.st_mode)) bad("cannot create a file in " + dir_text + ": it is not a directory");
   if (::access(dir_text.c_str(), W_OK | X_OK) != 0) {
     bad("cannot create a file in " + dir_text + ": directory is not writable (" + errnoText(errno) + ")");
   }

@@ -2,7 +2,10 @@
 // per-format behaviour (multi-mesh, names), paths, and bad input.
 #include "ezlift/meshes/mesh_io.h"
 
+#include <sys/stat.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -13,6 +16,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -484,8 +488,47 @@ TEST_F(MeshIoTest, ExportRejectsBadLocations) {
   EXPECT_EQ(listing(), (std::set<std::string>{"plain", "d.obj"}));
   EXPECT_TRUE(fs::is_empty(dir_ / "d.obj"));
   expectInputError([&] { exportMeshes("/proc/ezlift_test_mesh_io.obj", meshes); },
-                   "/proc/ezlift_test_mesh_io.obj", "--output", "cannot write in directory '/proc'");
+                   "/proc/ezlift_test_mesh_io.obj", "--output", "cannot create a file in /proc");
   EXPECT_FALSE(fs::exists("/proc/ezlift_test_mesh_io.obj"));
+  // The rule of every text output (geometry::checkOutputFile): nothing new under /dev.
+  expectInputError([&] { exportMeshes("/dev/ezlift_test_mesh_io.obj", meshes); },
+                   "/dev/ezlift_test_mesh_io.obj", "--output", "cannot create a file in /dev");
+  EXPECT_FALSE(fs::exists("/dev/ezlift_test_mesh_io.obj"));
+}
+
+// A FIFO is written in place (its reader gets the mesh), never replaced by a regular file; a
+// .gltf, which needs a .bin beside it, cannot go there.
+TEST_F(MeshIoTest, ExportToAFifoWritesInPlace) {
+  const std::vector<NamedMesh> meshes = {{"ez_0", box(Vector3d(0, 0, 0), Vector3d(1, 1, 1))}};
+  const std::string fifo = file("pipe.obj");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  std::string received;
+  std::thread reader([&] {
+    std::ifstream in(fifo, std::ios::binary);
+    received.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  });
+  // The writer's open fails without a reader: retry until the reader has opened its end.
+  bool written = false;
+  for (int attempt = 0; attempt < 500 && !written; ++attempt) {
+    try {
+      exportMeshes(fifo, meshes);
+      written = true;
+    } catch (const InputError&) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
+  if (!written) {  // unblock the reader
+    std::ofstream unblock(fifo);
+  }
+  reader.join();
+  ASSERT_TRUE(written);
+  EXPECT_TRUE(fs::is_fifo(fifo));
+  EXPECT_NE(received.find("\nv "), std::string::npos);
+  EXPECT_NE(received.find("f "), std::string::npos);
+  const std::string gltf = file("pipe.gltf");
+  ASSERT_EQ(::mkfifo(gltf.c_str(), 0600), 0);
+  expectInputError([&] { exportMeshes(gltf, meshes); }, gltf, "--output", ".glb");
+  EXPECT_TRUE(fs::is_fifo(gltf));
 }
 
 TEST_F(MeshIoTest, ExportRejectsInvalidMeshesAndLeavesNothing) {
