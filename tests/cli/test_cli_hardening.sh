@@ -80,6 +80,8 @@ if [ "$have_matplotlib" -eq 1 ]; then
   check figures-script-huge-segment 2 "$PY" -B "$FIGTOOL" all --scenario "$S" --path "$TMP/huge.json" --out "$TMP/hugefigs"
   expect_in_err figures-script-huge-segment "more than 1000000"
 fi
+check figures-tiny-mesh-error 2 "$EZ" figures --scenario "$S" --path "$P" --mesh-max-error 1e-7 --out "$TMP/hugefigs"
+expect_in_err figures-tiny-mesh-error ": --mesh-max-error: "
 check sample-huge-count 2 "$EZ" sample --path "$P" --scenario "$S" --count 1000001
 
 # ---- 7: signals stop children and remove temporary files and folders ----

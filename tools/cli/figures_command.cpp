@@ -223,6 +223,9 @@ int runFigureScript(const std::vector<std::string>& args) {
   }
   const int code = WEXITSTATUS(status);
   if (code == kExitOk || code == kExitBadInput || code == kExitMissingDependency) return code;
+  if (code > 128) {  // the script's exit on SIGTERM/SIGHUP (sent by someone else than ezlift)
+    std::cerr << "ezlift: internal error: the figure tools were stopped by signal " << code - 128 << "\n";
+  }
   return kExitInternal;  // the script printed its one-line internal error
 }
 
@@ -262,9 +265,16 @@ int runFigures(const FiguresOptions& o) {
       requireMeshesOfScenario(mesh_file, *o.mesh, scenario, o.scenario.value_or("<default>"));
       args.insert(args.end(), {"--mesh", mesh_file});
     } else if (!scenario.zones.empty()) {
-      meshes::requireMeshableZones(scenario.zones, {o.mesh_max_error}, o.scenario.value_or("<default>"));
+      // Bounded work: the triangle budget of every mesh command, and the mesher's own limits.
+      std::vector<meshes::NamedMesh> zone_meshes;
+      try {
+        meshes::requireMeshableZones(scenario.zones, {o.mesh_max_error}, o.scenario.value_or("<default>"));
+        zone_meshes = meshes::meshZones(scenario.zones, {o.mesh_max_error});
+      } catch (const std::invalid_argument& e) {
+        throw InputError("<argument>", "--mesh-max-error", e.what());
+      }
       const std::string mesh_file = (tmp.path() / "zones.obj").string();
-      meshes::exportMeshes(mesh_file, meshes::meshZones(scenario.zones, {o.mesh_max_error}));
+      meshes::exportMeshes(mesh_file, zone_meshes);
       args.insert(args.end(), {"--mesh", mesh_file});
     }
     const int code = runFigureScript(args);
