@@ -36,10 +36,12 @@ void installTerminationCleanup();
 /// job.
 class TerminationCleanupPath {
  public:
+  /// Registers `path` (at most PATH_MAX − 1 bytes; a longer one is not registered).
   explicit TerminationCleanupPath(const std::string& path);
+  /// Unregisters the path (does not remove it).
   ~TerminationCleanupPath();
-  TerminationCleanupPath(const TerminationCleanupPath&) = delete;
-  TerminationCleanupPath& operator=(const TerminationCleanupPath&) = delete;
+  TerminationCleanupPath(const TerminationCleanupPath&) = delete;             ///< not copyable
+  TerminationCleanupPath& operator=(const TerminationCleanupPath&) = delete;  ///< not copyable
 
  private:
   int slot_;
