@@ -104,14 +104,16 @@ geometry::VerificationReport verifyPathRecord(const PathRecord& record, const ge
       problem(f + ": time " + fmt(h[i].time_s) + " s is before the previous sample's " + fmt(h[i - 1].time_s) + " s");
       break;
     }
-    if (i > 0 && h[i].length > h[i - 1].length + length_tolerance) {
-      problem(f + ": length " + fmt(h[i].length) + " LU is above the previous best " + fmt(h[i - 1].length) + " LU");
+    if (!(h[i].length >= 0.0)) {
+      problem(f + ": length " + fmt(h[i].length) + " LU is negative");
       break;
     }
-    if (h[i].length < sum - length_tolerance) {
-      problem(f + ": length " + fmt(h[i].length) + " LU is below the path's own length " + fmt(sum) + " LU");
-      break;
-    }
+  }
+  // plan ends the history with the returned path's length (planPath appends it when the
+  // planner's last reported cost differs): the last sample is the path.
+  if (!h.empty() && !(std::abs(h.back().length - sum) <= length_tolerance)) {
+    problem("cost_history[" + std::to_string(h.size() - 1) + "]: the last length " + fmt(h.back().length) +
+            " LU is not the path's, " + fmt(sum) + " LU");
   }
   if (record.first_solution_s) {
     if (!(*record.first_solution_s >= 0.0)) {

@@ -26,8 +26,9 @@ namespace ezlift::planner {
 /// - `time_budget_s` and `iterations` not both, `time_budget_s` in (0, 1e6], `iterations` in
 ///   [1, 1e7] (the limits of `plan`), `seed` a 32-bit integer (as `plan --seed`);
 /// - `first_solution_s` ≥ 0 and, for a time-bounded run, not after its last cost sample;
-/// - `cost_history`: times ≥ 0 and non-decreasing, lengths ≥ 0 and non-increasing (the best
-///   cost so far), none shorter than the path (within the length tolerance);
+/// - `cost_history`: times ≥ 0 and non-decreasing, lengths ≥ 0, the last length the path's
+///   (planPath ends the history with the returned path; earlier costs are the planner's own
+///   measure and may differ from the re-integrated path);
 /// - `checker`, when stated: "analytic" or "mesh".
 /// Problems are counted and listed as in VerificationReport (the first options.max_problems).
 /// Thread-safe.
