@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include "ezlift/geometry/angle.h"
+
 namespace ezlift::geometry {
 namespace {
 
@@ -84,11 +86,36 @@ std::vector<int> AnalyticChecker::zonesNearPiece(const MotionPiece& piece, doubl
     y0 = std::min(piece.start.y, e.y);
     y1 = std::max(piece.start.y, e.y);
   } else {
+    // The arc's own box: its ends and the circle's extreme points it sweeps (the whole circle
+    // for a sweep of 2π or more).
     const Eigen::Vector2d c = piece.turnCenter();
-    x0 = c.x() - piece.turn_radius;
-    x1 = c.x() + piece.turn_radius;
-    y0 = c.y() - piece.turn_radius;
-    y1 = c.y() + piece.turn_radius;
+    const double r = piece.turn_radius;
+    const double sweep = piece.length / r;
+    if (!(sweep < 2.0 * kPi - 1e-9)) {
+      x0 = c.x() - r;
+      x1 = c.x() + r;
+      y0 = c.y() - r;
+      y1 = c.y() + r;
+    } else {
+      const LiftedState e = piece.end();
+      x0 = std::min(piece.start.x, e.x);
+      x1 = std::max(piece.start.x, e.x);
+      y0 = std::min(piece.start.y, e.y);
+      y1 = std::max(piece.start.y, e.y);
+      // Angle of the start about the centre, then counter-clockwise (left) or clockwise (right).
+      const double a0 = std::atan2(piece.start.y - c.y(), piece.start.x - c.x());
+      const double dir = piece.turn == Turn::Left ? 1.0 : -1.0;
+      for (int k = 0; k < 4; ++k) {
+        const double axis = k * kPi / 2.0;  // +x, +y, -x, -y
+        // How far along the sweep the axis direction comes (in [0, 2π)).
+        const double along = wrapToTwoPi(dir * (axis - a0));
+        if (along > sweep + 1e-12) continue;
+        if (k == 0) x1 = c.x() + r;
+        if (k == 1) y1 = c.y() + r;
+        if (k == 2) x0 = c.x() - r;
+        if (k == 3) y0 = c.y() - r;
+      }
+    }
   }
   std::vector<int> out;
   forCandidates(x0 - margin, x1 + margin, y0 - margin, y1 + margin, [&](int i) {

@@ -87,6 +87,11 @@ VerificationReport verifyPath(const ControlPath& path, const Scenario& scenario,
     for (int z : grid.zonesNearPiece(inside, margin)) {
       const double hit = firstThreatArcLength(inside, scenario.zones[z], options.check);
       if (hit >= 0.0) {
+        if (report.problems.size() >= options.max_problems) {  // counted, not listed: no text to build
+          report.valid = false;
+          ++report.problem_count;
+          continue;
+        }
         const LiftedState at = inside.stateAt(hit);
         problem("segment " + std::to_string(i) + " (" + turnLetter(p.turn) + ") enters zone " +
                 std::to_string(z) + " at s = " + fmt(s_offset + hit) + " LU, state " + stateText(at) +
