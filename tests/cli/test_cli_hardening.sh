@@ -69,6 +69,15 @@ check figures-foreign-mesh 2 "$EZ" figures --scenario "$S" --path "$P" --mesh "$
 expect_in_err figures-foreign-mesh "--mesh"
 expect_absent figures-foreign-mesh "$TMP/foreign"
 
+# a path of another scenario: another start, another goal
+edit_json "$P" "$TMP/other_start.json" 'j["start"]=[0.5,0.0,0.0]; j.pop("waypoints")'
+check figures-foreign-path 2 "$EZ" figures --scenario "$S" --path "$TMP/other_start.json" --out "$TMP/foreign"
+expect_in_err figures-foreign-path ": start: "
+edit_json "$P" "$TMP/other_goal.json" 'j["goal"]=[0.5,1.0,0.0]'
+check figures-foreign-goal 2 "$EZ" figures --scenario "$S" --path "$TMP/other_goal.json" --out "$TMP/foreign"
+expect_in_err figures-foreign-goal ": goal: "
+expect_absent figures-foreign-path "$TMP/foreign"
+
 # ---- 6: path sampling is bounded (a segment 1e15 LU long) ----
 edit_json "$P" "$TMP/huge.json" 'j["segments"]=[{"turn":"L","length":1e15}]; j.pop("waypoints"); j.pop("length")'
 mkdir -p "$TMP/hugefigs"

@@ -25,8 +25,10 @@
 #include <vector>
 
 #include "commands.h"
+#include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/default_scenario.h"
 #include "ezlift/geometry/input_error.h"
+#include "ezlift/geometry/path_verifier.h"
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/geometry/termination_cleanup.h"
 #include "ezlift/geometry/text_file.h"
@@ -116,6 +118,32 @@ void requireDrawablePath(const geometry::ControlPath& path, const std::string& s
         << " segments: drawing it takes " << (n == SIZE_MAX ? std::string("too many") : std::to_string(n))
         << " states at " << kFigureSampleStep << " LU, more than " << geometry::kMaxPathSamples;
     throw InputError(source, "segments", msg.str());
+  }
+}
+
+/// The path drawn must belong to the scenario drawn: it starts at the scenario's start and
+/// states the scenario's goal (when it states one), within the verifier's tolerances. (The path
+/// need not be valid: figures of a failing path are how one looks at it.)
+void requirePathOfScenario(const planner::PathRecord& record, const geometry::Scenario& scenario,
+                           const std::string& source, const std::string& scenario_source) {
+  const geometry::VerificationOptions tol;
+  const geometry::LiftedState& a = record.path.start;
+  const geometry::LiftedState& b = scenario.start;
+  if (!(std::hypot(a.x - b.x, a.y - b.y) <= tol.position_tolerance) ||
+      !(std::abs(geometry::angleDifference(a.psi, b.psi)) <= tol.heading_tolerance)) {
+    std::ostringstream msg;
+    msg << "the path starts at (" << a.x << ", " << a.y << ", " << a.psi << "), not at the start of " << scenario_source
+        << " (" << b.x << ", " << b.y << ", " << b.psi << "): a path of another scenario?";
+    throw InputError(source, "start", msg.str());
+  }
+  if (record.goal_stated) {
+    const geometry::Goal& g = scenario.goal;
+    const bool heading_ok = record.goal.heading.has_value() == g.heading.has_value() &&
+                            (!g.heading || std::abs(geometry::angleDifference(*record.goal.heading, *g.heading)) <=
+                                               tol.heading_tolerance);
+    if (!((record.goal.position - g.position).norm() <= tol.position_tolerance) || !heading_ok) {
+      throw InputError(source, "goal", "not the goal of " + scenario_source + ": a path of another scenario?");
+    }
   }
 }
 
@@ -256,6 +284,7 @@ int runFigures(const FiguresOptions& o) {
       throw InputError(*o.path, "status", "the path file holds no path (status \"" + record.status + "\")");
     }
     requireDrawablePath(record.path, *o.path);
+    requirePathOfScenario(record, scenario, *o.path, o.scenario.value_or("<default>"));
     const std::string path_file = (tmp.path() / "path.json").string();
     planner::savePathRecord(record, path_file);
     std::vector<std::string> args{"all", "--scenario", scenario_file, "--path", path_file, "--out", o.out};
