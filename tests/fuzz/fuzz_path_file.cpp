@@ -2,7 +2,8 @@
 // Properties: parsePathRecord either throws InputError with a one-line message naming the
 // source, or returns a record whose JSON reads back to the same JSON; verifyPath on any parsed
 // record against the default scenario returns a report (valid or with problems) and throws
-// nothing.
+// nothing; verifyPathRecord (every stated field cross-checked) likewise, never more valid than
+// verifyPath, with at most max_problems listed and problem_count counting them all.
 #include <cstdint>
 #include <string>
 
@@ -10,6 +11,7 @@
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/path_verifier.h"
 #include "ezlift/planner/path_io.h"
+#include "ezlift/planner/path_record_check.h"
 #include "fuzz_check.h"
 
 using namespace ezlift;
@@ -35,6 +37,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
              report.problems.size());
   for (const auto& p : report.problems) {
     FUZZ_CHECK(p.find('\n') == std::string::npos, "multi-line problem: %s", p.c_str());
+  }
+
+  const geometry::VerificationReport whole = planner::verifyPathRecord(record, scenario);
+  FUZZ_CHECK(whole.valid == whole.problems.empty(), "record: valid=%d with %zu problems", whole.valid ? 1 : 0,
+             whole.problems.size());
+  FUZZ_CHECK(!whole.valid || report.valid, "the record is valid but its control path is not");
+  FUZZ_CHECK(whole.problems.size() <= geometry::VerificationOptions{}.max_problems, "%zu problems listed",
+             whole.problems.size());
+  FUZZ_CHECK(whole.problem_count >= whole.problems.size(), "count %zu below the %zu listed", whole.problem_count,
+             whole.problems.size());
+  for (const auto& p : whole.problems) {
+    FUZZ_CHECK(p.find('\n') == std::string::npos, "multi-line record problem: %s", p.c_str());
   }
   return 0;
 }
