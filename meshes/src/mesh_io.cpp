@@ -36,6 +36,8 @@ namespace {
 
 constexpr const char* kOutputField = "--output";
 constexpr const char* kFileField = "<file>";
+/// The most bytes read from a pipe or device given as a mesh file.
+constexpr std::size_t kMaxStreamedMeshBytes = std::size_t{1} << 30;
 constexpr double kPi = 3.14159265358979323846;
 
 /// assimp export format id for each format.
@@ -600,11 +602,44 @@ bool endsWithOffExtension(const std::string& path) {
 
 }  // namespace
 
+namespace {
+
+/// A pipe or character device (`--obstacle <(cat m.obj)`) can be read once only, and assimp
+/// reads its input by name, more than once: read it once into a private copy (keeping the
+/// extension, by which assimp picks its reader; without one assimp sniffs the content) and
+/// import that, the errors naming the original.
+std::vector<NamedMesh> importStreamedMeshes(const std::string& path) {
+  const std::string bytes = geometry::readTextFile(path, kMaxStreamedMeshBytes);
+  std::error_code ec;
+  std::string templ = (fs::temp_directory_path(ec) / "ezlift-mesh-XXXXXX").string();
+  std::vector<char> buf(templ.begin(), templ.end());
+  buf.push_back('\0');
+  if (::mkdtemp(buf.data()) == nullptr) {
+    throw InputError(path, kFileField, "cannot create a temporary directory: " + errnoText(errno));
+  }
+  const TempDirGuard tmp{fs::path(buf.data())};
+  const geometry::TerminationCleanupPath cleanup(tmp.dir().string());
+  const std::string copy = (tmp.dir() / ("input" + fs::path(path).extension().string())).string();
+  geometry::writeTextFileAtomically(copy, bytes);
+  try {
+    return importMeshes(copy);
+  } catch (const InputError& e) {
+    throw InputError(path, e.field(), e.reason());
+  } catch (const MeshError& e) {
+    std::string what = e.what();
+    if (what.rfind(copy, 0) == 0) what = path + what.substr(copy.size());
+    throw MeshError(what);
+  }
+}
+
+}  // namespace
+
 std::vector<NamedMesh> importMeshes(const std::string& path) {
   std::error_code ec;
   const fs::file_status st = fs::status(path, ec);
   if (!fs::exists(st)) throw InputError(path, kFileField, "no such file");
   if (fs::is_directory(st)) throw InputError(path, kFileField, "is a directory");
+  if (fs::is_fifo(st) || fs::is_character_file(st)) return importStreamedMeshes(path);
   if (!fs::is_regular_file(st)) throw InputError(path, kFileField, "not a regular file");
   {
     std::ifstream in(path, std::ios::binary);

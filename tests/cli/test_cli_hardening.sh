@@ -63,6 +63,13 @@ else
   echo "SKIP figures-pipes: matplotlib missing"
 fi
 
+# mesh --obstacle from a pipe (read once into a private copy; assimp reads by name)
+printf 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\nf 1 4 3\nf 1 3 2\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n' >"$TMP/cube.obj"
+mkdir -p "$TMP/obst_tmp"
+TMPDIR="$TMP/obst_tmp" check mesh-obstacle-pipe 0 "$EZ" mesh --scenario "$S" --output "$TMP/with_cube.obj" --max-error 1e-2 --obstacle <(cat "$TMP/cube.obj") -q
+grep -q '^g obstacle_0' "$TMP/with_cube.obj" && ok || bad "mesh-obstacle-pipe: no obstacle_0 in the output"
+expect_empty_dir mesh-obstacle-pipe-tmp "$TMP/obst_tmp"
+
 # the meshes of another scenario (the default's 16 zones) contradict the 6-zone scenario
 "$EZ" mesh --output "$TMP/default_zones.obj" --max-error 1e-2 -q
 check figures-foreign-mesh 2 "$EZ" figures --scenario "$S" --path "$P" --mesh "$TMP/default_zones.obj" --out "$TMP/foreign"

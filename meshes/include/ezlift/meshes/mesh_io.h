@@ -101,8 +101,11 @@ TriangleMesh tubeAroundPolyline(const std::vector<Eigen::Vector3d>& points, doub
 /// Orientation: a mesh that is closed and consistently oriented but inward-facing (negative
 /// volume) is accepted and flipped; anything else failing validateClosedMesh is rejected.
 ///
-/// Errors: InputError(path, "<file>", reason) for a missing file, a directory, a non-regular or
-/// unreadable file, an empty file, a parse failure (assimp's message on one line), or no
+/// A pipe or character device (`<(cat m.obj)`) is read once, at most 1 GiB, into a private
+/// copy that is imported (by its extension if the name has one, else assimp sniffs the content).
+///
+/// Errors: InputError(path, "<file>", reason) for a missing file, a directory, a socket or other
+/// special file, an unreadable file, an empty file, a parse failure (assimp's message on one line), or no
 /// triangle meshes; MeshError "PATH: mesh 'NAME': reason" for a mesh that is not a valid closed
 /// solid (not watertight, inconsistent orientation, degenerate triangle, ...).
 ///
