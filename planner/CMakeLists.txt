@@ -16,6 +16,7 @@ ezlift_add_module(planner
   src/free_heading_goal.cpp
   src/plan.cpp
   src/path_io.cpp
+  src/path_record_check.cpp
   src/monte_carlo_protocol.cpp
   src/monte_carlo_trial.cpp
   src/monte_carlo_records.cpp

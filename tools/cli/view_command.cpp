@@ -103,11 +103,6 @@ float toFloat(double v) {
   return static_cast<float>(std::isnan(v) ? v : std::clamp(v, -kMax, kMax));
 }
 
-bool isDeviceOrFifo(const std::string& path) {
-  struct stat st {};
-  return ::stat(path.c_str(), &st) == 0 && (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode));
-}
-
 std::string htmlEscape(const std::string& text) {
   std::string out;
   for (char c : text) {
@@ -307,15 +302,10 @@ std::string base64(const std::string& bytes) {
 }
 
 void checkViewOutput(const std::string& output, const std::string& option) {
-  if (isDeviceOrFifo(output)) return;  // written in place
-  const fs::path p(output);
-  const std::string ext = p.extension().string();
+  // The one output rule of every ezlift output (geometry/text_file.h), after the extension.
+  if (geometry::checkOutputFile(output, option) == geometry::OutputKind::kInPlace) return;
+  const std::string ext = fs::path(output).extension().string();
   if (ext != ".html" && ext != ".htm") throw InputError(output, option, "must end in .html");
-  std::error_code ec;
-  if (fs::is_directory(p, ec)) throw InputError(output, option, "is a directory");
-  const fs::path dir = p.has_parent_path() ? p.parent_path() : fs::path(".");
-  if (!fs::is_directory(dir, ec)) throw InputError(output, option, "directory does not exist");
-  if (::access(dir.c_str(), W_OK) != 0) throw InputError(output, option, "directory is not writable");
 }
 
 void checkViewScenario(const geometry::Scenario& scenario, const std::string& source, double mesh_max_error) {
