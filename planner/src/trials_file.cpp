@@ -6,7 +6,9 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
+#include <string>
 #include <mutex>
 #include <vector>
 
@@ -52,6 +54,11 @@ bool readWholeFile(const std::string& path, std::string& text) {
     ::close(fd);
     throw InputError(path, "(file)", "is not a regular file");
   }
+  if (static_cast<std::uint64_t>(st.st_size) > kMaxTrialsFileBytes) {
+    ::close(fd);
+    throw InputError(path, "(file)", "is " + std::to_string(st.st_size) + " bytes, more than the " +
+                                         std::to_string(kMaxTrialsFileBytes >> 20) + " MiB a study file may hold");
+  }
   std::vector<char> buf(1 << 16);
   for (;;) {
     const ssize_t n = ::read(fd, buf.data(), buf.size());
@@ -63,6 +70,10 @@ bool readWholeFile(const std::string& path, std::string& text) {
     }
     if (n == 0) break;
     text.append(buf.data(), static_cast<std::size_t>(n));
+    if (text.size() > kMaxTrialsFileBytes) {  // grown since the fstat
+      ::close(fd);
+      throw InputError(path, "(file)", "grew past the " + std::to_string(kMaxTrialsFileBytes >> 20) + " MiB a study file may hold");
+    }
   }
   ::close(fd);
   return true;
@@ -119,8 +130,12 @@ TrialsFileAppender::TrialsFileAppender(const std::string& path) : path_(path) {
   existing_ = readTrialsFile(path);
   struct stat before {};
   const bool existed = ::stat(path.c_str(), &before) == 0;
-  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw InputError(path, "(file)", "cannot open for appending: " + errnoText(errno));
+  fd_ = ::open(path.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | O_NOFOLLOW, 0644);
+  if (fd_ < 0) {
+    const int e = errno;
+    throw InputError(path, "(file)", "cannot open for appending: " +
+                                         (e == ELOOP ? std::string("it is a symbolic link") : errnoText(e)));
+  }
   const auto fail = [&](const std::string& what) {
     const int e = errno;
     ::close(fd_);
@@ -179,8 +194,22 @@ void TrialsFileAppender::append(const std::string& line) {
 
 DirectoryLock::DirectoryLock(const std::string& dir) {
   const std::string path = dir + "/lock";
-  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw InputError(dir, "(lock)", "cannot create the lock file: " + errnoText(errno));
+  // Never through a symbolic link, never anything but a regular file: the holder's pid is
+  // written into it (a link to another file had that file truncated; a FIFO was accepted).
+  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644);
+  if (fd_ < 0) {
+    const int e = errno;
+    throw InputError(dir, "(lock)", "cannot create the lock file " + path + ": " +
+                                        (e == ELOOP ? std::string("it is a symbolic link") : errnoText(e)));
+  }
+  struct stat st {};
+  const bool stat_ok = ::fstat(fd_, &st) == 0;
+  const int stat_errno = errno;
+  if (!stat_ok || !S_ISREG(st.st_mode)) {
+    ::close(fd_);
+    fd_ = -1;
+    throw InputError(dir, "(lock)", stat_ok ? path + " is not a regular file" : "cannot stat " + path + ": " + errnoText(stat_errno));
+  }
   while (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int e = errno;
     if (e == EINTR) continue;

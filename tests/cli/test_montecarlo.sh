@@ -167,6 +167,16 @@ run lock-other-protocol 2 flock -n "$TMP/locked/lock" "$EZ" montecarlo --zones 8
 grep -q "(lock): another ezlift montecarlo process" "$TMP/err" && ok || bad "lock message: $(cat "$TMP/err")"
 run lock-same-protocol 2 flock -n "$TMP/locked/lock" "$EZ" montecarlo --zones 4 "${SMALL[@]}" --out "$TMP/locked"
 { [ -e "$TMP/locked/protocol.json" ] || [ -e "$TMP/locked/trials.jsonl" ]; } && bad "a refused run wrote into the directory" || ok
+# DIR/lock a symbolic link (to another file: it was truncated and got the pid) or a FIFO: refused.
+mkdir -p "$TMP/symlock"
+printf 'precious\n' >"$TMP/victim.txt"
+ln -s "$TMP/victim.txt" "$TMP/symlock/lock"
+run lock-symlink 2 "$EZ" montecarlo --zones 4 "${SMALL[@]}" --out "$TMP/symlock"
+[ "$(cat "$TMP/victim.txt")" = precious ] && ok || bad "lock-symlink: the link's target was changed"
+mkdir -p "$TMP/fifolock" && mkfifo "$TMP/fifolock/lock"
+run lock-fifo 2 "$EZ" montecarlo --zones 4 "${SMALL[@]}" --out "$TMP/fifolock"
+run lock-symlink-merge 2 "$EZ" montecarlo merge --out "$TMP/symlock" "$TMP/locked"
+[ "$(cat "$TMP/victim.txt")" = precious ] && ok || bad "lock-symlink-merge: the link's target was changed"
 # Two runs started at the same moment (the reported race: --zones 4 against 8, --seed 1 against
 # 2): one finishes (0), the other is refused (2), and the directory resumes with the winner's command.
 race() {  # race NAME ARGS_A... -- ARGS_B...

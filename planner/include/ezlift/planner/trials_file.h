@@ -11,12 +11,17 @@
 ///
 /// Not safe for several writers: DirectoryLock (below) keeps a second process out.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
 /// Internal infrastructure of the Monte Carlo tool and the command line (namespace `detail`):
 /// installed because the `ezlift` tool uses it, not part of the stable API.
 namespace ezlift::planner::detail {
+
+/// Largest trials or study file read (256 MiB; a 300-scenario study of six N and four
+/// configurations is about 10 MB): a larger one is refused before it is read.
+inline constexpr std::size_t kMaxTrialsFileBytes = std::size_t{256} << 20;
 
 /// The complete lines of a JSON-lines file (without newlines), each a valid JSON value.
 struct TrialsFileContents {
