@@ -74,6 +74,10 @@ expect_status() {  # NAME URL EXPECTED
   no_console "$1"
 }
 expect_status free-goal-heading "file://$TMP/free.html#selftest=1" "ok: 3 zones, 1 path (selftest passed)"
+# Text from the command line and from files inside the page's script data: "<!--<script>"
+# once switched the HTML parser into the script's double-escaped state (the script never ran).
+"$EZ" view -q --scenario "$F" --path "$TMP/free.json" --title '<!--<script> x' --output "$TMP/inject.html" || bad "view with a hostile title"
+expect_status hostile-title "file://$TMP/inject.html" "ok: 3 zones, 1 path"
 
 # A page whose three.js throws: the status must say so (the "ok" above is not a constant).
 mkdir -p "$TMP/broken-three"

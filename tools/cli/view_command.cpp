@@ -118,14 +118,20 @@ std::string htmlEscape(const std::string& text) {
   return out;
 }
 
-/// JSON text safe inside a <script> element: "</" never appears (JSON reads "<\/" as "</").
+/// JSON text safe inside a <script> element: no '<' at all ('<' occurs in JSON only inside
+/// strings, where "\u003c" reads back the same). Escaping "</" alone was not enough: "<!--"
+/// followed by "<script" (a title, a file name or a path file's planner field) switches the
+/// HTML parser into the script's double-escaped state, and the page's script never ran.
 std::string scriptSafeJson(const nlohmann::json& j) {
-  std::string text = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  const std::string text = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   std::string out;
   out.reserve(text.size());
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    out += text[i];
-    if (text[i] == '<' && i + 1 < text.size() && text[i + 1] == '/') out += '\\';
+  for (char c : text) {
+    if (c == '<') {
+      out += "\\u003c";
+    } else {
+      out += c;
+    }
   }
   return out;
 }
@@ -388,6 +394,12 @@ int writeViewPage(const std::string& output, const geometry::Scenario& scenario,
 
 int runView(const ViewOptions& o) {
   checkViewOutput(o.output, "--output");
+  {
+    std::vector<NamedOutput> inputs;
+    if (o.scenario) inputs.push_back({"--scenario", *o.scenario});
+    for (const auto& p : o.paths) inputs.push_back({"--path", p});
+    requireOutputsAreNotInputs({{"--output", o.output}}, inputs);
+  }
   if (!std::isfinite(o.mesh_max_error) || o.mesh_max_error <= 0.0) {
     throw InputError("<argument>", "--mesh-max-error", "must be a finite number > 0");
   }
