@@ -153,6 +153,9 @@ struct NamedOutput {
 /// Throws InputError(path, field, ...) when two outputs resolve to the same file (a character
 /// device such as /dev/null excepted).
 void requireDistinctOutputs(const std::vector<NamedOutput>& outputs);
+/// Throws InputError(path, field, ...) when an output is an existing input file (same inode):
+/// `plan --scenario s.json --output s.json` replaced the scenario.
+void requireOutputsAreNotInputs(const std::vector<NamedOutput>& outputs, const std::vector<NamedOutput>& inputs);
 
 struct ViewOptions {
   std::optional<std::string> scenario;  ///< none: the embedded default scenario

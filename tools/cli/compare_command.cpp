@@ -68,7 +68,10 @@ int runCompare(const CompareCommandOptions& o) {
     if (o.seed > 0xffffffffull) throw InputError("<argument>", "--seed", "must fit 32 bits with --plan");
   }
   // Fails early (before minutes of work) when the report could not be written.
-  if (o.output) (void)geometry::checkOutputFile(*o.output, "--output");
+  if (o.output) {
+    (void)geometry::checkOutputFile(*o.output, "--output");
+    if (o.scenario) requireOutputsAreNotInputs({{"--output", *o.output}}, {{"--scenario", *o.scenario}});
+  }
   g_quiet = o.quiet;
 
   compare::ComparisonReport report;

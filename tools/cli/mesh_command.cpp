@@ -17,6 +17,12 @@ int runMesh(const MeshOptions& options) {
   }
   // Validate the output before the (possibly long) meshing.
   (void)meshes::checkMeshOutput(options.output, "--output");
+  {
+    std::vector<NamedOutput> inputs;
+    if (options.scenario) inputs.push_back({"--scenario", *options.scenario});
+    for (const auto& m : options.obstacles) inputs.push_back({"--obstacle", m});
+    requireOutputsAreNotInputs({{"--output", options.output}}, inputs);
+  }
   const geometry::Scenario scenario =
       options.scenario ? geometry::loadScenario(*options.scenario) : geometry::defaultScenario();
   meshes::requireMeshableZones(scenario.zones, {options.max_error}, options.scenario.value_or("<default>"));

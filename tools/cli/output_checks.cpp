@@ -35,4 +35,18 @@ void requireDistinctOutputs(const std::vector<NamedOutput>& outputs) {
   }
 }
 
+void requireOutputsAreNotInputs(const std::vector<NamedOutput>& outputs, const std::vector<NamedOutput>& inputs) {
+  for (const auto& out : outputs) {
+    struct stat os {};
+    if (::stat(out.path.c_str(), &os) != 0 || !S_ISREG(os.st_mode)) continue;  // new, a device or a FIFO
+    for (const auto& in : inputs) {
+      struct stat is {};
+      if (::stat(in.path.c_str(), &is) == 0 && is.st_dev == os.st_dev && is.st_ino == os.st_ino) {
+        throw InputError(out.path, out.field, "the same file as the input " + in.field + " " + in.path +
+                                                  ": it would be overwritten");
+      }
+    }
+  }
+}
+
 }  // namespace ezlift::cli

@@ -68,6 +68,7 @@ int runPlan(const PlanCommandOptions& o) {
     outputs.push_back({"--view", *o.view});
   }
   requireDistinctOutputs(outputs);
+  if (o.scenario) requireOutputsAreNotInputs(outputs, {{"--scenario", *o.scenario}});
   const std::string source = o.scenario.value_or("<default>");
   const geometry::Scenario scenario = o.scenario ? geometry::loadScenario(*o.scenario) : geometry::defaultScenario();
   planner::requireFreeEndpoints(scenario, source);
