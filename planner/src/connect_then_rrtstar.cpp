@@ -151,19 +151,19 @@ ob::PlannerStatus ConnectThenRRTstar::solve(const ob::PlannerTerminationConditio
       found.push_back(*connect_->lastSolutionPath());
     }
   }
-  seedOptimiser(found);
+  seedOptimiser(found, ptc);
   optimiser_->solve(ptc);
   return ob::PlannerStatus::EXACT_SOLUTION;
 }
 
-void ConnectThenRRTstar::seedOptimiser(std::vector<og::PathGeometric>& paths) {
+void ConnectThenRRTstar::seedOptimiser(std::vector<og::PathGeometric>& paths, const ob::PlannerTerminationCondition& ptc) {
   const ob::OptimizationObjectivePtr& objective = pdef_->getOptimizationObjective();
   for (og::PathGeometric& path : paths) {
     if (objective) {
       shortcutPath(*si_, *objective, path);
-      if (perturbation_rounds_ > 0) {
+      if (perturbation_rounds_ > 0 && !ptc) {
         const double radius = dynamic_cast<const RobustDubinsStateSpace&>(*si_->getStateSpace()).turnRadius();
-        if (perturbWaypoints(*si_, *objective, path, rng_, perturbation_rounds_, 0.5 * radius, radius) > 0) {
+        if (perturbWaypoints(*si_, *objective, path, rng_, perturbation_rounds_, 0.5 * radius, radius, &ptc) > 0) {
           shortcutPath(*si_, *objective, path);
         }
       }

@@ -15,6 +15,7 @@
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
 
 #include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/motion_piece.h"
@@ -121,21 +122,17 @@ void DubinsHybridAStar::clear() {
   start_ = nullptr;
 }
 
-std::uint64_t DubinsHybridAStar::cellKey(const ob::State* state) const {
+DubinsHybridAStar::CellKey DubinsHybridAStar::cellKey(const ob::State* state) const {
   const geometry::LiftedState s = RobustDubinsStateSpace::toLifted(state);
-  // 24 bits per position index (offset so that states slightly outside the domain still key
-  // uniquely), 16 for the heading.
-  constexpr std::int64_t kOffset = std::int64_t{1} << 23;
-  const auto index = [](double v, double size) {
-    const double i = std::floor(v / size);
-    return static_cast<std::int64_t>(std::clamp(i, -static_cast<double>(kOffset), static_cast<double>(kOffset - 1)));
+  const ob::RealVectorBounds& bounds = si_->getStateSpace()->as<ob::SE2StateSpace>()->getBounds();
+  constexpr double kLimit = 4.611686018427387904e18;  // 2^62
+  const auto index = [&](double v, double low) {
+    return static_cast<std::int64_t>(std::clamp(std::floor((v - low) / cell_), -kLimit, kLimit));
   };
-  const auto ix = static_cast<std::uint64_t>(index(s.x, cell_) + kOffset);
-  const auto iy = static_cast<std::uint64_t>(index(s.y, cell_) + kOffset);
   const double per_cell = geometry::kTwoPi / headings_;
-  auto ih = static_cast<std::uint64_t>(std::floor(geometry::wrapToTwoPi(s.psi) / per_cell));
+  auto ih = static_cast<std::uint32_t>(std::floor(geometry::wrapToTwoPi(s.psi) / per_cell));
   if (ih >= headings_) ih = 0;  // ψ rounding to 2π
-  return (ix << 40) | (iy << 16) | ih;
+  return {index(s.x, bounds.low[0]), index(s.y, bounds.low[1]), ih};
 }
 
 double DubinsHybridAStar::heuristic(const ob::State* state, std::size_t* goal_index) const {
@@ -172,7 +169,7 @@ bool DubinsHybridAStar::beginSearch(const ob::PlannerTerminationCondition& ptc) 
 
 double DubinsHybridAStar::currentStep() const { return step_ * std::pow(kRefinementFactor, static_cast<double>(level_)); }
 
-void DubinsHybridAStar::push(ob::State* state, std::size_t parent, double g, std::uint64_t key) {
+void DubinsHybridAStar::push(ob::State* state, std::size_t parent, double g, const CellKey& key) {
   std::size_t goal_index = 0;
   const double h = heuristic(state, &goal_index);
   nodes_.push_back({state, parent, g, goal_index});
@@ -244,7 +241,7 @@ ob::PlannerStatus DubinsHybridAStar::solve(const ob::PlannerTerminationCondition
       piece.turn = turn;
       RobustDubinsStateSpace::fromLifted(piece.end(), child);
       const double g = nodes_[i].g + si_->distance(nodes_[i].state, child);
-      const std::uint64_t child_key = cellKey(child);
+      const CellKey child_key = cellKey(child);
       const auto best = best_in_cell_.find(child_key);
       if (best != best_in_cell_.end() && nodes_[best->second].g <= g) continue;
       if (!si_->checkMotion(nodes_[i].state, child)) continue;

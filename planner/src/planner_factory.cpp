@@ -62,6 +62,36 @@ std::vector<PlannerParam> defaultsFor(const std::string& name) {
 
 bool isFalseValue(const std::string& v) { return v == "0" || v == "false" || v == "False" || v == "FALSE"; }
 
+// RRT*'s sampling switches depend on each other; OMPL 1.5.2 prints an error for a bad
+// combination (in the setter itself) and then runs on, or dereferences a sampler it never made:
+// ordered_sampling=1 alone, and pruned_measure=1 with tree_pruning=1, crashed with SIGSEGV. So
+// the combination the assignments would make is checked before any is applied.
+void requireConsistentSampling(const std::string& name, const ob::Planner& planner,
+                               const std::vector<PlannerParam>& assignments) {
+  const ob::ParamSet& params = planner.params();
+  std::map<std::string, std::string> value;
+  for (const auto& [key, param] : params.getParams()) value[key] = param->getValue();
+  for (const auto& [key, v] : assignments) {
+    if (value.count(key)) value[key] = (v == "true") ? "1" : (v == "false") ? "0" : v;
+  }
+  const auto on = [&](const char* key) { return value.count(key) && value.at(key) == "1"; };
+  // Informed RRT*, SORRT* and connect-rrtstar's optimiser are informed by construction and do
+  // not declare the switch.
+  const bool informed = on("informed_sampling") || !params.hasParam("informed_sampling");
+  const auto refuse = [&](const std::string& why) {
+    throw InputError("<argument>", "--param", "planner '" + name + "': " + why);
+  };
+  if (on("informed_sampling") && on("sample_rejection")) {
+    refuse("informed_sampling=1 and sample_rejection=1 are mutually exclusive");
+  }
+  if (on("ordered_sampling") && !informed && !on("sample_rejection")) {
+    refuse("ordered_sampling=1 needs informed_sampling=1 or sample_rejection=1");
+  }
+  if (on("pruned_measure") && !(informed && on("tree_pruning"))) {
+    refuse("pruned_measure=1 needs informed_sampling=1 and tree_pruning=1");
+  }
+}
+
 }  // namespace
 
 const std::vector<std::string>& plannerNames() {
@@ -86,6 +116,15 @@ ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPt
   ob::PlannerPtr planner = it->second(si);
   std::vector<PlannerParam> all = defaultsFor(name);
   all.insert(all.end(), params.begin(), params.end());
+  requireConsistentSampling(name, *planner, all);
+  // OMPL's setters of the dependent switches check the others as they are at that moment:
+  // apply what they depend on first (the order is otherwise the user's).
+  const auto rank = [](const std::string& key) {
+    if (key == "ordered_sampling" || key == "pruned_measure") return 2;
+    if (key == "informed_sampling" || key == "sample_rejection" || key == "tree_pruning") return 1;
+    return 0;
+  };
+  std::stable_sort(all.begin(), all.end(), [&](const PlannerParam& a, const PlannerParam& b) { return rank(a.first) < rank(b.first); });
   for (const auto& [key, value] : all) {
     if (key == "delay_collision_checking" && isFalseValue(value)) {
       throw InputError("<argument>", "--param",

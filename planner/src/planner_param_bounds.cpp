@@ -20,28 +20,34 @@ namespace {
 const std::map<std::string, PlannerParamBound>& bounds() {
   static const std::map<std::string, PlannerParamBound> table = {
       // RRT* family (OMPL)
-      {"range", {0.0, DBL_MAX, true, false, "LU"}},
+      // Lengths: OMPL replaces a range below machine epsilon by its own default (so 1e-320 was
+      // "accepted" and not used), and a length near DBL_MAX overflows the Dubins solver.
+      {"range", {1e-12, 1e300, false, false, "LU"}},
       {"goal_bias", {0.0, 1.0}},
       {"rewire_factor", {0.0, 10.0, true}},
       {"prune_threshold", {0.0, 1.0}},
       {"number_sampling_attempts", {1, 100000, false, true}},
-      {"ordering_batch_size", {1, 100000, false, true}},
+      // SORRT*'s batch: OMPL 1.5.2 never frees it (tools/sanitizers/lsan.supp).
+      {"ordering_batch_size", {1, 10000, false, true}},
       // BIT*, ABIT*, AIT* (OMPL)
-      {"samples_per_batch", {1, 100000, false, true}},
+      // AIT* with 10^5 took 2.4 s of a 0.5 s budget, 10^4: 0.6 s.
+      {"samples_per_batch", {1, 10000, false, true}},
       {"prune_threshold_as_fractional_cost_change", {0.0, 1.0}},
       {"initial_inflation_factor", {1.0, 1e6}},
       {"inflation_scaling_parameter", {1.0, 1e6}},
       {"truncation_scaling_parameter", {1.0, 1e6}},
       // FMT* (OMPL)
-      {"num_samples", {1, 100000, false, true}},
+      // FMT* samples and connects them all before it looks at its budget: 10^5 took 7.3 s of
+      // a 0.5 s budget, 10^4 0.8 s.
+      {"num_samples", {1, 10000, false, true}},
       {"radius_multiplier", {0.1, 50.0}},
       // ezlift's rrtconnect
       {"backoffs", {0, 10, false, true}},
       {"primitive", {0.0, 1.0}},
       {"restart_after", {0, 1e8, false, true}},
       // ezlift's hybrid-astar
-      {"step", {0.0, DBL_MAX, true, false, "LU"}},
-      {"cell", {0.0, DBL_MAX, true, false, "LU"}},
+      {"step", {1e-12, 1e300, false, false, "LU"}},
+      {"cell", {1e-12, 1e300, false, false, "LU"}},
       {"headings", {1, 4096, false, true}},
       {"weight", {1.0, 100.0}},
       {"refinements", {0, 8, false, true}},

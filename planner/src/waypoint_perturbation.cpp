@@ -12,7 +12,7 @@ namespace ob = ompl::base;
 
 std::size_t perturbWaypoints(const ob::SpaceInformation& si, const ob::OptimizationObjective& objective,
                              ompl::geometric::PathGeometric& path, ompl::RNG& rng, unsigned int rounds, double step_xy,
-                             double turn_radius) {
+                             double turn_radius, const ob::PlannerTerminationCondition* ptc) {
   if (!(step_xy > 0.0) || !(turn_radius > 0.0)) {
     throw std::invalid_argument("perturbWaypoints: step_xy and turn_radius must be > 0");
   }
@@ -21,7 +21,7 @@ std::size_t perturbWaypoints(const ob::SpaceInformation& si, const ob::Optimizat
   ob::State* candidate = si.allocState();
   std::size_t accepted = 0;
   double step = step_xy;
-  for (unsigned int round = 0; round < rounds; ++round) {
+  for (unsigned int round = 0; round < rounds && !(ptc && (*ptc)()); ++round) {
     std::size_t accepted_now = 0;
     for (std::size_t i = 1; i + 1 < states.size(); ++i) {
       const double now = objective.combineCosts(objective.motionCost(states[i - 1], states[i]),

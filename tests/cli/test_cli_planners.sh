@@ -43,6 +43,9 @@ for p in $planners; do
       start=$EPOCHREALTIME
       (
         [ "$SCALE" = 1 ] && ulimit -v "$memory_kb"
+        # SORRT*'s sampler leaks inside OMPL (tools/sanitizers/lsan.supp); under ASan the
+        # suppression needs full malloc stacks (slower, so only for this planner).
+        [ "$p" = sorrtstar ] && export ASAN_OPTIONS="${ASAN_OPTIONS:-}:fast_unwind_on_malloc=0"
         # shellcheck disable=SC2086
         exec timeout -s KILL "$limit" "$E" plan "${scen[@]}" --planner "$p" $arg --seed 3 -q --output "$out"
       ) 2>"$T/err"
@@ -82,9 +85,22 @@ regression aitstar-assertion-time 10 "0 3" --planner aitstar --time 0.2 --seed 1
 regression bitstar-huge-batch 10 "2" --planner bitstar --time 0.2 --param samples_per_batch=1000000000
 regression abitstar-huge-batch 10 "2" --planner abitstar --time 0.2 --param samples_per_batch=1000000000
 # SORRT*'s ordered sampler spun once its solution was optimal (300 iterations took 30 s).
-regression sorrtstar-optimal-spin 10 "0" --scenario "$T/no_zones.json" --planner sorrtstar --iterations 3000
+ASAN_OPTIONS="${ASAN_OPTIONS:-}:fast_unwind_on_malloc=0" \
+  regression sorrtstar-optimal-spin 10 "0" --scenario "$T/no_zones.json" --planner sorrtstar --iterations 3000
 # connect-rrtstar with a free goal heading ran 15 s and grew to 4.2 GB for --time 0.1.
 regression connect-free-heading 5 "0 3" --scenario "$DATA/example_free_goal_heading.json" --planner connect-rrtstar --iterations 10
+
+# connect-rrtstar's local optimisation of its seed paths ran without looking at the budget
+# (1000 rounds over 65 seed paths: 30 s of a 0.5 s budget).
+regression connect-perturbation-budget 5 "0 3" --planner connect-rrtstar --time 0.5 --param perturbation_rounds=1000 --param restarts=64
+# hybrid-astar keyed its grid with 24-bit indices from the origin: a cell of 1e-10 LU, or
+# coordinates past 2^23 cells (1.26e5 LU at the default cell), merged cells and it gave up at once.
+regression hybrid-tiny-cell 20 "0" --planner hybrid-astar --param cell=1e-10 --time 1
+cat >"$T/offset.json" <<'JSON'
+{"domain": {"x": [125900, 125901], "y": [125900, 125901]}, "vehicle": {"speed": 1, "turn_radius": 0.1},
+ "start": [125900.05, 125900.05, 0], "goal": [125900.95, 125900.95, 0], "zones": [{"center": [125900.5, 125900.5], "r_max": 0.15}]}
+JSON
+regression hybrid-offset-domain 20 "0" --scenario "$T/offset.json" --planner hybrid-astar --time 1
 
 # ... and the same under compare --plan (its planning runs in a child process).
 (

@@ -80,10 +80,12 @@ TEST(PlannerParams, BatchSizesThatAllocateBeforeTheBudgetIsCheckedAreCapped) {
   // bitstar with samples_per_batch=10^9 ran 32 s and reached 6.8 GB on a 0.2 s budget.
   for (const char* planner : {"bitstar", "abitstar", "aitstar"}) {
     EXPECT_FALSE(accepted(planner, "samples_per_batch", "1000000000")) << planner;
-    EXPECT_TRUE(accepted(planner, "samples_per_batch", "100000")) << planner;
+    EXPECT_TRUE(accepted(planner, "samples_per_batch", "10000")) << planner;
+    EXPECT_FALSE(accepted(planner, "samples_per_batch", "100000")) << planner;
   }
-  EXPECT_FALSE(accepted("fmtstar", "num_samples", "100000000"));
-  EXPECT_FALSE(accepted("sorrtstar", "ordering_batch_size", "1000000"));
+  EXPECT_FALSE(accepted("fmtstar", "num_samples", "100000"));
+  EXPECT_TRUE(accepted("fmtstar", "num_samples", "10000"));
+  EXPECT_FALSE(accepted("sorrtstar", "ordering_batch_size", "100000"));
   EXPECT_FALSE(accepted("rrtstar", "number_sampling_attempts", "1000000"));
   // Prefixed parameters of connect-rrtstar are bounded as their planners' own.
   EXPECT_FALSE(accepted("connect-rrtstar", "astar.headings", "5000"));
@@ -91,19 +93,40 @@ TEST(PlannerParams, BatchSizesThatAllocateBeforeTheBudgetIsCheckedAreCapped) {
   EXPECT_TRUE(accepted("connect-rrtstar", "connect.range", "0.5"));
 }
 
+TEST(PlannerParams, DependentSamplingSwitchesAreConsistent) {
+  // OMPL 1.5.2 printed an error for each and then crashed (the first two) or ran on.
+  const auto refused = [](std::vector<PlannerParam> params) {
+    try {
+      makePlanner("rrtstar", unitSquare(), params);
+      return false;
+    } catch (const InputError& e) {
+      return std::string(e.what()).find("--param") != std::string::npos;
+    }
+  };
+  EXPECT_TRUE(refused({{"ordered_sampling", "1"}}));
+  EXPECT_TRUE(refused({{"tree_pruning", "1"}, {"pruned_measure", "1"}}));
+  EXPECT_TRUE(refused({{"pruned_measure", "1"}, {"tree_pruning", "1"}}));
+  EXPECT_TRUE(refused({{"informed_sampling", "1"}, {"sample_rejection", "1"}}));
+  EXPECT_FALSE(refused({{"informed_sampling", "1"}, {"ordered_sampling", "1"}}));
+  EXPECT_FALSE(refused({{"informed_sampling", "1"}, {"tree_pruning", "1"}, {"pruned_measure", "1"}}));
+  // The informed planners are informed by construction: their ordered sampling is consistent.
+  EXPECT_NO_THROW(makePlanner("sorrtstar", unitSquare()));
+  EXPECT_NO_THROW(makePlanner("informed-rrtstar", unitSquare(), {{"ordered_sampling", "1"}}));
+}
+
 TEST(PlannerParams, MessagesNameTheParameterAndItsRange) {
   try {
     makePlanner("bitstar", unitSquare(), {{"samples_per_batch", "0"}});
     FAIL() << "accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("samples_per_batch=0: must be an integer in [1, 100000]"), std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("samples_per_batch=0: must be an integer in [1, 10000]"), std::string::npos)
         << e.what();
   }
   try {
     makePlanner("rrtstar", unitSquare(), {{"range", "-1"}});
     FAIL() << "accepted";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("range=-1: must be a number > 0 (LU)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("range=-1: must be a number in [1e-12, 1e+300] (LU)"), std::string::npos) << e.what();
   }
 }
 

@@ -87,7 +87,8 @@ class ConnectThenRRTstar : public ompl::base::Planner {
  private:
   // Shortcuts each path (adding and reporting the shorter one) and hands it to the optimiser
   // as a chain of its tree.
-  void seedOptimiser(std::vector<ompl::geometric::PathGeometric>& paths);
+  void seedOptimiser(std::vector<ompl::geometric::PathGeometric>& paths,
+                     const ompl::base::PlannerTerminationCondition& ptc);
 
   static constexpr std::uint64_t kRestartFactor = 2;
   static constexpr std::uint64_t kMinRestartEvaluations = 256;

@@ -120,11 +120,28 @@ class DubinsHybridAStar : public ompl::base::Planner {
   /// Takes the start and goal states (once) and opens a search at the start. False without them.
   bool beginSearch(const ompl::base::PlannerTerminationCondition& ptc);
   /// Adds a node (owning `state`) as the best of its cell and opens it.
-  void push(ompl::base::State* state, std::size_t parent, double g, std::uint64_t key);
+  /// A grid cell: position indices from the domain's low corner (in cells of `cell`, clamped to
+  /// ±2^62) and the heading bin. Exact, so no two cells share a key at any cell size or offset
+  /// (a 24-bit index from the origin merged every cell past 2^23 cells: at coordinates beyond
+  /// 1.26·10^5 LU, or a cell of 10^-10 LU, the search pruned nearly everything).
+  struct CellKey {
+    std::int64_t ix = 0, iy = 0;
+    std::uint32_t ih = 0;
+    bool operator==(const CellKey& o) const { return ix == o.ix && iy == o.iy && ih == o.ih; }
+  };
+  struct CellKeyHash {
+    std::size_t operator()(const CellKey& k) const {
+      std::uint64_t h = static_cast<std::uint64_t>(k.ix) * 0x9E3779B97F4A7C15ull;
+      h ^= static_cast<std::uint64_t>(k.iy) + 0x7F4A7C159E3779B9ull + (h << 6) + (h >> 2);
+      h ^= static_cast<std::uint64_t>(k.ih) + 0x94D049BB133111EBull + (h << 6) + (h >> 2);
+      return static_cast<std::size_t>(h);
+    }
+  };
+  void push(ompl::base::State* state, std::size_t parent, double g, const CellKey& key);
   void freeNodes();
   /// The primitive length at the current refinement level (LU).
   double currentStep() const;
-  std::uint64_t cellKey(const ompl::base::State* state) const;
+  CellKey cellKey(const ompl::base::State* state) const;
   /// min over the goal states of the Dubins distance state → goal (LU), and which goal.
   double heuristic(const ompl::base::State* state, std::size_t* goal_index) const;
 
@@ -132,7 +149,7 @@ class DubinsHybridAStar : public ompl::base::Planner {
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_;
   bool searching_ = false;
   ompl::base::State* start_ = nullptr;
-  std::unordered_map<std::uint64_t, std::size_t> best_in_cell_;  // cell → node index
+  std::unordered_map<CellKey, std::size_t, CellKeyHash> best_in_cell_;  // cell → node index
   std::vector<ompl::base::State*> goals_;
   double step_ = 0.02;
   double cell_ = 0.015;

@@ -7,6 +7,7 @@
 #include <cstddef>
 
 #include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/util/RandomNumbers.h>
@@ -22,9 +23,11 @@ namespace ezlift::planner {
 ///
 /// Preconditions: `step_xy` > 0 and `turn_radius` > 0 (LU; the space's Dubins turn radius); the
 /// space is a RobustDubinsStateSpace. Returns the number of accepted moves. Deterministic for a
-/// given state of `rng`.
+/// given state of `rng` (and, with `ptc`, for a given sequence of its answers).
+/// `ptc`, when given, is evaluated once before each pass: the passes end when it is true, so
+/// a planner's budget bounds them (1000 passes over 65 seed paths took 30 s of a 0.5 s budget).
 std::size_t perturbWaypoints(const ompl::base::SpaceInformation& si, const ompl::base::OptimizationObjective& objective,
                              ompl::geometric::PathGeometric& path, ompl::RNG& rng, unsigned int rounds, double step_xy,
-                             double turn_radius);
+                             double turn_radius, const ompl::base::PlannerTerminationCondition* ptc = nullptr);
 
 }  // namespace ezlift::planner
