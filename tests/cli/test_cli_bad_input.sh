@@ -219,6 +219,12 @@ run_case mesh-output-is-obstacle 2 "$EZ" mesh --output "$TMP/open.obj" --obstacl
 run_case plan-ordered-sampling-alone 2 "$EZ" plan --param ordered_sampling=1 --time 0.2 --output "$OUT/p.json"
 run_case plan-pruned-measure 2 "$EZ" plan --param tree_pruning=1 --param pruned_measure=1 --time 0.2 --output "$OUT/p.json"
 run_case plan-sampling-exclusive 2 "$EZ" plan --param informed_sampling=1 --param sample_rejection=1 --time 0.2 --output "$OUT/p.json"
+# Budgets: both kinds at once (the time was silently ignored), hex, and 0 iterations.
+run_case plan-time-and-iterations 2 "$EZ" plan --time 0.1 --iterations 10 --output "$OUT/p.json"
+run_case plan-time-hex 2 "$EZ" plan --time 0x10 --output "$OUT/p.json"
+run_case plan-iterations-zero 2 "$EZ" plan --iterations 0 --output "$OUT/p.json"
+expect_in_err plan-iterations-zero "must be an integer in [1, 10000000]"
+run_case compare-time-and-iterations 2 "$EZ" compare --plan --time 0.1 --iterations 10 --states 10 --motions 10
 # A consistent combination in any order plans quietly.
 run_case plan-pruned-measure-any-order 0 "$EZ" plan --param pruned_measure=1 --param tree_pruning=1 --param informed_sampling=1 --time 0.2 -q --output "$OUT/p.json"
 [ -s "$TMP/err" ] && { echo "FAIL plan-pruned-measure-any-order: printed $(head -c 200 "$TMP/err")"; fail=$((fail + 1)); }

@@ -4,6 +4,7 @@
 #include <exception>
 #include <iostream>
 #include <limits>
+#include <regex>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -22,10 +23,11 @@ namespace {
 
 /// Unsigned integer options: CLI11 2.1 reads "-1" as 2^64 − 1 and saturates out-of-range values,
 /// so the text is checked first (digits only, at most `max`).
-CLI::Validator unsignedUpTo(std::uint64_t max) {
+CLI::Validator unsignedBetween(std::uint64_t min, std::uint64_t max) {
   return CLI::Validator(
-      [max](std::string& text) -> std::string {
-        const std::string err = "must be an integer in [0, " + std::to_string(max) + "], got '" + text + "'";
+      [min, max](std::string& text) -> std::string {
+        const std::string err =
+            "must be an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], got '" + text + "'";
         if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) return err;
         std::uint64_t v = 0;
         for (char c : text) {
@@ -33,10 +35,19 @@ CLI::Validator unsignedUpTo(std::uint64_t max) {
           if (v > (max - digit) / 10) return err;
           v = v * 10 + digit;
         }
-        return {};
+        return v < min ? err : std::string();
       },
       "UINT");
 }
+CLI::Validator unsignedUpTo(std::uint64_t max) { return unsignedBetween(0, max); }
+
+/// A number in plain decimal notation (CLI11 also reads hex such as 0x10 for a double).
+const CLI::Validator kDecimal(
+    [](std::string& text) -> std::string {
+      static const std::regex decimal(R"([-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?)");
+      return std::regex_match(text, decimal) ? std::string() : "must be a number in decimal notation, got '" + text + "'";
+    },
+    "");
 
 /// planner::kMaxPlanIterations (plan.h, not included here: it pulls in OMPL), checked when
 /// parsing so that compare refuses it before its query work.
@@ -84,9 +95,10 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--scenario", plan.scenario, "Scenario JSON file (default: the embedded default scenario)");
   plan_cmd->add_option("--planner", plan.planner, "rrtstar (default), informed-rrtstar, sorrtstar, bitstar, abitstar, aitstar, fmtstar, prmstar, rrtconnect, hybrid-astar, connect-rrtstar");
   plan_cmd->add_option("--checker", plan.checker, "Collision checker: analytic (default) or mesh");
-  plan_cmd->add_option("--time", plan.time_s, "Computation budget in seconds (default 1)")->check(kNonEmpty);
+  auto* plan_time = plan_cmd->add_option("--time", plan.time_s, "Computation budget in seconds (default 1)")->check(kDecimal);
   plan_cmd->add_option("--iterations", plan.iterations, "Bound by planner iterations instead of time (deterministic for a seed)")
-      ->check(unsignedUpTo(kMaxIterations));
+      ->check(unsignedBetween(1, kMaxIterations))
+      ->excludes(plan_time);
   plan_cmd->add_option("--seed", plan.seed, "Random seed (default 1)")->check(unsignedUpTo(std::numeric_limits<std::uint32_t>::max()));
   plan_cmd->add_option("--param", plan.params, "Planner parameter name=value, named as in OMPL (repeatable)");
   plan_cmd->add_option("--max-error", plan.max_error, "Mesh tolerance in LU for --checker mesh (default 1e-3)")->check(kNonEmpty);
@@ -115,8 +127,10 @@ int main(int argc, char** argv) {
   cmp_cmd->add_option("-o,--output", cmp.output, "Write the report JSON here");
   cmp_cmd->add_flag("--plan", cmp.plan, "Also plan with each checker (same seeds) and verify every path");
   cmp_cmd->add_option("--planner", cmp.planner, "Planner for --plan (default rrtstar)");
-  cmp_cmd->add_option("--time", cmp.time_s, "Budget per planning run in seconds (default 1)");
-  cmp_cmd->add_option("--iterations", cmp.iterations, "Bound each planning run by iterations instead of time")->check(unsignedUpTo(kMaxIterations));
+  auto* cmp_time = cmp_cmd->add_option("--time", cmp.time_s, "Budget per planning run in seconds (default 1)")->check(kDecimal);
+  cmp_cmd->add_option("--iterations", cmp.iterations, "Bound each planning run by iterations instead of time")
+      ->check(unsignedBetween(1, kMaxIterations))
+      ->excludes(cmp_time);
   cmp_cmd->add_option("--runs", cmp.runs, "Planning runs per checker (default 3)");
   // Test-only: shrink every zone mesh about its axis, making it NON-conservative (hidden).
   cmp_cmd->add_option("--test-shrink-mesh", cmp.test_shrink_mesh)->group("");
