@@ -43,6 +43,12 @@ double EngagementZone::scaledClearance(const LiftedState& state) const {
   return d * (d - threatRange(state));
 }
 
+bool sameRangeFunction(const RangeModel& a, const RangeModel& b) {
+  if (&a == &b) return true;
+  const std::vector<double> pa = a.shapeParameters();
+  return !pa.empty() && a.name() == b.name() && pa == b.shapeParameters();
+}
+
 double RangeModel::rangeAt(double cos_alpha, double sin_alpha) const {
   return range(std::atan2(sin_alpha, cos_alpha));
 }

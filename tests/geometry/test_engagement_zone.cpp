@@ -87,3 +87,24 @@ TEST(EngagementZone, RotatesWithHeading) {
     EXPECT_NEAR(z.constraint(base), z.constraint(rotated), 1e-12);
   }
 }
+
+TEST(RangeModel, SameRangeFunctionComparesNameAndParameters) {
+  const CardioidRange a(0.15), b(0.15, 0.0), c(0.15, 0.01), d(0.2);
+  EXPECT_TRUE(sameRangeFunction(a, a));
+  EXPECT_TRUE(sameRangeFunction(a, b));
+  EXPECT_FALSE(sameRangeFunction(a, c));
+  EXPECT_FALSE(sameRangeFunction(a, d));
+  // A model that does not publish its parameters is the same only as itself.
+  struct Opaque final : RangeModel {
+    double range(double) const override { return 0.15; }
+    double rangeDerivative(double) const override { return 0.0; }
+    double maxRange() const override { return 0.15; }
+    double minRange() const override { return 0.15; }
+    double slopeBound() const override { return 0.0; }
+    double curvatureBound() const override { return 0.0; }
+    std::string name() const override { return "opaque"; }
+  };
+  const Opaque o1, o2;
+  EXPECT_TRUE(sameRangeFunction(o1, o1));
+  EXPECT_FALSE(sameRangeFunction(o1, o2));
+}

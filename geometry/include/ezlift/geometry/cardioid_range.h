@@ -22,6 +22,7 @@ class CardioidRange final : public RangeModel {
   double slopeBound() const override { return 0.5 * (r_max_ - r_min_); }
   double curvatureBound() const override { return 0.5 * (r_max_ - r_min_); }
   std::string name() const override { return "cardioid"; }
+  std::vector<double> shapeParameters() const override { return {r_max_, r_min_}; }
 
   /// r_max (LU): the range when flying straight at the centre.
   double rMax() const { return r_max_; }

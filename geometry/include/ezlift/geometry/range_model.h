@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace ezlift::geometry {
 
@@ -36,6 +37,15 @@ class RangeModel {
   virtual double curvatureBound() const = 0;
   /// Short name of the model family, e.g. "cardioid".
   virtual std::string name() const = 0;
+  /// The numbers that, together with name(), determine ρ completely (e.g. {r_max, r_min} for the
+  /// cardioid). Two models with equal names and equal, non-empty parameter lists have the same ρ;
+  /// the mesh world uses this to share one mesh between zones. The default, an empty list, means
+  /// "not known": such a model has the same shape only as itself.
+  virtual std::vector<double> shapeParameters() const { return {}; }
 };
+
+/// True iff `a` and `b` are known to define the same range function: the same object, or equal
+/// name() and equal non-empty shapeParameters() (compared exactly).
+bool sameRangeFunction(const RangeModel& a, const RangeModel& b);
 
 }  // namespace ezlift::geometry
