@@ -6,6 +6,9 @@ ezlift_add_module(geometry
   src/input_error.cpp
   src/cardioid_range.cpp
   src/engagement_zone.cpp
+  src/scaled_range.cpp
+  src/normal_distribution.cpp
+  src/path_risk.cpp
   src/motion_piece.cpp
   src/analytic_piece_check.cpp
   src/analytic_checker.cpp

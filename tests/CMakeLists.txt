@@ -29,6 +29,7 @@ endfunction()
 # ---- geometry ----
 ezlift_add_test(test_angle geometry/test_angle.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_engagement_zone geometry/test_engagement_zone.cpp LIBS ezlift::geometry)
+ezlift_add_test(test_path_risk geometry/test_path_risk.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_analytic_checker geometry/test_analytic_checker.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_dubins geometry/test_dubins.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_scenario_io geometry/test_scenario_io.cpp LIBS ezlift::geometry)

@@ -8,10 +8,14 @@
 
 namespace ezlift::geometry {
 
-EngagementZone::EngagementZone(Eigen::Vector2d center, std::shared_ptr<const RangeModel> range)
-    : center_(std::move(center)), range_(std::move(range)) {
+EngagementZone::EngagementZone(Eigen::Vector2d center, std::shared_ptr<const RangeModel> range,
+                               double range_sigma)
+    : center_(std::move(center)), range_(std::move(range)), range_sigma_(range_sigma) {
   if (!range_) throw std::invalid_argument("EngagementZone: null range model");
   if (!center_.allFinite()) throw std::invalid_argument("EngagementZone: non-finite centre");
+  if (!std::isfinite(range_sigma_) || range_sigma_ < 0.0) {
+    throw std::invalid_argument("EngagementZone: range_sigma must be finite and >= 0");
+  }
 }
 
 EngagementZone EngagementZone::cardioid(Eigen::Vector2d center, double r_max, double r_min) {

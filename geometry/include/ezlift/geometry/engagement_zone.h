@@ -18,8 +18,10 @@ namespace ezlift::geometry {
 /// Immutable and thread-safe; copies share the range model.
 class EngagementZone {
  public:
-  /// Precondition: `center` finite, `range` non-null. Throws std::invalid_argument otherwise.
-  EngagementZone(Eigen::Vector2d center, std::shared_ptr<const RangeModel> range);
+  /// Precondition: `center` finite, `range` non-null, `range_sigma` finite and ≥ 0. Throws
+  /// std::invalid_argument otherwise.
+  EngagementZone(Eigen::Vector2d center, std::shared_ptr<const RangeModel> range,
+                 double range_sigma = 0.0);
 
   /// Convenience: a cardioid zone (see CardioidRange).
   static EngagementZone cardioid(Eigen::Vector2d center, double r_max, double r_min = 0.0);
@@ -30,6 +32,9 @@ class EngagementZone {
   const RangeModel& range() const { return *range_; }
   /// The range model, shared (never null).
   const std::shared_ptr<const RangeModel>& rangePtr() const { return range_; }
+  /// σ ≥ 0 of the zone's uncertain range: the true range is s·ρ with s ~ Normal(1, σ²)
+  /// (see path_risk.h). 0 (the default) means the range is known: a hard constraint.
+  double rangeSigma() const { return range_sigma_; }
   /// Radius (LU) of the conservative disc, the projection of the solid on the plane.
   double maxRange() const { return range_->maxRange(); }
 
@@ -52,6 +57,7 @@ class EngagementZone {
  private:
   Eigen::Vector2d center_;
   std::shared_ptr<const RangeModel> range_;
+  double range_sigma_ = 0.0;
 };
 
 }  // namespace ezlift::geometry
