@@ -15,6 +15,7 @@ ezlift_add_module(planner
   src/planner_factory.cpp
   src/free_heading_goal.cpp
   src/plan.cpp
+  src/risk_level.cpp
   src/path_io.cpp
   src/path_record_check.cpp
   src/monte_carlo_protocol.cpp

@@ -290,9 +290,20 @@ Vehicle readVehicle(const Reader& r, const Json& j, const Domain& d) {
   return v;
 }
 
+/// The keys every zone model shares besides its centre: `range_sigma` (σ ≥ 0 of the uncertain
+/// range factor, path_risk.h).
+EngagementZone withRangeSigma(const Reader& r, const Json& j, const std::string& path, const EngagementZone& zone) {
+  if (!j.contains("range_sigma")) return zone;
+  const std::string field = path + ".range_sigma";
+  const double sigma = r.number(j["range_sigma"], field);
+  if (!std::isfinite(sigma) || sigma < 0.0) r.fail(field, "must be a finite number >= 0, got " + formatNumber(sigma));
+  if (sigma > 1e6) r.fail(field, "must be <= 1e6, got " + formatNumber(sigma));
+  return EngagementZone(zone.center(), zone.rangePtr(), sigma);
+}
+
 EngagementZone readZone(const Reader& r, const Json& j, std::size_t i) {
   const std::string path = childIndex("zones", i);
-  r.object(j, path, {"center", "r_max"}, {"r_min", "model"});
+  r.object(j, path, {"center", "r_max"}, {"r_min", "model", "range_sigma"});
   if (j.contains("model")) {
     const Json& m = j["model"];
     const std::string field = path + ".model";
@@ -307,7 +318,8 @@ EngagementZone readZone(const Reader& r, const Json& j, std::size_t i) {
   const Eigen::Vector2d center(c[0], c[1]);
   checkZoneCenter(i, center, r.source());
   checkZoneRanges(i, r_max, r_min, r.source());
-  return EngagementZone::cardioid(center, r_max, r_min);
+  const EngagementZone zone = EngagementZone::cardioid(center, r_max, r_min);
+  return withRangeSigma(r, j, path, zone);
 }
 
 // ---- writing --------------------------------------------------------------------------------
@@ -405,7 +417,9 @@ std::string scenarioToJson(const Scenario& s) {
       }
       out += "    {\"center\": " + arrayText({z.center().x(), z.center().y()}) +
              ", \"r_max\": " + Json(cardioid->rMax()).dump() +
-             ", \"r_min\": " + Json(cardioid->rMin()).dump() + ", \"model\": \"cardioid\"}";
+             ", \"r_min\": " + Json(cardioid->rMin()).dump() + ", \"model\": \"cardioid\"";
+      if (z.rangeSigma() > 0.0) out += ", \"range_sigma\": " + Json(z.rangeSigma()).dump();
+      out += "}";
       out += (i + 1 < s.zones.size()) ? ",\n" : "\n";
     }
     out += "  ]\n";

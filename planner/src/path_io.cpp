@@ -1,6 +1,7 @@
 #include "ezlift/planner/path_io.h"
 
 #include <cmath>
+#include <limits>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -58,7 +59,8 @@ class Reader {
 
 }  // namespace
 
-PathRecord makePathRecord(const PlanResult& result, const geometry::Scenario& scenario, const PlanOptions& options) {
+PathRecord makePathRecord(const PlanResult& result, const geometry::Scenario& scenario, const PlanOptions& options,
+                          const RiskLevel& level) {
   PathRecord r;
   r.status = result.solved ? "solved" : "no_solution";
   if (result.solved) {
@@ -80,8 +82,21 @@ PathRecord makePathRecord(const PlanResult& result, const geometry::Scenario& sc
   r.cost_history = result.cost_history;
   r.state_checks = result.state_checks;
   r.motion_checks = result.motion_checks;
+  if (level.range_scale != 1.0) r.range_scale = level.range_scale;
+  r.max_risk = level.max_risk;
+  if (result.solved) {
+    geometry::MarginOptions mo;
+    mo.probe_scales = planningScales(scenario, level);
+    // The pieces the planner validated (each from its exact start), as the re-check used them.
+    r.risk = result.path_pieces.empty() ? geometry::computePathRisk(scenario, result.path, mo)
+                                        : geometry::computePathRisk(scenario, result.path_pieces, mo);
+  }
   return r;
 }
+
+namespace {
+Json marginJson(double m) { return std::isfinite(m) ? Json(m) : Json(nullptr); }
+}  // namespace
 
 std::string pathRecordToJson(const PathRecord& r) {
   Json j;
@@ -107,6 +122,16 @@ std::string pathRecordToJson(const PathRecord& r) {
   j["cost_history"] = Json::array();
   for (const auto& c : r.cost_history) j["cost_history"].push_back(Json::array({c.time_s, c.length}));
   j["collision_checks"] = {{"states", r.state_checks}, {"motions", r.motion_checks}};
+  if (r.risk) {
+    Json risk;
+    risk["margin"] = marginJson(r.risk->margin);
+    risk["zone_margins"] = Json::array();
+    for (const double m : r.risk->zone_margins) risk["zone_margins"].push_back(marginJson(m));
+    if (r.risk->engagement_probability) risk["engagement_probability"] = *r.risk->engagement_probability;
+    j["risk"] = risk;
+  }
+  if (r.range_scale) j["range_scale"] = *r.range_scale;
+  if (r.max_risk) j["max_risk"] = *r.max_risk;
   return j.dump(1) + "\n";
 }
 
@@ -116,7 +141,8 @@ PathRecord parsePathRecord(const std::string& text, const std::string& source) {
   // beyond a double (found by fuzzing) or a syntax error is one line naming the field.
   const Json j = geometry::detail::parseStrictJson(text, source);
   rd.onlyKeys(j, "", {"status", "length", "start", "goal", "turn_radius", "segments", "waypoints", "planner", "checker",
-                      "seed", "time_budget_s", "iterations", "first_solution_s", "cost_history", "collision_checks"});
+                      "seed", "time_budget_s", "iterations", "first_solution_s", "cost_history", "collision_checks",
+                      "risk", "range_scale", "max_risk"});
   for (const char* key : {"status", "start", "turn_radius", "segments"}) {
     if (!j.contains(key)) rd.fail(key, "missing");
   }
@@ -181,6 +207,38 @@ PathRecord parsePathRecord(const std::string& text, const std::string& source) {
     rd.onlyKeys(c, "collision_checks", {"states", "motions"});
     if (c.contains("states")) r.state_checks = rd.count(c["states"], "collision_checks.states");
     if (c.contains("motions")) r.motion_checks = rd.count(c["motions"], "collision_checks.motions");
+  }
+  if (j.contains("risk")) {
+    const Json& k = j["risk"];
+    rd.onlyKeys(k, "risk", {"margin", "zone_margins", "engagement_probability"});
+    if (!k.contains("margin") || !k.contains("zone_margins")) rd.fail("risk", "needs \"margin\" and \"zone_margins\"");
+    auto margin = [&](const Json& v, const std::string& f) {
+      if (v.is_null()) return std::numeric_limits<double>::infinity();
+      const double m = rd.number(v, f);
+      if (m < 0.0) rd.fail(f, "must be >= 0 or null (+infinity)");
+      return m;
+    };
+    geometry::PathRisk risk;
+    risk.margin = margin(k["margin"], "risk.margin");
+    const Json& zm = k["zone_margins"];
+    if (!zm.is_array()) rd.fail("risk.zone_margins", "expected an array");
+    for (std::size_t i = 0; i < zm.size(); ++i) {
+      risk.zone_margins.push_back(margin(zm[i], "risk.zone_margins[" + std::to_string(i) + "]"));
+    }
+    if (k.contains("engagement_probability")) {
+      const double p = rd.number(k["engagement_probability"], "risk.engagement_probability");
+      if (!(p >= 0.0 && p <= 1.0)) rd.fail("risk.engagement_probability", "must be in [0, 1]");
+      risk.engagement_probability = p;
+    }
+    r.risk = risk;
+  }
+  if (j.contains("range_scale")) {
+    r.range_scale = rd.number(j["range_scale"], "range_scale");
+    if (!(*r.range_scale > 0.0)) rd.fail("range_scale", "must be > 0");
+  }
+  if (j.contains("max_risk")) {
+    r.max_risk = rd.number(j["max_risk"], "max_risk");
+    if (!(*r.max_risk > 0.0 && *r.max_risk < 1.0)) rd.fail("max_risk", "must be in (0, 1)");
   }
   return r;
 }

@@ -50,6 +50,8 @@ struct PlanCommandOptions {
   bool baseline = false;                ///< OMPL's discrete motion validator (the paper's set-up)
   std::optional<std::string> figure;    ///< also draw the plan view: FILE.png and FILE.svg
   std::optional<std::string> view;      ///< also write the interactive page FILE.html (ezlift view)
+  double range_scale = 1.0;             ///< plan with every zone range scaled by this
+  std::optional<double> max_risk;       ///< plan for an engagement probability <= this
   bool quiet = false;
 };
 int runPlan(const PlanCommandOptions& options);

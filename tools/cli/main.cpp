@@ -107,6 +107,13 @@ int main(int argc, char** argv) {
   plan_cmd->add_flag("--baseline", plan.baseline, "The paper's set-up: OMPL's discrete motion validator (not sound)");
   plan_cmd->add_option("--figure", plan.figure, "Also draw the plan view: FILE.png and FILE.svg (matplotlib)");
   plan_cmd->add_option("--view", plan.view, "Also write the interactive page FILE.html (as ezlift view)");
+  auto* plan_scale = plan_cmd->add_option("--range-scale", plan.range_scale,
+                                          "Plan with every zone range scaled by S > 0 (1.2: 20 % more caution)")
+                         ->check(kDecimal);
+  plan_cmd->add_option("--max-risk", plan.max_risk,
+                       "Plan for an engagement probability <= EPS in (0, 1) (needs zones with range_sigma > 0)")
+      ->check(kDecimal)
+      ->excludes(plan_scale);
   addCommon(*plan_cmd, plan.quiet);
 
   cli::VerifyOptions verify;

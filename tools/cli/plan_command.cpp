@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -7,6 +8,8 @@
 #include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/default_scenario.h"
 #include "ezlift/geometry/input_error.h"
+#include "ezlift/geometry/path_risk.h"
+#include "ezlift/geometry/scaled_range.h"
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/geometry/text_file.h"
 #include "ezlift/meshes/mesh_io.h"
@@ -15,6 +18,7 @@
 #include "ezlift/planner/path_io.h"
 #include "ezlift/planner/path_record_check.h"
 #include "ezlift/planner/plan.h"
+#include "ezlift/planner/risk_level.h"
 
 namespace ezlift::cli {
 
@@ -33,6 +37,8 @@ std::vector<planner::PlannerParam> parseParams(const std::vector<std::string>& r
   }
   return out;
 }
+
+std::string formatMargin(double m) { return std::isfinite(m) ? std::to_string(m) : std::string("inf"); }
 
 }  // namespace
 
@@ -72,6 +78,15 @@ int runPlan(const PlanCommandOptions& o) {
   const std::string source = o.scenario.value_or("<default>");
   const geometry::Scenario scenario = o.scenario ? geometry::loadScenario(*o.scenario) : geometry::defaultScenario();
   planner::requireFreeEndpoints(scenario, source);
+  // The level of caution: the planner and its checker see the zones scaled to it; the path
+  // file's risk block is measured against the nominal zones.
+  planner::RiskLevel level;
+  level.range_scale = o.range_scale;
+  level.max_risk = o.max_risk;
+  const std::vector<double> scales = planner::planningScales(scenario, level, "<argument>", "--range-scale", "--max-risk");
+  const bool scaled = std::any_of(scales.begin(), scales.end(), [](double x) { return x != 1.0; });
+  const geometry::Scenario planning = scaled ? geometry::scaleZoneRanges(scenario, scales) : scenario;
+  if (scaled) planner::requireFreeEndpoints(planning, source + " (zones scaled for --range-scale/--max-risk)");
   if (o.view) checkViewScenario(scenario, source, ViewOptions{}.mesh_max_error);
 
   planner::PlanOptions opt;
@@ -84,16 +99,24 @@ int runPlan(const PlanCommandOptions& o) {
 
   std::unique_ptr<geometry::CollisionChecker> checker;
   std::unique_ptr<meshes::MeshWorld> world;
-  if (o.checker == "mesh" || o.mesh_output) meshes::requireMeshableZones(scenario.zones, {o.max_error}, source);
+  if (o.checker == "mesh" || o.mesh_output) meshes::requireMeshableZones(planning.zones, {o.max_error}, source);
   if (o.checker == "mesh") {
-    world = std::make_unique<meshes::MeshWorld>(scenario.zones, scenario.domain, meshes::MeshWorldOptions{o.max_error});
+    world = std::make_unique<meshes::MeshWorld>(planning.zones, planning.domain, meshes::MeshWorldOptions{o.max_error});
   } else {
-    checker = std::make_unique<geometry::AnalyticChecker>(scenario.zones, scenario.domain);
+    checker = std::make_unique<geometry::AnalyticChecker>(planning.zones, planning.domain);
   }
   const geometry::CollisionChecker& used = world ? static_cast<const geometry::CollisionChecker&>(*world) : *checker;
-  const planner::PlanResult result = planner::planPath(scenario, used, opt);
+  planner::PlanResult result = planner::planPath(planning, used, opt);
 
-  const planner::PathRecord record = planner::makePathRecord(result, scenario, opt);
+  planner::PathRecord record = planner::makePathRecord(result, scenario, opt, level);
+  if (result.solved && level.max_risk && record.risk && record.risk->engagement_probability &&
+      !(*record.risk->engagement_probability <= *level.max_risk)) {
+    // Cannot happen if the scheme's proof holds (risk_level.h); never return such a path.
+    result.solved = false;
+    result.message = "the path's engagement probability " + std::to_string(*record.risk->engagement_probability) +
+                     " exceeds --max-risk";
+    record = planner::makePathRecord(result, scenario, opt, level);
+  }
   if (o.output) {
     try {
       planner::savePathRecord(record, *o.output);
@@ -103,7 +126,7 @@ int runPlan(const PlanCommandOptions& o) {
   }
   if (o.mesh_output) {
     std::vector<meshes::NamedMesh> all;
-    if (world) {
+    if (world && !scaled) {
       for (std::size_t i = 0; i < world->obstacleCount(); ++i) all.push_back({world->obstacleName(i), world->obstacleMesh(i)});
     } else {
       all = meshes::meshZones(scenario.zones, {o.max_error});
@@ -136,6 +159,10 @@ int runPlan(const PlanCommandOptions& o) {
   if (!o.quiet) {
     std::cerr << "ezlift plan: " << (result.solved ? "solved" : "no_solution");
     if (result.solved) std::cerr << ", length " << result.length << " LU";
+    if (result.solved && record.risk) {
+      std::cerr << ", margin " << formatMargin(record.risk->margin);
+      if (record.risk->engagement_probability) std::cerr << ", P " << *record.risk->engagement_probability;
+    }
     std::cerr << " (" << o.planner << ", " << used.name() << " checker, "
               << (o.iterations ? std::to_string(*o.iterations) + " iterations" : std::to_string(o.time_s) + " s")
               << ", first solution " << (result.first_solution_s ? std::to_string(*result.first_solution_s) + " s" : "none")
@@ -158,7 +185,16 @@ int runVerify(const VerifyOptions& o) {
   // The control sequence and every other field the file states (length, waypoints, goal, ...).
   const geometry::VerificationReport report = planner::verifyPathRecord(record, scenario);
   if (report.valid) {
-    if (!o.quiet) std::cerr << "ezlift verify: valid, length " << report.length << " LU\n";
+    if (!o.quiet) {
+      const geometry::PathRisk risk = geometry::computePathRisk(scenario, record.path);
+      std::cerr << "ezlift verify: valid, length " << report.length << " LU, margin " << formatMargin(risk.margin);
+      if (!risk.zone_margins.empty()) {
+        const auto it = std::min_element(risk.zone_margins.begin(), risk.zone_margins.end());
+        std::cerr << " (zone " << (it - risk.zone_margins.begin()) << ")";
+      }
+      if (risk.engagement_probability) std::cerr << ", engagement probability " << *risk.engagement_probability;
+      std::cerr << "\n";
+    }
     return kExitOk;
   }
   for (const auto& p : report.problems) std::cerr << "ezlift verify: " << o.path << ": " << p << "\n";

@@ -6,7 +6,12 @@
 ///  "segments": [{"turn": "L", "length": 0.05}, ...], "waypoints": [[x, y, psi], ...],
 ///  "planner": "rrtstar", "checker": "mesh", "seed": 1, "time_budget_s": 1.0,
 ///  "first_solution_s": 0.02, "cost_history": [[t, length], ...],
-///  "collision_checks": {"states": 1234, "motions": 567}}
+///  "collision_checks": {"states": 1234, "motions": 567},
+///  "risk": {"margin": 1.31, "zone_margins": [1.31, 2.5, null], "engagement_probability": 0.01},
+///  "range_scale": 1.2, "max_risk": 0.05}
+/// `risk` (solved paths: the certified margins of path_risk.h against the nominal zones, null for
+/// +∞; the probability only when some zone has range_sigma > 0); `range_scale` and `max_risk`
+/// only when the plan used them (risk_level.h).
 /// Angles in rad, lengths in LU, times in s. `segments` alone reproduce the path from `start`;
 /// `waypoints` are the states at the segment junctions (start and end included), for reading.
 /// The goal's heading is null for a free terminal heading. All functions are thread-safe.
@@ -17,8 +22,10 @@
 #include <vector>
 
 #include "ezlift/geometry/control_path.h"
+#include "ezlift/geometry/path_risk.h"
 #include "ezlift/geometry/scenario.h"
 #include "ezlift/planner/plan.h"
+#include "ezlift/planner/risk_level.h"
 
 namespace ezlift::planner {
 
@@ -36,6 +43,11 @@ struct PathRecord {
   std::vector<CostSample> cost_history;     ///< anytime cost history
   std::uint64_t state_checks = 0;           ///< state validity queries
   std::uint64_t motion_checks = 0;          ///< motion checks
+  /// The path's risk against the nominal zones (solved records written by ezlift; optional in
+  /// files read back). Only margin, zone_margins and engagement_probability are stored.
+  std::optional<geometry::PathRisk> risk;
+  std::optional<double> range_scale;  ///< RiskLevel::range_scale, when not 1
+  std::optional<double> max_risk;     ///< RiskLevel::max_risk, when set
   // What the file states besides the segments (parsePathRecord keeps them so that they can be
   // checked against the segments, see path_record_check.h; pathRecordToJson recomputes them).
   bool goal_stated = false;                           ///< the file has "goal"
@@ -43,8 +55,11 @@ struct PathRecord {
   std::optional<std::vector<geometry::LiftedState>> stated_waypoints;  ///< "waypoints"
 };
 
-/// A record of a planning result.
-PathRecord makePathRecord(const PlanResult& result, const geometry::Scenario& scenario, const PlanOptions& options);
+/// A record of a planning result. `scenario` is the nominal one (unscaled zones): the risk block
+/// is computed against it, with the level's planning scales as probe scales so that the margins
+/// of a path planned against scaled zones are proven to reach those scales.
+PathRecord makePathRecord(const PlanResult& result, const geometry::Scenario& scenario, const PlanOptions& options,
+                          const RiskLevel& level = {});
 
 /// JSON text of a record (numbers written exactly: reading it back gives the same doubles).
 std::string pathRecordToJson(const PathRecord& record);
