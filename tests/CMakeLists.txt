@@ -55,6 +55,7 @@ target_include_directories(test_free_heading_goal PRIVATE ${PROJECT_SOURCE_DIR}/
 ezlift_add_test(test_path_postprocessing planner/test_path_postprocessing.cpp LIBS ezlift::planner)
 ezlift_add_test(test_hybrid_astar planner/test_hybrid_astar.cpp LIBS ezlift::planner ezlift::meshes)
 ezlift_add_test(test_plan planner/test_plan.cpp planner/asan_slow_unwind.cpp LIBS ezlift::planner ezlift::meshes)
+ezlift_add_test(test_risk_level planner/test_risk_level.cpp LIBS ezlift::planner)
 ezlift_add_test(test_monte_carlo planner/test_monte_carlo.cpp LIBS ezlift::planner ezlift::geometry)
 # Plans and queries from several threads on shared worlds (also run under ThreadSanitizer).
 ezlift_add_test(test_concurrency planner/test_concurrency.cpp LIBS ezlift::planner ezlift::meshes)

@@ -231,7 +231,10 @@ const std::map<std::string, BadCase>& badCases() {
       {"unknown_key_top.json", {"obstacles", "unknown key"}},
       {"unknown_key_domain.json", {"domain.z", "unknown key (allowed: x, y)"}},
       {"unknown_key_vehicle.json", {"vehicle.max_bank", "unknown key"}},
-      {"unknown_key_zone.json", {"zones[1].radius", "unknown key (allowed: center, r_max, r_min, model)"}},
+      {"unknown_key_zone.json", {"zones[1].radius", "unknown key (allowed: center, r_max, r_min, model, range_sigma)"}},
+      {"range_sigma_negative.json", {"zones[1].range_sigma", "must be a finite number >= 0"}},
+      {"range_sigma_string.json", {"zones[1].range_sigma", "expected a number"}},
+      {"range_sigma_huge.json", {"zones[1].range_sigma", "must be <= 1e6"}},
       {"missing_domain.json", {"domain", "missing required key"}},
       {"missing_domain_y.json", {"domain.y", "missing required key"}},
       {"missing_vehicle_speed.json", {"vehicle.speed", "missing required key"}},
@@ -662,4 +665,13 @@ TEST(DefaultScenario, IsValidAndEqualsItsJson) {
   expectSameScenario(parseScenario(defaultScenarioJson(), "<default>"), s);
   EXPECT_EQ(defaultScenarioJson(), scenarioToJson(s));
   EXPECT_EQ(readText(kData + "/default_scenario.json"), defaultScenarioJson());
+}
+
+TEST(ScenarioIo, RangeSigmaRoundTrips) {
+  Scenario s = defaultScenario();
+  s.zones[0] = EngagementZone(s.zones[0].center(), s.zones[0].rangePtr(), 0.125);
+  const Scenario back = parseScenario(scenarioToJson(s), "<memory>");
+  EXPECT_EQ(back.zones[0].rangeSigma(), 0.125);
+  EXPECT_EQ(back.zones[1].rangeSigma(), 0.0);
+  EXPECT_EQ(scenarioToJson(back), scenarioToJson(s));
 }
