@@ -68,6 +68,7 @@ add_subdirectory(geometry)
 add_subdirectory(meshes)
 add_subdirectory(planner)
 add_subdirectory(compare)
+add_subdirectory(study)
 add_subdirectory(tools)
 
 # ---- API reference: `cmake --build build --target docs` (HTML in build/docs/html) ----------

@@ -10,9 +10,10 @@ add_executable(ezlift
   cli/montecarlo_command.cpp
   cli/figures_command.cpp
   cli/view_command.cpp
+  cli/risk_command.cpp
   cli/output_checks.cpp
 )
-target_link_libraries(ezlift PRIVATE ezlift::compare ezlift::planner ezlift::meshes ezlift::geometry CLI11::CLI11)
+target_link_libraries(ezlift PRIVATE ezlift::study ezlift::compare ezlift::planner ezlift::meshes ezlift::geometry CLI11::CLI11)
 # The figure tools (Python + matplotlib) are found at run time: $EZLIFT_FIGURES_DIR, else
 # BIN/../share/ezlift/figures (installed), else this source tree.
 set(EZLIFT_FIGURES_INSTALL_SUBDIR ${CMAKE_INSTALL_DATADIR}/ezlift/figures)

@@ -116,6 +116,24 @@ int runMonteCarloSummary(const MonteCarloSummaryOptions& options);
 /// The hidden worker: runs one unit of DIR's study in this process and prints its JSON line.
 int runMonteCarloWorker(const std::string& dir, const std::string& unit);
 
+struct RiskCommandOptions {
+  std::optional<std::string> scenario;  ///< none: the embedded default scenario
+  std::optional<std::string> scales;     ///< "S1,S2,..."
+  std::optional<std::string> max_risks;  ///< "E1,E2,..."
+  std::string planner = "connect-rrtstar";
+  std::string checker = "analytic";
+  double max_error = 1e-3;
+  double time_s = 1.0;
+  int runs = 1;
+  int jobs = 1;
+  std::uint32_t seed = 1;
+  std::string out;
+  bool no_figure = false;
+  bool quiet = false;
+};
+/// 0 when some level is solved, 3 when none is.
+int runRisk(const RiskCommandOptions& options);
+
 struct FiguresOptions {
   std::optional<std::string> scenario;    ///< none: the embedded default scenario
   std::optional<std::string> path;        ///< path JSON: figures 1-5

@@ -179,6 +179,22 @@ int main(int argc, char** argv) {
   worker_cmd->add_option("dir", worker_dir)->required();
   worker_cmd->add_option("unit", worker_unit)->required();
 
+  cli::RiskCommandOptions risk;
+  auto* risk_cmd = app.add_subcommand("risk", "Length against risk: plan at several range scales or engagement-probability bounds, keep the shortest verified path of each, write the Pareto front and its figure (resumable)");
+  risk_cmd->add_option("--scenario", risk.scenario, "Scenario JSON file (default: the embedded default scenario)");
+  risk_cmd->add_option("--scales", risk.scales, "Range scales S1,S2,... (each > 0; plan --range-scale)");
+  risk_cmd->add_option("--max-risks", risk.max_risks, "Engagement probability bounds E1,E2,... in (0, 1) (plan --max-risk; needs zones with range_sigma)");
+  risk_cmd->add_option("--planner", risk.planner, "Planner of every run (default connect-rrtstar)");
+  risk_cmd->add_option("--checker", risk.checker, "analytic (default) or mesh");
+  risk_cmd->add_option("--max-error", risk.max_error, "Mesh tolerance in LU for --checker mesh (default 1e-3)")->check(kDecimal);
+  risk_cmd->add_option("--time", risk.time_s, "Budget per run in seconds (default 1)")->check(kDecimal);
+  risk_cmd->add_option("--runs", risk.runs, "Runs per level, seeds SEED, SEED+1, ... (default 1)")->check(kNonEmpty);
+  risk_cmd->add_option("--jobs", risk.jobs, "Runs at once (default 1)")->check(kNonEmpty);
+  risk_cmd->add_option("--seed", risk.seed, "First seed (default 1)")->check(unsignedUpTo(std::numeric_limits<std::uint32_t>::max()));
+  risk_cmd->add_option("-o,--out", risk.out, "Output directory (created if missing; rerun to resume)")->required();
+  risk_cmd->add_flag("--no-figure", risk.no_figure, "Skip the figure (no matplotlib needed)");
+  addCommon(*risk_cmd, risk.quiet);
+
   cli::FiguresOptions figs;
   auto* figs_cmd = app.add_subcommand("figures", "Draw the figures (PNG + SVG, matplotlib): plan view, lifted view, heading-plane slices, snapshots, turn rate; Monte Carlo plots");
   figs_cmd->add_option("--scenario", figs.scenario, "Scenario JSON file (default: the embedded default scenario)");
@@ -234,6 +250,7 @@ int main(int argc, char** argv) {
     if (worker_cmd->parsed()) return cli::runMonteCarloWorker(worker_dir, worker_unit);
     if (mc_cmd->parsed()) return cli::runMonteCarlo(mc);
     if (figs_cmd->parsed()) return cli::runFigures(figs);
+    if (risk_cmd->parsed()) return cli::runRisk(risk);
     if (sample_cmd->parsed()) return cli::runSample(sample);
     if (view_cmd->parsed()) return cli::runView(view);
   } catch (const InputError& e) {

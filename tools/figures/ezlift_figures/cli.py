@@ -3,6 +3,7 @@
     ezlift_figures.py all --scenario S --path P --out DIR [--mesh ZONES.obj]
     ezlift_figures.py plan --scenario S [--path P] --output FILE.png|FILE.svg
     ezlift_figures.py montecarlo --trials DIR|trials.jsonl --out DIR
+    ezlift_figures.py risk --sweep DIR --output FILE.png|FILE.svg   (DIR written by `ezlift risk`)
 
 Exit codes: 0 success, 1 internal error, 2 bad input (one line "ezlift: FILE: FIELD: REASON"),
 6 matplotlib/numpy missing. Every file is rendered under a temporary name and renamed at the end.
@@ -42,6 +43,9 @@ def _parser():
     m = sub.add_parser("montecarlo", help="Monte Carlo plots from trials.jsonl")
     m.add_argument("--trials", required=True)
     m.add_argument("--out", required=True)
+    r = sub.add_parser("risk", help="the length-versus-risk figure of an `ezlift risk` directory")
+    r.add_argument("--sweep", required=True)
+    r.add_argument("--output", required=True)
     return p
 
 
@@ -107,6 +111,29 @@ def run_montecarlo(trials, out_dir):
         return out.commit()
 
 
+def run_risk(sweep_dir, output):
+    """Writes the risk trade-off figure as STEM.png and STEM.svg."""
+    from . import model
+    stem, ext = os.path.splitext(output)
+    if ext.lower() not in (".png", ".svg"):
+        raise errors.FigureInputError(output, "--output", "must end in .png or .svg (both are written)")
+    pareto_file = os.path.join(sweep_dir, "pareto.json")
+    sweep = model._read_json(pareto_file)
+    if not isinstance(sweep, dict) or not isinstance(sweep.get("levels"), list) or sweep.get("kind") not in ("scales", "max_risks"):
+        raise errors.FigureInputError(pareto_file, "(root)", "not a pareto.json written by ezlift risk")
+    scenario = model.load_scenario(os.path.join(sweep_dir, "scenario.json"))
+    from . import risk_front, style
+    paths = {}
+    for i in risk_front.representative(sweep["levels"]):
+        f = sweep["levels"][i].get("path_file")
+        if f:
+            paths[i] = model.load_path(os.path.join(sweep_dir, os.path.basename(f)), require_solved=True)
+    style.check_output_dir(os.path.dirname(os.path.abspath(output)))
+    with style.AtomicOutputs() as out:
+        out.save_figure(risk_front.draw(sweep, scenario, paths), stem)
+        return out.commit()
+
+
 PACKAGES = {"numpy": "python3-numpy", "matplotlib": "python3-matplotlib"}
 
 
@@ -133,6 +160,8 @@ def main(argv=None):
             written = run_all(args.scenario, args.path, args.out, args.mesh, only)
         elif args.command == "plan":
             written = run_plan(args.scenario, args.path, args.output)
+        elif args.command == "risk":
+            written = run_risk(args.sweep, args.output)
         else:
             written = run_montecarlo(args.trials, args.out)
     except errors.FigureInputError as e:
