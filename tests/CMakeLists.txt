@@ -97,6 +97,15 @@ set_tests_properties(cli_planners PROPERTIES TIMEOUT 900)
 # Output files, pipes, signals, cross-checked path files (outputs checked before the work).
 add_test(NAME cli_hardening COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_hardening.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data ${EZLIFT_TEST_TIME_SCALE})
 set_tests_properties(cli_hardening PROPERTIES TIMEOUT 600)
+# Risk: path-file risk blocks, plan --range-scale/--max-risk, the `ezlift risk` sweep (resume
+# after SIGKILL, busy directory, bad input). Under the sanitizers without the figure (matplotlib).
+if(EZLIFT_SANITIZE)
+  set(EZLIFT_RISK_TEST_FLAGS --no-figure)
+else()
+  set(EZLIFT_RISK_TEST_FLAGS "")
+endif()
+add_test(NAME cli_risk COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_risk.sh $<TARGET_FILE:ezlift> ${EZLIFT_RISK_TEST_FLAGS})
+set_tests_properties(cli_risk PROPERTIES TIMEOUT 600)
 # (CLI tests above this line)
 
 # ---- API reference: doxygen over the installed headers, failing on any warning ----
