@@ -74,10 +74,15 @@ double localMinimum(const MotionPiece& piece, const EngagementZone& zone, double
   return std::min({best, f1, f2});
 }
 
-/// Upper bound from a coarse sampling of every piece refined around each piece's best sample.
-double sampledUpperBound(const std::vector<MotionPiece>& pieces, const EngagementZone& zone) {
+/// Upper bound from a coarse sampling of the pieces refined around each piece's best sample.
+/// `near` is sorted by distance to the centre: a piece at distance δ has d/ρ ≥ δ/ρ_max there, so
+/// the scan stops at the first piece that cannot beat the bound found so far.
+double sampledUpperBound(const std::vector<PieceNearZone>& near, const EngagementZone& zone) {
+  const double rho_max = zone.maxRange();
   double upper = kInf;
-  for (const MotionPiece& p : pieces) {
+  for (const PieceNearZone& n : near) {
+    if (n.min_distance / rho_max >= upper) break;
+    const MotionPiece& p = *n.piece;
     double best = kInf;
     int best_k = 0;
     for (int k = 0; k <= kProbePointsPerPiece; ++k) {
@@ -116,7 +121,7 @@ MarginBracket zoneMargin(const std::vector<MotionPiece>& pieces, const Engagemen
   if (closest == 0.0) return {0.0, 0.0};  // through the centre
   std::sort(near.begin(), near.end(),
             [](const PieceNearZone& a, const PieceNearZone& c) { return a.min_distance < c.min_distance; });
-  b.upper = sampledUpperBound(pieces, zone);
+  b.upper = sampledUpperBound(near, zone);
 
   // d ≥ closest and ρ ≤ ρ_max everywhere: m_i ≥ closest/ρ_max.
   double lower = closest / rho_max;

@@ -5,5 +5,7 @@ add_executable(bench_collision bench_collision.cpp)
 target_link_libraries(bench_collision PRIVATE ezlift::meshes ezlift::geometry benchmark::benchmark)
 add_executable(bench_dubins bench_dubins.cpp)
 target_link_libraries(bench_dubins PRIVATE ezlift::geometry benchmark::benchmark)
+add_executable(bench_risk bench_risk.cpp)
+target_link_libraries(bench_risk PRIVATE ezlift::planner ezlift::geometry benchmark::benchmark)
 # (benchmarks added here)
 # The planner benchmark on the paper's distribution is `ezlift montecarlo` (docs/montecarlo.md).
