@@ -27,6 +27,8 @@ EZ = os.environ.get("EZLIFT_BINARY")
 SCRIPT = os.path.join(FIG_DIR, "ezlift_figures.py")
 sys.path.insert(0, FIG_DIR)
 
+import numpy as np  # noqa: E402
+
 from ezlift_figures import cli, errors, model, montecarlo, snapshots, style  # noqa: E402
 
 SCENARIO = os.path.join(DATA, "figures", "scenario_6zones.json")
@@ -298,6 +300,29 @@ class RenderTest(unittest.TestCase):
         for n in ("plan_view.png", "plan_view.svg", "turn_rate.svg"):
             with open(os.path.join(self.out, n), "rb") as a, open(os.path.join(other, n), "rb") as b:
                 self.assertEqual(a.read(), b.read(), n)
+
+    def test_path_coloured_by_local_margin(self):
+        from ezlift_figures import common, lifted_view, plan_view
+        sc = model.load_scenario(SCENARIO)
+        path = model.load_path(PATH)
+        pts = np.asarray(path.sample(0.004), dtype=float)
+        m = common.local_margin(sc, pts[:, 0], pts[:, 1], pts[:, 2])
+        # The planned path is outside every zone: its local margin is >= 1 (up to the checks'
+        # tolerance) and the closest approach matches the path file's certified margin.
+        with open(PATH) as f:
+            stated = json.load(f).get("risk", {}).get("margin")
+        self.assertGreaterEqual(float(m.min()), 1.0 - 1e-6)
+        if stated is not None:
+            self.assertLess(abs(float(m.min()) - stated) / stated, 2e-3)
+        for draw in (lambda: plan_view.draw(sc, path, color_by_margin=True),
+                     lambda: lifted_view.draw(sc, path, color_by_margin=True)):
+            fig = draw()
+            lines = [c for c in fig.axes[0].collections if c.get_gid() == "trajectory"]
+            self.assertEqual(len(lines), 1)
+            arr = lines[0].get_array()
+            self.assertGreaterEqual(float(arr.min()), common.MARGIN_RANGE[0])
+            self.assertLessEqual(float(arr.max()), common.MARGIN_RANGE[1])
+            style.plt.close(fig)
 
     def test_lifted_view_analytic_and_free_goal(self):
         from ezlift_figures import lifted_view, plan_view

@@ -38,7 +38,7 @@ int runGenerate(const GenerateOptions& options);
 
 struct PlanCommandOptions {
   std::optional<std::string> scenario;  ///< none: the embedded default scenario
-  std::string planner = "rrtstar";
+  std::string planner = "connect-rrtstar";
   std::string checker = "analytic";     ///< analytic | mesh
   double time_s = 1.0;
   std::optional<std::uint64_t> iterations;
@@ -141,6 +141,7 @@ struct FiguresOptions {
   std::optional<std::string> mesh;        ///< zone meshes (.obj) for the lifted view; none: meshed here
   double mesh_max_error = 1e-2;           ///< LU, tolerance of the meshes drawn in the lifted view
   std::string out;                        ///< output directory (created if missing)
+  bool color_by_margin = false;  ///< colour the path by its local margin
   bool quiet = false;
 };
 int runFigures(const FiguresOptions& options);

@@ -288,6 +288,7 @@ int runFigures(const FiguresOptions& o) {
     const std::string path_file = (tmp.path() / "path.json").string();
     planner::savePathRecord(record, path_file);
     std::vector<std::string> args{"all", "--scenario", scenario_file, "--path", path_file, "--out", o.out};
+    if (o.color_by_margin) args.push_back("--color-by-margin");
     if (o.mesh) {
       const std::string mesh_file = (tmp.path() / "given_zones.obj").string();
       geometry::writeTextFileAtomically(mesh_file, geometry::readTextFile(*o.mesh, std::size_t{1} << 30));

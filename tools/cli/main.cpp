@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
   cli::PlanCommandOptions plan;
   auto* plan_cmd = app.add_subcommand("plan", "Plan a minimum-time path from start to goal around the engagement zones");
   plan_cmd->add_option("--scenario", plan.scenario, "Scenario JSON file (default: the embedded default scenario)");
-  plan_cmd->add_option("--planner", plan.planner, "rrtstar (default), informed-rrtstar, sorrtstar, bitstar, abitstar, aitstar, fmtstar, prmstar, rrtconnect, hybrid-astar, connect-rrtstar");
+  plan_cmd->add_option("--planner", plan.planner, "connect-rrtstar (default: RRT-Connect's first path, then informed RRT*), rrtstar (the paper's), informed-rrtstar, sorrtstar, bitstar, abitstar, aitstar, fmtstar, prmstar, rrtconnect, hybrid-astar");
   plan_cmd->add_option("--checker", plan.checker, "Collision checker: analytic (default) or mesh");
   auto* plan_time = plan_cmd->add_option("--time", plan.time_s, "Computation budget in seconds (default 1)")->check(kDecimal);
   plan_cmd->add_option("--iterations", plan.iterations, "Bound by planner iterations instead of time (deterministic for a seed)")
@@ -203,6 +203,7 @@ int main(int argc, char** argv) {
   figs_cmd->add_option("--mesh", figs.mesh, "Zone meshes (.obj, from ezlift mesh) for the lifted view (default: meshed here)");
   figs_cmd->add_option("--mesh-max-error", figs.mesh_max_error, "Tolerance in LU of the meshes drawn in the lifted view (default 1e-2)");
   figs_cmd->add_option("-o,--out", figs.out, "Output directory (created if missing)")->required();
+  figs_cmd->add_flag("--color-by-margin", figs.color_by_margin, "Colour the path by its local margin d/rho (plan and lifted views)");
   addCommon(*figs_cmd, figs.quiet);
 
   cli::SampleOptions sample;

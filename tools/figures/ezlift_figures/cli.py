@@ -36,10 +36,12 @@ def _parser():
     a.add_argument("--out", required=True)
     a.add_argument("--mesh", help="zone meshes (.obj from `ezlift mesh`) for the lifted view")
     a.add_argument("--only", help="comma-separated subset of: " + ",".join(FIGURES))
+    a.add_argument("--color-by-margin", action="store_true", help="colour the path by its local margin")
     pl = sub.add_parser("plan", help="the plan view alone (FILE.png and FILE.svg)")
     pl.add_argument("--scenario", required=True)
     pl.add_argument("--path")
     pl.add_argument("--output", required=True)
+    pl.add_argument("--color-by-margin", action="store_true", help="colour the path by its local margin")
     m = sub.add_parser("montecarlo", help="Monte Carlo plots from trials.jsonl")
     m.add_argument("--trials", required=True)
     m.add_argument("--out", required=True)
@@ -49,7 +51,7 @@ def _parser():
     return p
 
 
-def run_all(scenario_file, path_file, out_dir, mesh_file=None, only=None):
+def run_all(scenario_file, path_file, out_dir, mesh_file=None, only=None, color_by_margin=False):
     """Writes figures 1-5 (and snapshots.json) into out_dir; returns the written paths."""
     from . import mesh_obj, model
     scenario = model.load_scenario(scenario_file)
@@ -63,8 +65,8 @@ def run_all(scenario_file, path_file, out_dir, mesh_file=None, only=None):
     from . import heading_slices, lifted_view, plan_view, snapshots, style, turn_rate
     style.check_output_dir(out_dir)
     builders = {
-        "plan_view": lambda: plan_view.draw(scenario, path),
-        "lifted_view": lambda: lifted_view.draw(scenario, path, meshes),
+        "plan_view": lambda: plan_view.draw(scenario, path, color_by_margin=color_by_margin),
+        "lifted_view": lambda: lifted_view.draw(scenario, path, meshes, color_by_margin=color_by_margin),
         "heading_slices": lambda: heading_slices.draw(scenario, path),
         "snapshots": lambda: snapshots.draw(scenario, path),
         "turn_rate": lambda: turn_rate.draw(scenario, path),
@@ -80,7 +82,7 @@ def run_all(scenario_file, path_file, out_dir, mesh_file=None, only=None):
         return out.commit()
 
 
-def run_plan(scenario_file, path_file, output):
+def run_plan(scenario_file, path_file, output, color_by_margin=False):
     """Writes the plan view as STEM.png and STEM.svg (output ends in .png or .svg)."""
     from . import model
     stem, ext = os.path.splitext(output)
@@ -96,7 +98,7 @@ def run_plan(scenario_file, path_file, output):
     from . import plan_view, style
     style.check_output_dir(directory)
     with style.AtomicOutputs() as out:
-        out.save_figure(plan_view.draw(scenario, path), stem)
+        out.save_figure(plan_view.draw(scenario, path, color_by_margin=color_by_margin), stem)
         return out.commit()
 
 
@@ -157,9 +159,9 @@ def main(argv=None):
             style.RC["savefig.dpi"] = args.dpi
         if args.command == "all":
             only = [s.strip() for s in args.only.split(",") if s.strip()] if args.only else None
-            written = run_all(args.scenario, args.path, args.out, args.mesh, only)
+            written = run_all(args.scenario, args.path, args.out, args.mesh, only, args.color_by_margin)
         elif args.command == "plan":
-            written = run_plan(args.scenario, args.path, args.output)
+            written = run_plan(args.scenario, args.path, args.output, args.color_by_margin)
         elif args.command == "risk":
             written = run_risk(args.sweep, args.output)
         else:

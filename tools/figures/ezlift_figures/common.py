@@ -101,3 +101,45 @@ def time_colors(n):
     import matplotlib
     cmap = matplotlib.colormaps["viridis"]
     return [cmap(v) for v in np.linspace(0.05, 0.85, n)]
+
+
+# Local margin colouring (docs/risk.md): d/rho of the nearest zone along a path, from red (1,
+# touching) to green (4 and beyond); below 1 (a path planned with --range-scale < 1) stays red.
+MARGIN_CMAP = "RdYlGn"
+MARGIN_RANGE = (1.0, 4.0)
+
+
+def local_margin(scenario, xs, ys, psis):
+    """min over zones of d/rho at each state (numpy arrays); inf where no zone threatens."""
+    best = np.full(len(xs), np.inf)
+    for z in scenario.zones:
+        dx, dy = xs - z.cx, ys - z.cy
+        d = np.hypot(dx, dy)
+        rho = z.threat_range(psis - np.arctan2(dy, dx))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = np.where(rho > 0, d / np.where(rho > 0, rho, 1.0), np.inf)
+        best = np.minimum(best, np.where(d == 0, 0.0, ratio))
+    return best
+
+
+def segment_margins(scenario, pts):
+    """Per segment of the sampled path pts (n, 3): the smaller local margin of its two ends,
+    clipped to MARGIN_RANGE for colouring."""
+    m = local_margin(scenario, pts[:, 0], pts[:, 1], pts[:, 2])
+    return np.clip(np.minimum(m[:-1], m[1:]), *MARGIN_RANGE)
+
+
+def margin_norm():
+    from matplotlib.colors import LogNorm
+    return LogNorm(vmin=MARGIN_RANGE[0], vmax=MARGIN_RANGE[1])
+
+
+def margin_colorbar(fig, mappable, ax, **kwargs):
+    """A colour bar of the local margin with plain tick labels (1, 1.5, 2, 3, 4)."""
+    cb = fig.colorbar(mappable, ax=ax, **kwargs)
+    ticks = [1.0, 1.5, 2.0, 3.0, 4.0]
+    cb.set_ticks(ticks)
+    cb.set_ticklabels(["1 (touching)", "1.5", "2", "3", ">= 4"])
+    cb.minorticks_off()
+    cb.set_label("local margin d / rho of the nearest zone")
+    return cb

@@ -79,7 +79,7 @@ def wrapped_path(path, step=0.004):
     return np.array(xs), np.array(ys), np.array(zs)
 
 
-def draw(scenario, path=None, meshes=None, elev=24.0, azim=-62.0):
+def draw(scenario, path=None, meshes=None, elev=24.0, azim=-62.0, color_by_margin=False):
     """`meshes`: {name: (vertices, triangles)} from mesh_obj.load_obj_groups, or None for the
     analytic surfaces of the scenario's zones."""
     style.apply()
@@ -101,8 +101,22 @@ def draw(scenario, path=None, meshes=None, elev=24.0, azim=-62.0):
         zmax = max(zmax, float(verts[:, 2].max()))
     if path is not None and path.segments:
         x, y, z = wrapped_path(path)
-        ax.plot(x, y, z, color=style.PATH_COLOR, linewidth=1.6, zorder=10, gid="trajectory",
-                label="path (ψ mod 2π)")
+        if color_by_margin:
+            from mpl_toolkits.mplot3d.art3d import Line3DCollection
+            pts = np.stack([x, y, z], axis=1)
+            ok = ~np.isnan(pts[:-1, 0]) & ~np.isnan(pts[1:, 0])
+            segs = np.stack([pts[:-1], pts[1:]], axis=1)[ok]
+            both = np.stack([x, y, z], axis=1)
+            margins = common.segment_margins(scenario, np.nan_to_num(both))[ok]
+            line = Line3DCollection(segs, cmap=common.MARGIN_CMAP, norm=common.margin_norm(), linewidths=1.8,
+                                    label="path (ψ mod 2π), coloured by local margin")
+            line.set_array(margins)
+            line.set_gid("trajectory")
+            ax.add_collection3d(line)
+            common.margin_colorbar(fig, line, ax, fraction=0.03, pad=0.08, shrink=0.6)
+        else:
+            ax.plot(x, y, z, color=style.PATH_COLOR, linewidth=1.6, zorder=10, gid="trajectory",
+                    label="path (ψ mod 2π)")
     sx, sy, spsi = scenario.start
     ax.scatter([sx], [sy], [math.fmod(spsi, TWO_PI) % TWO_PI], color=style.START_COLOR, s=18,
                depthshade=False, label="start", gid="start")

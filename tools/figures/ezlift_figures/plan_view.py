@@ -17,9 +17,10 @@ def instants(path, speed, count=4):
     return [total * (k + 0.5) / count for k in range(count)]
 
 
-def draw(scenario, path=None, count=4):
+def draw(scenario, path=None, count=4, color_by_margin=False):
     """The plan-view Figure; `path` None (no solution) draws the scenario alone, with the
-    zones' dynamic EZs as seen from the start state (SVG ids "ez_I_start")."""
+    zones' dynamic EZs as seen from the start state (SVG ids "ez_I_start"). color_by_margin:
+    the path coloured by its local margin (d/rho of the nearest zone) with a colour bar."""
     style.apply()
     fig, ax = plt.subplots(figsize=(6.0, 5.6))
     common.setup_plane_axes(ax, scenario)
@@ -38,8 +39,20 @@ def draw(scenario, path=None, count=4):
             ax.plot([x], [y], marker="o", markersize=5, color=c, markeredgecolor="black",
                     markeredgewidth=0.5, linestyle="none", zorder=10, gid=f"aircraft_t{k}")
         px, py = common.path_xy(path)
-        ax.plot(px, py, color=style.PATH_COLOR, linewidth=1.4, zorder=7, gid="trajectory",
-                label=f"path ({path.length:.4f} LU, {path.length / scenario.speed:.4f} TU)")
+        if color_by_margin:
+            import numpy as np
+            from matplotlib.collections import LineCollection
+            pts = np.asarray(path.sample(0.004), dtype=float)
+            line = LineCollection(np.stack([pts[:-1, :2], pts[1:, :2]], axis=1), cmap=common.MARGIN_CMAP,
+                                  norm=common.margin_norm(), linewidths=1.8, zorder=7,
+                                  label=f"path ({path.length:.4f} LU), coloured by local margin")
+            line.set_array(common.segment_margins(scenario, pts))
+            line.set_gid("trajectory")
+            ax.add_collection(line)
+            common.margin_colorbar(fig, line, ax, fraction=0.046, pad=0.12, location="bottom")
+        else:
+            ax.plot(px, py, color=style.PATH_COLOR, linewidth=1.4, zorder=7, gid="trajectory",
+                    label=f"path ({path.length:.4f} LU, {path.length / scenario.speed:.4f} TU)")
         title += f", path length {path.length:.4f} LU"
     else:
         # no path: the zones as the aircraft sees them at its start state

@@ -11,24 +11,8 @@ import math
 import numpy as np
 import matplotlib.pyplot as plt
 from matplotlib.collections import LineCollection
-from matplotlib.colors import LogNorm
 
 from . import common, model, style
-
-
-def local_margin(scenario, xs, ys, psis):
-    """min over zones of d/rho at each state (numpy arrays); inf where no zone threatens."""
-    best = np.full(len(xs), np.inf)
-    for z in scenario.zones:
-        dx, dy = xs - z.cx, ys - z.cy
-        d = np.hypot(dx, dy)
-        lam = np.arctan2(dy, dx)
-        rho = z.threat_range(psis - lam)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            ratio = np.where(rho > 0, d / np.where(rho > 0, rho, 1.0), np.inf)
-        ratio = np.where(d == 0, 0.0, ratio)
-        best = np.minimum(best, ratio)
-    return best
 
 
 def representative(levels, count=4):
@@ -85,25 +69,22 @@ def draw(sweep, scenario, paths):
     common.setup_plane_axes(axp, scenario)
     common.draw_rmax_discs(axp, scenario, label=False)
     common.draw_start_goal(axp, scenario, 0.06 * (scenario.x_range[1] - scenario.x_range[0]))
-    norm = LogNorm(vmin=1.0, vmax=4.0)
+    norm = common.margin_norm()
     line = None
     for i in sorted(paths):
         p = paths[i]
         pts = p.sample(0.004)
         arr = np.asarray(pts, dtype=float)
-        m = local_margin(scenario, arr[:, 0], arr[:, 1], arr[:, 2])
         segs = np.stack([arr[:-1, :2], arr[1:, :2]], axis=1)
-        mid = np.clip(np.minimum(m[:-1], m[1:]), 1.0, 4.0)
-        line = LineCollection(segs, cmap="RdYlGn", norm=norm, linewidths=1.6, zorder=7)
-        line.set_array(mid)
+        line = LineCollection(segs, cmap=common.MARGIN_CMAP, norm=norm, linewidths=1.6, zorder=7)
+        line.set_array(common.segment_margins(scenario, arr))
         line.set_gid(f"path_{i}")
         axp.add_collection(line)
         end = arr[len(arr) // 2]
         name = f"S={levels[i]['level']:g}" if kind == "scales" else f"eps={levels[i]['level']:g}"
         axp.annotate(name, (end[0], end[1]), fontsize=7, textcoords="offset points", xytext=(3, 3), zorder=9)
     if line is not None:
-        cb = fig.colorbar(line, ax=axp, fraction=0.046, pad=0.02)
-        cb.set_label("local margin d / rho of the nearest zone")
+        common.margin_colorbar(fig, line, axp, fraction=0.046, pad=0.02)
     axp.set_title("Representative paths, coloured by local margin")
     fig.tight_layout()
     return fig

@@ -29,8 +29,9 @@ inline constexpr std::uint64_t kMaxPlanIterations = 10000000;
 
 /// What planPath runs and for how long.
 struct PlanOptions {
-  /// One of plannerNames() (see planner_factory.h).
-  std::string planner = "rrtstar";
+  /// One of plannerNames() (see planner_factory.h). The default is the strongest configuration
+  /// (docs/benchmarks.md); "rrtstar" is the paper's planner.
+  std::string planner = "connect-rrtstar";
   /// OMPL parameters, applied after ezlift's defaults for the planner.
   std::vector<PlannerParam> params;
   /// Computation budget (s of wall-clock time). Ignored when `iterations` is set.
