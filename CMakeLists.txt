@@ -13,6 +13,7 @@ endif()
 option(EZLIFT_BUILD_TESTS "Build the test suite" ON)
 option(EZLIFT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(EZLIFT_BUILD_EXAMPLES "Build the examples (examples/; run by ctest when tests are built)" ON)
+option(EZLIFT_PYTHON "Build the Python package `ezlift` (python/; needs Python 3 headers and pybind11)" ON)
 
 # Sanitizer builds (see README, "Sanitizers and fuzzing"; tools/run_tests.sh uses build-asan and
 # build-tsan): EZLIFT_SANITIZE=address,undefined or thread instruments ezlift and its tests (not
@@ -69,6 +70,22 @@ add_subdirectory(meshes)
 add_subdirectory(planner)
 add_subdirectory(compare)
 add_subdirectory(tools)
+
+# ---- Python: one interpreter for the bindings, their tests and the figure tools ------------
+# Debian's interpreter, where python3-matplotlib, python3-numpy and python3-pytest install (a
+# python3 earlier on PATH, e.g. pyenv's, may lack them).
+if(EXISTS /usr/bin/python3)
+  set(EZLIFT_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter of the bindings and the Python tests")
+else()
+  find_program(EZLIFT_TEST_PYTHON python3 REQUIRED)
+endif()
+set(EZLIFT_PYTHON_BUILT OFF)
+if(EZLIFT_PYTHON AND EZLIFT_SANITIZE)
+  # A sanitized extension module needs the sanitizer runtime preloaded into python3.
+  message(STATUS "EZLIFT_PYTHON: the Python bindings are not built in sanitizer builds")
+elseif(EZLIFT_PYTHON)
+  add_subdirectory(python)
+endif()
 
 # ---- API reference: `cmake --build build --target docs` (HTML in build/docs/html) ----------
 # Over every module's installed headers (collected by ezlift_add_module).

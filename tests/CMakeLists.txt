@@ -70,17 +70,21 @@ set_tests_properties(montecarlo_cli PROPERTIES TIMEOUT 600)
 add_test(NAME montecarlo_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/test_slurm.sh $<TARGET_FILE:ezlift> ${PROJECT_SOURCE_DIR})
 set_tests_properties(montecarlo_slurm PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
 # ---- figures (Python + matplotlib, tools/figures) ----
-# Debian's interpreter, where python3-matplotlib installs (a python3 earlier on PATH may lack it).
-if(EXISTS /usr/bin/python3)
-  set(EZLIFT_TEST_PYTHON /usr/bin/python3 CACHE FILEPATH "Python interpreter of the figure tests")
-else()
-  find_program(EZLIFT_TEST_PYTHON python3 REQUIRED)
-endif()
+# EZLIFT_TEST_PYTHON: Debian's interpreter, chosen at the top level (the bindings use it too).
 add_test(NAME figures COMMAND ${EZLIFT_TEST_PYTHON} -B ${CMAKE_CURRENT_SOURCE_DIR}/figures/test_figures.py)
 set_tests_properties(figures PROPERTIES TIMEOUT 600 ENVIRONMENT
   "EZLIFT_BINARY=$<TARGET_FILE:ezlift>;EZLIFT_TEST_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data;EZLIFT_FIGURES_DIR=${PROJECT_SOURCE_DIR}/tools/figures")
 add_test(NAME cli_figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_figures.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(cli_figures PROPERTIES TIMEOUT 600)
+# ---- the Python package (python/; docs/python.md): pytest, with the interpreter it is built for ----
+if(EZLIFT_PYTHON_BUILT)
+  foreach(t scenario checkers dubins plan meshes montecarlo)
+    add_test(NAME python_${t} COMMAND ${EZLIFT_TEST_PYTHON} -B -m pytest -q -p no:cacheprovider
+             ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${t}.py)
+    set_tests_properties(python_${t} PROPERTIES TIMEOUT 300 ENVIRONMENT
+      "PYTHONPATH=${PROJECT_BINARY_DIR}/python;EZLIFT_BINARY=$<TARGET_FILE:ezlift>;EZLIFT_TEST_DATA_DIR=${CMAKE_CURRENT_SOURCE_DIR}/data")
+  endforeach()
+endif()
 # ---- the viewer (ezlift view): the CLI in every build, the page in a real browser (release) ----
 add_test(NAME cli_view COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_view.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(cli_view PROPERTIES TIMEOUT 600)

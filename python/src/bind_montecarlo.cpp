@@ -1,0 +1,59 @@
+// The Monte Carlo study, thinly: run (or resume) a study directory, read its checked records,
+// summarise it (monte_carlo_study.h, monte_carlo_summary.h).
+#include <pybind11/stl.h>
+
+#include "bindings.h"
+#include "ezlift/planner/monte_carlo_protocol.h"
+#include "ezlift/planner/monte_carlo_study.h"
+#include "ezlift/planner/monte_carlo_summary.h"
+#include "ezlift/planner/monte_carlo_trial.h"
+
+namespace ezlift::python {
+
+void bindMonteCarlo(py::module_& m) {
+  m.def("_run_study", [](const std::string& protocol_json, const py::object& dir, int jobs, const std::string& shard,
+                         const py::object& program) {
+        const planner::MonteCarloProtocol protocol = planner::protocolFromJson(protocol_json, "<argument>");
+        planner::StudyOptions s;
+        s.dir = pathArg(dir, "dir");
+        if (jobs < 1 || jobs > 256) throw InputError("<argument>", "jobs", "must be in [1, 256]");
+        s.jobs = jobs;
+        s.shard = planner::parseShard(shard);
+        if (program.is_none()) {
+          if (jobs != 1) throw InputError("<argument>", "jobs", "in-process runs (no program) take jobs=1");
+          s.executor = planner::inProcessExecutor(protocol);
+        } else {
+          s.executor = planner::childProcessExecutor(pathArg(program, "program"), {"montecarlo", "worker", s.dir});
+        }
+        planner::StudyReport r;
+        {
+          py::gil_scoped_release release;
+          r = planner::runStudy(protocol, s);
+        }
+        py::dict d;
+        d["trials_total"] = r.trials_total;
+        d["trials_already_done"] = r.trials_already_done;
+        d["trials_run"] = r.trials_run;
+        d["filters_run"] = r.filters_run;
+        d["infeasible_scenarios"] = r.infeasible_scenarios;
+        d["failed_units"] = r.failed_units;
+        d["trials_left"] = r.trials_left;
+        d["wall_s"] = r.wall_s;
+        return d;
+      }, py::arg("protocol_json"), py::arg("dir"), py::arg("jobs"), py::arg("shard"), py::arg("program"));
+
+  m.def("_read_study", [](const py::object& dir) {
+        const std::string d = pathArg(dir, "dir");
+        const auto [protocol, shard] = planner::readStudyDirectory(d);
+        const planner::StudyRecords records = planner::readStudyRecords(d);
+        std::vector<std::string> trials, filters;
+        for (const auto& t : records.trials) trials.push_back(planner::trialToJsonLine(t));
+        for (const auto& f : records.filters) filters.push_back(planner::filterToJsonLine(f));
+        const planner::StudySummary summary = planner::summarizeStudy(protocol, records.trials, records.filters, shard);
+        return py::make_tuple(planner::protocolToJson(protocol), planner::shardToString(shard), trials, filters,
+                              planner::summaryTable(summary), planner::summaryCsv(summary));
+      }, py::arg("dir"));
+
+}
+
+}  // namespace ezlift::python

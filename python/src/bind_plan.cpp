@@ -1,0 +1,239 @@
+// Planning (planPath, as `ezlift plan` runs it), path files and verification.
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include <pybind11/stl.h>
+
+#include "bindings.h"
+#include "ezlift/geometry/analytic_checker.h"
+#include "ezlift/geometry/path_verifier.h"
+#include "ezlift/geometry/scenario_io.h"
+#include "ezlift/meshes/mesh_world.h"
+#include "ezlift/meshes/zone_meshes.h"
+#include "ezlift/planner/path_io.h"
+#include "ezlift/planner/path_record_check.h"
+#include "ezlift/planner/plan.h"
+#include "ezlift/planner/planner_factory.h"
+
+namespace ezlift::python {
+
+namespace {
+
+using geometry::VerificationReport;
+
+// A plan's result with the path record `ezlift plan --output` would write for it.
+struct Plan {
+  planner::PlanResult result;
+  planner::PathRecord record;
+  double speed = 1.0;
+};
+
+// The seed of the first plan of this process: OMPL seeds its generators once per process.
+std::optional<std::uint32_t> first_seed;
+
+std::string paramText(const py::handle& v) {
+  if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "1" : "0";
+  if (py::isinstance<py::float_>(v)) return py::repr(v).cast<std::string>();
+  return py::str(v).cast<std::string>();
+}
+
+std::vector<planner::PlannerParam> paramsArg(const py::object& params) {
+  std::vector<planner::PlannerParam> out;
+  if (params.is_none()) return out;
+  if (!py::isinstance<py::dict>(params)) throw InputError("<argument>", "params", "expected a dict {name: value}");
+  for (const auto& kv : py::reinterpret_borrow<py::dict>(params)) {
+    if (!py::isinstance<py::str>(kv.first)) throw InputError("<argument>", "params", "parameter names must be strings");
+    out.emplace_back(kv.first.cast<std::string>(), paramText(kv.second));
+  }
+  return out;
+}
+
+py::array_t<double> costHistory(const std::vector<planner::CostSample>& h) {
+  py::array_t<double> out({static_cast<py::ssize_t>(h.size()), py::ssize_t{3}});
+  auto o = out.mutable_unchecked<2>();
+  for (std::size_t i = 0; i < h.size(); ++i) {
+    o(i, 0) = h[i].time_s;
+    o(i, 1) = h[i].length;
+    o(i, 2) = static_cast<double>(h[i].iteration);
+  }
+  return out;
+}
+
+std::unique_ptr<Plan> runPlan(const geometry::Scenario& scenario, const std::string& planner_name,
+                              const py::object& checker, const py::object& time, const py::object& iterations,
+                              long long seed, const py::object& params, double max_error, bool baseline,
+                              bool stop_at_first_solution) {
+  planner::PlanOptions opt;
+  opt.planner = planner_name;
+  opt.params = paramsArg(params);
+  if (!time.is_none() && !iterations.is_none()) {
+    throw InputError("<argument>", "time", "time and iterations are exclusive (give one budget)");
+  }
+  if (!iterations.is_none()) {
+    const long long it = iterations.cast<long long>();
+    if (it < 1 || static_cast<std::uint64_t>(it) > planner::kMaxPlanIterations) {
+      throw InputError("<argument>", "iterations", "must be in [1, " + std::to_string(planner::kMaxPlanIterations) + "]");
+    }
+    opt.iterations = static_cast<std::uint64_t>(it);
+  } else {
+    const double t = time.is_none() ? 1.0 : time.cast<double>();
+    if (!(std::isfinite(t) && t > 0.0 && t <= 1e6)) throw InputError("<argument>", "time", "must be a number of seconds in (0, 1e6]");
+    opt.time_budget_s = t;
+  }
+  if (seed < 0 || seed > static_cast<long long>(std::numeric_limits<std::uint32_t>::max())) {
+    throw InputError("<argument>", "seed", "must be in [0, 4294967295]");
+  }
+  opt.seed = static_cast<std::uint32_t>(seed);
+  opt.motion_validation = baseline ? planner::MotionValidation::kDiscrete : planner::MotionValidation::kPieces;
+  opt.stop_at_first_solution = stop_at_first_solution;
+
+  geometry::validateScenario(scenario, "<scenario>");
+  planner::requireFreeEndpoints(scenario, "<scenario>");
+  const Checker* given = nullptr;
+  std::string kind;
+  if (py::isinstance<py::str>(checker)) {
+    kind = checker.cast<std::string>();
+    if (kind != "analytic" && kind != "mesh") {
+      throw InputError("<argument>", "checker", "must be 'analytic', 'mesh' or an ezlift.CollisionChecker, got '" + kind + "'");
+    }
+    if (!std::isfinite(max_error) || max_error <= 0.0) throw InputError("<argument>", "max_error", "must be a finite number > 0");
+    if (kind == "mesh") meshes::requireMeshableZones(scenario.zones, {max_error}, "<scenario>");
+  } else if (py::isinstance<Checker>(checker)) {
+    given = checker.cast<const Checker*>();
+    if (geometry::scenarioToJson(given->scenario) != geometry::scenarioToJson(scenario)) {
+      throw InputError("<argument>", "checker", "was built for another scenario");
+    }
+  } else {
+    throw InputError("<argument>", "checker", "must be 'analytic', 'mesh' or an ezlift.CollisionChecker");
+  }
+  if (first_seed && *first_seed != opt.seed) {
+    const std::string w = "OMPL seeds its generators once per process: this plan continues the random sequence of the "
+                          "first plan (seed " + std::to_string(*first_seed) + "), not seed " + std::to_string(opt.seed) +
+                          "; run one plan per process for a reproducible result";
+    if (PyErr_WarnEx(PyExc_RuntimeWarning, w.c_str(), 1) != 0) throw py::error_already_set();
+  }
+  if (!first_seed) first_seed = opt.seed;
+
+  auto out = std::make_unique<Plan>();
+  out->speed = scenario.vehicle.speed;
+  {
+    py::gil_scoped_release release;
+    if (given) {
+      out->result = planner::planPath(scenario, given->checker(), opt);
+    } else if (kind == "mesh") {
+      const meshes::MeshWorld world(scenario.zones, scenario.domain, meshes::MeshWorldOptions{max_error});
+      out->result = planner::planPath(scenario, world, opt);
+    } else {
+      const geometry::AnalyticChecker analytic(scenario.zones, scenario.domain);
+      out->result = planner::planPath(scenario, analytic, opt);
+    }
+    out->record = planner::makePathRecord(out->result, scenario, opt);
+  }
+  return out;
+}
+
+}  // namespace
+
+void bindPlanning(py::module_& m) {
+  py::class_<VerificationReport>(m, "VerificationReport", "The verifier's verdict on a path (`ezlift verify`).")
+      .def_readonly("valid", &VerificationReport::valid, "True iff every check passed.")
+      .def_readonly("problems", &VerificationReport::problems, "One line per failed check (the first 20).")
+      .def_readonly("problem_count", &VerificationReport::problem_count, "Every failed check, listed or not.")
+      .def_readonly("length", &VerificationReport::length, "LU")
+      .def("__bool__", [](const VerificationReport& r) { return r.valid; })
+      .def("__repr__", [](const VerificationReport& r) {
+        std::ostringstream os;
+        os << "VerificationReport(valid=" << (r.valid ? "True" : "False") << ", problem_count=" << r.problem_count
+           << ", length=" << r.length << ")";
+        return os.str();
+      });
+
+  py::class_<Plan>(m, "PlanResult", R"doc(
+What ezlift.plan found: .solved (reaches the goal exactly and passed the independent verifier),
+the path, its length, the anytime cost history and the check counts. .save(path) writes the
+path file `ezlift plan --output` writes.)doc")
+      .def_property_readonly("solved", [](const Plan& p) { return p.result.solved; })
+      .def_property_readonly("length", [](const Plan& p) { return p.result.length; }, "LU (= flight time at speed 1)")
+      .def_property_readonly("path", [](const Plan& p) { return p.record.path; }, "The path (ezlift.ControlPath; no segments when not solved).")
+      .def_property_readonly("segments", [](const Plan& p) {
+            py::list l;
+            for (const auto& s : p.record.path.segments) l.append(py::make_tuple(turnString(s.turn), s.length));
+            return l;
+          }, "[(turn, length), ...] of the path")
+      .def_property_readonly("cost_history", [](const Plan& p) { return costHistory(p.result.cost_history); },
+                             "(k, 3) array of (time_s, length LU, iteration) for every improvement.")
+      .def_property_readonly("first_solution_s", [](const Plan& p) { return p.result.first_solution_s; })
+      .def_property_readonly("planning_s", [](const Plan& p) { return p.result.planning_s; })
+      .def_property_readonly("iterations", [](const Plan& p) { return p.result.iterations; })
+      .def_property_readonly("state_checks", [](const Plan& p) { return p.result.state_checks; })
+      .def_property_readonly("motion_checks", [](const Plan& p) { return p.result.motion_checks; })
+      .def_property_readonly("piece_checks", [](const Plan& p) { return p.result.piece_checks; })
+      .def_property_readonly("planner", [](const Plan& p) { return p.result.planner; })
+      .def_property_readonly("checker", [](const Plan& p) { return p.result.checker; })
+      .def_property_readonly("seed", [](const Plan& p) { return p.record.seed; })
+      .def_property_readonly("message", [](const Plan& p) { return p.result.message; }, "Why not solved ('' when solved).")
+      .def_property_readonly("verification", [](const Plan& p) { return p.result.verification; })
+      .def("sample", [](const Plan& p, std::size_t n) {
+            return py::module_::import("ezlift._ezlift").attr("ControlPath").attr("sample")(p.record.path, n, p.speed);
+          }, py::arg("n") = 200, "(n, 4) array of (t, x, y, psi) at n evenly spaced times along the path (t in TU).")
+      .def("to_json", [](const Plan& p) { return planner::pathRecordToJson(p.record); }, "The path file text.")
+      .def("save", [](const Plan& p, const py::object& path) {
+            const std::string f = pathArg(path, "path");
+            py::gil_scoped_release release;
+            planner::savePathRecord(p.record, f);
+          }, py::arg("path"), "Writes the path file atomically (the same text as `ezlift plan --output`).")
+      .def("__bool__", [](const Plan& p) { return p.result.solved; })
+      .def("__repr__", [](const Plan& p) {
+        std::ostringstream os;
+        os << "PlanResult(solved=" << (p.result.solved ? "True" : "False") << ", length=" << p.result.length
+           << ", planner='" << p.result.planner << "', checker='" << p.result.checker << "', segments="
+           << p.record.path.segments.size() << ")";
+        return os.str();
+      });
+
+  m.def("plan", &runPlan, py::arg("scenario"), py::arg("planner") = "rrtstar", py::arg("checker") = "analytic",
+        py::arg("time") = py::none(), py::arg("iterations") = py::none(), py::arg("seed") = 1,
+        py::arg("params") = py::none(), py::arg("max_error") = 1e-3, py::arg("baseline") = false,
+        py::arg("stop_at_first_solution") = false, R"doc(
+Plans a minimum-time path from the scenario's start to exactly its goal, as `ezlift plan` does.
+
+planner: one of ezlift.planner_names(); checker: 'analytic', 'mesh' (built with max_error) or a
+checker object built for this scenario; time (s, default 1) or iterations (deterministic for a
+seed); params: OMPL parameters {name: value}; baseline: OMPL's discrete motion validator (the
+paper's, not sound). The GIL is released while planning. OMPL seeds once per process: only the
+first plan of a process follows its seed (a RuntimeWarning says so for a later, different seed).
+Raises ezlift.InputError for bad options or scenarios, endpoints inside zones.)doc");
+  m.def("planner_names", &planner::plannerNames, "The planner names plan() accepts.");
+
+  m.def("verify", [](const geometry::Scenario& scenario, const py::object& path) {
+        if (py::isinstance<Plan>(path)) {
+          const Plan& p = path.cast<const Plan&>();
+          py::gil_scoped_release release;
+          return planner::verifyPathRecord(p.record, scenario);
+        }
+        if (py::isinstance<geometry::ControlPath>(path)) {
+          const auto c = path.cast<geometry::ControlPath>();
+          py::gil_scoped_release release;
+          return geometry::verifyPath(c, scenario);
+        }
+        const std::string file = pathArg(path, "path");
+        py::gil_scoped_release release;
+        const planner::PathRecord record = planner::loadPathRecord(file);
+        if (record.status != "solved") {
+          throw InputError(file, "status", "the path file holds no path (status \"" + record.status + "\")");
+        }
+        return planner::verifyPathRecord(record, scenario);
+      }, py::arg("scenario"), py::arg("path"), R"doc(
+Verifies a path against the scenario with the independent verifier (`ezlift verify`): path is a
+path file name, an ezlift.PlanResult or an ezlift.ControlPath. Returns an ezlift.VerificationReport.)doc");
+  m.def("load_path", [](const py::object& path) {
+        const std::string file = pathArg(path, "path");
+        py::gil_scoped_release release;
+        return planner::loadPathRecord(file).path;
+      }, py::arg("path"), "The control path of a path file (ezlift.ControlPath); the file is checked strictly.");
+}
+
+}  // namespace ezlift::python

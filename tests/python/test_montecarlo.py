@@ -1,0 +1,33 @@
+# The Monte Carlo study from Python, thinly: run a tiny study, resume it, load its records.
+import pytest
+
+import ezlift
+import ezlift.montecarlo as mc
+
+
+def test_tiny_study_in_process_and_with_worker_processes(tmp_path, ezlift_binary):
+    p = mc.protocol(zones=[2], scenarios=2, budgets=["200", "400"], iterations=True, filter_budget=400)
+    report = mc.run(tmp_path / "a", p)
+    assert report["trials_total"] == 2 and report["trials_run"] == 2 and report["failed_units"] == 0
+    again = mc.run(tmp_path / "a", p)
+    assert again["trials_run"] == 0 and again["trials_already_done"] == 2
+    study = mc.load(tmp_path / "a")
+    assert study.protocol == p and study.shard == "0/1"
+    assert len(study.trials) == 2 and len(study.filters) == 2
+    assert all(t["planner"] == "rrtstar" and t["checker"] == "analytic" for t in study.trials)
+    assert "rrtstar" in study.summary_table and study.summary_csv.count("\n") >= 2
+    # Each unit in a fresh `ezlift` process (reproducible from its seed): the same records.
+    report = mc.run(tmp_path / "b", p, jobs=2, program=ezlift_binary)
+    assert report["trials_run"] == 2 and report["failed_units"] == 0
+    b = mc.load(tmp_path / "b")
+    key = lambda t: (t["zones"], t["scenario"])  # noqa: E731
+    assert [t["zones"] for t in sorted(b.trials, key=key)] == [t["zones"] for t in sorted(study.trials, key=key)]
+
+
+def test_study_errors(tmp_path):
+    with pytest.raises(ezlift.InputError, match="zones"):
+        mc.run(tmp_path / "x", mc.protocol(zones=[], budgets=["1"]))
+    with pytest.raises(ezlift.InputError, match="jobs"):
+        mc.run(tmp_path / "x", mc.protocol(zones=[2], budgets=["1"]), jobs=2)
+    with pytest.raises(ezlift.InputError):
+        mc.load(tmp_path / "missing")
