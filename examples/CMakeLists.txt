@@ -41,3 +41,17 @@ add_test(NAME example_mesh_world_queries
                  ${CMAKE_CURRENT_BINARY_DIR}/example_zones.obj)
 set_tests_properties(example_hand_written_rrt example_ompl_simple_setup example_mesh_world_queries
                      PROPERTIES TIMEOUT 300)
+
+# The Python examples (examples/python), inside ezlift's build when the package is built, run
+# with the interpreter it is built for.
+if(EZLIFT_PYTHON_BUILT)
+  set(_py ${EZLIFT_TEST_PYTHON} -B)
+  add_test(NAME python_example_plan_and_plot
+           COMMAND ${_py} ${CMAKE_CURRENT_SOURCE_DIR}/python/plan_and_plot.py ${CMAKE_CURRENT_BINARY_DIR}/plan_and_plot.png)
+  add_test(NAME python_example_heading_slice
+           COMMAND ${_py} ${CMAKE_CURRENT_SOURCE_DIR}/python/heading_slice.py ${CMAKE_CURRENT_BINARY_DIR}/heading_slice.png)
+  add_test(NAME python_example_analytic_vs_mesh
+           COMMAND ${_py} ${CMAKE_CURRENT_SOURCE_DIR}/python/analytic_vs_mesh.py --states 100000)
+  set_tests_properties(python_example_plan_and_plot python_example_heading_slice python_example_analytic_vs_mesh
+                       PROPERTIES TIMEOUT 300 ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python")
+endif()

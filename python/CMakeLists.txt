@@ -32,7 +32,7 @@ message(STATUS "EZLIFT_PYTHON: building the ezlift Python package for ${Python3_
                "(Python ${Python3_VERSION}, pybind11 ${pybind11_VERSION})")
 
 set(EZLIFT_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/ezlift)
-pybind11_add_module(ezlift_python MODULE
+pybind11_add_module(ezlift_python MODULE NO_EXTRAS
   src/module.cpp src/arguments.cpp src/bind_scenario.cpp src/bind_dubins.cpp src/bind_checkers.cpp
   src/bind_plan.cpp src/bind_meshes.cpp src/bind_montecarlo.cpp)
 target_link_libraries(ezlift_python PRIVATE ezlift::planner ezlift::meshes ezlift::geometry nlohmann_json::nlohmann_json)

@@ -116,7 +116,10 @@ add_subdirectory(fuzz)
 # (not in sanitizer builds: the installed libraries would need the sanitizer runtime, and the
 # test is about packaging, which the plain build checks)
 if(NOT EZLIFT_SANITIZE)
-  add_test(NAME consumer_find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  if(EZLIFT_PYTHON_BUILT)
+    set(EZLIFT_CONSUMER_PYTHON ${EZLIFT_TEST_PYTHON} ${EZLIFT_PYTHON_INSTALL_DIR})
+  endif()
+  add_test(NAME consumer_find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${EZLIFT_CONSUMER_PYTHON})
   set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 600)
 endif()
 

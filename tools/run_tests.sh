@@ -22,8 +22,11 @@ JOBS=$(nproc)
 
 # Not run under ASan: the Slurm cluster test (daemons, no ezlift code beyond what montecarlo_cli
 # covers), doxygen and the consumer package test (no ezlift code runs; the latter is not built in
-# sanitizer builds), and the Python figure tests (matplotlib's run time, not ezlift's).
-ASAN_EXCLUDE='^(montecarlo_slurm|doxygen|figures|viewer_browser)$'
+# sanitizer builds), the Python figure tests (matplotlib's run time, not ezlift's), and the
+# Python package's tests and examples (python_*: an ASan-instrumented extension module would need
+# the sanitizer runtime preloaded into python3 with LD_PRELOAD, so sanitizer builds do not build
+# the package at all; the C++ code it calls is covered by the C++ tests under ASan).
+ASAN_EXCLUDE='^(montecarlo_slurm|doxygen|figures|viewer_browser|python_.*)$'
 TSAN_TESTS='^(Concurrency\.|MeshWorld\.Concurrent|PointInMesh\.FastAndThreadSafe)'
 TSAN_TARGETS=(test_concurrency test_mesh_world test_point_in_mesh)
 

@@ -10,6 +10,7 @@ packages=(
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   python3 python3-matplotlib python3-numpy
+  python3-dev pybind11-dev python3-pytest  # the Python package ezlift (python/) and its tests
   ompl-demos slurm-wlm munge
   doxygen
   chromium  # the viewer's browser tests (tests/viewer/test_viewer_browser.sh)

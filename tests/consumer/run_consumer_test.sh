@@ -8,11 +8,16 @@
 #     and runs their tests (the same ones ctest runs against the build tree);
 #  4. builds tests/consumer (planPath + one TU including every installed header) and runs it;
 #  5. checks the version rules (0.1 found; 0.2 and 1.0 not) and that a missing dependency makes
-#     find_package(ezlift) fail by name instead of half-working.
-# usage: run_consumer_test.sh BUILD_DIR SOURCE_DIR
+#     find_package(ezlift) fail by name instead of half-working;
+#  6. with PYTHON and PY_DIR (the Python package was built): the package is installed under
+#     PREFIX/PY_DIR/ezlift (where PYTHON looks for the prefixes /usr and /usr/local), and the
+#     moved prefix's package imports, plans and verifies with that interpreter.
+# usage: run_consumer_test.sh BUILD_DIR SOURCE_DIR [PYTHON PY_DIR]
 set -euo pipefail
 BUILD_DIR="$(cd "$1" && pwd)"
 SOURCE_DIR="$(cd "$2" && pwd)"
+PYTHON="${3:-}"
+PY_DIR="${4:-}"
 # A fixed scratch directory inside the build tree (not mktemp): with the shared ccache's base
 # directory the outside builds then hit the cache on every later run.
 TMP="$BUILD_DIR/consumer_test"
@@ -32,6 +37,19 @@ for f in ezliftConfig.cmake ezliftConfigVersion.cmake ezliftTargets.cmake ezlift
   [ -f "$CMAKE_DIR/$f" ] || fail "$f not installed"
 done
 if stray=$(find "$P/include" -type f ! -name '*.h' | grep .); then fail "non-header files installed: $stray"; fi
+if [ -n "$PYTHON" ]; then
+  for f in __init__.py __init__.pyi _ezlift.pyi montecarlo.py montecarlo.pyi py.typed; do
+    [ -f "$P/$PY_DIR/ezlift/$f" ] || fail "Python package: $PY_DIR/ezlift/$f not installed"
+  done
+  ls "$P/$PY_DIR"/ezlift/_ezlift*.so >/dev/null 2>&1 || fail "Python package: $PY_DIR/ezlift/_ezlift*.so not installed"
+  # With the interpreter's own data prefix as CMAKE_INSTALL_PREFIX (Debian's /usr/bin/python3:
+  # /usr/local, the default prefix), PY_DIR is on its sys.path: no PYTHONPATH needed.
+  "$PYTHON" - "$PY_DIR" <<'PY' || fail "Python package: PREFIX/$PY_DIR is not on $PYTHON's sys.path for its own prefix"
+import os, sys, sysconfig
+want = os.path.normpath(os.path.join(sysconfig.get_paths()["data"], sys.argv[1]))
+sys.exit(0 if want in [os.path.normpath(p) for p in sys.path] else 1)
+PY
+fi
 
 # No build-machine paths: grep every installed text file (-I skips the binaries).
 for dir in "$SOURCE_DIR" "$BUILD_DIR" "$P"; do
@@ -74,4 +92,19 @@ probe() { rm -rf "$TMP/probe/b"; cmake -S "$TMP/probe" -B "$TMP/probe/b" -DCMAKE
 [ "$(probe -DWANT=1.0)" != "ezlift_FOUND=1" ] || fail "find_package(ezlift 1.0) accepted version 0.1.x"
 [ "$(probe -DWANT=0.1 -DCMAKE_DISABLE_FIND_PACKAGE_assimp=ON)" != "ezlift_FOUND=1" ] \
   || fail "find_package(ezlift) succeeded without assimp"
-echo "consumer test: install layout, no build paths, relocatable, examples, all headers, versions: passed"
+# The installed Python package, from the moved prefix, away from the source and build trees.
+if [ -n "$PYTHON" ]; then
+  (cd "$TMP" && env -u PYTHONHOME PYTHONPATH="$P/$PY_DIR" "$PYTHON" -B - "$P" <<'PY') || fail "Python package: import from the installed prefix failed"
+import os, sys
+import numpy as np
+import ezlift
+prefix = os.path.realpath(sys.argv[1])
+assert os.path.realpath(ezlift.__file__).startswith(prefix + os.sep), ezlift.__file__
+s = ezlift.default_scenario()
+r = ezlift.plan(s, iterations=500, seed=1)
+assert r.solved and ezlift.verify(s, r).valid
+assert ezlift.AnalyticChecker(s).in_collision(np.array([[0.0, 0.0, 0.0]])).tolist() == [False]
+print("consumer test: installed Python package: import, plan (%.4f LU), verify: passed" % r.length)
+PY
+fi
+echo "consumer test: install layout, no build paths, relocatable, examples, all headers, versions${PYTHON:+, Python package}: passed"
