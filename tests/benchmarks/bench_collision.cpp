@@ -25,6 +25,7 @@ struct Fixture {
   std::unique_ptr<meshes::MeshWorld> mesh;
   std::vector<LiftedState> states;
   std::vector<MotionPiece> pieces;
+  std::vector<LiftedState> million;  // 2^20 distinct states (the Python batch benchmark's pattern)
 };
 
 Fixture& fixture(int zones) {
@@ -47,6 +48,7 @@ Fixture& fixture(int zones) {
     f->states.push_back({u(rng), u(rng), h(rng)});
     f->pieces.push_back({{u(rng), u(rng), h(rng)}, static_cast<Turn>(i % 3), len(rng), 0.1});
   }
+  for (int i = 0; i < (1 << 20); ++i) f->million.push_back({u(rng), u(rng), h(rng)});
   return *f;
 }
 
@@ -60,6 +62,20 @@ void MeshState(benchmark::State& st) {
   auto& f = fixture(static_cast<int>(st.range(0)));
   std::size_t i = 0;
   for (auto _ : st) benchmark::DoNotOptimize(f.mesh->checkState(f.states[i++ & 4095]));
+}
+
+// The same over 2^20 distinct states (not 4096 cycled): the working set of a batch of 10^6
+// states, the C++ side of tests/benchmarks/bench_python.py.
+void AnalyticStateDistinct(benchmark::State& st) {
+  auto& f = fixture(static_cast<int>(st.range(0)));
+  std::size_t i = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(f.analytic->checkState(f.million[i++ & ((1 << 20) - 1)]));
+}
+
+void MeshStateDistinct(benchmark::State& st) {
+  auto& f = fixture(static_cast<int>(st.range(0)));
+  std::size_t i = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(f.mesh->checkState(f.million[i++ & ((1 << 20) - 1)]));
 }
 
 void AnalyticPiece(benchmark::State& st) {
@@ -98,6 +114,8 @@ void Build(benchmark::State& st) {
 
 BENCHMARK(AnalyticState)->Arg(4)->Arg(24)->Arg(1000);
 BENCHMARK(MeshState)->Arg(4)->Arg(24)->Arg(1000);
+BENCHMARK(AnalyticStateDistinct)->Arg(24);
+BENCHMARK(MeshStateDistinct)->Arg(24);
 BENCHMARK(AnalyticPiece)->Arg(4)->Arg(24)->Arg(1000);
 BENCHMARK(MeshPiece)->Arg(4)->Arg(24)->Arg(1000);
 BENCHMARK(MeshStraightSegment)->Arg(4)->Arg(24)->Arg(1000);
