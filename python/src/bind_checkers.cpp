@@ -159,6 +159,22 @@ Sound: a state or motion reported free never enters a zone nor leaves the domain
             }
             return false;
           }, py::arg("path"), "True when the ezlift.ControlPath enters a zone or leaves the domain (every piece checked).")
+      .def("paths_in_collision", [](const Checker& c, const std::vector<geometry::ControlPath>& paths) {
+            py::array_t<bool> out(static_cast<py::ssize_t>(paths.size()));
+            bool* o = out.mutable_data();
+            const geometry::CollisionChecker& ch = c.checker();
+            py::gil_scoped_release release;
+            for (std::size_t i = 0; i < paths.size(); ++i) {
+              bool hit = !ch.checkState(paths[i].start).free;
+              for (const auto& p : paths[i].pieces()) {
+                if (hit) break;
+                hit = !ch.checkPiece(p).free;
+              }
+              o[i] = hit;
+            }
+            return out;
+          }, py::arg("paths"), "A list of ezlift.ControlPath (start state + control segments) -> (n,) bool, True where the path\n"
+             "enters a zone or leaves the domain (every piece checked).")
       .def("__repr__", [](const Checker& c) {
         return "<ezlift." + std::string(c.checker().name() == "mesh" ? "MeshChecker" : "AnalyticChecker") + " over " +
                std::to_string(c.scenario.zones.size()) + " zones>";

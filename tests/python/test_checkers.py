@@ -158,6 +158,8 @@ def test_dubins_pairs_and_paths(scenario, analytic, mesh):
         for i in range(40):
             p = ezlift.dubins_shortest(a[i], b[i], scenario.vehicle.turn_radius).to_control_path()
             assert checker.path_in_collision(p) == hit[i]
+        paths = [ezlift.dubins_shortest(a[i], b[i], scenario.vehicle.turn_radius).to_control_path() for i in range(60)]
+        np.testing.assert_array_equal(checker.paths_in_collision(paths), hit[:60])
     analytic_hit = analytic.dubins_in_collision(a, b)
     assert not np.any(analytic_hit & ~mesh.dubins_in_collision(a, b))
     with pytest.raises(ezlift.InputError, match="goals"):
