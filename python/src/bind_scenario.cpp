@@ -131,6 +131,8 @@ Zone((0.5, 0.5), r_max=0.15, r_min=0.0); any model the reader knows works, with 
             const std::string text = py::isinstance<py::str>(obj) ? obj.cast<std::string>() : jsonText(obj);
             return zoneFromJson(text, "<argument>");
           }, py::arg("zone"), "A zone from its JSON object (a dict or its text), as in a scenario file.")
+      .def(py::pickle([](const EngagementZone& z) { return zoneJson(z).dump(); },
+                      [](const std::string& text) { return zoneFromJson(text, "<pickle>"); }))
       .def("to_json", [](const EngagementZone& z) { return zoneJson(z).dump(); },
            "The zone's JSON object as a scenario file holds it (text).")
       .def_property_readonly("model", [](const EngagementZone& z) { return z.range().name(); },
@@ -225,6 +227,8 @@ Scenario.from_json / load_scenario validate; save / to_json write the scenario f
             py::gil_scoped_release release;
             geometry::saveScenario(s, p);
           }, py::arg("path"), "Writes the scenario file atomically (as `ezlift generate --output`).")
+      .def(py::pickle([](const Scenario& s) { return geometry::scenarioToJson(s); },
+                      [](const std::string& text) { return geometry::parseScenario(text, "<pickle>"); }))
       .def("__copy__", [](const Scenario& s) { return s; })
       .def("__deepcopy__", [](const Scenario& s, py::dict) { return s; }, py::arg("memo"))
       .def("__repr__", [](const Scenario& s) {

@@ -3,6 +3,7 @@
 import copy
 import json
 import math
+import pickle
 import subprocess
 
 import numpy as np
@@ -31,6 +32,8 @@ def test_json_round_trip_is_bit_exact(tmp_path):
     assert (tmp_path / "s.json").read_text() == text
     assert ezlift.load_scenario(str(tmp_path / "s.json")).to_json() == text
     assert copy.deepcopy(s).to_json() == text
+    assert pickle.loads(pickle.dumps(s)).to_json() == text  # e.g. to multiprocessing workers
+    assert pickle.loads(pickle.dumps(s.zones[3])).to_json() == s.zones[3].to_json()
 
 
 def test_generate_matches_the_cli(ezlift_binary):
