@@ -63,23 +63,23 @@ py::array_t<double> costHistory(const std::vector<planner::CostSample>& h) {
 }
 
 std::unique_ptr<Plan> runPlan(const geometry::Scenario& scenario, const std::string& planner_name,
-                              const py::object& checker, const py::object& time, const py::object& iterations,
+                              const py::object& checker, std::optional<double> time, std::optional<long long> iterations,
                               long long seed, const py::object& params, double max_error, bool baseline,
                               bool stop_at_first_solution) {
   planner::PlanOptions opt;
   opt.planner = planner_name;
   opt.params = paramsArg(params);
-  if (!time.is_none() && !iterations.is_none()) {
+  if (time && iterations) {
     throw InputError("<argument>", "time", "time and iterations are exclusive (give one budget)");
   }
-  if (!iterations.is_none()) {
-    const long long it = iterations.cast<long long>();
+  if (iterations) {
+    const long long it = *iterations;
     if (it < 1 || static_cast<std::uint64_t>(it) > planner::kMaxPlanIterations) {
       throw InputError("<argument>", "iterations", "must be in [1, " + std::to_string(planner::kMaxPlanIterations) + "]");
     }
     opt.iterations = static_cast<std::uint64_t>(it);
   } else {
-    const double t = time.is_none() ? 1.0 : time.cast<double>();
+    const double t = time.value_or(1.0);
     if (!(std::isfinite(t) && t > 0.0 && t <= 1e6)) throw InputError("<argument>", "time", "must be a number of seconds in (0, 1e6]");
     opt.time_budget_s = t;
   }

@@ -106,20 +106,11 @@ def test_concurrent_queries_from_threads(analytic, mesh):
 
 
 def test_in_collision_releases_the_gil(mesh):
+    from conftest import ran_during
+
     states = random_states(400000, 5)
-    done = threading.Event()
-    ticks = 0
-
-    def query():
-        mesh.in_collision(states)
-        done.set()
-
-    t = threading.Thread(target=query)
-    t.start()
-    while not done.is_set():
-        ticks += 1
-    t.join()
-    assert ticks > 1000  # the main thread ran while the batch was being answered
+    hit, concurrent = ran_during(lambda: mesh.in_collision(states))
+    assert hit.shape == (400000,) and concurrent  # this thread ran while the batch was answered
 
 
 def test_pieces_are_sound_against_dense_sampling(scenario, analytic, mesh):

@@ -4,7 +4,6 @@ import json
 import os
 import subprocess
 import sys
-import threading
 import warnings
 
 import numpy as np
@@ -93,16 +92,11 @@ def test_later_plans_warn_about_the_seed():
 
 
 def test_planning_releases_the_gil():
+    from conftest import ran_during
+
     s = ezlift.default_scenario()
-    done = threading.Event()
-    ticks = 0
-    result = []
-    t = threading.Thread(target=lambda: (result.append(ezlift.plan(s, time=0.3)), done.set()))
-    t.start()
-    while not done.is_set():
-        ticks += 1
-    t.join()
-    assert result[0].solved and ticks > 1000
+    result, concurrent = ran_during(lambda: ezlift.plan(s, time=0.3))
+    assert result.solved and concurrent
 
 
 def test_a_checker_object_and_a_free_goal_heading():
