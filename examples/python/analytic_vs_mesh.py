@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Compare the analytic and the mesh checker on random states (numpy in, numpy out).
 
-    PYTHONPATH=build/python python3 examples/python/analytic_vs_mesh.py [--states N] [--max-error E]
+    PYTHONPATH=build/python /usr/bin/python3 examples/python/analytic_vs_mesh.py [--states N] [--max-error E]
 
 The mesh is conservative: every state the analytic check finds threatened must be a mesh hit;
 the mesh's extra hits lie within max_error of a zone surface. Exits 0 when that holds.

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Batch-query a grid of states at one heading and draw that slice of the lifted space.
 
-    PYTHONPATH=build/python python3 examples/python/heading_slice.py [FIGURE.png] [--psi RAD] [--grid N]
+    PYTHONPATH=build/python /usr/bin/python3 examples/python/heading_slice.py [FIGURE.png] [--psi RAD] [--grid N]
 
 An engagement zone's threat depends on the heading: on the slice psi = const each zone is a
 cardioid-shaped region, not a disc. One in_collision call answers the whole N x N grid (the GIL

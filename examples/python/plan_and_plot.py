@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Plan the default scenario from Python and draw the plan view (zones, path, heading arrows).
 
-    PYTHONPATH=build/python python3 examples/python/plan_and_plot.py [FIGURE.png] [--iterations N]
+    PYTHONPATH=build/python /usr/bin/python3 examples/python/plan_and_plot.py [FIGURE.png] [--iterations N]
 
 Exits 0 when the path was found, passed the independent verifier and the figure was written.
 """

@@ -15,7 +15,13 @@ Bad input raises ezlift.InputError (a ValueError) with the library's "FILE: FIEL
 """
 
 from collections import namedtuple as _namedtuple
-import os as _os
+import sys as _sys
+
+try:
+    import numpy as _numpy  # noqa: F401  (the module returns and takes numpy arrays)
+except ImportError as _e:  # pragma: no cover
+    raise ImportError(f"ezlift needs numpy, which {_sys.executable} lacks (Debian: python3-numpy); "
+                      f"the package was built for @Python3_EXECUTABLE@ (Python @Python3_VERSION@)") from _e
 
 from ._ezlift import (  # noqa: F401  (re-exported)
     InputError,
@@ -76,10 +82,6 @@ def export_mesh(output, scenario=None, max_error=1e-3, obstacles=(), path=None):
 def import_meshes(path):
     """Every closed triangle mesh of a mesh file (any format assimp reads) as ezlift.ZoneMesh."""
     return [ZoneMesh(*m) for m in _ezlift._import_meshes(path)]
-
-
-def _fspath(p):
-    return _os.fspath(p)
 
 
 __all__ = [
