@@ -43,6 +43,12 @@ nlohmann::json zoneJson(const EngagementZone& zone) {
 
 // A zone from its JSON object, through the scenario reader (every model it knows).
 EngagementZone zoneFromJson(const std::string& zone_text, const std::string& source) {
+  // The zone's own syntax first, so that positions in the message are the zone text's.
+  try {
+    if (!nlohmann::json::parse(zone_text).is_object()) throw InputError(source, "zone", "expected a JSON object");
+  } catch (const nlohmann::json::parse_error& e) {
+    throw InputError(source, "zone", "invalid JSON at byte " + std::to_string(e.byte));
+  }
   const std::string text =
       R"({"domain": {"x": [0, 1], "y": [0, 1]}, "vehicle": {"speed": 1, "turn_radius": 0.1}, )"
       R"("start": [0, 0, 0], "goal": [1, 1, 0], "zones": [)" + zone_text + "]}";

@@ -98,6 +98,10 @@ def test_bad_files_name_file_field_and_reason(tmp_path):
         ezlift.Zone((0, 0), r_max=-1)
     with pytest.raises(ezlift.InputError, match="zone.model"):
         ezlift.Zone((0, 0), model="no-such-model", r_max=0.1)
+    with pytest.raises(ezlift.InputError, match="<argument>: zone: invalid JSON at byte \d+"):
+        ezlift.Zone.from_json("{")
+    with pytest.raises(ezlift.InputError, match="zone: expected a JSON object"):
+        ezlift.Zone.from_json("[1]")
     with pytest.raises(ezlift.InputError, match="center"):
         ezlift.Zone((0, float("nan")), r_max=0.1)
     with pytest.raises(ezlift.InputError, match="zones"):
