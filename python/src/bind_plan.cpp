@@ -115,7 +115,6 @@ std::unique_ptr<Plan> runPlan(const geometry::Scenario& scenario, const std::str
                           "; run one plan per process for a reproducible result";
     if (PyErr_WarnEx(PyExc_RuntimeWarning, w.c_str(), 1) != 0) throw py::error_already_set();
   }
-  if (!first_seed) first_seed = opt.seed;
 
   auto out = std::make_unique<Plan>();
   out->speed = scenario.vehicle.speed;
@@ -132,6 +131,7 @@ std::unique_ptr<Plan> runPlan(const geometry::Scenario& scenario, const std::str
     }
     out->record = planner::makePathRecord(out->result, scenario, opt);
   }
+  if (!first_seed) first_seed = opt.seed;  // planPath has seeded OMPL
   return out;
 }
 

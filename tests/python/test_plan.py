@@ -12,6 +12,8 @@ import pytest
 import ezlift
 
 WALL_CLOCK_FIELDS = ("first_solution_s", "cost_history")
+# Plans after the first of this process warn that OMPL was seeded by the first (tested below).
+pytestmark = pytest.mark.filterwarnings("ignore:OMPL seeds its generators once per process")
 
 
 def without_wall_clock(text):
