@@ -192,7 +192,12 @@ std::unique_ptr<meshes::MeshWorld> buildMeshWorld(const std::vector<geometry::En
                                                   const geometry::Domain& domain,
                                                   const meshes::MeshWorldOptions& options, double shrink_factor,
                                                   double* build_s) {
-  meshes::requireMeshableZones(zones, meshes::ZoneMeshOptions{options.max_error}, "<scenario>");
+  // Shared meshes unless shrunk (a shrunk world holds one mesh per zone).
+  if (shrink_factor == 1.0) {
+    meshes::requireMeshableWorld(zones, meshes::ZoneMeshOptions{options.max_error}, "<scenario>");
+  } else {
+    meshes::requireMeshableZones(zones, meshes::ZoneMeshOptions{options.max_error}, "<scenario>");
+  }
   const auto t0 = Clock::now();
   std::unique_ptr<meshes::MeshWorld> world;
   if (shrink_factor == 1.0) {

@@ -155,7 +155,13 @@ ZoneMesh meshZone(const geometry::EngagementZone& zone, const ZoneMeshOptions& o
   const geometry::RangeModel& range = zone.range();
   const ModelBounds bounds = readBounds(range);
   const Eigen::Vector2d center = zone.center();
-  const double center_magnitude = std::max(std::abs(center.x()), std::abs(center.y()));
+  if (!std::isfinite(options.center_allowance) || options.center_allowance < 0.0) {
+    std::ostringstream msg;
+    msg << "meshZone: center_allowance must be finite and >= 0 (got " << options.center_allowance << ")";
+    throw std::invalid_argument(msg.str());
+  }
+  const double center_magnitude =
+      std::max({std::abs(center.x()), std::abs(center.y()), options.center_allowance});
   // A floor on e keeps the tube non-degenerate for a zone of zero range; it never binds for a
   // zone of non-trivial size (there e is of the order of max_error).
   const double e_floor = 1e-3 * max_error;

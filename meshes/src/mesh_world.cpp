@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include <fcl/geometry/bvh/BVH_model.h>
@@ -29,9 +30,12 @@ namespace {
 
 using Bvh = fcl::BVHModel<fcl::OBB<double>>;
 
-struct Obstacle {
-  std::string name;
-  TriangleMesh mesh;
+// One mesh and everything built over it, shared by every obstacle of the same shape (zones with
+// the same range function share one, centred at the origin; an external obstacle has its own,
+// in the lifted frame).
+struct Shape {
+  explicit Shape(PointInMesh locator) : inside(std::move(locator)) {}
+  TriangleMesh mesh;  // local frame: obstacle point = mesh point + the obstacle's offset
   std::shared_ptr<Bvh> bvh;
   PointInMesh inside;
   // The BVH's hierarchy one cache line per node (refers to *bvh's triangles): the narrowphase
@@ -45,7 +49,7 @@ struct Obstacle {
   Eigen::Vector2d cylinder_axis = Eigen::Vector2d::Zero();
   double cylinder_radius = 0.0;
 
-  // Might the capsule (segment a–b in the plane, radius r) reach into the bounding cylinder?
+  // Might the capsule (segment a–b in the plane, local frame, radius r) reach into the cylinder?
   bool mayTouch(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double r) const {
     const Eigen::Vector2d p(a.x(), a.y()), d(b.x() - a.x(), b.y() - a.y());
     const double dd = d.squaredNorm();
@@ -53,6 +57,20 @@ struct Obstacle {
     const double reach = cylinder_radius + r + 1e-9;  // 1e-9: rounding allowance (LU)
     return (p + t * d - cylinder_axis).squaredNorm() <= reach * reach;
   }
+};
+
+constexpr double kUnitRoundoff = 0x1p-53;
+
+// An obstacle: a shape placed by a planar translation (exact zero for external obstacles).
+struct Obstacle {
+  std::string name;
+  std::shared_ptr<const Shape> shape;
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // (x_c, y_c, 0)
+  detail::PlanarBox box{};                           // world footprint, rounded outwards
+
+  // The local-frame point of world point p: p − offset, each coordinate rounded once, so off by
+  // at most u·|p − offset| per coordinate (docs/mesh_error_bound.md, "Shared meshes").
+  Eigen::Vector3d local(const Eigen::Vector3d& p) const { return p - offset; }
 };
 
 std::shared_ptr<Bvh> buildBvh(const TriangleMesh& mesh, const std::string& name) {
@@ -144,6 +162,8 @@ struct MeshWorld::Impl {
   geometry::Domain domain;
   MeshWorldOptions options;
   std::vector<Obstacle> obstacles;
+  std::size_t shapes = 0;              // distinct shapes (meshes, BVHs) held
+  double max_offset = 0.0;             // largest |offset| coordinate over the obstacles (LU)
   detail::FootprintGrid broadphase;  // planar bounding boxes of the obstacles
 
   // A fresh broadphase over every obstacle's planar footprint (every zone tube spans the whole
@@ -151,10 +171,7 @@ struct MeshWorld::Impl {
   void rebuildBroadphase() {
     std::vector<detail::PlanarBox> boxes;
     boxes.reserve(obstacles.size());
-    for (const auto& ob : obstacles) {
-      const fcl::AABB<double>& box = ob.bvh->aabb_local;
-      boxes.push_back({box.min_.x(), box.min_.y(), box.max_.x(), box.max_.y()});
-    }
+    for (const auto& ob : obstacles) boxes.push_back(ob.box);
     broadphase = detail::FootprintGrid(std::move(boxes));
   }
   std::size_t triangles = 0;
@@ -167,9 +184,9 @@ struct MeshWorld::Impl {
     broadphase.query(lo.x(), lo.y(), hi.x(), hi.y(), visit);
   }
 
-  // ψ shifts (multiples of 2π) under which obstacle i may contain points with ψ ∈ [0, 2π].
+  // ψ shifts (multiples of 2π) under which a shape may contain points with ψ ∈ [0, 2π].
   template <typename Visit>
-  static void forShifts(const Obstacle& o, Visit&& visit) {
+  static void forShifts(const Shape& o, Visit&& visit) {
     if (o.periodic_zone) {
       visit(0.0);
       return;
@@ -183,12 +200,60 @@ struct MeshWorld::Impl {
     }
   }
 
-  bool pointInside(const Obstacle& o, const Eigen::Vector3d& p) const {
+  // `p` in the shape's local frame.
+  static bool pointInside(const Shape& o, const Eigen::Vector3d& p) {
     bool inside = false;
     forShifts(o, [&](double shift) {
       if (!inside && o.inside.contains(p + Eigen::Vector3d(0, 0, shift))) inside = true;
     });
     return inside;
+  }
+
+  // Builds a shape over `mesh` (validated); MeshError naming `name` on failure.
+  static std::shared_ptr<const Shape> makeShape(const std::string& name, TriangleMesh mesh, bool periodic_zone) {
+    validateClosedMesh(mesh, name);
+    auto o = std::make_shared<Shape>(PointInMesh(mesh, name));
+    o->bvh = buildBvh(mesh, name);
+    o->tree = std::make_shared<const detail::CompactObbTree>(*o->bvh);
+    o->periodic_zone = periodic_zone;
+    o->psi_lo = o->psi_hi = mesh.vertices.front().z();
+    for (const auto& v : mesh.vertices) {
+      o->psi_lo = std::min(o->psi_lo, v.z());
+      o->psi_hi = std::max(o->psi_hi, v.z());
+    }
+    Eigen::Vector2d lo(mesh.vertices.front().x(), mesh.vertices.front().y()), hi = lo;
+    for (const auto& v : mesh.vertices) {
+      lo = lo.cwiseMin(v.head<2>());
+      hi = hi.cwiseMax(v.head<2>());
+    }
+    o->cylinder_axis = 0.5 * (lo + hi);
+    for (const auto& v : mesh.vertices) {
+      o->cylinder_radius = std::max(o->cylinder_radius, (v.head<2>() - o->cylinder_axis).norm());
+    }
+    o->cylinder_radius *= 1.0 + 1e-12;  // the norm's rounding
+    o->mesh = std::move(mesh);
+    return o;
+  }
+
+  // Places `shape` at `offset` as the next obstacle.
+  void place(const std::string& name, std::shared_ptr<const Shape> shape, const Eigen::Vector2d& offset) {
+    Obstacle ob;
+    ob.name = name;
+    ob.offset = Eigen::Vector3d(offset.x(), offset.y(), 0.0);
+    const fcl::AABB<double>& b = shape->bvh->aabb_local;
+    // World footprint = local box + offset, grown so that it contains every world point whose
+    // rounded local coordinates lie in the local box (|error| ≤ u·|p − offset| ≤ u·|local box|),
+    // and the rounding of the sum itself.
+    const double mag = std::max({std::abs(b.min_.x()), std::abs(b.min_.y()), std::abs(b.max_.x()),
+                                 std::abs(b.max_.y())});
+    const double slack = 8.0 * kUnitRoundoff * (mag + std::max(std::abs(offset.x()), std::abs(offset.y()))) +
+                         std::numeric_limits<double>::denorm_min();
+    ob.box = {b.min_.x() + offset.x() - slack, b.min_.y() + offset.y() - slack, b.max_.x() + offset.x() + slack,
+              b.max_.y() + offset.y() + slack};
+    max_offset = std::max({max_offset, std::abs(offset.x()), std::abs(offset.y())});
+    triangles += shape->mesh.triangles.size();
+    ob.shape = std::move(shape);
+    obstacles.push_back(std::move(ob));
   }
 };
 
@@ -207,15 +272,25 @@ MeshWorld::MeshWorld(const std::vector<geometry::EngagementZone>& zones, const g
   const auto t0 = std::chrono::steady_clock::now();
   impl_->obstacles.reserve(zones.size());
   impl_->building = true;
-  for (std::size_t i = 0; i < zones.size(); ++i) {
-    ZoneMesh zm = meshZone(zones[i], ZoneMeshOptions{options.max_error});
-    const std::string name = zoneMeshName(i);
-    addObstacle(name, zm.mesh);
-    Obstacle& o = impl_->obstacles.back();
-    o.periodic_zone = true;
+  // One mesh, BVH and point-in-solid locator per distinct shape, centred at the origin, each
+  // zone a translated instance of its shape (zone_meshes.h).
+  ZoneShapes zone_shapes = meshZoneShapes(zones, ZoneMeshOptions{options.max_error});
+  std::vector<std::shared_ptr<const Shape>> shapes(zone_shapes.shapes.size());
+  for (std::size_t s = 0; s < shapes.size(); ++s) {
+    ZoneMesh& zm = zone_shapes.shapes[s];
+    // Named after the first zone that uses the shape.
+    const std::size_t first = static_cast<std::size_t>(
+        std::find(zone_shapes.shape_of_zone.begin(), zone_shapes.shape_of_zone.end(), s) -
+        zone_shapes.shape_of_zone.begin());
+    const std::string name = zoneMeshName(first);
     if (!(zm.psi_min < 0.0 && zm.psi_max > kTwoPi)) {
       throw MeshError("mesh '" + name + "': does not cover the heading range [0, 2π] strictly");
     }
+    shapes[s] = Impl::makeShape(name, std::move(zm.mesh), true);
+  }
+  impl_->shapes = shapes.size();
+  for (std::size_t i = 0; i < zones.size(); ++i) {
+    impl_->place(zoneMeshName(i), shapes[zone_shapes.shape_of_zone[i]], zones[i].center());
   }
   impl_->building = false;
   impl_->rebuildBroadphase();
@@ -244,35 +319,19 @@ MeshWorld::MeshWorld(const std::vector<geometry::EngagementZone>& zones, const g
 MeshWorld::~MeshWorld() = default;
 
 void MeshWorld::addObstacle(const std::string& name, const TriangleMesh& mesh) {
-  validateClosedMesh(mesh, name);
-  Obstacle o{name, mesh, buildBvh(mesh, name), PointInMesh(mesh, name), nullptr, 0.0, 0.0, false};
-  o.tree = std::make_shared<const detail::CompactObbTree>(*o.bvh);
-  o.psi_lo = o.psi_hi = mesh.vertices.front().z();
-  for (const auto& v : mesh.vertices) {
-    o.psi_lo = std::min(o.psi_lo, v.z());
-    o.psi_hi = std::max(o.psi_hi, v.z());
-  }
-  {
-    Eigen::Vector2d lo(mesh.vertices.front().x(), mesh.vertices.front().y()), hi = lo;
-    for (const auto& v : mesh.vertices) {
-      lo = lo.cwiseMin(v.head<2>());
-      hi = hi.cwiseMax(v.head<2>());
-    }
-    o.cylinder_axis = 0.5 * (lo + hi);
-    for (const auto& v : mesh.vertices) {
-      o.cylinder_radius = std::max(o.cylinder_radius, (v.head<2>() - o.cylinder_axis).norm());
-    }
-    o.cylinder_radius *= 1.0 + 1e-12;  // the norm's rounding
-  }
-  impl_->triangles += mesh.triangles.size();
-  impl_->obstacles.push_back(std::move(o));
+  impl_->place(name, Impl::makeShape(name, mesh, false), Eigen::Vector2d::Zero());
+  ++impl_->shapes;
   if (!impl_->building) impl_->rebuildBroadphase();
 }
 
 std::size_t MeshWorld::obstacleCount() const { return impl_->obstacles.size(); }
 const std::string& MeshWorld::obstacleName(std::size_t i) const { return impl_->obstacles.at(i).name; }
-const TriangleMesh& MeshWorld::obstacleMesh(std::size_t i) const { return impl_->obstacles.at(i).mesh; }
+TriangleMesh MeshWorld::obstacleMesh(std::size_t i) const {
+  const Obstacle& o = impl_->obstacles.at(i);
+  return translatedMesh(o.shape->mesh, o.offset.head<2>());
+}
 std::size_t MeshWorld::triangleCount() const { return impl_->triangles; }
+std::size_t MeshWorld::shapeCount() const { return impl_->shapes; }
 double MeshWorld::buildSeconds() const { return impl_->build_seconds; }
 const geometry::Domain& MeshWorld::domain() const { return impl_->domain; }
 const MeshWorldOptions& MeshWorld::options() const { return impl_->options; }
@@ -283,7 +342,8 @@ int MeshWorld::obstacleContaining(const LiftedState& state) const {
   int hit = -1;
   impl_->candidates(p, p, [&](int i) {
     const Obstacle& o = impl_->obstacles[i];
-    if (o.mayTouch(p, p, 0.0) && impl_->pointInside(o, p)) {
+    const Eigen::Vector3d q = o.local(p);
+    if (o.shape->mayTouch(q, q, 0.0) && Impl::pointInside(*o.shape, q)) {
       hit = i;
       return false;
     }
@@ -319,23 +379,34 @@ CollisionResult MeshWorld::checkPiece(const MotionPiece& piece) const {
     hi = hi.cwiseMax(s.a).cwiseMax(s.b);
     pad = std::max(pad, s.radius);
   }
+  // Each capsule is tested in an obstacle's local frame with its radius grown by the rounding
+  // of the translation (see below); pad the broadphase box by the largest such growth too.
+  const double coord = std::max(lo.cwiseAbs().maxCoeff(), hi.cwiseAbs().maxCoeff());
+  pad += 8.0 * kUnitRoundoff * (coord + impl_->max_offset);
   lo -= Eigen::Vector3d::Constant(pad);
   hi += Eigen::Vector3d::Constant(pad);
 
   impl_->candidates(lo, hi, [&](int i) {
     const Obstacle& o = impl_->obstacles[i];
+    const Shape& shape = *o.shape;
     for (std::size_t k = 0; k < cover.size(); ++k) {
-      const Segment& seg = cover[k];
-      if (!result.free && seg.s0 >= result.arc_length) break;  // cannot be earlier
+      const Segment& world_seg = cover[k];
+      if (!result.free && world_seg.s0 >= result.arc_length) break;  // cannot be earlier
+      // The capsule in the shape's frame: each end point is off by at most u·|end − offset| per
+      // coordinate, so growing the radius by 2u·(|a'|∞ + |b'|∞) (≥ √3 times that error, with
+      // slack for its own rounding) keeps the exact translated capsule inside it.
+      Segment seg{o.local(world_seg.a), o.local(world_seg.b), world_seg.radius, world_seg.s0};
+      seg.radius += 2.0 * kUnitRoundoff * (seg.a.cwiseAbs().maxCoeff() + seg.b.cwiseAbs().maxCoeff());
       // The cover is a polyline, broken only where it is moved by a period at the seam. Where
       // no capsule touches the surface, each connected run stays on the side of its first
       // point, so that point's in-solid test decides the run.
-      const bool run_start = (k == 0) || cover[k - 1].b != seg.a;
-      if (!o.mayTouch(seg.a, seg.b, seg.radius)) continue;  // neither touches nor starts inside
-      bool hit = run_start && impl_->pointInside(o, seg.a);
+      // (Equal world points have equal local points, so runs stay connected in the local frame.)
+      const bool run_start = (k == 0) || cover[k - 1].b != world_seg.a;
+      if (!shape.mayTouch(seg.a, seg.b, seg.radius)) continue;  // neither touches nor starts inside
+      bool hit = run_start && Impl::pointInside(shape, seg.a);
       if (!hit) {
-        Impl::forShifts(o, [&](double shift) {
-          if (!hit && capsuleHitsMesh(seg, *o.tree, shift)) hit = true;
+        Impl::forShifts(shape, [&](double shift) {
+          if (!hit && capsuleHitsMesh(seg, *shape.tree, shift)) hit = true;
         });
       }
       if (hit) {

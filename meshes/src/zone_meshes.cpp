@@ -1,21 +1,104 @@
 #include "ezlift/meshes/zone_meshes.h"
 
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
+
 #include "ezlift/geometry/input_error.h"
 
 namespace ezlift::meshes {
 
 std::string zoneMeshName(std::size_t index) { return "ez_" + std::to_string(index); }
 
-std::vector<NamedMesh> meshZones(const std::vector<geometry::EngagementZone>& zones,
-                                 const ZoneMeshOptions& options) {
-  std::vector<NamedMesh> out;
-  out.reserve(zones.size());
+namespace {
+
+// Zones grouped by shape: the index of each zone's shape and the first zone of every shape.
+struct Grouping {
+  std::vector<std::size_t> shape_of_zone;
+  std::vector<std::size_t> representative;
+};
+
+Grouping group(const std::vector<geometry::EngagementZone>& zones) {
+  // The same model object first (no parameter lists built), then name + parameters.
+  std::map<const geometry::RangeModel*, std::size_t> by_object;
+  std::map<std::pair<std::string, std::vector<double>>, std::size_t> by_parameters;
+  Grouping g;
+  g.shape_of_zone.reserve(zones.size());
   for (std::size_t i = 0; i < zones.size(); ++i) {
-    out.push_back(NamedMesh{zoneMeshName(i), meshZone(zones[i], options).mesh});
+    const geometry::RangeModel* model = &zones[i].range();
+    std::size_t shape = g.representative.size();
+    const auto known = by_object.find(model);
+    if (known != by_object.end()) {
+      shape = known->second;
+    } else {
+      std::vector<double> parameters = model->shapeParameters();
+      if (!parameters.empty()) {
+        auto key = std::make_pair(model->name(), std::move(parameters));
+        const auto found = by_parameters.find(key);
+        // The check keeps sameRangeFunction the one definition of "same shape" (the map's
+        // ordering alone would also merge, e.g., −0 and +0 the way == does, but not NaNs).
+        if (found != by_parameters.end() &&
+            geometry::sameRangeFunction(zones[g.representative[found->second]].range(), *model)) {
+          shape = found->second;
+        } else if (found == by_parameters.end()) {
+          by_parameters.emplace(std::move(key), shape);
+        }
+      }
+      by_object.emplace(model, shape);
+    }
+    if (shape == g.representative.size()) g.representative.push_back(i);
+    g.shape_of_zone.push_back(shape);
+  }
+  return g;
+}
+
+}  // namespace
+
+std::vector<std::size_t> groupZoneShapes(const std::vector<geometry::EngagementZone>& zones) {
+  return group(zones).shape_of_zone;
+}
+
+ZoneShapes meshZoneShapes(const std::vector<geometry::EngagementZone>& zones, const ZoneMeshOptions& options) {
+  Grouping g = group(zones);
+  const std::vector<std::size_t>& representative = g.representative;
+  // The largest max(|x_c|, |y_c|) among each shape's zones: its rounding allowance.
+  std::vector<double> allowance(representative.size(), 0.0);
+  for (std::size_t i = 0; i < zones.size(); ++i) {
+    const Eigen::Vector2d& c = zones[i].center();
+    double& a = allowance[g.shape_of_zone[i]];
+    a = std::max({a, std::abs(c.x()), std::abs(c.y())});
+  }
+  ZoneShapes out;
+  out.shape_of_zone = std::move(g.shape_of_zone);
+  out.shapes.reserve(representative.size());
+  for (std::size_t s = 0; s < representative.size(); ++s) {
+    ZoneMeshOptions o = options;
+    o.center_allowance = std::max(o.center_allowance, allowance[s]);
+    const geometry::EngagementZone at_origin(Eigen::Vector2d::Zero(), zones[representative[s]].rangePtr());
+    out.shapes.push_back(meshZone(at_origin, o));
   }
   return out;
 }
 
+TriangleMesh translatedMesh(const TriangleMesh& mesh, const Eigen::Vector2d& offset) {
+  TriangleMesh out;
+  out.triangles = mesh.triangles;
+  out.vertices.reserve(mesh.vertices.size());
+  for (const auto& v : mesh.vertices) out.vertices.emplace_back(v.x() + offset.x(), v.y() + offset.y(), v.z());
+  return out;
+}
+
+std::vector<NamedMesh> meshZones(const std::vector<geometry::EngagementZone>& zones,
+                                 const ZoneMeshOptions& options) {
+  const ZoneShapes shapes = meshZoneShapes(zones, options);
+  std::vector<NamedMesh> out;
+  out.reserve(zones.size());
+  for (std::size_t i = 0; i < zones.size(); ++i) {
+    out.push_back(NamedMesh{zoneMeshName(i), translatedMesh(shapes.shapes[shapes.shape_of_zone[i]].mesh, zones[i].center())});
+  }
+  return out;
+}
 std::size_t estimateZoneMeshTriangles(const std::vector<geometry::EngagementZone>& zones,
                                       const ZoneMeshOptions& options) {
   if (zones.empty()) return 0;
@@ -24,6 +107,25 @@ std::size_t estimateZoneMeshTriangles(const std::vector<geometry::EngagementZone
     if (zones[i].range().maxRange() > zones[widest].range().maxRange()) widest = i;
   }
   return meshZone(zones[widest], options).mesh.triangles.size() * zones.size();
+}
+
+std::size_t estimateMeshWorldTriangles(const std::vector<geometry::EngagementZone>& zones,
+                                       const ZoneMeshOptions& options) {
+  if (zones.empty()) return 0;
+  const std::size_t per_zone = estimateZoneMeshTriangles(zones, options) / zones.size();
+  return per_zone * group(zones).representative.size();
+}
+
+void requireMeshableWorld(const std::vector<geometry::EngagementZone>& zones, const ZoneMeshOptions& options,
+                          const std::string& source) {
+  const std::size_t estimate = estimateMeshWorldTriangles(zones, options);
+  if (estimate > kMaxZoneMeshTriangles) {
+    throw InputError(source, "zones",
+                     std::to_string(zones.size()) + " zones of " + std::to_string(group(zones).representative.size()) +
+                         " distinct shapes would need about " + std::to_string(estimate) +
+                         " mesh triangles at max_error " + std::to_string(options.max_error) + " (limit " +
+                         std::to_string(kMaxZoneMeshTriangles) + "): use fewer zones or a larger --max-error");
+  }
 }
 
 void requireMeshableZones(const std::vector<geometry::EngagementZone>& zones, const ZoneMeshOptions& options,

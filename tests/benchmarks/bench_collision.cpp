@@ -1,6 +1,7 @@
 // Collision-query cost, analytic against mesh, at N = 4, 24 and 1000 zones (the 1000-zone domain
 // is scaled so the zone density matches N = 24 in the unit square). Prints ns per query; the
-// mesh build time and triangle count appear as counters of the Build benchmark.
+// mesh build time and triangle count appear as counters of the Build benchmark (the generator
+// gives every zone the same r_max, so the world holds one shared mesh: see mesh_world.h).
 #include <cmath>
 #include <map>
 #include <memory>
@@ -101,5 +102,5 @@ BENCHMARK(MeshState)->Arg(4)->Arg(24)->Arg(1000);
 BENCHMARK(AnalyticPiece)->Arg(4)->Arg(24)->Arg(1000);
 BENCHMARK(MeshPiece)->Arg(4)->Arg(24)->Arg(1000);
 BENCHMARK(MeshStraightSegment)->Arg(4)->Arg(24)->Arg(1000);
-BENCHMARK(Build)->Arg(4)->Arg(24)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(Build)->Arg(4)->Arg(24)->Arg(100)->Arg(1000)->Arg(4000)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_MAIN();

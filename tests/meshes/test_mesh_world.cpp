@@ -12,6 +12,7 @@
 #include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/cardioid_range.h"
 #include "ezlift/meshes/mesh_world.h"
+#include "ezlift/meshes/zone_meshes.h"
 
 using namespace ezlift;
 using namespace ezlift::geometry;
@@ -188,4 +189,63 @@ TEST(MeshWorld, ExternalObstacleAndBadInput) {
   }
   EXPECT_THROW(MeshWorld({}, Domain{}, MeshWorldOptions{-1.0}), std::invalid_argument);
   EXPECT_EQ(world.checkState({NAN, 0, 0}).reason, CollisionResult::Reason::kInvalidInput);
+}
+
+// Zones with the same range function share one mesh placed by translation (issue 19): far from
+// the origin (where the translation rounds) and mixed with other shapes, the instanced world is
+// still conservative and within the error band, and exports one translated copy per zone.
+TEST(MeshWorld, SharedShapesFarFromTheOriginStayConservative) {
+  const Eigen::Vector2d origin(3.0e4, -7.0e3);
+  std::vector<EngagementZone> zones;
+  const auto shared = std::make_shared<const CardioidRange>(0.15, 0.0);  // one object, many zones
+  for (const auto& z : testZones()) zones.emplace_back(z.center() + origin, z.rangePtr());
+  zones.emplace_back(Eigen::Vector2d(0.35, 0.75) + origin, shared);
+  zones.emplace_back(Eigen::Vector2d(0.7, 0.2) + origin, shared);
+  zones.push_back(EngagementZone::cardioid(Eigen::Vector2d(0.2, 0.15) + origin, 0.2));  // equal parameters
+  const Domain domain{origin.x(), origin.x() + 1.0, origin.y(), origin.y() + 1.0};
+  MeshWorldOptions opt;
+  const MeshWorld world(zones, domain, opt);
+  // Shapes: cardioid (0.15, 0), (0.15, 0.03), (0.2, 0).
+  EXPECT_EQ(world.shapeCount(), 3u);
+  EXPECT_EQ(world.obstacleCount(), zones.size());
+  const auto exported = ezlift::meshes::meshZones(zones, {opt.max_error});
+  ASSERT_EQ(exported.size(), zones.size());
+  for (std::size_t i = 0; i < zones.size(); ++i) {
+    const ezlift::meshes::TriangleMesh m = world.obstacleMesh(i);
+    EXPECT_EQ(m.vertices, exported[i].mesh.vertices) << i;
+    EXPECT_EQ(m.triangles, exported[i].mesh.triangles) << i;
+    EXPECT_NO_THROW(ezlift::meshes::validateClosedMesh(m, "copy"));
+  }
+
+  const AnalyticChecker exact(zones, domain);
+  const AnalyticChecker band(inflate(zones, opt.max_error + 1e-9), domain);
+  const double c = std::max(opt.helix_chord_error, opt.min_capsule_radius);
+  const AnalyticChecker piece_band(inflate(zones, opt.max_error + 2.0 * c * (1.0 + 0.1 + 0.2) + 1e-9), domain);
+  std::mt19937_64 rng(3);
+  std::uniform_int_distribution<int> pick(0, static_cast<int>(zones.size()) - 1), turn(0, 2);
+  std::uniform_real_distribution<double> u(-0.22, 0.22), h(-0.2, kTwoPi + 0.2), len(0.0, 0.3);
+  const auto near = [&]() {
+    const auto& z = zones[pick(rng)];
+    return LiftedState{z.center().x() + u(rng), z.center().y() + u(rng), h(rng)};
+  };
+  int state_hits = 0, piece_hits = 0;
+  for (int i = 0; i < 30000; ++i) {
+    const LiftedState s = near();
+    const bool a = !exact.checkState(s).free, m = !world.checkState(s).free;
+    ASSERT_FALSE(a && !m) << "mesh missed a state inside a zone: " << s.x << " " << s.y << " " << s.psi;
+    if (m && !a) {
+      ASSERT_FALSE(band.checkState(s).free) << "mesh-only hit outside the error band";
+    }
+    state_hits += a;
+    const MotionPiece p{near(), static_cast<Turn>(turn(rng)), len(rng), 0.1};
+    const CollisionResult pa = exact.checkPiece(p), pm = world.checkPiece(p);
+    ASSERT_FALSE(!pa.free && pm.free) << "mesh missed a piece: " << p.start.x << " " << p.start.y << " "
+                                      << p.start.psi << " " << turnLetter(p.turn) << " " << p.length;
+    if (!pm.free && pa.free) {
+      ASSERT_FALSE(piece_band.checkPiece(p).free) << "mesh-only hit outside the band";
+    }
+    piece_hits += !pa.free;
+  }
+  EXPECT_GT(state_hits, 3000);
+  EXPECT_GT(piece_hits, 3000);
 }

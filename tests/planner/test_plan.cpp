@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <iostream>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -704,5 +705,46 @@ TEST(ConnectRrtStar, RestartsSeedRrtStarWithShortcutPaths) {
     }
     EXPECT_NEAR(r.length, r.cost_history.back().length, 1e-9);
     for (const auto& p : r.intermediate_paths) EXPECT_TRUE(verifyPath(p.controls, s).valid) << restarts;
+  }
+}
+
+// Issue 19 item 2, the large theatre: 800 zones (r_max 0.15) uniform in a 10 × 10 domain, start
+// (0, 0, 0), goal (10, 10, 0), the mesh checker. The planner finds a path within tens of ms; the
+// final re-check once flagged the merged control sequence of a path made of validated pieces and
+// discarded it. Now each found path must come back solved and pass the verifier. The 800 zones
+// share one mesh, so the world builds in well under a second.
+TEST(Plan, LargeTheatreWithTheMeshCheckerReturnsTheFoundPath) {
+  Scenario s;
+  s.domain = Domain{0.0, 10.0, 0.0, 10.0};
+  s.start = {0.0, 0.0, 0.0};
+  s.goal.position = {10.0, 10.0};
+  s.goal.heading = 0.0;
+  std::mt19937_64 rng(19);  // the raw engine output is portable; the mapping to [0, 10) is ours
+  const auto uniform = [&rng]() { return 10.0 * static_cast<double>(rng() >> 11) * 0x1p-53; };
+  while (s.zones.size() < 800) {
+    const Eigen::Vector2d c(uniform(), uniform());
+    if (c.norm() < 0.3 || (c - Eigen::Vector2d(10.0, 10.0)).norm() < 0.3) continue;  // endpoints free
+    s.zones.push_back(EngagementZone::cardioid(c, 0.15));
+  }
+  const meshes::MeshWorld world(s.zones, s.domain);
+  EXPECT_EQ(world.shapeCount(), 1u);
+  for (const char* planner : {"rrtconnect", "hybrid-astar"}) {
+    PlanOptions opt;
+    opt.planner = planner;
+    opt.time_budget_s = 10.0 * kTimeScale;
+    opt.stop_at_first_solution = true;
+    const PlanResult r = planPath(s, world, opt);
+    ASSERT_TRUE(r.first_solution_s.has_value()) << planner << ": the planner found nothing: " << r.message;
+    ASSERT_TRUE(r.solved) << planner << ": a found path was discarded: " << r.message;
+    EXPECT_TRUE(r.verification.valid) << planner;
+    EXPECT_TRUE(verifyPath(r.path, s).valid) << planner;
+    EXPECT_TRUE(checkPlannedPath(PlannedPath{r.path, r.path_pieces}, s, world).empty()) << planner;
+    const LiftedState e = r.path.end();
+    EXPECT_NEAR(e.x, 10.0, 1e-9);
+    EXPECT_NEAR(e.y, 10.0, 1e-9);
+    // The merged control sequence may be flagged by the conservative re-check (that is what
+    // discarded the path once); the validated pieces are what the planner answers for.
+    std::cout << planner << ": length " << r.length << ", first solution " << *r.first_solution_s
+              << " s, merged re-check: '" << checkPlannedPath(r.path, s, world) << "'\n";
   }
 }

@@ -84,7 +84,9 @@ int runPlan(const PlanCommandOptions& o) {
 
   std::unique_ptr<geometry::CollisionChecker> checker;
   std::unique_ptr<meshes::MeshWorld> world;
-  if (o.checker == "mesh" || o.mesh_output) meshes::requireMeshableZones(scenario.zones, {o.max_error}, source);
+  // The world holds one mesh per distinct zone shape; an export writes one per zone.
+  if (o.checker == "mesh") meshes::requireMeshableWorld(scenario.zones, {o.max_error}, source);
+  if (o.mesh_output) meshes::requireMeshableZones(scenario.zones, {o.max_error}, source);
   if (o.checker == "mesh") {
     world = std::make_unique<meshes::MeshWorld>(scenario.zones, scenario.domain, meshes::MeshWorldOptions{o.max_error});
   } else {

@@ -26,6 +26,11 @@ struct ZoneMeshOptions {
   /// Largest allowed outward deviation (LU) of the mesh from the solid on any heading plane.
   /// Finite and > 0. The resolution follows from it (≈ 1/√max_error vertices per ring).
   double max_error = 1e-3;
+  /// LU, finite and ≥ 0: the rounding allowance of the bound covers zone centres up to this
+  /// magnitude (max(|x_c|, |y_c|)) even when the zone's own centre is smaller. A mesh built at
+  /// the origin and placed by translation at centres up to this magnitude keeps its proven bound
+  /// (docs/mesh_error_bound.md, "Shared meshes").
+  double center_allowance = 0.0;
 };
 
 /// A conservative mesh of one zone's solid and the facts proven about it.

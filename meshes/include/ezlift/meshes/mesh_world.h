@@ -54,7 +54,10 @@ struct MeshWorldOptions {
 /// in ψ too: a state is inside if any of its 2π-shifts lies inside the mesh.
 class MeshWorld final : public geometry::CollisionChecker {
  public:
-  /// Meshes every zone (obstacle index i = zone i) and builds the BVHs and the broadphase.
+  /// Meshes every zone (obstacle index i = zone i) and builds the BVHs and the broadphase. Zones
+  /// with the same range function (geometry::sameRangeFunction) share one mesh, one BVH and one
+  /// point-in-solid locator, placed at each centre by translation (meshZoneShapes); queries move
+  /// into the shape's frame with the rounding covered (docs/mesh_error_bound.md, "Shared meshes").
   /// Throws MeshError if a mesh is degenerate, a BVH build fails, or FCL does not support the
   /// query pair this world relies on (checked by a self-test); std::invalid_argument for bad
   /// options.
@@ -74,11 +77,15 @@ class MeshWorld final : public geometry::CollisionChecker {
   /// Name of obstacle `index` ("ez_<i>" for zone i, else the name given to addObstacle()).
   /// Throws std::out_of_range for index ≥ obstacleCount().
   const std::string& obstacleName(std::size_t index) const;
-  /// The closed mesh of obstacle `index` (lifted frame: x, y LU; ψ rad), as queried. Throws
-  /// std::out_of_range for index ≥ obstacleCount().
-  const TriangleMesh& obstacleMesh(std::size_t index) const;
-  /// Total number of triangles over all obstacles.
+  /// The closed mesh of obstacle `index` (lifted frame: x, y LU; ψ rad), as queried: a zone's
+  /// shared mesh translated to its centre (a copy). Throws std::out_of_range for index ≥
+  /// obstacleCount().
+  TriangleMesh obstacleMesh(std::size_t index) const;
+  /// Total number of triangles over all obstacles (each instance of a shared mesh counted).
   std::size_t triangleCount() const;
+  /// Number of distinct meshes held: one per zone shape (geometry::sameRangeFunction) plus one
+  /// per addObstacle(). Build time and memory grow with this, not with obstacleCount().
+  std::size_t shapeCount() const;
   /// Wall-clock seconds spent meshing and building BVHs in the constructor.
   double buildSeconds() const;
   /// The closed operating domain (LU) that states and pieces must stay in.

@@ -15,16 +15,42 @@ namespace ezlift::meshes {
 /// The name of zone `index` in exported files and reports: "ez_<index>".
 std::string zoneMeshName(std::size_t index);
 
-/// Conservative meshes of all zones (see cardioid_mesher.h), named zoneMeshName(i), in order.
+/// The zones of a scenario grouped by shape: zones whose range functions are the same
+/// (geometry::sameRangeFunction) share one mesh, built once with its centre at the origin.
+struct ZoneShapes {
+  /// One conservative mesh per distinct shape, centred at (0, 0) (see cardioid_mesher.h). Its
+  /// rounding allowance covers the largest centre among the zones that use it
+  /// (ZoneMeshOptions::center_allowance), so each translated copy keeps the proven bound.
+  std::vector<ZoneMesh> shapes;
+  /// shape_of_zone[i]: index into `shapes` of zone i.
+  std::vector<std::size_t> shape_of_zone;
+};
+
+/// shape_of_zone of meshZoneShapes without meshing (index of each zone's shape, numbered in
+/// order of first use). Thread-safe.
+std::vector<std::size_t> groupZoneShapes(const std::vector<geometry::EngagementZone>& zones);
+
+/// Groups `zones` by shape and meshes each shape once (cost grows with the number of distinct
+/// shapes, not zones). Throws std::invalid_argument for bad options (e.g. max_error ≤ 0).
+/// Thread-safe.
+ZoneShapes meshZoneShapes(const std::vector<geometry::EngagementZone>& zones, const ZoneMeshOptions& options = {});
+
+/// A copy of `mesh` moved by (offset.x, offset.y) in the plane (ψ unchanged; each vertex
+/// coordinate rounded once). Pure and thread-safe.
+TriangleMesh translatedMesh(const TriangleMesh& mesh, const Eigen::Vector2d& offset);
+
+/// Conservative meshes of all zones (see cardioid_mesher.h), named zoneMeshName(i), in order:
+/// each zone's shape from meshZoneShapes translated to its centre.
 /// Throws std::invalid_argument for bad options (e.g. max_error ≤ 0).
 /// Thread-safe.
 std::vector<NamedMesh> meshZones(const std::vector<geometry::EngagementZone>& zones,
                                  const ZoneMeshOptions& options = {});
 
-/// Largest total zone-mesh size (triangles) that requireMeshableZones accepts: about 12 GB
-/// as a MeshWorld (measured ≈ 600 bytes per triangle with FCL's BVHs and their one-cache-line
-/// node copies, 3.3 MB per zone at the default max_error), so about 3 600 zones at max_error
-/// 1e-3 and 36 000 at 1e-2.
+/// Largest total zone-mesh size (triangles) that requireMeshableZones (every zone's copy, as
+/// exported) and requireMeshableWorld (one mesh per distinct shape) accept: about 12 GB of
+/// distinct meshes in a MeshWorld (measured ≈ 600 bytes per triangle with FCL's BVHs and their
+/// one-cache-line node copies, 3.3 MB per shape at the default max_error), so about 3 600
+/// distinct shapes, or exported zones, at max_error 1e-3 and 36 000 at 1e-2.
 inline constexpr std::size_t kMaxZoneMeshTriangles = 20000000;
 
 /// Upper estimate of the total triangle count of meshZones(zones, options): the triangle count
@@ -36,6 +62,16 @@ std::size_t estimateZoneMeshTriangles(const std::vector<geometry::EngagementZone
 /// Throws InputError(source, "zones", ...) when estimateZoneMeshTriangles exceeds
 /// kMaxZoneMeshTriangles: meshing them would run out of memory instead of failing cleanly.
 void requireMeshableZones(const std::vector<geometry::EngagementZone>& zones, const ZoneMeshOptions& options,
+                          const std::string& source);
+
+/// Upper estimate of the triangles a MeshWorld over `zones` holds (one mesh per distinct
+/// shape): the widest zone's mesh size times the number of distinct shapes. Meshes one zone.
+std::size_t estimateMeshWorldTriangles(const std::vector<geometry::EngagementZone>& zones,
+                                       const ZoneMeshOptions& options = {});
+
+/// As requireMeshableZones, for a MeshWorld (estimateMeshWorldTriangles against
+/// kMaxZoneMeshTriangles): exporting every zone may need more.
+void requireMeshableWorld(const std::vector<geometry::EngagementZone>& zones, const ZoneMeshOptions& options,
                           const std::string& source);
 
 }  // namespace ezlift::meshes
