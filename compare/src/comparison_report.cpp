@@ -1,5 +1,6 @@
 #include "ezlift/compare/comparison_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -260,8 +261,9 @@ std::string reportToText(const ComparisonReport& r) {
       << p.options.first_seed << ".." << p.options.first_seed + p.options.runs - 1 << ", "
       << (p.options.iterations ? std::to_string(*p.options.iterations) + " iterations" : fmt("%g s", p.options.time_s))
       << " each\n";
-    std::snprintf(line, sizeof line, "%-16s %7s %9s %12s %15s %13s\n", "checker", "solved", "verified",
-                  "med_length", "med_first_sol_s", "med_checks/s");
+    // med_spent_s: the planning time actually spent (a planner may stop before its budget).
+    std::snprintf(line, sizeof line, "%-16s %7s %9s %12s %15s %11s %13s\n", "checker", "solved", "verified",
+                  "med_length", "med_first_sol_s", "med_spent_s", "med_checks/s");
     o << line;
     for (const auto& c : p.checkers) {
       const std::string name = c.checker + (c.max_error ? " " + fmt("%.0e", *c.max_error) : "");
@@ -269,9 +271,18 @@ std::string reportToText(const ComparisonReport& r) {
       int with_path = 0;
       for (const auto& run : c.runs) with_path += run.has_path;
       const std::string verified = std::to_string(with_path - c.verification_failures) + "/" + std::to_string(with_path);
-      std::snprintf(line, sizeof line, "%-16s %7s %9s %12s %15s %13.0f\n", name.c_str(), solved.c_str(),
+      std::vector<double> spent;
+      for (const auto& run : c.runs) spent.push_back(run.planning_s);
+      std::optional<double> median_spent;
+      if (!spent.empty()) {
+        std::sort(spent.begin(), spent.end());
+        const std::size_t m = spent.size() / 2;
+        median_spent = spent.size() % 2 ? spent[m] : 0.5 * (spent[m - 1] + spent[m]);
+      }
+      std::snprintf(line, sizeof line, "%-16s %7s %9s %12s %15s %11s %13.0f\n", name.c_str(), solved.c_str(),
                     verified.c_str(), opt(c.median_length, "%.4f").c_str(),
-                    opt(c.median_first_solution_s, "%.4f").c_str(), c.median_checks_per_s);
+                    opt(c.median_first_solution_s, "%.4f").c_str(), opt(median_spent, "%.4f").c_str(),
+                    c.median_checks_per_s);
       o << line;
     }
   }

@@ -56,6 +56,8 @@ DubinsHybridAStar::DubinsHybridAStar(const ob::SpaceInformationPtr& si) : ob::Pl
   declareParam<double>("weight", this, &DubinsHybridAStar::setWeight, &DubinsHybridAStar::getWeight, "1.:0.1:100.");
   declareParam<unsigned int>("refinements", this, &DubinsHybridAStar::setRefinements, &DubinsHybridAStar::getRefinements,
                              "0:1:8");
+  declareParam<unsigned int>("near_obstacle_states", this, &DubinsHybridAStar::setNearObstacleStates,
+                             &DubinsHybridAStar::getNearObstacleStates, "1:1:16");
   declareParam<unsigned int>("shot_every", this, &DubinsHybridAStar::setShotEvery, &DubinsHybridAStar::getShotEvery,
                              "1:1:1000000");
 }
@@ -100,6 +102,13 @@ void DubinsHybridAStar::setRefinements(unsigned int refinements) {
   refinements_ = refinements;
 }
 
+void DubinsHybridAStar::setNearObstacleStates(unsigned int states) {
+  if (states < 1 || states > kMaxNearObstacleStates) {
+    throw std::invalid_argument("near_obstacle_states must lie in [1, " + std::to_string(kMaxNearObstacleStates) + "]");
+  }
+  near_obstacle_states_ = states;
+}
+
 void DubinsHybridAStar::setup() {
   ob::Planner::setup();
   dubinsSpace(si_);
@@ -108,7 +117,7 @@ void DubinsHybridAStar::setup() {
 void DubinsHybridAStar::freeNodes() {
   for (Node& n : nodes_) si_->freeState(n.state);
   nodes_.clear();
-  best_in_cell_.clear();
+  cells_.clear();
   open_ = {};
   searching_ = false;
 }
@@ -127,11 +136,11 @@ DubinsHybridAStar::CellKey DubinsHybridAStar::cellKey(const ob::State* state) co
   const ob::RealVectorBounds& bounds = si_->getStateSpace()->as<ob::SE2StateSpace>()->getBounds();
   constexpr double kLimit = 4.611686018427387904e18;  // 2^62
   const auto index = [&](double v, double low) {
-    return static_cast<std::int64_t>(std::clamp(std::floor((v - low) / cell_), -kLimit, kLimit));
+    return static_cast<std::int64_t>(std::clamp(std::floor((v - low) / level_cell_), -kLimit, kLimit));
   };
-  const double per_cell = geometry::kTwoPi / headings_;
+  const double per_cell = geometry::kTwoPi / level_headings_;
   auto ih = static_cast<std::uint32_t>(std::floor(geometry::wrapToTwoPi(s.psi) / per_cell));
-  if (ih >= headings_) ih = 0;  // ψ rounding to 2π
+  if (ih >= level_headings_) ih = 0;  // ψ rounding to 2π
   return {index(s.x, bounds.low[0]), index(s.y, bounds.low[1]), ih};
 }
 
@@ -159,22 +168,71 @@ bool DubinsHybridAStar::beginSearch(const ob::PlannerTerminationCondition& ptc) 
     }
   }
   if (goals_.empty()) return false;
-  freeNodes();
-  push(si_->cloneState(start_), 0, 0.0, cellKey(start_));
   expanded_ = 0;
-  level_ = 0;
-  searching_ = true;
+  restartAt(0);
   return true;
+}
+
+void DubinsHybridAStar::restartAt(unsigned int level) {
+  const std::uint64_t expanded = expanded_;
+  freeNodes();
+  level_ = level;
+  const double scale = std::pow(kRefinementFactor, static_cast<double>(level));
+  level_cell_ = cell_ * scale;
+  level_headings_ = static_cast<unsigned int>(
+      std::min<double>(kMaxHeadings, std::ceil(headings_ / scale - 1e-9)));
+  level_capacity_ = std::min<unsigned int>(near_obstacle_states_, 1u << std::min(level, 4u));
+  push(si_->cloneState(start_), 0, 0.0, cellKey(start_), 1);
+  searching_ = true;
+  expanded_ = expanded;
 }
 
 double DubinsHybridAStar::currentStep() const { return step_ * std::pow(kRefinementFactor, static_cast<double>(level_)); }
 
-void DubinsHybridAStar::push(ob::State* state, std::size_t parent, double g, const CellKey& key) {
+bool DubinsHybridAStar::admits(const CellKey& key, double g, unsigned int capacity) const {
+  const auto it = cells_.find(key);
+  if (it == cells_.end()) return true;
+  const Cell& c = it->second;
+  if (g < nodes_[c.best].g) return true;
+  if (capacity <= 1) return false;
+  if (c.extra.size() + 1 < capacity) return true;
+  for (const std::size_t k : c.extra) {
+    if (g < nodes_[k].g) return true;
+  }
+  return false;
+}
+
+void DubinsHybridAStar::push(ob::State* state, std::size_t parent, double g, const CellKey& key,
+                             unsigned int capacity) {
   std::size_t goal_index = 0;
   const double h = heuristic(state, &goal_index);
-  nodes_.push_back({state, parent, g, goal_index});
-  best_in_cell_[key] = nodes_.size() - 1;
-  open_.emplace(g + weight_ * h, nodes_.size() - 1);
+  const std::size_t index = nodes_.size();
+  nodes_.push_back({state, parent, g, goal_index, true});
+  const auto [it, fresh] = cells_.try_emplace(key, Cell{index, {}});
+  if (!fresh) {
+    Cell& c = it->second;
+    // The cell keeps its cheapest state and, near obstacles, up to capacity − 1 others; a state
+    // that drops out is superseded (skipped when popped). Precondition: admits() said yes.
+    std::size_t dropped = index;
+    if (g < nodes_[c.best].g) {
+      dropped = c.best;
+      c.best = index;
+    } else {
+      dropped = index;
+    }
+    if (dropped != index || capacity > 1) {
+      if (capacity > 1 && c.extra.size() + 1 < capacity) {
+        c.extra.push_back(dropped);
+        dropped = nodes_.size();  // nothing dropped
+      } else if (capacity > 1 && !c.extra.empty()) {
+        auto worst = std::max_element(c.extra.begin(), c.extra.end(),
+                                      [&](std::size_t a, std::size_t b) { return nodes_[a].g < nodes_[b].g; });
+        if (nodes_[dropped].g < nodes_[*worst].g) std::swap(dropped, *worst);
+      }
+    }
+    if (dropped < nodes_.size()) nodes_[dropped].alive = false;
+  }
+  open_.emplace(g + weight_ * h, index);
 }
 
 ob::PlannerStatus DubinsHybridAStar::solve(const ob::PlannerTerminationCondition& ptc) {
@@ -208,18 +266,12 @@ ob::PlannerStatus DubinsHybridAStar::solve(const ob::PlannerTerminationCondition
         // The grid is exhausted. One state per cell can prune the only state that fits a narrow
         // passage: search again with shorter primitives (finer in position and heading).
         if (level_ >= refinements_) break;
-        const unsigned int level = level_ + 1;
-        const std::uint64_t expanded = expanded_;
-        freeNodes();
-        push(si_->cloneState(start_), 0, 0.0, cellKey(start_));
-        searching_ = true;
-        level_ = level;
-        expanded_ = expanded;
+        restartAt(level_ + 1);
         step = currentStep();
       }
       const std::size_t top = open_.top().second;
       open_.pop();
-      if (best_in_cell_[cellKey(nodes_[top].state)] == top) next = top;
+      if (nodes_[top].alive) next = top;
     }
     if (!next) {
       exhausted = true;
@@ -237,16 +289,35 @@ ob::PlannerStatus DubinsHybridAStar::solve(const ob::PlannerTerminationCondition
     piece.start = RobustDubinsStateSpace::toLifted(nodes_[i].state);
     piece.length = step;
     piece.turn_radius = space.turnRadius();
-    for (const geometry::Turn turn : kTurns) {
-      piece.turn = turn;
+    // The three children that some cell would keep, checked; a blocked primitive marks the
+    // node as near an obstacle, whose children may share cells (refined levels only).
+    std::array<ob::State*, 3> kept{nullptr, nullptr, nullptr};
+    std::array<double, 3> kept_g{};
+    std::array<CellKey, 3> kept_key{};
+    bool blocked = false;
+    for (std::size_t t = 0; t < kTurns.size(); ++t) {
+      piece.turn = kTurns[t];
       RobustDubinsStateSpace::fromLifted(piece.end(), child);
       const double g = nodes_[i].g + si_->distance(nodes_[i].state, child);
       const CellKey child_key = cellKey(child);
-      const auto best = best_in_cell_.find(child_key);
-      if (best != best_in_cell_.end() && nodes_[best->second].g <= g) continue;
-      if (!si_->checkMotion(nodes_[i].state, child)) continue;
-      push(child, i, g, child_key);
+      if (!admits(child_key, g, level_capacity_)) continue;
+      if (!si_->checkMotion(nodes_[i].state, child)) {
+        blocked = true;
+        continue;
+      }
+      kept[t] = child;
+      kept_g[t] = g;
+      kept_key[t] = child_key;
       child = si_->allocState();
+    }
+    const unsigned int capacity = blocked ? level_capacity_ : 1;
+    for (std::size_t t = 0; t < kTurns.size(); ++t) {
+      if (kept[t] == nullptr) continue;
+      if (admits(kept_key[t], kept_g[t], capacity)) {
+        push(kept[t], i, kept_g[t], kept_key[t], capacity);
+      } else {
+        si_->freeState(kept[t]);
+      }
     }
   }
   si_->freeState(child);

@@ -92,7 +92,7 @@ StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vecto
           std::vector<double> lengths;
           double first_sum = 0.0;
           std::size_t firsts = 0;
-          double checks = 0.0, planning_s = 0.0;
+          double checks = 0.0, planning_s = 0.0, spent_s = 0.0;
           for (const auto& t : trials) {
             if (t.key.zones != n || t.key.planner != planner || t.key.checker != checker || !t.feasible) continue;
             ++row.feasible;
@@ -105,6 +105,7 @@ StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vecto
             }
             checks += static_cast<double>(t.checks);
             planning_s += t.planning_s;
+            spent_s += protocol.unit == BudgetUnit::kSeconds ? std::min(t.planning_s, b.value) : t.planning_s;
           }
           row.solved = lengths.size();
           if (row.feasible > 0) row.success_rate = static_cast<double>(row.solved) / static_cast<double>(row.feasible);
@@ -123,6 +124,7 @@ StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vecto
           }
           if (firsts > 0) row.mean_first_solution_s = first_sum / static_cast<double>(firsts);
           if (planning_s > 0.0) row.checks_per_second = checks / planning_s;
+          if (row.feasible > 0) row.mean_time_spent_s = spent_s / static_cast<double>(row.feasible);
           s.rows.push_back(row);
         }
       }
@@ -151,7 +153,8 @@ std::string summaryTable(const StudySummary& s) {
     o << "\nN = " << z.zones << ": " << (z.scenarios_decided - z.infeasible) << " of " << z.scenarios_decided
       << " decided scenarios feasible (" << z.infeasible << " infeasible, recorded; " << s.protocol.scenarios << " in the protocol)\n";
     o << std::left << std::setw(22) << "planner" << std::setw(10) << "checker" << std::setw(9) << "budget" << std::setw(18)
-      << "success" << std::setw(26) << "mean length +- 95% CI" << std::setw(12) << "first sol" << std::setw(11) << "checks/s"
+      << "success" << std::setw(26) << "mean length +- 95% CI" << std::setw(12) << "first sol" << std::setw(11)
+      << "time spent" << std::setw(11) << "checks/s"
       << "paper success %\n";
     for (const auto& r : s.rows) {
       if (r.zones != z.zones) continue;
@@ -167,6 +170,7 @@ std::string summaryTable(const StudySummary& s) {
       o << std::left << std::setw(22) << r.planner << std::setw(10) << r.checker << std::setw(9) << r.budget.key
         << std::setw(18) << success << std::setw(26) << length << std::setw(12)
         << (r.mean_first_solution_s ? fixed(*r.mean_first_solution_s, 3) + " s" : "-") << std::setw(11)
+        << (r.mean_time_spent_s ? fixed(*r.mean_time_spent_s, 3) + " s" : "-") << std::setw(11)
         << (r.checks_per_second ? fixed(*r.checks_per_second / 1000.0, 1) + "k" : "-") << paperSuccessColumn(r) << "\n";
     }
   }

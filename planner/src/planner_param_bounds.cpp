@@ -51,6 +51,7 @@ const std::map<std::string, PlannerParamBound>& bounds() {
       {"headings", {1, 4096, false, true}},
       {"weight", {1.0, 100.0}},
       {"refinements", {0, 8, false, true}},
+      {"near_obstacle_states", {1, 16, false, true}},
       {"shot_every", {1, 1000000, false, true}},
       // ezlift's connect-rrtstar
       {"restarts", {0, 64, false, true}},

@@ -169,12 +169,14 @@ TEST(HybridAStar, BoxedInStartExhaustsTheGrid) {
     const double a = i * kPi / 24;
     s.zones.push_back(EngagementZone::cardioid({0.35 * std::cos(a), 0.35 * std::sin(a)}, 0.15, 0.149));
   }
-  const PlanResult r = planAStar(s, AnalyticChecker(s.zones, s.domain));
+  // One refinement: every level of the default schedule exhausts too, only more slowly.
+  const PlanResult r = planAStar(s, AnalyticChecker(s.zones, s.domain), {{"refinements", "1"}});
   EXPECT_FALSE(r.solved);
   EXPECT_FALSE(r.message.empty());
   // Through the planner's API: the open list empties long before the iteration bound.
   const Problem problem(s);
   const auto planner = problem.planner();
+  planner->setRefinements(1);
   EXPECT_EQ(planner->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::ABORT);
   EXPECT_GT(planner->expandedNodes(), 0u);
   EXPECT_FALSE(problem.pdef->hasSolution());
@@ -221,7 +223,7 @@ TEST(HybridAStar, DeterministicAndResumesAcrossCalls) {
 TEST(HybridAStar, RefinedGridFindsWhatTheFirstGridPruned) {
   // Monte Carlo scenario 63 of N = 20 (study seed 1): with primitives of 0.03 LU the search
   // prunes the one state per cell that would fit the gaps its paths thread, and exhausts its open
-  // list; the refinement (primitives 2/3 as long, 0.02 LU: the default grid) finds a path.
+  // list; the refinement (primitives, cells and heading bins 2/3 as large) finds a path.
   const Scenario s = generated(20, 7476548434308481137ull);
   const AnalyticChecker checker(s.zones, s.domain);
   const PlanResult coarse = planAStar(s, checker, {{"step", "0.03"}, {"refinements", "0"}});
@@ -232,13 +234,35 @@ TEST(HybridAStar, RefinedGridFindsWhatTheFirstGridPruned) {
   expectExactlyAtGoal(refined, s);
 }
 
+TEST(HybridAStar, RefinementScheduleFindsTheNarrowPassageTheDefaultGridPrunes) {
+  // `ezlift generate --zones 24 --seed 36`: the only way through is a narrow gap between zones.
+  // On the default grid (0.02 LU primitives, 0.015 LU cells, 32 headings) one state per cell
+  // cuts it off and the search exhausts its open list after ~13k motion checks (0.3 s); before
+  // issue 19 the only refinement shortened the primitives alone and gave up there too. The
+  // refined levels (finer cells and headings, several states per cell near obstacles) find it.
+  const Scenario s = generated(24, 36);
+  const AnalyticChecker checker(s.zones, s.domain);
+  const PlanResult first_grid = planAStar(s, checker, {{"refinements", "0"}});
+  EXPECT_FALSE(first_grid.solved);
+  EXPECT_FALSE(first_grid.first_solution_s.has_value());
+  const PlanResult refined = planAStar(s, checker);
+  ASSERT_TRUE(refined.solved) << refined.message;
+  EXPECT_TRUE(verifyPath(refined.path, s).valid);
+  EXPECT_TRUE(checkPlannedPath(PlannedPath{refined.path, refined.path_pieces}, s, checker).empty());
+  expectExactlyAtGoal(refined, s);
+  // The planner stops at its first path: the time it reports is what it spent.
+  ASSERT_TRUE(refined.first_solution_s.has_value());
+  EXPECT_LE(*refined.first_solution_s, refined.planning_s + 1e-9);
+}
+
 TEST(HybridAStar, Parameters) {
   const Scenario s = generated(24, 4);
   const AnalyticChecker checker(s.zones, s.domain);
   for (const auto& params : std::vector<std::vector<PlannerParam>>{{{"step", "0.02"}, {"cell", "0.01"}},
                                                                    {{"headings", "64"}, {"weight", "1"}},
                                                                    {{"weight", "5"}, {"shot_every", "1"}},
-                                                                   {{"refinements", "0"}}}) {
+                                                                   {{"refinements", "0"}},
+                                                                   {{"near_obstacle_states", "1"}}}) {
     const PlanResult r = planAStar(s, checker, params);
     ASSERT_TRUE(r.solved) << params.front().first << ": " << r.message;
     EXPECT_TRUE(verifyPath(r.path, s).valid) << params.front().first;
@@ -253,6 +277,8 @@ TEST(HybridAStar, Parameters) {
                                                    {"weight", "101"},
                                                    {"shot_every", "0"},
                                                    {"refinements", "9"},
+                                                   {"near_obstacle_states", "0"},
+                                                   {"near_obstacle_states", "17"},
                                                    {"range", "0.3"}}) {
     EXPECT_THROW(planAStar(s, checker, {bad}), InputError) << bad.first << "=" << bad.second;
   }

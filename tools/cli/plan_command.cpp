@@ -139,7 +139,11 @@ int runPlan(const PlanCommandOptions& o) {
     std::cerr << "ezlift plan: " << (result.solved ? "solved" : "no_solution");
     if (result.solved) std::cerr << ", length " << result.length << " LU";
     std::cerr << " (" << o.planner << ", " << used.name() << " checker, "
-              << (o.iterations ? std::to_string(*o.iterations) + " iterations" : std::to_string(o.time_s) + " s")
+              // The time actually spent, then the budget (a planner may stop early: at its first
+              // solution or an exhausted search).
+              << std::to_string(result.planning_s) << " s spent of "
+              << (o.iterations ? std::to_string(result.iterations) + "/" + std::to_string(*o.iterations) + " iterations"
+                               : "a " + std::to_string(o.time_s) + " s budget")
               << ", first solution " << (result.first_solution_s ? std::to_string(*result.first_solution_s) + " s" : "none")
               << ", " << result.state_checks << " state / " << result.motion_checks << " motion checks)";
     if (!result.solved) std::cerr << ": " << result.message;

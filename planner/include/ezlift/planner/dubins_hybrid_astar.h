@@ -43,8 +43,8 @@ namespace ezlift::planner {
 class DubinsHybridAStar : public ompl::base::Planner {
  public:
   /// The state space must be a RobustDubinsStateSpace (throws std::invalid_argument otherwise at
-  /// setup()). Declares the parameters `step`, `cell`, `headings`, `weight`, `shot_every` and
-  /// `refinements`.
+  /// setup()). Declares the parameters `step`, `cell`, `headings`, `weight`, `shot_every`,
+  /// `refinements` and `near_obstacle_states`.
   explicit DubinsHybridAStar(const ompl::base::SpaceInformationPtr& si);
   ~DubinsHybridAStar() override;
 
@@ -92,14 +92,23 @@ class DubinsHybridAStar : public ompl::base::Planner {
   /// See setShotEvery.
   unsigned int getShotEvery() const { return shot_every_; }
 
-  /// How many times an exhausted search starts over with primitives 2/3 as long (default 1).
-  /// Throws std::invalid_argument above kMaxRefinements.
+  /// How many times an exhausted search starts over on a finer grid (default 4; see the class
+  /// comment). Throws std::invalid_argument above kMaxRefinements.
   void setRefinements(unsigned int refinements);
   /// See setRefinements.
   unsigned int getRefinements() const { return refinements_; }
+  /// Most states per cell near obstacles at refined levels (default 4). Throws
+  /// std::invalid_argument outside [1, kMaxNearObstacleStates].
+  void setNearObstacleStates(unsigned int states);
+  /// See setNearObstacleStates.
+  unsigned int getNearObstacleStates() const { return near_obstacle_states_; }
+  /// The largest accepted near_obstacle_states.
+  static constexpr unsigned int kMaxNearObstacleStates = 16;
+  /// Refinement levels of the current (or last) search beyond the first grid (0 … refinements).
+  unsigned int refinementLevel() const { return level_; }
   /// The largest accepted number of refinements.
   static constexpr unsigned int kMaxRefinements = 8;
-  /// The factor of the primitive length at each refinement.
+  /// The factor of the primitive length, the cell and the heading bin at each refinement.
   static constexpr double kRefinementFactor = 2.0 / 3.0;
   /// The largest accepted number of heading cells.
   static constexpr unsigned int kMaxHeadings = 4096;
@@ -114,6 +123,7 @@ class DubinsHybridAStar : public ompl::base::Planner {
     std::size_t parent = 0;  // index into nodes_ (the start is its own parent)
     double g = 0.0;          // LU flown from the start
     std::size_t goal = 0;    // index into goals_ of the goal state nearest to it
+    bool alive = true;       // still kept by its cell (false: superseded, skipped when popped)
   };
   using Entry = std::pair<double, std::size_t>;  // (g + weight · h, node index); ties: lower index first
 
@@ -137,7 +147,16 @@ class DubinsHybridAStar : public ompl::base::Planner {
       return static_cast<std::size_t>(h);
     }
   };
-  void push(ompl::base::State* state, std::size_t parent, double g, const CellKey& key);
+  /// The states a cell keeps: the cheapest, and near obstacles up to capacity − 1 more.
+  struct Cell {
+    std::size_t best = 0;
+    std::vector<std::size_t> extra;
+  };
+  /// Would a child of cost `g` be kept in cell `key` holding at most `capacity` states?
+  bool admits(const CellKey& key, double g, unsigned int capacity) const;
+  void push(ompl::base::State* state, std::size_t parent, double g, const CellKey& key, unsigned int capacity);
+  /// Starts the search over at refinement level `level` (keeps the expansion count).
+  void restartAt(unsigned int level);
   void freeNodes();
   /// The primitive length at the current refinement level (LU).
   double currentStep() const;
@@ -149,15 +168,19 @@ class DubinsHybridAStar : public ompl::base::Planner {
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_;
   bool searching_ = false;
   ompl::base::State* start_ = nullptr;
-  std::unordered_map<CellKey, std::size_t, CellKeyHash> best_in_cell_;  // cell → node index
+  std::unordered_map<CellKey, Cell, CellKeyHash> cells_;
   std::vector<ompl::base::State*> goals_;
   double step_ = 0.02;
   double cell_ = 0.015;
   unsigned int headings_ = 32;
   double weight_ = 1.5;
   unsigned int shot_every_ = 16;
-  unsigned int refinements_ = 1;
+  unsigned int refinements_ = 4;
+  unsigned int near_obstacle_states_ = 4;
   unsigned int level_ = 0;  // refinements done in the current search
+  double level_cell_ = 0.015;        // cell_ at the current level
+  unsigned int level_headings_ = 32;  // headings_ at the current level
+  unsigned int level_capacity_ = 1;   // states per cell near obstacles at the current level
   std::uint64_t expanded_ = 0;
   std::shared_ptr<ompl::geometric::PathGeometric> last_path_;
 };

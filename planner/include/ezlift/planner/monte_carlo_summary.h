@@ -35,6 +35,10 @@ struct SummaryRow {
   std::optional<double> sd_length;     ///< LU, n >= 2
   std::optional<double> ci95_half_width;  ///< LU, n >= 2
   std::optional<double> mean_first_solution_s;  ///< over the feasible trials that found a path
+  /// Mean planning time actually spent within the budget (s) over the feasible trials:
+  /// min(planning_s, budget) for second budgets (a planner may stop early), the whole run's
+  /// planning_s for iteration budgets. Absent without feasible trials.
+  std::optional<double> mean_time_spent_s;
   /// Collision checks (state + motion + piece) per second of planning over the feasible trials
   /// (whole runs: the same for every budget of a configuration); absent without planning time.
   std::optional<double> checks_per_second;
