@@ -12,6 +12,7 @@
 #include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/cardioid_range.h"
 #include "ezlift/meshes/mesh_world.h"
+#include "ezlift/geometry/input_error.h"
 #include "ezlift/meshes/zone_meshes.h"
 
 using namespace ezlift;
@@ -248,4 +249,20 @@ TEST(MeshWorld, SharedShapesFarFromTheOriginStayConservative) {
   }
   EXPECT_GT(state_hits, 3000);
   EXPECT_GT(piece_hits, 3000);
+}
+
+// The memory guard of a world counts distinct shapes; an export still writes every zone's copy.
+TEST(MeshWorld, SizeGuardCountsDistinctShapes) {
+  std::vector<EngagementZone> zones;
+  for (int i = 0; i < 4000; ++i) zones.push_back(EngagementZone::cardioid({0.001 * i, 0.0}, 0.15));
+  const ezlift::meshes::ZoneMeshOptions opt{1e-3};
+  const std::vector<std::size_t> shapes = ezlift::meshes::groupZoneShapes(zones);
+  ASSERT_EQ(shapes.size(), zones.size());
+  EXPECT_TRUE(std::all_of(shapes.begin(), shapes.end(), [](std::size_t s) { return s == 0; }));
+  EXPECT_EQ(ezlift::meshes::estimateMeshWorldTriangles(zones, opt) * zones.size(),
+            ezlift::meshes::estimateZoneMeshTriangles(zones, opt));
+  EXPECT_NO_THROW(ezlift::meshes::requireMeshableWorld(zones, opt, "s.json"));
+  EXPECT_THROW(ezlift::meshes::requireMeshableZones(zones, opt, "s.json"), ezlift::InputError);
+  zones.push_back(EngagementZone::cardioid({0.0, 1.0}, 0.15, 0.01));  // a second shape
+  EXPECT_EQ(ezlift::meshes::groupZoneShapes(zones).back(), 1u);
 }
