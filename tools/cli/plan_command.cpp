@@ -99,7 +99,9 @@ int runPlan(const PlanCommandOptions& o) {
 
   std::unique_ptr<geometry::CollisionChecker> checker;
   std::unique_ptr<meshes::MeshWorld> world;
-  if (o.checker == "mesh" || o.mesh_output) meshes::requireMeshableZones(planning.zones, {o.max_error}, source);
+  // The world holds one mesh per distinct zone shape; an export writes one per zone.
+  if (o.checker == "mesh") meshes::requireMeshableWorld(planning.zones, {o.max_error}, source);
+  if (o.mesh_output) meshes::requireMeshableZones(scenario.zones, {o.max_error}, source);
   if (o.checker == "mesh") {
     world = std::make_unique<meshes::MeshWorld>(planning.zones, planning.domain, meshes::MeshWorldOptions{o.max_error});
   } else {
@@ -164,7 +166,11 @@ int runPlan(const PlanCommandOptions& o) {
       if (record.risk->engagement_probability) std::cerr << ", P " << *record.risk->engagement_probability;
     }
     std::cerr << " (" << o.planner << ", " << used.name() << " checker, "
-              << (o.iterations ? std::to_string(*o.iterations) + " iterations" : std::to_string(o.time_s) + " s")
+              // The time actually spent, then the budget (a planner may stop early: at its first
+              // solution or an exhausted search).
+              << std::to_string(result.planning_s) << " s spent of "
+              << (o.iterations ? std::to_string(result.iterations) + "/" + std::to_string(*o.iterations) + " iterations"
+                               : "a " + std::to_string(o.time_s) + " s budget")
               << ", first solution " << (result.first_solution_s ? std::to_string(*result.first_solution_s) + " s" : "none")
               << ", " << result.state_checks << " state / " << result.motion_checks << " motion checks)";
     if (!result.solved) std::cerr << ": " << result.message;
