@@ -80,7 +80,7 @@ add_test(NAME cli_figures COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_
 set_tests_properties(cli_figures PROPERTIES TIMEOUT 600)
 # ---- the Python package (python/; docs/python.md): pytest, with the interpreter it is built for ----
 if(EZLIFT_PYTHON_BUILT)
-  foreach(t package scenario checkers dubins plan meshes montecarlo)
+  foreach(t package scenario checkers dubins plan risk meshes montecarlo)
     add_test(NAME python_${t} COMMAND ${EZLIFT_TEST_PYTHON} -B -m pytest -q -p no:cacheprovider
              ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${t}.py)
     set_tests_properties(python_${t} PROPERTIES TIMEOUT 300 ENVIRONMENT

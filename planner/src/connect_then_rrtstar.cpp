@@ -28,6 +28,12 @@ ConnectThenRRTstar::ConnectThenRRTstar(const ob::SpaceInformationPtr& si)
       connect_(std::make_shared<DubinsRRTConnect>(si)),
       astar_(std::make_shared<DubinsHybridAStar>(si)),
       optimiser_(std::make_shared<SeededInformedRRTstar>(si)) {
+  // Its hybrid A* takes turns with RRT-Connect for the first path: one coarse grid and one state
+  // per cell (astar.refinements 1, astar.near_obstacle_states 1). The standalone planner's deeper
+  // refinement schedule kept hybrid A* searching where it used to give up, and so took slices
+  // from RRT-Connect: first paths came up to 3x later on some N = 24 scenarios.
+  astar_->setRefinements(1);
+  astar_->setNearObstacleStates(1);
   specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
   specs_.directed = true;
   specs_.optimizingPaths = true;

@@ -48,6 +48,7 @@ from ._ezlift import (  # noqa: F401  (re-exported)
     plan,
     planner_names,
     verify,
+    path_risk,
     load_path,
 )
 from . import _ezlift
@@ -89,5 +90,5 @@ __all__ = [
     "default_scenario", "generate", "ControlPath", "DubinsPath", "dubins_shortest",
     "dubins_shortest_to_point", "dubins_all", "dubins_distance", "CollisionChecker",
     "AnalyticChecker", "MeshChecker", "PlanResult", "VerificationReport", "plan", "planner_names",
-    "verify", "load_path", "ZoneMesh", "mesh_zones", "export_mesh", "import_meshes", "montecarlo",
+    "verify", "path_risk", "load_path", "ZoneMesh", "mesh_zones", "export_mesh", "import_meshes", "montecarlo",
 ]

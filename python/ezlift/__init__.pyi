@@ -28,6 +28,7 @@ from ._ezlift import (
     dubins_shortest_to_point as dubins_shortest_to_point,
     generate as generate,
     load_path as load_path,
+    path_risk as path_risk,
     load_scenario as load_scenario,
     plan as plan,
     planner_names as planner_names,

@@ -1,4 +1,5 @@
 // Planning (planPath, as `ezlift plan` runs it), path files and verification.
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -9,7 +10,9 @@
 
 #include "bindings.h"
 #include "ezlift/geometry/analytic_checker.h"
+#include "ezlift/geometry/path_risk.h"
 #include "ezlift/geometry/path_verifier.h"
+#include "ezlift/geometry/scaled_range.h"
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/meshes/mesh_world.h"
 #include "ezlift/meshes/zone_meshes.h"
@@ -17,6 +20,7 @@
 #include "ezlift/planner/path_record_check.h"
 #include "ezlift/planner/plan.h"
 #include "ezlift/planner/planner_factory.h"
+#include "ezlift/planner/risk_level.h"
 
 namespace ezlift::python {
 
@@ -62,10 +66,23 @@ py::array_t<double> costHistory(const std::vector<planner::CostSample>& h) {
   return out;
 }
 
-std::unique_ptr<Plan> runPlan(const geometry::Scenario& scenario, const std::string& planner_name,
+py::object marginObject(double m) { return std::isfinite(m) ? py::object(py::float_(m)) : py::object(py::none()); }
+
+/// The risk block as a dict: margin, zone_margins (None for +inf), engagement_probability.
+py::dict riskDict(const geometry::PathRisk& r) {
+  py::dict d;
+  d["margin"] = marginObject(r.margin);
+  py::list zm;
+  for (const double m : r.zone_margins) zm.append(marginObject(m));
+  d["zone_margins"] = zm;
+  d["engagement_probability"] = r.engagement_probability ? py::object(py::float_(*r.engagement_probability)) : py::object(py::none());
+  return d;
+}
+
+std::unique_ptr<Plan> runPlan(const geometry::Scenario& nominal, const std::string& planner_name,
                               const py::object& checker, std::optional<double> time, std::optional<long long> iterations,
                               long long seed, const py::object& params, double max_error, bool baseline,
-                              bool stop_at_first_solution) {
+                              bool stop_at_first_solution, double range_scale, std::optional<double> max_risk) {
   planner::PlanOptions opt;
   opt.planner = planner_name;
   opt.params = paramsArg(params);
@@ -90,8 +107,17 @@ std::unique_ptr<Plan> runPlan(const geometry::Scenario& scenario, const std::str
   opt.motion_validation = baseline ? planner::MotionValidation::kDiscrete : planner::MotionValidation::kPieces;
   opt.stop_at_first_solution = stop_at_first_solution;
 
-  geometry::validateScenario(scenario, "<scenario>");
-  planner::requireFreeEndpoints(scenario, "<scenario>");
+  geometry::validateScenario(nominal, "<scenario>");
+  planner::requireFreeEndpoints(nominal, "<scenario>");
+  // The level of caution (risk_level.h): the planner sees the scaled zones, the risk block is
+  // measured against the nominal ones, as `ezlift plan --range-scale / --max-risk`.
+  planner::RiskLevel level;
+  level.range_scale = range_scale;
+  level.max_risk = max_risk;
+  const std::vector<double> scales = planner::planningScales(nominal, level, "<argument>", "range_scale", "max_risk");
+  const bool scaled = std::any_of(scales.begin(), scales.end(), [](double x) { return x != 1.0; });
+  const geometry::Scenario scenario = scaled ? geometry::scaleZoneRanges(nominal, scales) : nominal;
+  if (scaled) planner::requireFreeEndpoints(scenario, "<scenario> (zones scaled for range_scale/max_risk)");
   const Checker* given = nullptr;
   std::string kind;
   if (py::isinstance<py::str>(checker)) {
@@ -103,6 +129,7 @@ std::unique_ptr<Plan> runPlan(const geometry::Scenario& scenario, const std::str
     if (kind == "mesh") meshes::requireMeshableZones(scenario.zones, {max_error}, "<scenario>");
   } else if (py::isinstance<Checker>(checker)) {
     given = checker.cast<const Checker*>();
+    if (scaled) throw InputError("<argument>", "checker", "give 'analytic' or 'mesh' with range_scale or max_risk (the checker is built for the scaled zones)");
     if (geometry::scenarioToJson(given->scenario) != geometry::scenarioToJson(scenario)) {
       throw InputError("<argument>", "checker", "was built for another scenario");
     }
@@ -129,7 +156,13 @@ std::unique_ptr<Plan> runPlan(const geometry::Scenario& scenario, const std::str
       const geometry::AnalyticChecker analytic(scenario.zones, scenario.domain);
       out->result = planner::planPath(scenario, analytic, opt);
     }
-    out->record = planner::makePathRecord(out->result, scenario, opt);
+    out->record = planner::makePathRecord(out->result, nominal, opt, level);
+    if (out->result.solved && level.max_risk && out->record.risk && out->record.risk->engagement_probability &&
+        !(*out->record.risk->engagement_probability <= *level.max_risk)) {
+      out->result.solved = false;  // cannot happen if the scheme's proof holds; never return such a path
+      out->result.message = "the path's engagement probability exceeds max_risk";
+      out->record = planner::makePathRecord(out->result, nominal, opt, level);
+    }
   }
   if (!first_seed) first_seed = opt.seed;  // planPath has seeded OMPL
   return out;
@@ -176,6 +209,10 @@ path file `ezlift plan --output` writes.)doc")
       .def_property_readonly("seed", [](const Plan& p) { return p.record.seed; })
       .def_property_readonly("message", [](const Plan& p) { return p.result.message; }, "Why not solved ('' when solved).")
       .def_property_readonly("verification", [](const Plan& p) { return p.result.verification; })
+      .def_property_readonly("risk", [](const Plan& p) -> py::object {
+            return p.record.risk ? py::object(riskDict(*p.record.risk)) : py::object(py::none());
+          }, "The path's risk block (docs/risk.md): {'margin', 'zone_margins' (None = +inf), "
+             "'engagement_probability' (None unless a zone has range_sigma)}; None when not solved.")
       .def("sample", [](const Plan& p, std::size_t n) {
             return py::module_::import("ezlift._ezlift").attr("ControlPath").attr("sample")(p.record.path, n, p.speed);
           }, py::arg("n") = 200, "(n, 4) array of (t, x, y, psi) at n evenly spaced times along the path (t in TU).")
@@ -194,16 +231,17 @@ path file `ezlift plan --output` writes.)doc")
         return os.str();
       });
 
-  m.def("plan", &runPlan, py::arg("scenario"), py::arg("planner") = "rrtstar", py::arg("checker") = "analytic",
+  m.def("plan", &runPlan, py::arg("scenario"), py::arg("planner") = "connect-rrtstar", py::arg("checker") = "analytic",
         py::arg("time") = py::none(), py::arg("iterations") = py::none(), py::arg("seed") = 1,
         py::arg("params") = py::none(), py::arg("max_error") = 1e-3, py::arg("baseline") = false,
-        py::arg("stop_at_first_solution") = false, R"doc(
+        py::arg("stop_at_first_solution") = false, py::arg("range_scale") = 1.0, py::arg("max_risk") = py::none(), R"doc(
 Plans a minimum-time path from the scenario's start to exactly its goal, as `ezlift plan` does.
 
 planner: one of ezlift.planner_names(); checker: 'analytic', 'mesh' (built with max_error) or a
 checker object built for this scenario; time (s, default 1) or iterations (deterministic for a
 seed); params: OMPL parameters {name: value}; baseline: OMPL's discrete motion validator (the
-paper's, not sound). The GIL is released while planning. OMPL seeds once per process: only the
+paper's, not sound); range_scale: plan with every zone range scaled by it; max_risk: plan for an
+engagement probability <= max_risk (needs zones with range_sigma; docs/risk.md). The GIL is released while planning. OMPL seeds once per process: only the
 first plan of a process follows its seed (a RuntimeWarning says so for a later, different seed).
 Raises ezlift.InputError for bad options or scenarios, endpoints inside zones.)doc");
   m.def("planner_names", &planner::plannerNames, "The planner names plan() accepts.");
@@ -229,6 +267,31 @@ Raises ezlift.InputError for bad options or scenarios, endpoints inside zones.)d
       }, py::arg("scenario"), py::arg("path"), R"doc(
 Verifies a path against the scenario with the independent verifier (`ezlift verify`): path is a
 path file name, an ezlift.PlanResult or an ezlift.ControlPath. Returns an ezlift.VerificationReport.)doc");
+  m.def("path_risk", [](const geometry::Scenario& scenario, const py::object& path) {
+        geometry::PathRisk r;
+        if (py::isinstance<Plan>(path)) {
+          const Plan& p = path.cast<const Plan&>();
+          py::gil_scoped_release release;
+          r = geometry::computePathRisk(scenario, p.record.path);
+        } else if (py::isinstance<geometry::ControlPath>(path)) {
+          const auto c = path.cast<geometry::ControlPath>();
+          py::gil_scoped_release release;
+          r = geometry::computePathRisk(scenario, c);
+        } else {
+          const std::string file = pathArg(path, "path");
+          py::gil_scoped_release release;
+          const planner::PathRecord record = planner::loadPathRecord(file);
+          if (record.status != "solved") {
+            throw InputError(file, "status", "the path file holds no path (status \"" + record.status + "\")");
+          }
+          r = geometry::computePathRisk(scenario, record.path);
+        }
+        return riskDict(r);
+      }, py::arg("scenario"), py::arg("path"), R"doc(
+The certified risk of a path against the scenario's zones (docs/risk.md): a dict with 'margin'
+(min over zones of min d/rho along the path; None = +inf), 'zone_margins' and
+'engagement_probability' (None unless some zone has range_sigma). path: a path file name, an
+ezlift.PlanResult or an ezlift.ControlPath.)doc");
   m.def("load_path", [](const py::object& path) {
         const std::string file = pathArg(path, "path");
         py::gil_scoped_release release;

@@ -274,7 +274,7 @@ RiskSweepResult runRiskSweep(const RiskSweepOptions& o, const std::function<void
   struct Task { std::size_t level; int run; };
   std::vector<Task> tasks;
   std::vector<int> remaining(o.levels.size(), 0);
-  std::vector<Clock::time_point> level_start(o.levels.size(), Clock::now());
+  std::vector<std::optional<Clock::time_point>> level_start(o.levels.size());  // its first run's start
   for (std::size_t i = 0; i < o.levels.size(); ++i) {
     if (done[i]) continue;
     for (int k = 0; k < o.runs; ++k) {
@@ -346,6 +346,7 @@ RiskSweepResult runRiskSweep(const RiskSweepOptions& o, const std::function<void
         std::lock_guard<std::mutex> lk(mutex);
         if (next >= tasks.size() || failure) return;
         t = tasks[next++];
+        if (!level_start[t.level]) level_start[t.level] = Clock::now();
       }
       std::vector<std::string> argv{exe, "plan", "--scenario", scenario_file, "--planner", o.planner,
                                     "--checker", o.checker, "--time", exact(o.time_s),
@@ -377,7 +378,7 @@ RiskSweepResult runRiskSweep(const RiskSweepOptions& o, const std::function<void
       }
       if (--remaining[t.level] == 0) {
         try {
-          finalizeLevel(t.level, std::chrono::duration<double>(Clock::now() - level_start[t.level]).count());
+          finalizeLevel(t.level, std::chrono::duration<double>(Clock::now() - *level_start[t.level]).count());
         } catch (...) {
           if (!failure) failure = std::current_exception();
           return;

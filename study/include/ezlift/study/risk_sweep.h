@@ -63,7 +63,7 @@ struct RiskLevelOutcome {
   double margin = 0.0;                  ///< its certified margin (+∞ possible)
   std::optional<double> engagement_probability;  ///< when some zone has range_sigma > 0
   std::string path_file;                ///< "level_I.json" when solved
-  double seconds = 0.0;                 ///< wall time of the level's runs
+  double seconds = 0.0;                 ///< wall time from its first run's start to its last run's end
 };
 
 /// The sweep's results.
