@@ -114,6 +114,7 @@ expect_absent view-missing-dependency "$TMP/bad.html"
 # plan --view: the page of the plan just made; a bad page name fails before planning.
 check plan-view 0 "$EZ" plan -q --scenario "$S" --iterations 1500 --seed 2 --output "$TMP/pv.json" --view "$TMP/pv.html"
 expect_count plan-view-path "$TMP/pv.html" '"closest_zone":' 1
+expect_count plan-view-margin "$TMP/pv.html" '"margin":[1-9][0-9.e+-]*,' 1  # the certified path margin, >= 1
 expect_count plan-view-name "$TMP/pv.html" '"name":"pv","planner":"connect-rrtstar"' 1
 check plan-view-ext 2 "$EZ" plan --scenario "$S" --iterations 1500 --view "$TMP/pv.svg"
 expect_in_err plan-view-ext "--view"

@@ -28,6 +28,7 @@
 #include "commands.h"
 #include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/cardioid_range.h"
+#include "ezlift/geometry/path_risk.h"
 #include "ezlift/geometry/default_scenario.h"
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/motion_piece.h"
@@ -248,6 +249,8 @@ nlohmann::json pathJson(const NamedPathRecord& named, const geometry::Scenario& 
   // The page says whether the path passes the independent verifier against this scenario (a
   // path may be shown to see where it fails).
   const geometry::VerificationReport report = geometry::verifyPath(path, scenario);
+  // The certified path margin against this scenario's zones (docs/risk.md): dimensionless.
+  const double margin = geometry::computePathRisk(scenario, path).margin;
   return {{"name", named.name},
           {"verified", report.valid},
           {"problem", report.valid ? nlohmann::json(nullptr) : nlohmann::json(report.problems.front())},
@@ -255,7 +258,7 @@ nlohmann::json pathJson(const NamedPathRecord& named, const geometry::Scenario& 
           {"checker", named.record->checker},
           {"length", length},
           {"duration", length / v},
-          {"margin", nullptr},  // no path file carries a margin yet; the page shows one when set
+          {"margin", std::isfinite(margin) ? nlohmann::json(margin) : nlohmann::json(nullptr)},
           {"samples", count},
           {"states", base64Array(states)},
           {"closest_zone", base64Array(closest_zone)},

@@ -311,7 +311,7 @@ const plan = new PlanCanvas(document.getElementById('plan-canvas'), (pc) => {
     if (hi >= 0) {
       text += `\nclosest zone (smallest d/ρ): ${zones[hi].name} (${zones[hi].model}), d/ρ = ${fmt(p.closestRatio[s.k])}`;
     }
-    if (p.margin !== null && p.margin !== undefined) text += `, margin ${fmt(p.margin, 4)} LU`;
+    if (p.margin !== null && p.margin !== undefined) text += `; path margin (min d/ρ over the path) ${fmt(p.margin, 4)}`;
   }
   planReadout.textContent = text;
 }, (x, y) => {
