@@ -5,6 +5,8 @@ ezlift_add_module(geometry
   src/lifted_state.cpp
   src/input_error.cpp
   src/cardioid_range.cpp
+  src/bez_range.cpp
+  src/table_range.cpp
   src/engagement_zone.cpp
   src/motion_piece.cpp
   src/analytic_piece_check.cpp

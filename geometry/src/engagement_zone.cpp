@@ -1,5 +1,6 @@
 #include "ezlift/geometry/engagement_zone.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -47,6 +48,14 @@ bool sameRangeFunction(const RangeModel& a, const RangeModel& b) {
   if (&a == &b) return true;
   const std::vector<double> pa = a.shapeParameters();
   return !pa.empty() && a.name() == b.name() && pa == b.shapeParameters();
+}
+
+double RangeModel::interpolationErrorBound(double step_rad) const {
+  const double h = step_rad;
+  const double lipschitz = 0.5 * slopeBound() * h;  // |f − If| ≤ 2θ(1 − θ)σh ≤ σh/2
+  const double kappa = curvatureBound();
+  if (!std::isfinite(kappa)) return lipschitz;
+  return std::min(lipschitz, 0.125 * kappa * h * h);
 }
 
 double RangeModel::rangeAt(double cos_alpha, double sin_alpha) const {

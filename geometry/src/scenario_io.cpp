@@ -18,7 +18,9 @@
 #include <nlohmann/json.hpp>
 
 #include "ezlift/geometry/angle.h"
+#include "ezlift/geometry/bez_range.h"
 #include "ezlift/geometry/cardioid_range.h"
+#include "ezlift/geometry/table_range.h"
 #include "ezlift/geometry/dubins.h"
 
 namespace ezlift::geometry {
@@ -72,8 +74,8 @@ class Reader {
 
   /// Checks that `j` is an object with all of `required`, and no key outside required ∪
   /// optional.
-  void object(const Json& j, const std::string& path, std::initializer_list<const char*> required,
-              std::initializer_list<const char*> optional = {}) const {
+  void object(const Json& j, const std::string& path, const std::vector<const char*>& required,
+              const std::vector<const char*>& optional = {}) const {
     if (!j.is_object()) fail(path, "expected an object, got " + typeName(j));
     auto allowed = [&](const std::string& k) {
       for (const char* r : required) {
@@ -290,24 +292,146 @@ Vehicle readVehicle(const Reader& r, const Json& j, const Domain& d) {
   return v;
 }
 
+// ---- zones: the keys of each range model ----------------------------------------------------
+
+/// The keys of one range model in a zone object.
+struct ModelKeys {
+  const char* name;
+  std::vector<const char*> required;
+  std::vector<const char*> optional;
+};
+
+const std::vector<ModelKeys>& modelKeys() {
+  static const std::vector<ModelKeys> keys = {
+      {"cardioid", {"r_max"}, {"r_min"}},
+      {"bez", {"pursuer_range", "speed_ratio"}, {"capture_radius"}},
+      {"table", {"ranges"}, {}},
+  };
+  return keys;
+}
+
+std::string supportedModels() {
+  std::string list;
+  for (const auto& m : modelKeys()) list += (list.empty() ? "" : ", ") + std::string(m.name);
+  return list;
+}
+
+/// A key of some model other than `model`, or nullptr.
+const char* otherModelOwning(const std::string& key, const std::string& model) {
+  for (const auto& m : modelKeys()) {
+    if (m.name == model) continue;
+    for (const auto* list : {&m.required, &m.optional}) {
+      for (const char* k : *list) {
+        if (key == k) return m.name;
+      }
+    }
+  }
+  return nullptr;
+}
+
+std::shared_ptr<const RangeModel> readCardioid(const Reader& r, const Json& j, std::size_t i,
+                                               const std::string& path) {
+  const double r_max = r.number(j["r_max"], path + ".r_max");
+  const double r_min = j.contains("r_min") ? r.number(j["r_min"], path + ".r_min") : 0.0;
+  checkZoneRanges(i, r_max, r_min, r.source());
+  return std::make_shared<const CardioidRange>(r_max, r_min);
+}
+
+std::shared_ptr<const RangeModel> readBez(const Reader& r, const Json& j, const std::string& path) {
+  const std::string f_range = path + ".pursuer_range", f_ratio = path + ".speed_ratio",
+                    f_capture = path + ".capture_radius";
+  const double range = r.number(j["pursuer_range"], f_range);
+  const double ratio = r.number(j["speed_ratio"], f_ratio);
+  const double capture = j.contains("capture_radius") ? r.number(j["capture_radius"], f_capture) : 0.0;
+  if (range == 0.0) r.fail(f_range, "must be > 0, got 0 (a zero-range zone is degenerate; omit the zone)");
+  if (!(range > 0.0)) r.fail(f_range, "must be > 0, got " + formatNumber(range));
+  if (!(ratio > 0.0 && ratio < 1.0)) {
+    r.fail(f_ratio, "must lie in (0, 1) (aircraft speed / pursuer speed), got " + formatNumber(ratio));
+  }
+  if (!(capture >= 0.0)) r.fail(f_capture, "must be >= 0, got " + formatNumber(capture));
+  if (!std::isfinite(range * (1.0 + ratio) + capture)) {
+    r.fail(f_range, "the largest range R(1 + μ) + r overflows a double");
+  }
+  return std::make_shared<const BezRange>(range, ratio, capture);
+}
+
+std::shared_ptr<const RangeModel> readTable(const Reader& r, const Json& j, const std::string& path) {
+  const std::string field = path + ".ranges";
+  const Json& a = j["ranges"];
+  const std::string what = "expected an array of 2 to " + std::to_string(kMaxTableRangeSamples) + " numbers";
+  if (!a.is_array()) r.fail(field, what + ", got " + typeName(a));
+  if (a.size() < 2 || a.size() > kMaxTableRangeSamples) {
+    r.fail(field, what + ", got " + std::to_string(a.size()) + (a.size() == 1 ? " element" : " elements"));
+  }
+  std::vector<double> ranges(a.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    const std::string fk = childIndex(field, k);
+    ranges[k] = r.number(a[k], fk);
+    if (!(ranges[k] >= 0.0)) r.fail(fk, "must be >= 0, got " + formatNumber(ranges[k]));
+  }
+  if (!(*std::max_element(ranges.begin(), ranges.end()) > 0.0)) {
+    r.fail(field, "all samples are 0 (a zero-range zone is degenerate; omit the zone)");
+  }
+  const double h = kPi / static_cast<double>(ranges.size() - 1);
+  for (std::size_t k = 0; k + 1 < ranges.size(); ++k) {
+    if (!std::isfinite((ranges[k + 1] - ranges[k]) / h)) {
+      r.fail(childIndex(field, k + 1), "the slope from the previous sample overflows a double");
+    }
+  }
+  return std::make_shared<const TableRange>(std::move(ranges));
+}
+
 EngagementZone readZone(const Reader& r, const Json& j, std::size_t i) {
   const std::string path = childIndex("zones", i);
-  r.object(j, path, {"center", "r_max"}, {"r_min", "model"});
+  if (!j.is_object()) r.fail(path, "expected an object, got " + typeName(j));
+
+  // Keys common to every model: read here, once, before the model's own keys.
+  std::vector<const char*> common_required = {"center"};
+  std::vector<const char*> common_optional = {"model"};
+  std::string model = "cardioid";  // an absent "model" means the cardioid
   if (j.contains("model")) {
     const Json& m = j["model"];
     const std::string field = path + ".model";
     if (!m.is_string()) r.fail(field, "expected a string, got " + typeName(m));
-    if (m.get<std::string>() != "cardioid") {
-      r.fail(field, "unknown model \"" + m.get<std::string>() + "\" (supported: cardioid)");
+    model = m.get<std::string>();
+  }
+  const ModelKeys* keys = nullptr;
+  for (const auto& m : modelKeys()) {
+    if (m.name == model) keys = &m;
+  }
+  if (keys == nullptr) {
+    r.fail(path + ".model", "unknown model \"" + detail::oneLine(model) + "\" (supported: " + supportedModels() + ")");
+  }
+  // A zone holds the common keys and its own model's keys only.
+  std::vector<const char*> required = common_required, optional = keys->optional;
+  required.insert(required.end(), keys->required.begin(), keys->required.end());
+  optional.insert(optional.end(), common_optional.begin(), common_optional.end());
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    if (const char* owner = otherModelOwning(it.key(), model)) {
+      bool own = false;
+      for (const char* k : required) own = own || it.key() == k;
+      for (const char* k : optional) own = own || it.key() == k;
+      if (!own) {
+        r.fail(childKey(path, it.key()), "is a key of model \"" + std::string(owner) + "\", not of this zone's model \"" +
+                                             model + "\"");
+      }
     }
   }
+  r.object(j, path, required, optional);
   const auto c = r.numbers(j["center"], path + ".center", 2);
-  const double r_max = r.number(j["r_max"], path + ".r_max");
-  const double r_min = j.contains("r_min") ? r.number(j["r_min"], path + ".r_min") : 0.0;
   const Eigen::Vector2d center(c[0], c[1]);
   checkZoneCenter(i, center, r.source());
-  checkZoneRanges(i, r_max, r_min, r.source());
-  return EngagementZone::cardioid(center, r_max, r_min);
+
+  // The model's own keys.
+  std::shared_ptr<const RangeModel> range;
+  if (model == "cardioid") {
+    range = readCardioid(r, j, i, path);
+  } else if (model == "bez") {
+    range = readBez(r, j, path);
+  } else {
+    range = readTable(r, j, path);
+  }
+  return EngagementZone(center, std::move(range));
 }
 
 // ---- writing --------------------------------------------------------------------------------
@@ -398,14 +522,24 @@ std::string scenarioToJson(const Scenario& s) {
     out += "  \"zones\": [\n";
     for (std::size_t i = 0; i < s.zones.size(); ++i) {
       const EngagementZone& z = s.zones[i];
-      const auto* cardioid = dynamic_cast<const CardioidRange*>(&z.range());
-      if (cardioid == nullptr) {
+      out += "    {\"center\": " + arrayText({z.center().x(), z.center().y()});
+      if (const auto* cardioid = dynamic_cast<const CardioidRange*>(&z.range())) {
+        out += ", \"r_max\": " + Json(cardioid->rMax()).dump() + ", \"r_min\": " + Json(cardioid->rMin()).dump() +
+               ", \"model\": \"cardioid\"}";
+      } else if (const auto* bez = dynamic_cast<const BezRange*>(&z.range())) {
+        out += ", \"model\": \"bez\", \"pursuer_range\": " + Json(bez->pursuerRange()).dump() +
+               ", \"speed_ratio\": " + Json(bez->speedRatio()).dump() +
+               ", \"capture_radius\": " + Json(bez->captureRadius()).dump() + "}";
+      } else if (const auto* table = dynamic_cast<const TableRange*>(&z.range())) {
+        out += ", \"model\": \"table\", \"ranges\": [";
+        for (std::size_t k = 0; k < table->ranges().size(); ++k) {
+          out += (k ? ", " : "") + Json(table->ranges()[k]).dump();
+        }
+        out += "]}";
+      } else {
         fail(src, childIndex("zones", i) + ".model",
-             "range model \"" + z.range().name() + "\" cannot be written (only cardioid)");
+             "range model \"" + z.range().name() + "\" cannot be written (supported: " + supportedModels() + ")");
       }
-      out += "    {\"center\": " + arrayText({z.center().x(), z.center().y()}) +
-             ", \"r_max\": " + Json(cardioid->rMax()).dump() +
-             ", \"r_min\": " + Json(cardioid->rMin()).dump() + ", \"model\": \"cardioid\"}";
       out += (i + 1 < s.zones.size()) ? ",\n" : "\n";
     }
     out += "  ]\n";

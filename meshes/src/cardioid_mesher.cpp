@@ -21,13 +21,15 @@ struct ModelBounds {
   double r_max;  // M0 = sup ρ
   double r_min;  // r_m = inf ρ lower bound
   double slope;  // σ ≥ sup |ρ'|
-  double curv;   // κ ≥ sup |ρ''|
+  double curv;   // κ ≥ sup |ρ''| (+∞ for a model with kinks)
+  const geometry::RangeModel* range;  // for interpolationErrorBound(Δ)
 };
 
 ModelBounds readBounds(const geometry::RangeModel& range) {
-  const ModelBounds b{range.maxRange(), range.minRange(), range.slopeBound(), range.curvatureBound()};
+  const ModelBounds b{range.maxRange(), range.minRange(), range.slopeBound(), range.curvatureBound(), &range};
   const auto ok = [](double v) { return std::isfinite(v) && v >= 0.0; };
-  if (!ok(b.r_max) || !ok(b.r_min) || !ok(b.slope) || !ok(b.curv) || b.r_min > b.r_max) {
+  // The curvature bound may be +∞ (a table's kinks): only interpolationErrorBound uses it.
+  if (!ok(b.r_max) || !ok(b.r_min) || !ok(b.slope) || !(b.curv >= 0.0) || b.r_min > b.r_max) {
     std::ostringstream msg;
     msg << "meshZone: range model '" << range.name()
         << "' has bounds that are not finite and non-negative with minRange <= maxRange (maxRange "
@@ -92,13 +94,17 @@ ZoneMeshBound computeBound(const ModelBounds& m, const std::vector<double>& rho,
   const double eta = d2 * delta / 16.0;     // |φ_D − tΔ| ≤ Δ³/16
   const double eps = d2 / (8.0 * c);        // q − |D| ≤ ε q
   const double sigma = m.slope;
-  const double kappa = m.curv;
   const double onep = (1.0 + eps) * (1.0 + eps);
   const double sag = (delta + eta) * (delta + eta) / (8.0 * c);
   // Allowance for rounding of the vertex coordinates, ring headings and node values (LU).
   const double fp = 64.0 * kUnitRoundoff * (center_magnitude + m.r_max + sigma);
 
-  const double interp = kappa * d2 / 8.0;  // |ρ − Iρ| ≤ κΔ²/8
+  // |ρ − Iρ| ≤ I(Δ): κΔ²/8 for a smooth model, the kinks' slope jumps for a table.
+  const double interp = m.range->interpolationErrorBound(delta);
+  if (!std::isfinite(interp) || !(interp >= 0.0)) {
+    throw std::invalid_argument("meshZone: range model '" + m.range->name() +
+                                "' has no finite interpolation error bound");
+  }
   const double kink = sigma * eta;         // shift of the interpolant's kink from tΔ to φ_D
   // Coefficient of e common to all pairs: ŵ-vs-linear weight term, harmonic-mean term and
   // sagitta (each grows with the radii, which contain e).

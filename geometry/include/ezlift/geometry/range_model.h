@@ -14,7 +14,8 @@ namespace ezlift::geometry {
 ///
 /// Requirements on implementations (relied upon by the certified checks and the mesher):
 /// - ρ is 2π-periodic, even (ρ(α) = ρ(−α)), continuous, and 0 ≤ minRange() ≤ ρ ≤ maxRange();
-/// - slopeBound() ≥ sup |ρ'(α)| and curvatureBound() ≥ sup |ρ''(α)|.
+/// - ρ is Lipschitz with slopeBound() ≥ sup |ρ'(α)| (ρ' where it exists), curvatureBound() ≥
+///   sup |ρ''(α)| (+∞ allowed), and interpolationErrorBound() as documented there.
 /// Implementations are immutable; all methods are thread-safe.
 class RangeModel {
  public:
@@ -33,8 +34,13 @@ class RangeModel {
   virtual double minRange() const = 0;
   /// An upper bound on |dρ/dα| (LU/rad).
   virtual double slopeBound() const = 0;
-  /// An upper bound on |d²ρ/dα²| (LU/rad²).
+  /// An upper bound on |d²ρ/dα²| (LU/rad²); +∞ for a model with kinks (e.g. a table).
   virtual double curvatureBound() const = 0;
+  /// An upper bound (LU) on |ρ(α) − Iρ(α)| for the linear interpolant Iρ of ρ between any two
+  /// angles at most `step_rad` apart (step_rad ≥ 0). The default is min(κh²/8, σh/2) with
+  /// κ = curvatureBound(), σ = slopeBound(), h = step_rad; models with kinks override it with a
+  /// sharper bound (the mesher charges it on every heading plane, docs/mesh_error_bound.md).
+  virtual double interpolationErrorBound(double step_rad) const;
   /// Short name of the model family, e.g. "cardioid".
   virtual std::string name() const = 0;
   /// The numbers that, together with name(), determine ρ completely (e.g. {r_max, r_min} for the

@@ -8,7 +8,10 @@
 ///  "vehicle": {"speed": 1.0, "turn_radius": 0.1},
 ///  "start": [0, 0, 0],
 ///  "goal":  [1, 1, 0],
-///  "zones": [{"center": [0.3, 0.4], "r_max": 0.15, "r_min": 0.0, "model": "cardioid"}]}
+///  "zones": [{"center": [0.3, 0.4], "r_max": 0.15, "r_min": 0.0, "model": "cardioid"},
+///            {"center": [0.6, 0.5], "model": "bez", "pursuer_range": 0.1, "speed_ratio": 0.5,
+///             "capture_radius": 0.02},
+///            {"center": [0.8, 0.2], "model": "table", "ranges": [0.0, 0.05, 0.1, 0.15]}]}
 /// \endcode
 /// Lengths in LU, speed in LU/TU, angles in rad (any finite value; not wrapped, kept as given).
 ///
@@ -19,8 +22,13 @@
 /// - Duplicate keys are rejected in every object (detected while parsing), naming the key.
 /// - Unknown keys are rejected at every level. The top level is an object with exactly the keys
 ///   domain, vehicle, start, goal, zones (all required; "zones" may be []). A zone object has
-///   "center" and "r_max" (required), "r_min" (optional, default 0) and "model" (optional
-///   string; "cardioid" is the only model, anything else is an error).
+///   "center" (required), "model" (optional string: "cardioid" (default), "bez" or "table") and
+///   the keys of its model only (a key of another model is an error naming that model):
+///   cardioid: "r_max" (required), "r_min" (optional, default 0) — CardioidRange;
+///   bez: "pursuer_range" R > 0 and "speed_ratio" μ ∈ (0, 1) (required), "capture_radius" r ≥ 0
+///   (optional, default 0), R(1 + μ) + r finite — BezRange;
+///   table: "ranges", 2 … kMaxTableRangeSamples numbers ≥ 0, not all 0, consecutive differences
+///   over π/(K − 1) finite — TableRange. See docs/zone_models.md.
 /// - Numbers must be JSON numbers (not strings, booleans or null) and finite; arrays must have
 ///   exactly the stated length. The only null allowed is the goal heading goal[2], meaning a
 ///   free terminal heading (Goal::heading = std::nullopt).
@@ -84,10 +92,11 @@ Scenario loadScenario(const std::string& path);
 void validateScenario(const Scenario& scenario, const std::string& source_name);
 
 /// Serialises a scenario in the format above (fixed key order, one zone per line, "model" and
-/// "r_min" always written). Doubles are written with the shortest representation that reads
+/// the model's optional keys always written). Doubles are written with the shortest representation that reads
 /// back to the same double, so parseScenario(scenarioToJson(s), ...) reproduces s bit for bit
 /// (including -0.0 and subnormals). Throws InputError (file "<scenario>") when the scenario is
-/// invalid (validateScenario) or holds a zone whose range model is not a CardioidRange.
+/// invalid (validateScenario) or holds a zone whose range model is not a CardioidRange,
+/// BezRange or TableRange. Each zone is written with its own model's keys.
 std::string scenarioToJson(const Scenario& scenario);
 
 /// Writes scenarioToJson(scenario) to `path` atomically: the text goes to a new temporary file
