@@ -34,6 +34,7 @@ ezlift_add_test(test_dubins geometry/test_dubins.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_scenario_io geometry/test_scenario_io.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_scenario_generator geometry/test_scenario_generator.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_termination_cleanup geometry/test_termination_cleanup.cpp LIBS ezlift::geometry)
+ezlift_add_test(test_zone_models geometry/test_zone_models.cpp LIBS ezlift::geometry)
 # (helpers add geometry tests above this line)
 
 # ---- meshes ----

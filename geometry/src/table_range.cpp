@@ -82,12 +82,17 @@ double TableRange::curvatureBound() const { return std::numeric_limits<double>::
 
 double TableRange::interpolationErrorBound(double step_rad) const {
   if (!(step_rad >= 0.0)) return std::numeric_limits<double>::infinity();
-  // Interpolating ρ linearly between two points step_rad apart errs by at most (step/4) times
-  // the total slope jump inside the window (Green's function of the interval, at most step/4),
-  // and by at most slope·step/2 (Lipschitz). A closed window of width step holds at most
-  // floor(step/h) + 1 consecutive kinks.
   const std::size_t kinks = jump_prefix_.size() / 2;
   const double lipschitz = 0.5 * slope_ * step_rad;
+  // Nodes on every kink (h a whole multiple of the step): ρ is linear between consecutive nodes
+  // and interpolates exactly; only the rounding of the node angles (≤ 8 ulp of 2π) remains.
+  const double ratio = step_ / step_rad;
+  const double whole = std::round(ratio);
+  if (whole >= 1.0 && std::abs(ratio - whole) <= 1e-9 * ratio) return slope_ * 16.0 * 0x1p-52 * kTwoPi;
+  // Otherwise: interpolating ρ linearly between two points step_rad apart errs by at most
+  // (step/4) times the total slope jump inside the window (the interval's Green's function is at
+  // most step/4), and by at most slope·step/2 (Lipschitz). A closed window of width step holds
+  // at most floor(step/h) + 1 consecutive kinks.
   const double per = step_rad / step_;
   if (!(per < static_cast<double>(kinks))) return std::min(lipschitz, 0.25 * step_rad * jump_prefix_[kinks]);
   const std::size_t w = std::min(kinks, static_cast<std::size_t>(std::floor(per + 1e-9)) + 1);

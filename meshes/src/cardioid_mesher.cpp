@@ -166,10 +166,30 @@ ZoneMesh meshZone(const geometry::EngagementZone& zone, const ZoneMeshOptions& o
   // zone of non-trivial size (there e is of the order of max_error).
   const double e_floor = 1e-3 * max_error;
 
-  // Smallest N whose proven bound meets the tolerance. The bound decreases with N (its terms grow
-  // with Δ; the node values only shift it slightly), so: jump near the answer, then walk.
+  // Smallest N whose proven bound meets the tolerance.
   int n = kMinSteps;
-  ZoneMeshBound bound = computeBound(bounds, nodeRanges(range, bounds, n), center_magnitude, e_floor);
+  ZoneMeshBound bound{};
+  const auto boundAt = [&](int steps) {
+    return computeBound(bounds, nodeRanges(range, bounds, steps), center_magnitude, e_floor);
+  };
+  if (!std::isfinite(bounds.curv)) {
+    // A model with kinks (a table): its interpolation bound is not monotone in N (it drops when
+    // the nodes fall on the kinks), so scan N upwards and take the first that meets it.
+    for (n = kMinSteps; n <= kMaxZoneMeshSteps; ++n) {
+      bound = boundAt(n);
+      if (bound.error_bound <= max_error) break;
+    }
+    if (n > kMaxZoneMeshSteps) {
+      std::ostringstream msg;
+      msg << "meshZone: max_error " << max_error << " LU is too small for a zone of range " << bounds.r_max
+          << " LU with kinks: no ring size up to " << kMaxZoneMeshSteps << " meets it (bound at the cap "
+          << bound.error_bound << " LU)";
+      throw std::invalid_argument(msg.str());
+    }
+  } else {
+  // The bound decreases with N (its terms grow with Δ; the node values only shift it slightly),
+  // so: jump near the answer, then walk.
+  bound = boundAt(n);
   while (bound.error_bound > max_error) {
     if (n >= kMaxZoneMeshSteps) {
       // Estimate the resolution that would be needed (the bound is ~ C/N²).
@@ -184,14 +204,15 @@ ZoneMesh meshZone(const geometry::EngagementZone& zone, const ZoneMeshOptions& o
     // Jump close to the answer (bound ~ 1/N²), then refine one step at a time.
     const int guess = static_cast<int>(std::floor(n * std::sqrt(bound.error_bound / max_error) * 0.98));
     n = std::min(kMaxZoneMeshSteps, std::max(n + 1, guess));
-    bound = computeBound(bounds, nodeRanges(range, bounds, n), center_magnitude, e_floor);
+    bound = boundAt(n);
   }
   // The jump may overshoot by a step or two: walk back while the smaller N still works.
   while (n > kMinSteps) {
-    const ZoneMeshBound smaller = computeBound(bounds, nodeRanges(range, bounds, n - 1), center_magnitude, e_floor);
+    const ZoneMeshBound smaller = boundAt(n - 1);
     if (smaller.error_bound > max_error) break;
     --n;
     bound = smaller;
+  }
   }
 
   const double delta = kTwoPi / n;

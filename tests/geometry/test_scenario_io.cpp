@@ -19,7 +19,9 @@
 
 #include "ezlift/geometry/dubins.h"
 
+#include "ezlift/geometry/bez_range.h"
 #include "ezlift/geometry/cardioid_range.h"
+#include "ezlift/geometry/table_range.h"
 #include "ezlift/geometry/default_scenario.h"
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/scenario_io.h"
@@ -252,7 +254,7 @@ const std::map<std::string, BadCase>& badCases() {
       {"zone_not_object.json", {"zones[1]", "expected an object, got an array"}},
       {"goal_heading_string.json", {"goal[2]", "expected a number, got a string"}},
       {"model_not_string.json", {"zones[2].model", "expected a string, got a number"}},
-      {"unknown_model.json", {"zones[2].model", "unknown model \"circle\" (supported: cardioid)"}},
+      {"unknown_model.json", {"zones[2].model", "unknown model \"circle\" (supported: cardioid, bez, table)"}},
       {"speed_zero.json", {"vehicle.speed", "must be > 0, got 0"}},
       {"speed_negative.json", {"vehicle.speed", "must be > 0, got -1.0"}},
       {"turn_radius_zero.json", {"vehicle.turn_radius", "must be > 0, got 0.0"}},
@@ -457,7 +459,7 @@ TEST(ScenarioIo, ValidateScenarioRejectsNonFiniteAndInvalidValues) {
             "zones[1].r_max", "degenerate");
 }
 
-TEST(ScenarioIo, OnlyCardioidZonesCanBeWritten) {
+TEST(ScenarioIo, OnlyKnownModelsCanBeWritten) {
   class Disc final : public RangeModel {
    public:
     double range(double) const override { return 0.1; }
@@ -662,4 +664,104 @@ TEST(DefaultScenario, IsValidAndEqualsItsJson) {
   expectSameScenario(parseScenario(defaultScenarioJson(), "<default>"), s);
   EXPECT_EQ(defaultScenarioJson(), scenarioToJson(s));
   EXPECT_EQ(readText(kData + "/default_scenario.json"), defaultScenarioJson());
+}
+
+// ---- zone models: bez and table (issue 16) ---------------------------------------------------
+
+namespace {
+const char* const kCardioidZone = R"({"center": [0.3, 0.4], "r_max": 0.15, "r_min": 0.0})";
+std::string withZone(const std::string& zone) { return replaced(kValid, kCardioidZone, zone); }
+}  // namespace
+
+TEST(ScenarioIo, ReadsAndWritesEveryModel) {
+  const std::string text = replaced(
+      kValid, kCardioidZone,
+      R"({"center": [0.3, 0.4], "r_max": 0.15},
+         {"center": [0.6, 0.5], "model": "bez", "pursuer_range": 0.1, "speed_ratio": 0.5, "capture_radius": 0.02},
+         {"center": [0.7, 0.2], "model": "bez", "pursuer_range": 0.1, "speed_ratio": 0.25},
+         {"center": [0.8, 0.8], "model": "table", "ranges": [0, 0.05, 0.1, 0.15]})");
+  const Scenario s = parseScenario(text, "t.json");
+  ASSERT_EQ(s.zones.size(), 4u);
+  EXPECT_EQ(s.zones[0].range().name(), "cardioid");
+  const auto* bez = dynamic_cast<const BezRange*>(&s.zones[1].range());
+  ASSERT_NE(bez, nullptr);
+  EXPECT_EQ(bez->pursuerRange(), 0.1);
+  EXPECT_EQ(bez->speedRatio(), 0.5);
+  EXPECT_EQ(bez->captureRadius(), 0.02);
+  EXPECT_NEAR(bez->maxRange(), 0.1 * 1.5 + 0.02, 1e-15);
+  EXPECT_EQ(dynamic_cast<const BezRange&>(s.zones[2].range()).captureRadius(), 0.0);  // default
+  const auto* table = dynamic_cast<const TableRange*>(&s.zones[3].range());
+  ASSERT_NE(table, nullptr);
+  EXPECT_EQ(table->ranges(), (std::vector<double>{0, 0.05, 0.1, 0.15}));
+  // Written back with each model's own keys, and read back bit for bit.
+  const std::string json = scenarioToJson(s);
+  EXPECT_NE(json.find(R"("model": "bez", "pursuer_range": 0.1, "speed_ratio": 0.5, "capture_radius": 0.02})"),
+            std::string::npos) << json;
+  EXPECT_NE(json.find(R"("model": "table", "ranges": [0.0, 0.05, 0.1, 0.15]})"), std::string::npos) << json;
+  const Scenario back = parseScenario(json, "back.json");
+  expectSameScenario(s, back);
+  for (std::size_t i = 0; i < s.zones.size(); ++i) {
+    EXPECT_TRUE(sameRangeFunction(s.zones[i].range(), back.zones[i].range())) << i;
+  }
+  EXPECT_EQ(scenarioToJson(back), json);
+}
+
+TEST(ScenarioIo, RejectsBadBezZones) {
+  const std::string bez = R"({"center": [0.6, 0.5], "model": "bez", "pursuer_range": 0.1, "speed_ratio": 0.5})";
+  const auto bad = [&](const std::string& from, const std::string& to, const char* field, const char* reason) {
+    SCOPED_TRACE(to);
+    expectParseError(withZone(replaced(bez, from, to)), field, reason);
+  };
+  bad(R"("pursuer_range": 0.1)", R"("pursuer_range": 0)", "zones[0].pursuer_range", "must be > 0, got 0 (a zero-range zone is degenerate");
+  bad(R"("pursuer_range": 0.1)", R"("pursuer_range": -0.1)", "zones[0].pursuer_range", "must be > 0, got -0.1");
+  bad(R"("pursuer_range": 0.1)", R"("pursuer_range": "0.1")", "zones[0].pursuer_range", "expected a number, got a string");
+  bad(R"("pursuer_range": 0.1)", R"("pursuer_range": 1.5e308)", "zones[0].pursuer_range", "overflows a double");
+  bad(R"("pursuer_range": 0.1, )", "", "zones[0].pursuer_range", "missing required key");
+  bad(R"("speed_ratio": 0.5)", R"("speed_ratio": 1)", "zones[0].speed_ratio", "must lie in (0, 1) (aircraft speed / pursuer speed), got 1");
+  bad(R"("speed_ratio": 0.5)", R"("speed_ratio": 0)", "zones[0].speed_ratio", "must lie in (0, 1)");
+  bad(R"("speed_ratio": 0.5)", R"("speed_ratio": 1.5)", "zones[0].speed_ratio", "got 1.5");
+  bad(R"("speed_ratio": 0.5)", R"("speed_ratio": -0.5)", "zones[0].speed_ratio", "got -0.5");
+  bad(R"("speed_ratio": 0.5)", R"("speed_ratio": null)", "zones[0].speed_ratio", "expected a number, got null");
+  bad(R"(, "speed_ratio": 0.5)", "", "zones[0].speed_ratio", "missing required key");
+  bad(R"("speed_ratio": 0.5)", R"("speed_ratio": 0.5, "capture_radius": -0.01)", "zones[0].capture_radius", "must be >= 0, got -0.01");
+  bad(R"("speed_ratio": 0.5)", R"("speed_ratio": 0.5, "capture_radius": [0])", "zones[0].capture_radius", "expected a number, got an array");
+  bad(R"("speed_ratio": 0.5)", R"("speed_ratio": 0.5, "r_max": 0.1)", "zones[0].r_max", "is a key of model \"cardioid\", not of this zone's model \"bez\"");
+  bad(R"("speed_ratio": 0.5)", R"("speed_ratio": 0.5, "ranges": [1, 1])", "zones[0].ranges", "is a key of model \"table\"");
+  bad(R"("speed_ratio": 0.5)", R"("speed_ratio": 0.5, "radius": 1)", "zones[0].radius",
+      "unknown key (allowed: center, pursuer_range, speed_ratio, capture_radius, model)");
+  bad(R"("model": "bez")", R"("model": "BEZ")", "zones[0].model", "unknown model \"BEZ\" (supported: cardioid, bez, table)");
+  bad(R"("model": "bez")", R"("model": 1)", "zones[0].model", "expected a string, got a number");
+  // A cardioid zone (model absent or explicit) must not carry the BEZ's keys either.
+  expectParseError(withZone(R"({"center": [0.3, 0.4], "r_max": 0.15, "speed_ratio": 0.5})"), "zones[0].speed_ratio",
+                   "is a key of model \"bez\", not of this zone's model \"cardioid\"");
+}
+
+TEST(ScenarioIo, RejectsBadTableZones) {
+  const auto bad = [&](const std::string& ranges, const char* field, const char* reason) {
+    SCOPED_TRACE(ranges);
+    expectParseError(withZone(R"({"center": [0.6, 0.5], "model": "table", "ranges": )" + ranges + "}"), field, reason);
+  };
+  bad("[]", "zones[0].ranges", "expected an array of 2 to 10001 numbers, got 0 elements");
+  bad("[0.1]", "zones[0].ranges", "got 1 element");
+  bad("0.1", "zones[0].ranges", "expected an array of 2 to 10001 numbers, got a number");
+  bad("{}", "zones[0].ranges", "got an object");
+  bad("[0, 0, 0]", "zones[0].ranges", "all samples are 0 (a zero-range zone is degenerate; omit the zone)");
+  bad("[0.1, -0.1]", "zones[0].ranges[1]", "must be >= 0, got -0.1");
+  bad("[0.1, null]", "zones[0].ranges[1]", "expected a number, got null");
+  bad("[0.1, \"1\"]", "zones[0].ranges[1]", "expected a number, got a string");
+  bad("[0.1, 1e400]", "zones[0].ranges[1]", "number out of range of a double");
+  std::string steep = "[0, 1e307";
+  for (int k = 0; k < 1000; ++k) steep += ", 1";
+  bad(steep + "]", "zones[0].ranges[1]", "the slope from the previous sample overflows a double");
+  std::string many = "[";
+  for (std::size_t k = 0; k <= kMaxTableRangeSamples; ++k) many += k ? ",0.1" : "0.1";
+  bad(many + "]", "zones[0].ranges", "got 10002 elements");
+  expectParseError(withZone(R"({"center": [0.6, 0.5], "model": "table"})"), "zones[0].ranges", "missing required key");
+  expectParseError(withZone(R"({"center": [0.6, 0.5], "model": "table", "ranges": [1, 1], "r_min": 0})"),
+                   "zones[0].r_min", "is a key of model \"cardioid\", not of this zone's model \"table\"");
+  expectParseError(withZone(R"({"model": "table", "ranges": [1, 1]})"), "zones[0].center", "missing required key");
+  // At the limit is fine.
+  std::string limit = "[";
+  for (std::size_t k = 0; k < kMaxTableRangeSamples; ++k) limit += k ? ",0.1" : "0.1";
+  EXPECT_NO_THROW(parseScenario(withZone(R"({"center": [0.6, 0.5], "model": "table", "ranges": )" + limit + "]}"), "t"));
 }

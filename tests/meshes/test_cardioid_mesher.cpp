@@ -12,7 +12,9 @@
 #include <gtest/gtest.h>
 
 #include "ezlift/geometry/angle.h"
+#include "ezlift/geometry/bez_range.h"
 #include "ezlift/geometry/cardioid_range.h"
+#include "ezlift/geometry/table_range.h"
 #include "ezlift/geometry/engagement_zone.h"
 #include "ezlift/meshes/cardioid_mesher.h"
 #include "ezlift/meshes/point_in_mesh.h"
@@ -323,6 +325,27 @@ TEST(CardioidMesher, OtherRangeModels) {
   checkZone(EngagementZone({0.3, 0.3}, std::make_shared<TrigRange>()), 1e-3, 100000, "trig");
   checkZone(EngagementZone({0.3, 0.3}, std::make_shared<TrigRange>()), 1e-4, 100000, "trig");
   checkZone(EngagementZone({-1.0, 2.0}, std::make_shared<LobedRange>()), 1e-3, 100000, "lobed");
+}
+
+TEST(CardioidMesher, BezZones) {
+  using geometry::BezRange;
+  checkZone(EngagementZone({0.4, 0.6}, std::make_shared<BezRange>(0.1, 0.5, 0.02)), 1e-3, 100000, "bez 0.1/0.5/0.02");
+  checkZone(EngagementZone({0.4, 0.6}, std::make_shared<BezRange>(0.1, 0.9, 0.0)), 1e-3, 100000, "bez 0.1/0.9/0");
+  checkZone(EngagementZone({-3.0, 2.0}, std::make_shared<BezRange>(0.3, 0.2, 0.05)), 1e-3, 50000, "bez 0.3/0.2/0.05");
+}
+
+TEST(CardioidMesher, TableZonesWithKinks) {
+  using geometry::TableRange;
+  // The table has no curvature bound: the mesher charges its kinks' slope jumps instead.
+  std::vector<double> card;
+  for (int i = 0; i < 19; ++i) card.push_back(geometry::CardioidRange(0.15).range(kPi * i / 18));
+  checkZone(EngagementZone({0.5, 0.4}, std::make_shared<TableRange>(card)), 1e-3, 100000, "table cardioid K=19");
+  checkZone(EngagementZone({0.5, 0.4}, std::make_shared<TableRange>(std::vector<double>{0.0, 0.15})), 1e-3, 100000,
+            "table K=2");
+  checkZone(EngagementZone({0.5, 0.4}, std::make_shared<TableRange>(std::vector<double>{0.1, 0.03, 0.15, 0.02, 0.12})),
+            1e-3, 100000, "table zigzag, no zero");
+  checkZone(EngagementZone({0.5, 0.4}, std::make_shared<TableRange>(std::vector<double>{0.1, 0.02, 0.15, 0.0, 0.12})),
+            1e-2, 50000, "table zigzag");
 }
 
 TEST(CardioidMesher, TheBoundFollowsTheProof) {

@@ -36,10 +36,11 @@ class RangeModel {
   virtual double slopeBound() const = 0;
   /// An upper bound on |d²ρ/dα²| (LU/rad²); +∞ for a model with kinks (e.g. a table).
   virtual double curvatureBound() const = 0;
-  /// An upper bound (LU) on |ρ(α) − Iρ(α)| for the linear interpolant Iρ of ρ between any two
-  /// angles at most `step_rad` apart (step_rad ≥ 0). The default is min(κh²/8, σh/2) with
-  /// κ = curvatureBound(), σ = slopeBound(), h = step_rad; models with kinks override it with a
-  /// sharper bound (the mesher charges it on every heading plane, docs/mesh_error_bound.md).
+  /// An upper bound (LU) on |ρ(α) − Iρ(α)| where Iρ interpolates ρ linearly between the
+  /// consecutive nodes α_j = j·step_rad, j ∈ ℤ (step_rad > 0). The default is min(κh²/8, σh/2)
+  /// with κ = curvatureBound(), σ = slopeBound(), h = step_rad (valid for any two angles h
+  /// apart); models with kinks override it (a table: ~0 when every kink is a node). The mesher
+  /// charges it on every heading plane (docs/mesh_error_bound.md).
   virtual double interpolationErrorBound(double step_rad) const;
   /// Short name of the model family, e.g. "cardioid".
   virtual std::string name() const = 0;

@@ -13,7 +13,8 @@ namespace ezlift::geometry {
 /// ρ(α_k) = ranges[k] at α_k = πk/(K − 1), k = 0 … K − 1 (LU), linear in α between samples,
 /// mirrored (ρ(−α) = ρ(α)) and 2π-periodic. ρ is Lipschitz with slopeBound() = max_k |Δρ_k|/h
 /// (h = π/(K − 1)) but has kinks, so it has no curvature bound: curvatureBound() is +∞, and
-/// interpolationErrorBound() uses the kinks' slope jumps instead (docs/zone_models.md).
+/// interpolationErrorBound() uses the kinks instead: (almost) 0 when π/(K − 1) is a whole
+/// multiple of the step (every kink is a node), else the slope jumps (docs/zone_models.md).
 /// rangeDerivative() returns the slope of the segment to the right of α (one-sided at a kink).
 class TableRange final : public RangeModel {
  public:
@@ -48,6 +49,6 @@ class TableRange final : public RangeModel {
 };
 
 /// Most samples a TableRange takes (a scenario file's `ranges` list).
-inline constexpr std::size_t kMaxTableRangeSamples = 100001;
+inline constexpr std::size_t kMaxTableRangeSamples = 10001;
 
 }  // namespace ezlift::geometry
