@@ -5,6 +5,7 @@ add_executable(ezlift
   cli/main.cpp
   cli/mesh_command.cpp
   cli/generate_command.cpp
+  cli/zone_model_options.cpp
   cli/plan_command.cpp
   cli/compare_command.cpp
   cli/montecarlo_command.cpp

@@ -103,13 +103,16 @@ void validateOptions(const GeneratorOptions& o) {
     fail("zones", "too many zones: " + std::to_string(o.zones) + " (limit " +
                       std::to_string(kMaxScenarioZones) + ")");
   }
-  if (!std::isfinite(o.r_max) || !(o.r_max > 0.0)) {
+  if (o.range) {
+    const double m = o.range->maxRange();
+    if (!std::isfinite(m) || !(m > 0.0)) fail("range", "the model's maxRange must be finite and > 0, got " + num(m));
+  } else if (!std::isfinite(o.r_max) || !(o.r_max > 0.0)) {
     fail("r_max", "must be finite and > 0, got " + num(o.r_max));
   }
   if (!std::isfinite(o.r_min) || o.r_min < 0.0) {
     fail("r_min", "must be finite and >= 0, got " + num(o.r_min));
   }
-  if (o.r_min > o.r_max) {
+  if (!o.range && o.r_min > o.r_max) {
     fail("r_min", "must not exceed r_max, got r_min = " + num(o.r_min) + " > r_max = " +
                       num(o.r_max));
   }
@@ -136,7 +139,8 @@ Scenario generateScenario(const GeneratorOptions& o) {
   const double sigma = o.gaussian_sigma * width;
   if (!std::isfinite(sigma)) fail("gaussian_sigma", "gaussian_sigma * domain width overflows");
   const int n_uniform = o.zones - o.zones / 2;  // ceil(N/2); floor(N/2) Gaussian
-  const auto range = std::make_shared<const CardioidRange>(o.r_max, o.r_min);
+  const std::shared_ptr<const RangeModel> range =
+      o.range ? o.range : std::make_shared<const CardioidRange>(o.r_max, o.r_min);
   const LiftedState goal_state = s.goal.state();
 
   auto threatens = [&](const EngagementZone& z) {
@@ -182,8 +186,9 @@ Scenario generateScenario(const GeneratorOptions& o) {
         fail("gaussian_sigma", which + "the Gaussian draws keep falling outside the domain; "
                                        "reduce gaussian_sigma");
       }
-      fail("r_max", which + "every placement threatens the start or the goal; reduce r_max or "
-                            "disable reject_start_goal_inside");
+      fail(o.range ? "range" : "r_max", which + "every placement threatens the start or the goal; reduce " +
+                                               (o.range ? std::string("the zone range") : std::string("r_max")) +
+                                               " or disable reject_start_goal_inside");
     }
   }
   validateScenario(s, kSource);

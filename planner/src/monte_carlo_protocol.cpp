@@ -1,5 +1,7 @@
 #include "ezlift/planner/monte_carlo_protocol.h"
 
+#include "ezlift/geometry/bez_range.h"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -140,13 +142,27 @@ void validateProtocol(const MonteCarloProtocol& p) {
     if (!seen.insert(c).second) fail("--checkers", "checker '" + c + "' is listed twice");
   }
   if (!std::isfinite(p.max_error) || p.max_error <= 0.0) fail("--max-error", "must be a finite number > 0");
+  if (p.zone_model != "cardioid" && p.zone_model != "bez") {
+    fail("--model", "unknown zone model \"" + p.zone_model + "\" (supported: cardioid, bez)");
+  }
+  if (p.zone_model == "bez") {
+    if (!std::isfinite(p.pursuer_range) || !(p.pursuer_range > 0.0)) fail("--pursuer-range", "must be finite and > 0");
+    if (!(p.speed_ratio > 0.0 && p.speed_ratio < 1.0)) fail("--speed-ratio", "must lie in (0, 1)");
+    if (!std::isfinite(p.capture_radius) || !(p.capture_radius >= 0.0)) fail("--capture-radius", "must be finite and >= 0");
+    if (!std::isfinite(p.pursuer_range * (1.0 + p.speed_ratio) + p.capture_radius)) {
+      fail("--pursuer-range", "the largest range R(1 + mu) + r overflows a double");
+    }
+  }
   if (seen.count("mesh")) {
     // The largest scenario's mesh world must fit (meshes::kMaxZoneMeshTriangles), checked before
     // any trial runs rather than as a failure in every mesh trial's process.
     const int largest = *std::max_element(p.zones.begin(), p.zones.end());
-    const geometry::GeneratorOptions g;  // the protocol's zones: the paper's r_max
+    const geometry::GeneratorOptions g;  // the protocol's zones: the paper's r_max, or the model's
+    const auto model = protocolZoneRange(p);
     const std::vector<geometry::EngagementZone> widest(
-        static_cast<std::size_t>(largest), geometry::EngagementZone::cardioid(Eigen::Vector2d(0.5, 0.5), g.r_max));
+        static_cast<std::size_t>(largest),
+        model ? geometry::EngagementZone(Eigen::Vector2d(0.5, 0.5), model)
+              : geometry::EngagementZone::cardioid(Eigen::Vector2d(0.5, 0.5), g.r_max));
     std::size_t triangles = 0;
     try {
       triangles = meshes::estimateZoneMeshTriangles(widest, meshes::ZoneMeshOptions{p.max_error});
@@ -173,6 +189,12 @@ std::string protocolToJson(const MonteCarloProtocol& p) {
   j["filter_budget"] = p.filter_budget.key;
   j["filter_planner"] = p.filter_planner;
   j["max_error"] = p.max_error;
+  if (p.zone_model != "cardioid") {  // absent: the cardioid (older studies' files unchanged)
+    j["zone_model"] = p.zone_model;
+    j["pursuer_range"] = p.pursuer_range;
+    j["speed_ratio"] = p.speed_ratio;
+    j["capture_radius"] = p.capture_radius;
+  }
   return j.dump();
 }
 
@@ -187,9 +209,19 @@ MonteCarloProtocol protocolFromJson(const std::string& text, const std::string& 
   if (!j.is_object()) fail("(root)", "expected an object");
   static const std::set<std::string> keys = {"zones", "scenarios", "budgets", "budget_unit", "planners", "checkers",
                                              "seed", "filter_budget", "filter_planner", "max_error"};
+  static const std::set<std::string> model_keys = {"zone_model", "pursuer_range", "speed_ratio", "capture_radius"};
   for (const auto& [k, v] : j.items()) {
     (void)v;
-    if (!keys.count(k)) fail(geometry::detail::childKey("", k), "unknown key");
+    if (!keys.count(k) && !model_keys.count(k)) fail(geometry::detail::childKey("", k), "unknown key");
+  }
+  if (j.contains("zone_model")) {
+    for (const auto& k : model_keys) {
+      if (!j.contains(k)) fail(k, "missing");
+    }
+  } else {
+    for (const auto& k : model_keys) {
+      if (j.contains(k)) fail(k, "only with zone_model");
+    }
   }
   for (const auto& k : keys) {
     if (!j.contains(k)) fail(k, "missing");
@@ -223,6 +255,16 @@ MonteCarloProtocol protocolFromJson(const std::string& text, const std::string& 
     p.filter_planner = j.at("filter_planner").get<std::string>();
     if (!j.at("max_error").is_number()) fail("max_error", "expected a number");
     p.max_error = j.at("max_error").get<double>();
+    if (j.contains("zone_model")) {
+      p.zone_model = j.at("zone_model").get<std::string>();
+      if (p.zone_model == "cardioid") fail("zone_model", "\"cardioid\" is written by leaving the model keys out");
+      for (const char* k : {"pursuer_range", "speed_ratio", "capture_radius"}) {
+        if (!j.at(k).is_number()) fail(k, "expected a number");
+      }
+      p.pursuer_range = j.at("pursuer_range").get<double>();
+      p.speed_ratio = j.at("speed_ratio").get<double>();
+      p.capture_radius = j.at("capture_radius").get<double>();
+    }
   } catch (const Json::exception& e) {
     fail("(json)", std::string("wrong type: ") + e.what());
   } catch (const InputError& e) {
@@ -291,6 +333,19 @@ std::vector<ScenarioRef> studyScenarios(const MonteCarloProtocol& p, const Shard
     }
   }
   return out;
+}
+
+std::shared_ptr<const geometry::RangeModel> protocolZoneRange(const MonteCarloProtocol& p) {
+  if (p.zone_model != "bez") return nullptr;
+  return std::make_shared<const geometry::BezRange>(p.pursuer_range, p.speed_ratio, p.capture_radius);
+}
+
+geometry::Scenario makeScenario(const MonteCarloProtocol& protocol, const ScenarioRef& ref) {
+  geometry::GeneratorOptions g;  // the paper's placement: σ = 0.2, R = 0.1, (0,0,0) → (1,1,0)
+  g.zones = ref.zones;
+  g.seed = ref.scenario_seed;
+  g.range = protocolZoneRange(protocol);
+  return geometry::generateScenario(g);
 }
 
 geometry::Scenario makeScenario(const ScenarioRef& ref) {

@@ -249,7 +249,7 @@ PlanOptions studyPlanOptions(const MonteCarloProtocol& protocol, const PlannerVa
 }
 
 FilterRecord runFilter(const MonteCarloProtocol& protocol, const ScenarioRef& ref) {
-  const geometry::Scenario scenario = makeScenario(ref);
+  const geometry::Scenario scenario = makeScenario(protocol, ref);
   const geometry::AnalyticChecker checker(scenario.zones, scenario.domain);
   PlanOptions o = studyPlanOptions(protocol, parsePlannerVariant(protocol.filter_planner, "filter_planner"),
                                    protocol.filter_budget.value, ref.planner_seed);
@@ -277,7 +277,7 @@ FilterRecord runFilter(const MonteCarloProtocol& protocol, const ScenarioRef& re
 
 TrialRecord runTrial(const MonteCarloProtocol& protocol, const TrialKey& key, const std::vector<std::size_t>& budget_indices) {
   const ScenarioRef ref = scenarioRef(protocol, key.zones, key.scenario);
-  const geometry::Scenario scenario = makeScenario(ref);
+  const geometry::Scenario scenario = makeScenario(protocol, ref);
   const std::unique_ptr<geometry::CollisionChecker> checker = makeChecker(key.checker, scenario, protocol.max_error);
   std::vector<Budget> budgets;
   if (budget_indices.empty()) {

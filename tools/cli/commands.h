@@ -31,6 +31,10 @@ int runMesh(const MeshOptions& options);
 struct GenerateOptions {
   int zones = 16;
   std::uint64_t seed = 1;
+  std::string model = "cardioid";             ///< cardioid | bez
+  std::optional<double> pursuer_range;        ///< bez: R (LU), default 0.1
+  std::optional<double> speed_ratio;          ///< bez: μ, default 0.5
+  std::optional<double> capture_radius;       ///< bez: r (LU), default 0
   std::optional<std::string> output;  ///< none: stdout
   bool quiet = false;
 };
@@ -90,6 +94,10 @@ struct MonteCarloOptions {
   std::string filter_planner = "rrtstar";
   bool iterations = false;           ///< budgets count iterations instead of seconds
   double max_error = 1e-3;
+  std::string model = "cardioid";             ///< cardioid | bez
+  std::optional<double> pursuer_range;        ///< bez: R (LU), default 0.1
+  std::optional<double> speed_ratio;          ///< bez: μ, default 0.5
+  std::optional<double> capture_radius;       ///< bez: r (LU), default 0
   std::string out;
   int jobs = 1;
   std::string shard = "0/1";

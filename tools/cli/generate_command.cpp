@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "zone_model_options.h"
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/scenario_generator.h"
 #include "ezlift/geometry/scenario_io.h"
@@ -17,6 +18,7 @@ int runGenerate(const GenerateOptions& options) {
   geometry::GeneratorOptions gen;
   gen.zones = options.zones;
   gen.seed = options.seed;
+  gen.range = zoneRangeFromOptions(options.model, options.pursuer_range, options.speed_ratio, options.capture_radius);
   const geometry::Scenario scenario = geometry::generateScenario(gen);
   if (options.output) {
     geometry::saveScenario(scenario, *options.output);

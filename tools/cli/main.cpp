@@ -88,6 +88,10 @@ int main(int argc, char** argv) {
       ->check(unsignedUpTo(std::numeric_limits<int>::max()));
   gen_cmd->add_option("--seed", gen.seed, "Random seed (default 1)")->check(unsignedUpTo(std::numeric_limits<std::uint64_t>::max()));
   gen_cmd->add_option("-o,--output", gen.output, "Output scenario JSON (default: stdout)");
+  gen_cmd->add_option("--model", gen.model, "Zone model: cardioid (default, r_max 0.15) or bez");
+  gen_cmd->add_option("--pursuer-range", gen.pursuer_range, "--model bez: pursuer range R in LU (default 0.1)")->check(kDecimal);
+  gen_cmd->add_option("--speed-ratio", gen.speed_ratio, "--model bez: speed ratio mu = v_aircraft / v_pursuer in (0, 1) (default 0.5)")->check(kDecimal);
+  gen_cmd->add_option("--capture-radius", gen.capture_radius, "--model bez: capture radius r in LU (default 0)")->check(kDecimal);
   addCommon(*gen_cmd, gen.quiet);
 
   cli::PlanCommandOptions plan;
@@ -149,6 +153,10 @@ int main(int argc, char** argv) {
   mc_cmd->add_option("--filter-planner", mc.filter_planner, "Planner of the reference run (default rrtstar, analytic checker)");
   mc_cmd->add_flag("--iterations", mc.iterations, "Budgets count planner iterations (deterministic) instead of seconds");
   mc_cmd->add_option("--max-error", mc.max_error, "Mesh tolerance in LU for the mesh checker (default 1e-3)");
+  mc_cmd->add_option("--model", mc.model, "Zone model of the scenarios: cardioid (default, r_max 0.15) or bez");
+  mc_cmd->add_option("--pursuer-range", mc.pursuer_range, "--model bez: pursuer range R in LU (default 0.1)")->check(kDecimal);
+  mc_cmd->add_option("--speed-ratio", mc.speed_ratio, "--model bez: speed ratio mu in (0, 1) (default 0.5)")->check(kDecimal);
+  mc_cmd->add_option("--capture-radius", mc.capture_radius, "--model bez: capture radius r in LU (default 0)")->check(kDecimal);
   mc_cmd->add_option("--out", mc.out, "Study directory (created; rerun the same command to resume)");
   mc_cmd->add_option("--jobs", mc.jobs, "Trials run at once, each in its own process (default 1)");
   mc_cmd->add_option("--shard", mc.shard, "Run the deterministic slice i/n of the scenarios (0 <= i < n; default 0/1)");

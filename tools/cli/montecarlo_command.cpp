@@ -11,6 +11,8 @@
 #include <stdexcept>
 
 #include "commands.h"
+#include "zone_model_options.h"
+#include "ezlift/geometry/bez_range.h"
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/text_file.h"
 #include "ezlift/planner/child_process.h"
@@ -69,6 +71,13 @@ int runMonteCarlo(const MonteCarloOptions& o) {
   p.filter_budget = fb.front();
   p.filter_planner = o.filter_planner;
   p.max_error = o.max_error;
+  if (const auto bez = std::dynamic_pointer_cast<const geometry::BezRange>(
+          zoneRangeFromOptions(o.model, o.pursuer_range, o.speed_ratio, o.capture_radius))) {
+    p.zone_model = "bez";
+    p.pursuer_range = bez->pursuerRange();
+    p.speed_ratio = bez->speedRatio();
+    p.capture_radius = bez->captureRadius();
+  }
   planner::validateProtocol(p);
   if (o.out.empty()) throw InputError("<argument>", "--out", "required: the study directory");
 

@@ -27,7 +27,9 @@
 
 #include "commands.h"
 #include "ezlift/geometry/angle.h"
+#include "ezlift/geometry/bez_range.h"
 #include "ezlift/geometry/cardioid_range.h"
+#include "ezlift/geometry/table_range.h"
 #include "ezlift/geometry/default_scenario.h"
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/motion_piece.h"
@@ -169,6 +171,13 @@ std::string fillTemplate(const std::string& tmpl, const std::map<std::string, st
 nlohmann::json modelParams(const geometry::RangeModel& range) {
   if (const auto* c = dynamic_cast<const geometry::CardioidRange*>(&range)) {
     return {{"r_max", c->rMax()}, {"r_min", c->minRange()}};
+  }
+  if (const auto* b = dynamic_cast<const geometry::BezRange*>(&range)) {
+    return {{"pursuer_range", b->pursuerRange()}, {"speed_ratio", b->speedRatio()},
+            {"capture_radius", b->captureRadius()}};
+  }
+  if (const auto* t = dynamic_cast<const geometry::TableRange*>(&range)) {
+    return {{"samples", t->ranges().size()}, {"max_range", range.maxRange()}, {"min_range", range.minRange()}};
   }
   return {{"max_range", range.maxRange()}, {"min_range", range.minRange()}};
 }

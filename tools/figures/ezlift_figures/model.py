@@ -14,6 +14,14 @@ Conventions (Wolek et al. 2024, Sec. 2):
   direction (theta = lambda) exactly at rho_max;
 - EZ obstacle on the heading plane psi (lifted-space cross-section, eq. 6): the polar curve
   rho(theta) = r_min + (r_max - r_min)(1 - cos(psi - theta))/2, a cardioid rotated with psi.
+
+Other zone models (docs/zone_models.md; Zone.threat_range implements all three):
+- "bez" (basic engagement zone, pursuer range R, speed ratio mu, capture radius r):
+  rho(alpha) = -mu R cos(alpha) + sqrt((R + r)^2 - mu^2 R^2 sin^2(alpha));
+- "table" (K samples on [0, pi], linear between them, mirrored): rho(alpha_k) = ranges[k],
+  alpha_k = pi k/(K - 1).
+For these the snapshots draw the heading slice at the aircraft's heading (the paper's dynamic-EZ
+picture is the cardioid's).
 """
 
 import json
@@ -37,11 +45,26 @@ FINEST_STEP = 0.004
 class Zone:
     cx: float
     cy: float
-    r_max: float
-    r_min: float = 0.0
+    r_max: float  # sup rho (LU): the conservative disc's radius, for every model
+    r_min: float = 0.0  # inf rho (LU)
+    model: str = "cardioid"
+    pursuer_range: float = 0.0  # bez: R (LU)
+    speed_ratio: float = 0.0  # bez: mu
+    capture_radius: float = 0.0  # bez: r (LU)
+    ranges: Tuple[float, ...] = ()  # table: samples (LU)
 
     def threat_range(self, alpha):
-        """rho_max as a function of alpha = psi - lambda (rad), in LU (numpy-vectorised)."""
+        """rho as a function of alpha = psi - lambda (rad), in LU (numpy-vectorised)."""
+        alpha = np.asarray(alpha, dtype=float)
+        if self.model == "bez":
+            a = self.speed_ratio * self.pursuer_range
+            b = self.pursuer_range + self.capture_radius
+            s = np.abs(a * np.sin(alpha))
+            return -a * np.cos(alpha) + np.sqrt(np.maximum(0.0, (b - s) * (b + s)))
+        if self.model == "table":
+            k = len(self.ranges)
+            folded = np.abs(np.arctan2(np.sin(alpha), np.cos(alpha)))  # in [0, pi]
+            return np.interp(folded, np.linspace(0.0, math.pi, k), np.asarray(self.ranges, dtype=float))
         return self.r_min + (self.r_max - self.r_min) * (1.0 - np.cos(alpha)) / 2.0
 
 
@@ -156,6 +179,8 @@ def relative_bearing(zone, x, y, psi):
 def dynamic_ez_curve(zone, x, y, psi, n=121):
     """Closed (n, 2) polyline of the dynamic EZ seen by an aircraft at (x, y, psi): the polar
     sweep theta in [0, 2pi] of rho(theta) = rho_max(xi) (1 + cos(theta - lambda))/2."""
+    if zone.model != "cardioid":
+        return heading_slice_curve(zone, psi, n)
     lam = line_of_sight(zone, x, y)
     scale = float(zone.threat_range(psi - lam))
     theta = np.linspace(0.0, 2.0 * math.pi, n)
@@ -279,14 +304,31 @@ def load_scenario(file_path):
     for i, z in enumerate(zones_j):
         where = f"zones[{i}]"
         c = _vector(src, f"{where}.center", _get(src, z, "center", where), 2)
-        r_max = _number(src, f"{where}.r_max", _get(src, z, "r_max", where), positive=True)
-        r_min = _number(src, f"{where}.r_min", z.get("r_min", 0.0), nonnegative=True)
-        if r_min > r_max:
-            raise FigureInputError(src, f"{where}.r_min", "must be <= r_max")
         model = z.get("model", "cardioid")
-        if model != "cardioid":
-            raise FigureInputError(src, f"{where}.model", f"unknown model {json.dumps(model)} (supported: cardioid)")
-        zones.append(Zone(c[0], c[1], r_max, r_min))
+        if model == "cardioid":
+            r_max = _number(src, f"{where}.r_max", _get(src, z, "r_max", where), positive=True)
+            r_min = _number(src, f"{where}.r_min", z.get("r_min", 0.0), nonnegative=True)
+            if r_min > r_max:
+                raise FigureInputError(src, f"{where}.r_min", "must be <= r_max")
+            zones.append(Zone(c[0], c[1], r_max, r_min))
+        elif model == "bez":
+            big_r = _number(src, f"{where}.pursuer_range", _get(src, z, "pursuer_range", where), positive=True)
+            mu = _number(src, f"{where}.speed_ratio", _get(src, z, "speed_ratio", where), positive=True)
+            if mu >= 1.0:
+                raise FigureInputError(src, f"{where}.speed_ratio", "must lie in (0, 1)")
+            cap = _number(src, f"{where}.capture_radius", z.get("capture_radius", 0.0), nonnegative=True)
+            zones.append(Zone(c[0], c[1], big_r * (1 + mu) + cap, big_r * (1 - mu) + cap, "bez", big_r, mu, cap))
+        elif model == "table":
+            rj = _get(src, z, "ranges", where)
+            if not isinstance(rj, list) or len(rj) < 2:
+                raise FigureInputError(src, f"{where}.ranges", "must be an array of at least 2 numbers")
+            ranges = tuple(_number(src, f"{where}.ranges[{k}]", v, nonnegative=True) for k, v in enumerate(rj))
+            if max(ranges) <= 0.0:
+                raise FigureInputError(src, f"{where}.ranges", "all samples are 0")
+            zones.append(Zone(c[0], c[1], max(ranges), min(ranges), "table", ranges=ranges))
+        else:
+            raise FigureInputError(src, f"{where}.model",
+                                   f"unknown model {json.dumps(model)} (supported: cardioid, bez, table)")
     return Scenario(xr, yr, speed, radius, start, goal, zones)
 
 

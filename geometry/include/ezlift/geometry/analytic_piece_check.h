@@ -8,7 +8,9 @@
 ///   G(w, ψ) = d² − d·ρ(α)  (LU²),  G ≤ 0 ⇔ threatened.
 /// G is Lipschitz even at the cusp d → 0 (where g = ρ − d is not): with L₁ = slopeBound(),
 ///   |∇_w G| ≤ 2d + ρ_max + L₁,   |∂G/∂ψ| = d·|ρ'(α)| ≤ d·L₁,
-/// because ∇_w(dρ) = ρ·ŵ − ρ'·(d∇λ) and |d∇λ| = 1. Along a piece parametrised by arc length s
+/// because ∇_w(dρ) = ρ·ŵ − ρ'·(d∇λ) and |d∇λ| = 1. Only the slope bound is used, and only
+/// almost everywhere, so the argument holds for any Lipschitz ρ, kinks included (a TableRange:
+/// docs/zone_models.md). Along a piece parametrised by arc length s
 /// the position moves at unit speed and ψ at |κ| rad/LU, so over an advance σ from a point at
 /// distance d:
 ///   G(s + σ) ≥ G(s) − σ·(2(d + σ) + ρ_max + L₁ + |κ|(d + σ)L₁).

@@ -7,7 +7,8 @@
 /// drawn from an isotropic 2-D Gaussian centred at the domain centre with standard deviation
 /// gaussian_sigma · width (LU; the paper's 1/5 on the unit square), redrawn until the centre lies
 /// in the (closed) domain. The zones vector holds the uniform zones first, then the Gaussian
-/// ones. Every zone is a cardioid with the given r_max, r_min. The domain, vehicle, start and
+/// ones. Every zone is a cardioid with the given r_max, r_min, or, when `range` is set, uses that
+/// range model (e.g. a BezRange; placement and rejection are the same). The domain, vehicle, start and
 /// goal are copied from the options (defaults: the paper's unit square, v = 1, R = 0.1,
 /// start (0, 0, 0), goal (1, 1, 0)).
 ///
@@ -37,9 +38,11 @@
 /// Gaussian zone one accepted polar pair (z_x, z_y) per attempt.
 
 #include <cstdint>
+#include <memory>
 
 #include "ezlift/geometry/domain.h"
 #include "ezlift/geometry/lifted_state.h"
+#include "ezlift/geometry/range_model.h"
 #include "ezlift/geometry/scenario.h"
 
 namespace ezlift::geometry {
@@ -50,6 +53,9 @@ struct GeneratorOptions {
   std::uint64_t seed = 1;      ///< any value
   double r_max = 0.15;         ///< LU, finite, > 0 (as in the parser, r_max = 0 is rejected)
   double r_min = 0.0;          ///< LU, 0 <= r_min <= r_max
+  /// When set, every zone uses this model (shared) and r_max/r_min are ignored; its
+  /// maxRange() must be finite and > 0. The CLI's `--model bez` builds a BezRange here.
+  std::shared_ptr<const RangeModel> range;
   double gaussian_sigma = 0.2; ///< standard deviation in units of the domain width, finite, >= 0
   Domain domain;               ///< validated like a scenario's domain
   Vehicle vehicle;             ///< validated like a scenario's vehicle

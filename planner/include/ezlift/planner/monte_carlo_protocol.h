@@ -19,6 +19,7 @@
 /// planner, then checker, as listed.
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,13 @@ struct MonteCarloProtocol {
   Budget filter_budget{"10", 10.0};       ///< budget of the feasibility reference run (same unit)
   std::string filter_planner = "rrtstar"; ///< reference planner (analytic checker, sound motions)
   double max_error = 1e-3;                ///< mesh checker tolerance (LU)
+  /// Zone model of the generated scenarios: "cardioid" (the paper's r_max 0.15) or "bez"
+  /// (BezRange with the three numbers below; same placement). protocol.json holds the model
+  /// keys only for "bez", so cardioid studies keep their files.
+  std::string zone_model = "cardioid";
+  double pursuer_range = 0.1;   ///< bez: R (LU), > 0
+  double speed_ratio = 0.5;     ///< bez: μ ∈ (0, 1)
+  double capture_radius = 0.0;  ///< bez: r (LU), ≥ 0
 
   /// The largest budget value.
   double maxBudget() const;
@@ -120,8 +128,13 @@ std::uint32_t plannerSeed(std::uint64_t scenario_seed);
 std::vector<ScenarioRef> studyScenarios(const MonteCarloProtocol& protocol, const Shard& shard = {});
 /// Scenario `index` (k) of size `zones` (N) of the study, with its seeds.
 ScenarioRef scenarioRef(const MonteCarloProtocol& protocol, int zones, int index);
-/// The scenario itself (paper's generator options). Throws InputError when it cannot be placed.
+/// The scenario itself (paper's generator options, cardioid zones). Throws InputError when it
+/// cannot be placed.
 geometry::Scenario makeScenario(const ScenarioRef& ref);
+/// The scenario with the protocol's zone model (as above otherwise).
+geometry::Scenario makeScenario(const MonteCarloProtocol& protocol, const ScenarioRef& ref);
+/// The protocol's zone model: nullptr for "cardioid" (the generator's default), else a BezRange.
+std::shared_ptr<const geometry::RangeModel> protocolZoneRange(const MonteCarloProtocol& protocol);
 
 /// Identifies a trial: one planner with one checker on one scenario.
 struct TrialKey {
