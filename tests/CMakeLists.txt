@@ -88,6 +88,8 @@ set_tests_properties(cli_view PROPERTIES TIMEOUT 600)
 add_test(NAME viewer_browser COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/test_viewer_browser.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(viewer_browser PROPERTIES TIMEOUT 300)
 # Bad input for every subcommand and option (files, outputs, budgets, degenerate geometry).
+add_test(NAME cli_zone_models COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_zone_models.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(cli_zone_models PROPERTIES TIMEOUT 600)
 add_test(NAME cli_bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_bad_input.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(cli_bad_input PROPERTIES TIMEOUT 900)
 # Every planner, with a time and an iteration budget, on three scenarios: ends in time, within memory.

@@ -1,6 +1,8 @@
 // Collision-query cost, analytic against mesh, at N = 4, 24 and 1000 zones (the 1000-zone domain
 // is scaled so the zone density matches N = 24 in the unit square). Prints ns per query; the
-// mesh build time and triangle count appear as counters of the Build benchmark.
+// mesh build time and triangle count appear as counters of the Build benchmark. The second
+// argument is the zone model (issue 16): 0 cardioid r_max 0.15, 1 BEZ (R 0.1, μ 0.5, r 0.02),
+// 2 a table (that BEZ sampled at K = 37); the placement is the paper's for all three.
 #include <cmath>
 #include <map>
 #include <memory>
@@ -11,6 +13,8 @@
 
 #include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/angle.h"
+#include "ezlift/geometry/bez_range.h"
+#include "ezlift/geometry/table_range.h"
 #include "ezlift/geometry/scenario_generator.h"
 #include "ezlift/meshes/mesh_world.h"
 
@@ -27,12 +31,26 @@ struct Fixture {
   std::vector<MotionPiece> pieces;
 };
 
-Fixture& fixture(int zones) {
-  static std::map<int, std::unique_ptr<Fixture>> cache;
-  auto& f = cache[zones];
+std::shared_ptr<const RangeModel> zoneModel(int model) {
+  const auto bez = std::make_shared<const BezRange>(0.1, 0.5, 0.02);
+  if (model == 1) return bez;
+  if (model == 2) {
+    std::vector<double> v;
+    for (int k = 0; k < 37; ++k) v.push_back(bez->range(kPi * k / 36));
+    return std::make_shared<const TableRange>(v);
+  }
+  return nullptr;  // the generator's cardioid
+}
+
+Fixture& fixture(const benchmark::State& st) {
+  const int zones = static_cast<int>(st.range(0));
+  const int model = static_cast<int>(st.range(1));
+  static std::map<std::pair<int, int>, std::unique_ptr<Fixture>> cache;
+  auto& f = cache[{zones, model}];
   if (f) return *f;
   f = std::make_unique<Fixture>();
   GeneratorOptions gen;
+  gen.range = zoneModel(model);
   gen.zones = zones;
   gen.seed = 7;
   const double side = std::sqrt(zones / 24.0) < 1.0 ? 1.0 : std::sqrt(zones / 24.0);
@@ -51,31 +69,31 @@ Fixture& fixture(int zones) {
 }
 
 void AnalyticState(benchmark::State& st) {
-  auto& f = fixture(static_cast<int>(st.range(0)));
+  auto& f = fixture(st);
   std::size_t i = 0;
   for (auto _ : st) benchmark::DoNotOptimize(f.analytic->checkState(f.states[i++ & 4095]));
 }
 
 void MeshState(benchmark::State& st) {
-  auto& f = fixture(static_cast<int>(st.range(0)));
+  auto& f = fixture(st);
   std::size_t i = 0;
   for (auto _ : st) benchmark::DoNotOptimize(f.mesh->checkState(f.states[i++ & 4095]));
 }
 
 void AnalyticPiece(benchmark::State& st) {
-  auto& f = fixture(static_cast<int>(st.range(0)));
+  auto& f = fixture(st);
   std::size_t i = 0;
   for (auto _ : st) benchmark::DoNotOptimize(f.analytic->checkPiece(f.pieces[i++ & 4095]));
 }
 
 void MeshPiece(benchmark::State& st) {
-  auto& f = fixture(static_cast<int>(st.range(0)));
+  auto& f = fixture(st);
   std::size_t i = 0;
   for (auto _ : st) benchmark::DoNotOptimize(f.mesh->checkPiece(f.pieces[i++ & 4095]));
 }
 
 void MeshStraightSegment(benchmark::State& st) {
-  auto& f = fixture(static_cast<int>(st.range(0)));
+  auto& f = fixture(st);
   std::size_t i = 0;
   for (auto _ : st) {
     MotionPiece p = f.pieces[i++ & 4095];
@@ -85,7 +103,7 @@ void MeshStraightSegment(benchmark::State& st) {
 }
 
 void Build(benchmark::State& st) {
-  auto& f = fixture(static_cast<int>(st.range(0)));
+  auto& f = fixture(st);
   for (auto _ : st) {
     meshes::MeshWorld w(f.scenario.zones, f.scenario.domain);
     benchmark::DoNotOptimize(w.triangleCount());
@@ -96,10 +114,11 @@ void Build(benchmark::State& st) {
 
 }  // namespace
 
-BENCHMARK(AnalyticState)->Arg(4)->Arg(24)->Arg(1000);
-BENCHMARK(MeshState)->Arg(4)->Arg(24)->Arg(1000);
-BENCHMARK(AnalyticPiece)->Arg(4)->Arg(24)->Arg(1000);
-BENCHMARK(MeshPiece)->Arg(4)->Arg(24)->Arg(1000);
-BENCHMARK(MeshStraightSegment)->Arg(4)->Arg(24)->Arg(1000);
-BENCHMARK(Build)->Arg(4)->Arg(24)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
+#define EZLIFT_ZONE_ARGS ArgNames({"N", "model"})->Args({4, 0})->ArgsProduct({{24, 1000}, {0, 1, 2}})
+BENCHMARK(AnalyticState)->EZLIFT_ZONE_ARGS;
+BENCHMARK(MeshState)->EZLIFT_ZONE_ARGS;
+BENCHMARK(AnalyticPiece)->EZLIFT_ZONE_ARGS;
+BENCHMARK(MeshPiece)->EZLIFT_ZONE_ARGS;
+BENCHMARK(MeshStraightSegment)->EZLIFT_ZONE_ARGS;
+BENCHMARK(Build)->EZLIFT_ZONE_ARGS->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_MAIN();

@@ -94,6 +94,30 @@ put("start_eq_goal", start=[0.5, 0.5, 1.0], goal=[0.5, 0.5, 1.0])
 put("start_eq_goal_position", start=[0.5, 0.5, 0.0], goal=[0.5, 0.5, 3.14159])
 put("zero_area", domain={"x": [0, 1], "y": [0.5, 0.5]}, start=[0, 0.5, 0], goal=[1, 0.5, 0])
 put("r_max_zero", zones=[{"center": [0.5, 0.5], "r_max": 0.0}])
+# zone models (issue 16): every new key's bad values, one file each (name -> zone)
+bez = {"center": [0.5, 0.5], "model": "bez", "pursuer_range": 0.1, "speed_ratio": 0.5}
+def bad_bez(**kw):
+    z = dict(bez); z.update(kw); return [{k: v for k, v in z.items() if v is not None}]
+models = {
+    "bez_range_zero": bad_bez(pursuer_range=0.0), "bez_range_negative": bad_bez(pursuer_range=-1),
+    "bez_range_missing": bad_bez(pursuer_range=None), "bez_range_string": bad_bez(pursuer_range="0.1"),
+    "bez_ratio_one": bad_bez(speed_ratio=1.0), "bez_ratio_zero": bad_bez(speed_ratio=0.0),
+    "bez_ratio_above": bad_bez(speed_ratio=2.5), "bez_ratio_missing": bad_bez(speed_ratio=None),
+    "bez_capture_negative": bad_bez(capture_radius=-0.01), "bez_capture_null": bad_bez(capture_radius=[1]),
+    "bez_with_r_max": bad_bez(r_max=0.15), "bez_overflow": bad_bez(pursuer_range=1.5e308),
+    "table_empty": [{"center": [0.5, 0.5], "model": "table", "ranges": []}],
+    "table_one": [{"center": [0.5, 0.5], "model": "table", "ranges": [0.1]}],
+    "table_all_zero": [{"center": [0.5, 0.5], "model": "table", "ranges": [0, 0, 0]}],
+    "table_negative": [{"center": [0.5, 0.5], "model": "table", "ranges": [0.1, -0.1]}],
+    "table_not_array": [{"center": [0.5, 0.5], "model": "table", "ranges": 0.1}],
+    "table_missing": [{"center": [0.5, 0.5], "model": "table"}],
+    "table_with_speed_ratio": [{"center": [0.5, 0.5], "model": "table", "ranges": [1, 1], "speed_ratio": 0.5}],
+    "cardioid_with_ranges": [{"center": [0.5, 0.5], "r_max": 0.1, "ranges": [1, 1]}],
+    "model_unknown": [{"center": [0.5, 0.5], "model": "circle", "r_max": 0.1}],
+}
+for name, zones in models.items():
+    put("model_" + name, zones=zones)
+open(f"{t}/model_cases.txt", "w").write("\n".join(models) + "\n")
 put("tiny_turn_radius", vehicle={"speed": 1.0, "turn_radius": 1e-310})
 put("unplannable_turn_radius", vehicle={"speed": 1.0, "turn_radius": 1e-300})
 put("huge_domain", domain={"x": [-1e300, 1e300], "y": [-1e300, 1e300]})
@@ -145,6 +169,26 @@ for sub in plan verify mesh; do
   # Any extension is accepted for a scenario: the content decides.
   run_case "$sub-scenario-other-extension" 0 "$EZ" "$sub" --scenario "$TMP/scenario.txt" "${extra[@]}" -q
 done
+# Bad zone-model keys (issue 16): every subcommand that reads a scenario exits 2 with one line.
+while read -r m; do
+  run_case "plan-model-$m" 2 "$EZ" plan --scenario "$TMP/model_$m.json" --iterations 100 --output "$OUT/pm.json"
+  expect_in_err "plan-model-$m" "zones\[0\]"
+  run_case "mesh-model-$m" 2 "$EZ" mesh --scenario "$TMP/model_$m.json" --output "$OUT/mm.obj"
+  run_case "verify-model-$m" 2 "$EZ" verify --scenario "$TMP/model_$m.json" --path "$good_path"
+done <"$TMP/model_cases.txt"
+no_file plan-model-bad "$OUT/pm.json"
+no_file mesh-model-bad "$OUT/mm.obj"
+# generate / montecarlo: the BEZ options
+for args in "--model circle" "--model bez --speed-ratio 1" "--model bez --speed-ratio 0" "--model bez --speed-ratio -0.5" \
+            "--model bez --pursuer-range 0" "--model bez --pursuer-range -1" "--model bez --capture-radius -0.1" \
+            "--pursuer-range 0.1" "--speed-ratio 0.5" "--capture-radius 0.01" "--model bez --speed-ratio 0x1" \
+            "--model bez --pursuer-range 1e400"; do
+  # shellcheck disable=SC2086
+  run_case "generate-$args" 2 "$EZ" generate --zones 4 $args --output "$OUT/g.json"
+  # shellcheck disable=SC2086
+  run_case "montecarlo-$args" 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 0.1 $args --out "$OUT/mc" --dry-run
+done
+no_file generate-model-bad "$OUT/g.json"
 no_file plan-bad-scenarios "$OUT/p.json.never"
 rm -f "$OUT"/p.json "$OUT"/m.obj
 
