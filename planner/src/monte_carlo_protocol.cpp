@@ -287,6 +287,10 @@ std::string protocolDifference(const MonteCarloProtocol& a, const MonteCarloProt
   for (const auto& [k, v] : ja.items()) {
     if (!jb.contains(k) || jb.at(k) != v) return k;
   }
+  for (const auto& [k, v] : jb.items()) {  // keys written for one side only (the zone model's)
+    (void)v;
+    if (!ja.contains(k)) return k;
+  }
   return "";
 }
 

@@ -467,5 +467,65 @@ class ScriptTest(unittest.TestCase):
         self.assertFalse(os.path.exists(out))
 
 
+class ZoneModelsTest(unittest.TestCase):
+    """The figures' re-implementation of the three range models (model.Zone.threat_range)."""
+
+    def setUp(self):
+        self.scenario = model.load_scenario(os.path.join(DATA, "example_mixed_models.json"))
+
+    def test_models_read(self):
+        kinds = [z.model for z in self.scenario.zones]
+        self.assertEqual(sorted(set(kinds)), ["bez", "cardioid", "table"])
+
+    def test_bez_formula_and_disc_picture(self):
+        z = next(q for q in self.scenario.zones if q.model == "bez")
+        big_r, mu, r = z.pursuer_range, z.speed_ratio, z.capture_radius
+        self.assertAlmostEqual(z.r_max, big_r * (1 + mu) + r, delta=1e-15)
+        for k in range(73):
+            a = -math.pi + 2 * math.pi * k / 72
+            rho = float(z.threat_range(a))
+            want = -mu * big_r * math.cos(a) + math.sqrt((big_r + r) ** 2 - (mu * big_r * math.sin(a)) ** 2)
+            self.assertAlmostEqual(rho, want, delta=1e-15)
+            # the point at distance rho along lambda = 0 with heading a lies on the disc's rim
+            self.assertAlmostEqual(math.hypot(rho + mu * big_r * math.cos(a), mu * big_r * math.sin(a)), big_r + r, delta=1e-14)
+
+    def test_table_interpolates_and_mirrors(self):
+        z = next(q for q in self.scenario.zones if q.model == "table")
+        k = len(z.ranges)
+        for i, v in enumerate(z.ranges):
+            self.assertAlmostEqual(float(z.threat_range(math.pi * i / (k - 1))), v, delta=1e-15)
+            self.assertAlmostEqual(float(z.threat_range(-math.pi * i / (k - 1))), v, delta=1e-15)
+        h = math.pi / (k - 1)
+        self.assertAlmostEqual(float(z.threat_range(0.5 * h)), 0.5 * (z.ranges[0] + z.ranges[1]), delta=1e-15)
+        self.assertAlmostEqual(float(z.threat_range(0.5 * h + 2 * math.pi)), 0.5 * (z.ranges[0] + z.ranges[1]), delta=1e-14)
+
+    def test_slices_and_snapshots_use_each_zone_shape(self):
+        for z in self.scenario.zones:
+            for psi in (0.0, 1.0, 4.0):
+                sl = model.heading_slice_curve(z, psi, n=181)
+                for p in sl[::20]:
+                    th = math.atan2(p[1] - z.cy, p[0] - z.cx)
+                    self.assertAlmostEqual(math.hypot(p[0] - z.cx, p[1] - z.cy), float(z.threat_range(psi - th)), delta=1e-12)
+                if z.model != "cardioid":
+                    dyn = model.dynamic_ez_curve(z, 0.1, 0.2, psi, n=181)
+                    self.assertTrue((dyn == sl).all())
+
+    def test_bad_model_keys(self):
+        tmp = tempfile.mkdtemp()
+        try:
+            base = json.loads(read_text(os.path.join(DATA, "example_mixed_models.json")))
+            for zone, field in (({"center": [0.5, 0.5], "model": "bez", "pursuer_range": 0.1, "speed_ratio": 1.0}, "zones[0].speed_ratio"),
+                                ({"center": [0.5, 0.5], "model": "table", "ranges": [0.0, 0.0]}, "zones[0].ranges"),
+                                ({"center": [0.5, 0.5], "model": "disc"}, "zones[0].model")):
+                base["zones"] = [zone]
+                f = os.path.join(tmp, "s.json")
+                write_text(f, json.dumps(base))
+                with self.assertRaises(errors.FigureInputError) as cm:
+                    model.load_scenario(f)
+                self.assertIn(field, str(cm.exception))
+        finally:
+            shutil.rmtree(tmp)
+
+
 if __name__ == "__main__":
     unittest.main(verbosity=1)

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include "ezlift/geometry/bez_range.h"
 #include "ezlift/geometry/default_scenario.h"
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/scenario_generator.h"
@@ -266,6 +267,31 @@ TEST(ScenarioGenerator, RMinPassesThrough) {
     EXPECT_EQ(z.maxRange(), 0.2);
     EXPECT_EQ(z.range().minRange(), 0.05);
   }
+}
+
+TEST(ScenarioGenerator, OtherRangeModelsUseThePaperPlacement) {
+  // --model bez: the same centres as the cardioid run where the rejection does not differ, every
+  // zone sharing the given model, written and read back with its own keys.
+  GeneratorOptions o;
+  o.zones = 24;
+  o.seed = 3;
+  o.range = std::make_shared<const BezRange>(0.1, 0.5, 0.02);
+  const Scenario s = generateScenario(o);
+  ASSERT_EQ(s.zones.size(), 24u);
+  for (const auto& z : s.zones) {
+    EXPECT_EQ(z.rangePtr(), o.range);
+    EXPECT_FALSE(z.contains(s.start));
+    EXPECT_FALSE(z.contains(s.goal.state()));
+  }
+  const Scenario back = parseScenario(scenarioToJson(s), "back");
+  for (std::size_t i = 0; i < s.zones.size(); ++i) {
+    EXPECT_EQ(back.zones[i].center(), s.zones[i].center());
+    EXPECT_TRUE(sameRangeFunction(back.zones[i].range(), *o.range));
+  }
+  GeneratorOptions huge = o;
+  huge.zones = 1;
+  huge.range = std::make_shared<const BezRange>(5.0, 0.5);
+  expectOptionError(huge, "range", "reduce the zone range");
 }
 
 TEST(ScenarioGenerator, ImpossiblePlacementThrowsInsteadOfLooping) {

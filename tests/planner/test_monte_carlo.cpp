@@ -130,6 +130,29 @@ TEST(MonteCarloProtocol, JsonRoundTripAndDifference) {
   std::string bad = protocolToJson(p);
   bad.replace(bad.find("\"rrtstar\""), 9, "\"bogus\"");
   EXPECT_THROW(protocolFromJson(bad, "x.json"), InputError);
+  // A cardioid protocol writes no model keys (older studies' files unchanged); a BEZ one does,
+  // reads back equal, and differs from the cardioid one.
+  EXPECT_EQ(protocolToJson(p).find("zone_model"), std::string::npos);
+  MonteCarloProtocol b = p;
+  b.zone_model = "bez";
+  b.capture_radius = 0.02;
+  const std::string bj = protocolToJson(b);
+  EXPECT_NE(bj.find("\"zone_model\":\"bez\""), std::string::npos) << bj;
+  const MonteCarloProtocol bq = protocolFromJson(bj, "x.json");
+  EXPECT_EQ(bq.zone_model, "bez");
+  EXPECT_EQ(bq.capture_radius, 0.02);
+  EXPECT_EQ(bq.speed_ratio, 0.5);
+  EXPECT_EQ(protocolDifference(p, b), "capture_radius");  // either way round: a study cannot mix models
+  EXPECT_EQ(protocolDifference(b, p), "capture_radius");
+  const geometry::Scenario sc = makeScenario(bq, scenarioRef(bq, 4, 0));
+  ASSERT_EQ(sc.zones.size(), 4u);
+  EXPECT_EQ(sc.zones[0].range().name(), "bez");
+  std::string badb = bj;
+  badb.replace(badb.find("0.5"), 3, "1.5");  // speed_ratio outside (0, 1)
+  EXPECT_THROW(protocolFromJson(badb, "x.json"), InputError);
+  std::string nomodel = bj;
+  nomodel.replace(nomodel.find("\"zone_model\":\"bez\""), 18, "\"zone_modex\":\"bez\"");
+  EXPECT_THROW(protocolFromJson(nomodel, "x.json"), InputError);
 }
 
 TEST(MonteCarloProtocol, ShardsPartitionTheScenariosDeterministically) {
