@@ -385,7 +385,8 @@ EngagementZone readZone(const Reader& r, const Json& j, std::size_t i) {
   const std::string path = childIndex("zones", i);
   if (!j.is_object()) r.fail(path, "expected an object, got " + typeName(j));
 
-  // Keys common to every model: read here, once, before the model's own keys.
+  // Keys common to every model (center, model): listed here and read below, once, before the
+  // model's own keys. A new common key goes into these two lists and is read next to "center".
   std::vector<const char*> common_required = {"center"};
   std::vector<const char*> common_optional = {"model"};
   std::string model = "cardioid";  // an absent "model" means the cardioid
@@ -421,6 +422,7 @@ EngagementZone readZone(const Reader& r, const Json& j, std::size_t i) {
   const auto c = r.numbers(j["center"], path + ".center", 2);
   const Eigen::Vector2d center(c[0], c[1]);
   checkZoneCenter(i, center, r.source());
+  // (further common keys are read here)
 
   // The model's own keys.
   std::shared_ptr<const RangeModel> range;

@@ -172,7 +172,7 @@ done
 # Bad zone-model keys (issue 16): every subcommand that reads a scenario exits 2 with one line.
 while read -r m; do
   run_case "plan-model-$m" 2 "$EZ" plan --scenario "$TMP/model_$m.json" --iterations 100 --output "$OUT/pm.json"
-  expect_in_err "plan-model-$m" "zones\[0\]"
+  expect_in_err "plan-model-$m" "zones[0]"
   run_case "mesh-model-$m" 2 "$EZ" mesh --scenario "$TMP/model_$m.json" --output "$OUT/mm.obj"
   run_case "verify-model-$m" 2 "$EZ" verify --scenario "$TMP/model_$m.json" --path "$good_path"
 done <"$TMP/model_cases.txt"
