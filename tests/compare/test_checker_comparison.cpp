@@ -13,7 +13,10 @@
 #include "ezlift/compare/query_sampling.h"
 #include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/angle.h"
+#include "ezlift/geometry/bez_range.h"
 #include "ezlift/geometry/default_scenario.h"
+#include "ezlift/geometry/scenario_io.h"
+#include "ezlift/geometry/table_range.h"
 #include "ezlift/geometry/input_error.h"
 
 using namespace ezlift;
@@ -314,4 +317,40 @@ TEST(PlanComparison, ShrunkMeshPathsFailVerificationAndTheReportExitsFour) {
   EXPECT_EQ(report.exitCode(), kExitDisagreement);
   const nlohmann::json j = nlohmann::json::parse(reportToJson(report));
   EXPECT_EQ(j.at("plan").at("checkers")[0].at("runs")[0].at("verified").get<bool>(), false);
+}
+
+TEST(CheckerComparison, EveryZoneModelHasNoAnalyticOnlyHit) {
+  // Issue 16: scenarios of BEZ zones, of kinked tables and the mixed example: the mesh world never
+  // misses what the certified analytic checks report, and its extra hits stay within the bound.
+  std::vector<geometry::Scenario> scenarios;
+  scenarios.push_back(geometry::loadScenario(std::string(EZLIFT_TEST_DATA_DIR) + "/example_mixed_models.json"));
+  geometry::Scenario bez = scenarios[0], table = scenarios[0];
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.05, 0.95), r(0.0, 0.15);
+  bez.zones.clear();
+  table.zones.clear();
+  for (int i = 0; i < 12; ++i) {
+    const Eigen::Vector2d c(u(rng), u(rng));
+    bez.zones.emplace_back(c, std::make_shared<geometry::BezRange>(0.06 + 0.04 * u(rng), 0.9 * u(rng), 0.02 * u(rng)));
+    std::vector<double> v(3 + i % 5);
+    for (auto& x : v) x = 0.02 + r(rng);
+    table.zones.emplace_back(c, std::make_shared<geometry::TableRange>(v));
+  }
+  scenarios.push_back(bez);
+  scenarios.push_back(table);
+  for (const auto& s : scenarios) {
+    CompareOptions o;
+    o.max_errors = {1e-2};
+    o.states = 20000;
+    o.motions = 3000;
+    o.seed = 3;
+    for (const auto& e : compareCheckers(s, o)) {
+      EXPECT_EQ(e.states.confusion.analytic_only, 0u);
+      EXPECT_EQ(e.motions.confusion.analytic_only, 0u);
+      EXPECT_TRUE(e.states.clearance_within_bound());
+      EXPECT_TRUE(e.motions.clearance_within_bound());
+      EXPECT_GT(e.states.confusion.both_hit, 100u);
+      EXPECT_GT(e.motions.confusion.both_hit, 50u);
+    }
+  }
 }
