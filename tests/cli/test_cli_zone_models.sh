@@ -30,6 +30,15 @@ for checker in analytic mesh; do
   ok grep -q '"status": *"solved"' "$TMP/$checker.json"
   check "verify-$checker" 0 "$EZ" verify --scenario "$S" --path "$TMP/$checker.json"
 done
+# Every planner on the mixed scenario: solved (then verified) or no solution within the budget (3).
+for planner in rrtstar informed-rrtstar sorrtstar bitstar abitstar aitstar fmtstar prmstar rrtconnect connect-rrtstar; do
+  "$EZ" plan --scenario "$S" --planner "$planner" --iterations 1500 --output "$TMP/pl.json" -q 2>"$TMP/err"
+  code=$?
+  if [ "$code" -eq 0 ]; then
+    check "verify-$planner" 0 "$EZ" verify --scenario "$S" --path "$TMP/pl.json"
+  elif [ "$code" -eq 3 ]; then pass=$((pass + 1)); else
+    echo "FAIL plan-$planner: exit $code"; sed 's/^/  | /' "$TMP/err" | head -3; fail=$((fail + 1)); fi
+done
 check plan-hybrid 0 "$EZ" plan --scenario "$S" --planner hybrid-astar --time 1 --output "$TMP/hybrid.json" -q
 check verify-hybrid 0 "$EZ" verify --scenario "$S" --path "$TMP/hybrid.json"
 check mesh 0 "$EZ" mesh --scenario "$S" --output "$TMP/zones.obj" -q
