@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ezlift/geometry/angle.h"
@@ -151,7 +152,10 @@ ZoneMeshBound zoneMeshBound(const geometry::RangeModel& range, int angular_steps
   return computeBound(bounds, nodeRanges(range, bounds, angular_steps), center_magnitude, 0.0);
 }
 
-ZoneMesh meshZone(const geometry::EngagementZone& zone, const ZoneMeshOptions& options) {
+namespace {
+
+/// The ring size N meshZone picks for `zone` and its proven bound (the resolution search).
+std::pair<int, ZoneMeshBound> chooseRingSize(const geometry::EngagementZone& zone, const ZoneMeshOptions& options) {
   const double max_error = options.max_error;
   if (!std::isfinite(max_error) || !(max_error > 0.0)) {
     std::ostringstream msg;
@@ -215,6 +219,22 @@ ZoneMesh meshZone(const geometry::EngagementZone& zone, const ZoneMeshOptions& o
   }
   }
 
+  return {n, bound};
+}
+
+}  // namespace
+
+int zoneMeshRingSize(const geometry::EngagementZone& zone, const ZoneMeshOptions& options) {
+  return chooseRingSize(zone, options).first;
+}
+
+ZoneMesh meshZone(const geometry::EngagementZone& zone, const ZoneMeshOptions& options) {
+  const std::pair<int, ZoneMeshBound> chosen = chooseRingSize(zone, options);
+  const int n = chosen.first;
+  const ZoneMeshBound bound = chosen.second;
+  const geometry::RangeModel& range = zone.range();
+  const ModelBounds bounds = readBounds(range);
+  const Eigen::Vector2d center = zone.center();
   const double delta = kTwoPi / n;
   const double e = bound.radial_offset;
 

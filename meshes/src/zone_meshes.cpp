@@ -2,6 +2,13 @@
 
 #include "ezlift/geometry/input_error.h"
 
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
 namespace ezlift::meshes {
 
 std::string zoneMeshName(std::size_t index) { return "ez_" + std::to_string(index); }
@@ -18,12 +25,37 @@ std::vector<NamedMesh> meshZones(const std::vector<geometry::EngagementZone>& zo
 
 std::size_t estimateZoneMeshTriangles(const std::vector<geometry::EngagementZone>& zones,
                                       const ZoneMeshOptions& options) {
-  if (zones.empty()) return 0;
-  std::size_t widest = 0;
-  for (std::size_t i = 1; i < zones.size(); ++i) {
-    if (zones[i].range().maxRange() > zones[widest].range().maxRange()) widest = i;
+  // The exact count, 2N(N + 3) per zone, from each zone's ring size. Zones of different models
+  // need different N (a narrow BEZ with μ near 1 or a kinked table can need more than the widest
+  // cardioid), so every distinct shape is sized; the centre only enters N through a rounding
+  // allowance that grows with |centre|, so each shape is sized at its largest centre.
+  struct Group {
+    const geometry::EngagementZone* farthest;
+    double magnitude;
+    std::size_t count;
+  };
+  std::map<std::pair<std::string, std::vector<double>>, Group> shapes;
+  std::size_t total = 0;
+  for (const auto& z : zones) {
+    const double m = std::max(std::abs(z.center().x()), std::abs(z.center().y()));
+    std::vector<double> params = z.range().shapeParameters();
+    if (params.empty()) {  // unknown shape: size this zone alone
+      const std::size_t n = static_cast<std::size_t>(zoneMeshRingSize(z, options));
+      total += 2 * n * (n + 3);
+      continue;
+    }
+    auto [it, inserted] = shapes.try_emplace({z.range().name(), std::move(params)}, Group{&z, m, 0});
+    if (!inserted && m > it->second.magnitude) {
+      it->second.farthest = &z;
+      it->second.magnitude = m;
+    }
+    ++it->second.count;
   }
-  return meshZone(zones[widest], options).mesh.triangles.size() * zones.size();
+  for (const auto& entry : shapes) {
+    const std::size_t n = static_cast<std::size_t>(zoneMeshRingSize(*entry.second.farthest, options));
+    total += 2 * n * (n + 3) * entry.second.count;
+  }
+  return total;
 }
 
 void requireMeshableZones(const std::vector<geometry::EngagementZone>& zones, const ZoneMeshOptions& options,

@@ -17,6 +17,7 @@
 #include "ezlift/geometry/table_range.h"
 #include "ezlift/geometry/engagement_zone.h"
 #include "ezlift/meshes/cardioid_mesher.h"
+#include "ezlift/meshes/zone_meshes.h"
 #include "ezlift/meshes/point_in_mesh.h"
 
 using namespace ezlift;
@@ -346,6 +347,26 @@ TEST(CardioidMesher, TableZonesWithKinks) {
             1e-3, 100000, "table zigzag, no zero");
   checkZone(EngagementZone({0.5, 0.4}, std::make_shared<TableRange>(std::vector<double>{0.1, 0.02, 0.15, 0.0, 0.12})),
             1e-2, 50000, "table zigzag");
+}
+
+TEST(CardioidMesher, TriangleEstimateCountsEveryModelsOwnRingSize) {
+  // A narrow, fast-closing BEZ needs more vertices per ring than the wider cardioid: the estimate
+  // must count each shape's own N, not the widest zone's.
+  using geometry::BezRange;
+  using geometry::TableRange;
+  std::vector<EngagementZone> zones = {
+      EngagementZone::cardioid({0.2, 0.2}, 0.15), EngagementZone::cardioid({0.7, 0.2}, 0.15),
+      EngagementZone({0.4, 0.6}, std::make_shared<BezRange>(0.06, 0.95, 0.0)),
+      EngagementZone({0.8, 0.8}, std::make_shared<TableRange>(std::vector<double>{0.1, 0.03, 0.15, 0.02, 0.12})),
+      EngagementZone({0.1, 0.9}, std::make_shared<BezRange>(0.06, 0.95, 0.0))};
+  std::size_t actual = 0;
+  for (const auto& z : zones) {
+    const ZoneMesh zm = meshZone(z);
+    EXPECT_EQ(meshes::zoneMeshRingSize(z), zm.angular_steps);
+    actual += zm.mesh.triangles.size();
+  }
+  EXPECT_GT(meshes::zoneMeshRingSize(zones[2]), meshes::zoneMeshRingSize(zones[0]));
+  EXPECT_EQ(meshes::estimateZoneMeshTriangles(zones), actual);
 }
 
 TEST(CardioidMesher, TheBoundFollowsTheProof) {

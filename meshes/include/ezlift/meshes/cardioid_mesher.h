@@ -60,6 +60,10 @@ struct ZoneMesh {
 /// Pure and thread-safe (zones on several threads at once are fine).
 ZoneMesh meshZone(const geometry::EngagementZone& zone, const ZoneMeshOptions& options = {});
 
+/// The ring size N that meshZone(zone, options) builds (its mesh has 2N(N + 3) triangles),
+/// without building it. Throws as meshZone does.
+int zoneMeshRingSize(const geometry::EngagementZone& zone, const ZoneMeshOptions& options = {});
+
 /// Largest ring size meshZone builds (≈ 2·N² triangles: 2.1 million at the cap).
 inline constexpr int kMaxZoneMeshSteps = 1024;
 

@@ -27,8 +27,8 @@ std::vector<NamedMesh> meshZones(const std::vector<geometry::EngagementZone>& zo
 /// 1e-3 and 36 000 at 1e-2.
 inline constexpr std::size_t kMaxZoneMeshTriangles = 20000000;
 
-/// Upper estimate of the total triangle count of meshZones(zones, options): the triangle count
-/// of the mesh of the widest zone (largest r_max) times the number of zones. Meshes one zone.
+/// The total triangle count of meshZones(zones, options), from each distinct zone shape's ring
+/// size (zoneMeshRingSize, sized at the shape's farthest centre; no mesh is built).
 /// Throws std::invalid_argument for bad options.
 std::size_t estimateZoneMeshTriangles(const std::vector<geometry::EngagementZone>& zones,
                                       const ZoneMeshOptions& options = {});
