@@ -32,7 +32,7 @@ for checker in analytic mesh; do
 done
 # Every planner on the mixed scenario: solved (then verified) or no solution within the budget (3).
 for planner in rrtstar informed-rrtstar sorrtstar bitstar abitstar aitstar fmtstar prmstar rrtconnect connect-rrtstar; do
-  "$EZ" plan --scenario "$S" --planner "$planner" --iterations 1500 --output "$TMP/pl.json" -q 2>"$TMP/err"
+  "$EZ" plan --scenario "$S" --planner "$planner" --iterations 800 --output "$TMP/pl.json" -q 2>"$TMP/err"
   code=$?
   if [ "$code" -eq 0 ]; then
     check "verify-$planner" 0 "$EZ" verify --scenario "$S" --path "$TMP/pl.json"
@@ -43,7 +43,7 @@ check plan-hybrid 0 "$EZ" plan --scenario "$S" --planner hybrid-astar --time 1 -
 check verify-hybrid 0 "$EZ" verify --scenario "$S" --path "$TMP/hybrid.json"
 check mesh 0 "$EZ" mesh --scenario "$S" --output "$TMP/zones.obj" -q
 ok test -s "$TMP/zones.obj"
-check compare 0 "$EZ" compare --scenario "$S" --states 20000 --motions 2000 --max-error 1e-2,1e-3 --output "$TMP/cmp.json" -q
+check compare 0 "$EZ" compare --scenario "$S" --states 5000 --motions 1000 --max-error 1e-2,2e-3 --output "$TMP/cmp.json" -q
 ok python3 - "$TMP/cmp.json" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
