@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ezlift/geometry/angle.h"
@@ -21,13 +22,15 @@ struct ModelBounds {
   double r_max;  // M0 = sup ρ
   double r_min;  // r_m = inf ρ lower bound
   double slope;  // σ ≥ sup |ρ'|
-  double curv;   // κ ≥ sup |ρ''|
+  double curv;   // κ ≥ sup |ρ''| (+∞ for a model with kinks)
+  const geometry::RangeModel* range;  // for interpolationErrorBound(Δ)
 };
 
 ModelBounds readBounds(const geometry::RangeModel& range) {
-  const ModelBounds b{range.maxRange(), range.minRange(), range.slopeBound(), range.curvatureBound()};
+  const ModelBounds b{range.maxRange(), range.minRange(), range.slopeBound(), range.curvatureBound(), &range};
   const auto ok = [](double v) { return std::isfinite(v) && v >= 0.0; };
-  if (!ok(b.r_max) || !ok(b.r_min) || !ok(b.slope) || !ok(b.curv) || b.r_min > b.r_max) {
+  // The curvature bound may be +∞ (a table's kinks): only interpolationErrorBound uses it.
+  if (!ok(b.r_max) || !ok(b.r_min) || !ok(b.slope) || !(b.curv >= 0.0) || b.r_min > b.r_max) {
     std::ostringstream msg;
     msg << "meshZone: range model '" << range.name()
         << "' has bounds that are not finite and non-negative with minRange <= maxRange (maxRange "
@@ -92,13 +95,17 @@ ZoneMeshBound computeBound(const ModelBounds& m, const std::vector<double>& rho,
   const double eta = d2 * delta / 16.0;     // |φ_D − tΔ| ≤ Δ³/16
   const double eps = d2 / (8.0 * c);        // q − |D| ≤ ε q
   const double sigma = m.slope;
-  const double kappa = m.curv;
   const double onep = (1.0 + eps) * (1.0 + eps);
   const double sag = (delta + eta) * (delta + eta) / (8.0 * c);
   // Allowance for rounding of the vertex coordinates, ring headings and node values (LU).
   const double fp = 64.0 * kUnitRoundoff * (center_magnitude + m.r_max + sigma);
 
-  const double interp = kappa * d2 / 8.0;  // |ρ − Iρ| ≤ κΔ²/8
+  // |ρ − Iρ| ≤ I(Δ): κΔ²/8 for a smooth model, the kinks' slope jumps for a table.
+  const double interp = m.range->interpolationErrorBound(delta);
+  if (!std::isfinite(interp) || !(interp >= 0.0)) {
+    throw std::invalid_argument("meshZone: range model '" + m.range->name() +
+                                "' has no finite interpolation error bound");
+  }
   const double kink = sigma * eta;         // shift of the interpolant's kink from tΔ to φ_D
   // Coefficient of e common to all pairs: ŵ-vs-linear weight term, harmonic-mean term and
   // sagitta (each grows with the radii, which contain e).
@@ -145,7 +152,10 @@ ZoneMeshBound zoneMeshBound(const geometry::RangeModel& range, int angular_steps
   return computeBound(bounds, nodeRanges(range, bounds, angular_steps), center_magnitude, 0.0);
 }
 
-ZoneMesh meshZone(const geometry::EngagementZone& zone, const ZoneMeshOptions& options) {
+namespace {
+
+/// The ring size N meshZone picks for `zone` and its proven bound (the resolution search).
+std::pair<int, ZoneMeshBound> chooseRingSize(const geometry::EngagementZone& zone, const ZoneMeshOptions& options) {
   const double max_error = options.max_error;
   if (!std::isfinite(max_error) || !(max_error > 0.0)) {
     std::ostringstream msg;
@@ -166,10 +176,30 @@ ZoneMesh meshZone(const geometry::EngagementZone& zone, const ZoneMeshOptions& o
   // zone of non-trivial size (there e is of the order of max_error).
   const double e_floor = 1e-3 * max_error;
 
-  // Smallest N whose proven bound meets the tolerance. The bound decreases with N (its terms grow
-  // with Δ; the node values only shift it slightly), so: jump near the answer, then walk.
+  // Smallest N whose proven bound meets the tolerance.
   int n = kMinSteps;
-  ZoneMeshBound bound = computeBound(bounds, nodeRanges(range, bounds, n), center_magnitude, e_floor);
+  ZoneMeshBound bound{};
+  const auto boundAt = [&](int steps) {
+    return computeBound(bounds, nodeRanges(range, bounds, steps), center_magnitude, e_floor);
+  };
+  if (!std::isfinite(bounds.curv)) {
+    // A model with kinks (a table): its interpolation bound is not monotone in N (it drops when
+    // the nodes fall on the kinks), so scan N upwards and take the first that meets it.
+    for (n = kMinSteps; n <= kMaxZoneMeshSteps; ++n) {
+      bound = boundAt(n);
+      if (bound.error_bound <= max_error) break;
+    }
+    if (n > kMaxZoneMeshSteps) {
+      std::ostringstream msg;
+      msg << "meshZone: max_error " << max_error << " LU is too small for a zone of range " << bounds.r_max
+          << " LU with kinks: no ring size up to " << kMaxZoneMeshSteps << " meets it (bound at the cap "
+          << bound.error_bound << " LU)";
+      throw std::invalid_argument(msg.str());
+    }
+  } else {
+  // The bound decreases with N (its terms grow with Δ; the node values only shift it slightly),
+  // so: jump near the answer, then walk.
+  bound = boundAt(n);
   while (bound.error_bound > max_error) {
     if (n >= kMaxZoneMeshSteps) {
       // Estimate the resolution that would be needed (the bound is ~ C/N²).
@@ -184,16 +214,33 @@ ZoneMesh meshZone(const geometry::EngagementZone& zone, const ZoneMeshOptions& o
     // Jump close to the answer (bound ~ 1/N²), then refine one step at a time.
     const int guess = static_cast<int>(std::floor(n * std::sqrt(bound.error_bound / max_error) * 0.98));
     n = std::min(kMaxZoneMeshSteps, std::max(n + 1, guess));
-    bound = computeBound(bounds, nodeRanges(range, bounds, n), center_magnitude, e_floor);
+    bound = boundAt(n);
   }
   // The jump may overshoot by a step or two: walk back while the smaller N still works.
   while (n > kMinSteps) {
-    const ZoneMeshBound smaller = computeBound(bounds, nodeRanges(range, bounds, n - 1), center_magnitude, e_floor);
+    const ZoneMeshBound smaller = boundAt(n - 1);
     if (smaller.error_bound > max_error) break;
     --n;
     bound = smaller;
   }
+  }
 
+  return {n, bound};
+}
+
+}  // namespace
+
+int zoneMeshRingSize(const geometry::EngagementZone& zone, const ZoneMeshOptions& options) {
+  return chooseRingSize(zone, options).first;
+}
+
+ZoneMesh meshZone(const geometry::EngagementZone& zone, const ZoneMeshOptions& options) {
+  const std::pair<int, ZoneMeshBound> chosen = chooseRingSize(zone, options);
+  const int n = chosen.first;
+  const ZoneMeshBound bound = chosen.second;
+  const geometry::RangeModel& range = zone.range();
+  const ModelBounds bounds = readBounds(range);
+  const Eigen::Vector2d center = zone.center();
   const double delta = kTwoPi / n;
   const double e = bound.radial_offset;
 

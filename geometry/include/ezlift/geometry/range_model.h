@@ -14,7 +14,8 @@ namespace ezlift::geometry {
 ///
 /// Requirements on implementations (relied upon by the certified checks and the mesher):
 /// - ρ is 2π-periodic, even (ρ(α) = ρ(−α)), continuous, and 0 ≤ minRange() ≤ ρ ≤ maxRange();
-/// - slopeBound() ≥ sup |ρ'(α)| and curvatureBound() ≥ sup |ρ''(α)|.
+/// - ρ is Lipschitz with slopeBound() ≥ sup |ρ'(α)| (ρ' where it exists), curvatureBound() ≥
+///   sup |ρ''(α)| (+∞ allowed), and interpolationErrorBound() as documented there.
 /// Implementations are immutable; all methods are thread-safe.
 class RangeModel {
  public:
@@ -33,8 +34,14 @@ class RangeModel {
   virtual double minRange() const = 0;
   /// An upper bound on |dρ/dα| (LU/rad).
   virtual double slopeBound() const = 0;
-  /// An upper bound on |d²ρ/dα²| (LU/rad²).
+  /// An upper bound on |d²ρ/dα²| (LU/rad²); +∞ for a model with kinks (e.g. a table).
   virtual double curvatureBound() const = 0;
+  /// An upper bound (LU) on |ρ(α) − Iρ(α)| where Iρ interpolates ρ linearly between the
+  /// consecutive nodes α_j = j·step_rad, j ∈ ℤ (step_rad > 0). The default is min(κh²/8, σh/2)
+  /// with κ = curvatureBound(), σ = slopeBound(), h = step_rad (valid for any two angles h
+  /// apart); models with kinks override it (a table: ~0 when every kink is a node). The mesher
+  /// charges it on every heading plane (docs/mesh_error_bound.md).
+  virtual double interpolationErrorBound(double step_rad) const;
   /// Short name of the model family, e.g. "cardioid".
   virtual std::string name() const = 0;
   /// The numbers that, together with name(), determine ρ completely (e.g. {r_max, r_min} for the
