@@ -34,15 +34,15 @@ message(STATUS "EZLIFT_PYTHON: building the ezlift Python package for ${Python3_
 set(EZLIFT_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/ezlift)
 pybind11_add_module(ezlift_python MODULE NO_EXTRAS
   src/module.cpp src/arguments.cpp src/bind_scenario.cpp src/bind_dubins.cpp src/bind_checkers.cpp
-  src/bind_plan.cpp src/bind_meshes.cpp src/bind_montecarlo.cpp)
-target_link_libraries(ezlift_python PRIVATE ezlift::planner ezlift::meshes ezlift::geometry nlohmann_json::nlohmann_json)
+  src/bind_plan.cpp src/bind_meshes.cpp src/bind_montecarlo.cpp src/bind_risk_sweep.cpp)
+target_link_libraries(ezlift_python PRIVATE ezlift::study ezlift::planner ezlift::meshes ezlift::geometry nlohmann_json::nlohmann_json)
 target_compile_options(ezlift_python PRIVATE ${EZLIFT_WARNINGS})
 set_target_properties(ezlift_python PROPERTIES OUTPUT_NAME _ezlift
                       LIBRARY_OUTPUT_DIRECTORY ${EZLIFT_PYTHON_PACKAGE_DIR})
 
 # The pure Python part, copied (and the version filled in) at configure time.
 configure_file(ezlift/__init__.py ${EZLIFT_PYTHON_PACKAGE_DIR}/__init__.py @ONLY)
-foreach(f montecarlo.py __init__.pyi montecarlo.pyi _ezlift.pyi py.typed)
+foreach(f montecarlo.py risk.py __init__.pyi montecarlo.pyi risk.pyi _ezlift.pyi py.typed)
   configure_file(ezlift/${f} ${EZLIFT_PYTHON_PACKAGE_DIR}/${f} COPYONLY)
 endforeach()
 
@@ -59,8 +59,8 @@ endif()
 set(EZLIFT_PYTHON_INSTALL_DIR ${_platlib} CACHE STRING
     "Install directory of the ezlift Python package, relative to CMAKE_INSTALL_PREFIX")
 install(TARGETS ezlift_python LIBRARY DESTINATION ${EZLIFT_PYTHON_INSTALL_DIR}/ezlift)
-install(FILES ${EZLIFT_PYTHON_PACKAGE_DIR}/__init__.py ezlift/montecarlo.py ezlift/__init__.pyi
-              ezlift/montecarlo.pyi ezlift/_ezlift.pyi ezlift/py.typed
+install(FILES ${EZLIFT_PYTHON_PACKAGE_DIR}/__init__.py ezlift/montecarlo.py ezlift/risk.py ezlift/__init__.pyi
+              ezlift/montecarlo.pyi ezlift/risk.pyi ezlift/_ezlift.pyi ezlift/py.typed
         DESTINATION ${EZLIFT_PYTHON_INSTALL_DIR}/ezlift)
 set(EZLIFT_PYTHON_BUILT ON PARENT_SCOPE)
 set(EZLIFT_PYTHON_INSTALL_DIR ${EZLIFT_PYTHON_INSTALL_DIR} PARENT_SCOPE)

@@ -53,6 +53,7 @@ from ._ezlift import (  # noqa: F401  (re-exported)
 )
 from . import _ezlift
 from . import montecarlo  # noqa: F401
+from . import risk  # noqa: F401
 
 __version__ = "@PROJECT_VERSION@"
 
@@ -90,5 +91,5 @@ __all__ = [
     "default_scenario", "generate", "ControlPath", "DubinsPath", "dubins_shortest",
     "dubins_shortest_to_point", "dubins_all", "dubins_distance", "CollisionChecker",
     "AnalyticChecker", "MeshChecker", "PlanResult", "VerificationReport", "plan", "planner_names",
-    "verify", "path_risk", "load_path", "ZoneMesh", "mesh_zones", "export_mesh", "import_meshes", "montecarlo",
+    "verify", "path_risk", "load_path", "ZoneMesh", "mesh_zones", "export_mesh", "import_meshes", "montecarlo", "risk",
 ]

@@ -6,6 +6,7 @@ import numpy as np
 import numpy.typing as npt
 
 from . import montecarlo as montecarlo
+from . import risk as risk
 from ._ezlift import (
     AnalyticChecker as AnalyticChecker,
     CollisionChecker as CollisionChecker,

@@ -72,5 +72,7 @@ void bindDubins(py::module_& m);
 void bindPlanning(py::module_& m);
 void bindMeshes(py::module_& m);
 void bindMonteCarlo(py::module_& m);
+/// _run_risk_sweep (ezlift/risk.py is the public face).
+void bindRiskSweep(py::module_& m);
 
 }  // namespace ezlift::python

@@ -38,4 +38,5 @@ PYBIND11_MODULE(_ezlift, m) {
   ezlift::python::bindMeshes(m);
   ezlift::python::bindPlanning(m);
   ezlift::python::bindMonteCarlo(m);
+  ezlift::python::bindRiskSweep(m);
 }

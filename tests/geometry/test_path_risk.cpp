@@ -9,7 +9,9 @@
 
 #include "ezlift/geometry/analytic_piece_check.h"
 #include "ezlift/geometry/angle.h"
+#include "ezlift/geometry/bez_range.h"
 #include "ezlift/geometry/cardioid_range.h"
+#include "ezlift/geometry/table_range.h"
 #include "ezlift/geometry/normal_distribution.h"
 #include "ezlift/geometry/path_risk.h"
 #include "ezlift/geometry/scaled_range.h"
@@ -81,16 +83,28 @@ TEST(NormalDistribution, CdfAndQuantile) {
   EXPECT_NEAR(logStandardNormalCdf(10.0), -7.619853024160527e-24, 1e-36);
 }
 
-TEST(PathRisk, MarginMatchesBruteForceOnRandomPaths) {
+TEST(PathRisk, MarginMatchesBruteForceOnRandomPathsForEveryModel) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int near_cases = 0;
   const int cases = ezlift::test::caseCount(300);
   for (int c = 0; c < cases; ++c) {
     const ControlPath path = randomPath(rng);
+    // Every zone model: cardioid (with and without r_min), BEZ, and a kinked table.
+    std::shared_ptr<const RangeModel> model;
     const double r_max = 0.05 + 0.2 * u(rng);
-    const double r_min = u(rng) < 0.5 ? 0.0 : 0.5 * r_max * u(rng);
-    const EngagementZone zone = EngagementZone::cardioid({u(rng), u(rng)}, r_max, r_min);
+    switch (c % 4) {
+      case 0: model = std::make_shared<CardioidRange>(r_max); break;
+      case 1: model = std::make_shared<CardioidRange>(r_max, 0.5 * r_max * u(rng)); break;
+      case 2: model = std::make_shared<BezRange>(0.05 + 0.1 * u(rng), 0.1 + 0.8 * u(rng), 0.03 * u(rng)); break;
+      default: {
+        std::vector<double> ranges(2 + static_cast<int>(u(rng) * 8));
+        for (double& r : ranges) r = r_max * u(rng);
+        ranges.back() = r_max;
+        model = std::make_shared<TableRange>(ranges);
+      }
+    }
+    const EngagementZone zone({u(rng), u(rng)}, model);
     const MarginBracket b = zoneMargin(path.pieces(), zone);
     const double brute = bruteForceMargin(path, zone);
     ASSERT_LE(b.lower, b.upper);

@@ -11,7 +11,7 @@ PACKAGE = pathlib.Path(ezlift.__file__).parent
 
 
 def test_package_files():
-    for f in ("__init__.py", "__init__.pyi", "_ezlift.pyi", "montecarlo.py", "montecarlo.pyi", "py.typed"):
+    for f in ("__init__.py", "__init__.pyi", "_ezlift.pyi", "montecarlo.py", "montecarlo.pyi", "risk.py", "risk.pyi", "py.typed"):
         assert (PACKAGE / f).is_file(), f
     assert ezlift.__version__.count(".") == 2 and "@" not in ezlift.__version__
     assert set(ezlift.__all__) <= set(dir(ezlift))

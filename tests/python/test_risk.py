@@ -50,3 +50,19 @@ def test_risk_errors():
     d["zones"][0]["range_sigma"] = -1
     with pytest.raises(ezlift.InputError, match="range_sigma"):
         ezlift.Scenario.from_json(json.dumps(d))
+
+
+def test_risk_sweep_from_python(tmp_path, ezlift_binary):
+    r = ezlift.risk.run(tmp_path / "sweep", ezlift.default_scenario(), scales=[1.0, 1.2], time=0.2,
+                        program=ezlift_binary)
+    assert r["levels"] == 2
+    front = ezlift.risk.load(tmp_path / "sweep")
+    assert front["kind"] == "scales" and [l["level"] for l in front["levels"]] == [1.0, 1.2]
+    for l in front["levels"]:
+        if l["solved"]:
+            assert l["margin"] >= l["level"] * (1 - 1e-4)
+    again = ezlift.risk.run(tmp_path / "sweep", ezlift.default_scenario(), scales=[1.0, 1.2], time=0.2,
+                            program=ezlift_binary)
+    assert again["resumed_levels"] == 2
+    with pytest.raises(ezlift.InputError):
+        ezlift.risk.run(tmp_path / "other", ezlift.default_scenario(), program=ezlift_binary)
