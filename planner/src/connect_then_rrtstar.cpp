@@ -158,7 +158,12 @@ ob::PlannerStatus ConnectThenRRTstar::solve(const ob::PlannerTerminationConditio
     }
   }
   seedOptimiser(found, ptc);
-  optimiser_->solve(ptc);
+  // A path of length 0 (start = goal) cannot be improved, and informed RRT*'s prolate
+  // hyperspheroid is degenerate for it (OMPL throws "The transformation is not up to date").
+  const ob::OptimizationObjectivePtr& objective = pdef_->getOptimizationObjective();
+  const bool zero_length = objective && pdef_->hasExactSolution() &&
+                           pdef_->getSolutionPath()->cost(objective).value() <= 0.0;
+  if (!zero_length) optimiser_->solve(ptc);
   return ob::PlannerStatus::EXACT_SOLUTION;
 }
 

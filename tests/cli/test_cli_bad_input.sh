@@ -260,7 +260,7 @@ expect_in_err plan-output-is-scenario "the same file as the input --scenario"
 cmp -s "$DATA/example_free_goal_heading.json" "$TMP/self.json" || { echo "FAIL plan-output-is-scenario: the scenario was changed"; fail=$((fail + 1)); }
 run_case mesh-output-is-obstacle 2 "$EZ" mesh --output "$TMP/open.obj" --obstacle "$TMP/open.obj" --max-error 0.05
 # RRT*'s dependent sampling switches: OMPL printed an error and crashed (SIGSEGV) or ran on.
-run_case plan-ordered-sampling-alone 2 "$EZ" plan --param ordered_sampling=1 --time 0.2 --output "$OUT/p.json"
+run_case plan-ordered-sampling-alone 2 "$EZ" plan --planner rrtstar --param ordered_sampling=1 --time 0.2 --output "$OUT/p.json"
 run_case plan-pruned-measure 2 "$EZ" plan --param tree_pruning=1 --param pruned_measure=1 --time 0.2 --output "$OUT/p.json"
 run_case plan-sampling-exclusive 2 "$EZ" plan --param informed_sampling=1 --param sample_rejection=1 --time 0.2 --output "$OUT/p.json"
 # Budgets: both kinds at once (the time was silently ignored), hex, and 0 iterations.
@@ -270,7 +270,7 @@ run_case plan-iterations-zero 2 "$EZ" plan --iterations 0 --output "$OUT/p.json"
 expect_in_err plan-iterations-zero "must be an integer in [1, 10000000]"
 run_case compare-time-and-iterations 2 "$EZ" compare --plan --time 0.1 --iterations 10 --states 10 --motions 10
 # A consistent combination in any order plans quietly.
-run_case plan-pruned-measure-any-order 0 "$EZ" plan --param pruned_measure=1 --param tree_pruning=1 --param informed_sampling=1 --time 0.2 -q --output "$OUT/p.json"
+run_case plan-pruned-measure-any-order 0 "$EZ" plan --planner rrtstar --param pruned_measure=1 --param tree_pruning=1 --param informed_sampling=1 --time 0.2 -q --output "$OUT/p.json"
 [ -s "$TMP/err" ] && { echo "FAIL plan-pruned-measure-any-order: printed $(head -c 200 "$TMP/err")"; fail=$((fail + 1)); }
 rm -f "$OUT"/*
 

@@ -64,7 +64,7 @@ z = json.load(open(sys.argv[1]))["zones"]
 assert len(z) == 8 and all(q["model"] == "bez" and q["pursuer_range"] == 0.1 and q["speed_ratio"] == 0.5
                             and q["capture_radius"] == 0.02 for q in z), z
 PY
-check plan-generated-bez 0 "$EZ" plan --scenario "$TMP/bez.json" --iterations 2000 --output "$TMP/bezp.json" -q
+check plan-generated-bez 0 "$EZ" plan --scenario "$TMP/bez.json" --planner rrtstar --iterations 2000 --output "$TMP/bezp.json" -q
 check montecarlo-bez 0 "$EZ" montecarlo --zones 2 --scenarios 1 --budgets 0.2 --filter-budget 0.5 --model bez --capture-radius 0.02 --out "$TMP/mc" -q
 ok grep -q '"zone_model": *"bez"' "$TMP/mc/protocol.json"
 

@@ -54,7 +54,7 @@ EOF
 if read -r N SSEED PSEED L100 L300 <"$TMP/pick"; then
   "$EZ" generate --zones "$N" --seed "$SSEED" --output "$TMP/s.json" --quiet
   for b in 100 300; do
-    "$EZ" plan --scenario "$TMP/s.json" --iterations $b --seed "$PSEED" --output "$TMP/p$b.json" --quiet
+    "$EZ" plan --scenario "$TMP/s.json" --planner rrtstar --iterations $b --seed "$PSEED" --output "$TMP/p$b.json" --quiet
   done
   python3 - "$TMP/p100.json" "$TMP/p300.json" "$L100" "$L300" <<'EOF' && ok || bad "one-run budgets differ from separate runs"
 import json, sys
