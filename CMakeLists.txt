@@ -36,7 +36,29 @@ if(EZLIFT_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
     message(FATAL_ERROR "EZLIFT_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)
+  # Coverage instrumentation only where libFuzzer looks: the libraries and the fuzz targets
+  # (ezlift_add_module, tests/fuzz). The tests, examples and the CLI keep every sanitizer but
+  # not this instrumentation, which only slows their compilation.
+  set(EZLIFT_FUZZ_COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+endif()
+
+# Build speed (CI builds every tree from scratch on 2 cores; docs/ci_time.md has the figures):
+#  - precompiled headers for the heavy headers (OMPL, Eigen, nlohmann/json, gtest) of the
+#    libraries, the CLI and the tests (one shared by every test program). Not with ccache as the
+#    compiler launcher: ccache does not cache translation units that use a precompiled header
+#    (without extra sloppiness settings), so a ccache build keeps plain includes.
+#    -DCMAKE_DISABLE_PRECOMPILE_HEADERS=ON switches them off.
+#  - lld (Debian package lld, tools/setup.sh) as the linker when the compiler accepts it.
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+  set(CMAKE_DISABLE_PRECOMPILE_HEADERS ON)
+endif()
+option(EZLIFT_USE_LLD "Link with lld (-fuse-ld=lld) when the compiler accepts it" ON)
+if(EZLIFT_USE_LLD)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX -fuse-ld=lld EZLIFT_HAVE_LLD)
+  if(EZLIFT_HAVE_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
 endif()
 
 include(GNUInstallDirs)
@@ -57,7 +79,7 @@ function(ezlift_add_module name)
   target_include_directories(ezlift_${name} PUBLIC
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-  target_compile_options(ezlift_${name} PRIVATE ${EZLIFT_WARNINGS})
+  target_compile_options(ezlift_${name} PRIVATE ${EZLIFT_WARNINGS} ${EZLIFT_FUZZ_COMPILE_OPTIONS})
   install(TARGETS ezlift_${name} EXPORT ezliftTargets)
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
   # The installed headers are the public API: the API reference (docs/Doxyfile) covers them all.

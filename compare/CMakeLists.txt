@@ -9,3 +9,5 @@ ezlift_add_module(compare
 )
 target_link_libraries(ezlift_compare PUBLIC ezlift::geometry ezlift::meshes ezlift::planner
                       PRIVATE nlohmann_json::nlohmann_json)
+# Precompiled headers: ezlift::planner's (same flags; build speed only).
+target_precompile_headers(ezlift_compare REUSE_FROM ezlift_planner)

@@ -20,3 +20,7 @@ ezlift_add_module(geometry
   src/default_scenario.cpp
 )
 target_link_libraries(ezlift_geometry PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+# Precompiled headers (build speed only; see the top-level CMakeLists.txt).
+target_precompile_headers(ezlift_geometry PRIVATE
+  <algorithm> <cmath> <limits> <memory> <stdexcept> <string> <utility> <vector>
+  <Eigen/Core> <nlohmann/json.hpp>)

@@ -11,3 +11,7 @@ ezlift_add_module(meshes
   src/zone_meshes.cpp
 )
 target_link_libraries(ezlift_meshes PUBLIC ezlift::geometry PRIVATE fcl assimp::assimp Threads::Threads)
+# Precompiled headers (build speed only; see the top-level CMakeLists.txt).
+target_precompile_headers(ezlift_meshes PRIVATE
+  <algorithm> <cmath> <limits> <memory> <stdexcept> <string> <vector>
+  <Eigen/Core> <Eigen/Geometry> <fcl/geometry/bvh/BVH_model.h> <fcl/math/bv/OBB.h>)

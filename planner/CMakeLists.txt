@@ -28,3 +28,13 @@ ezlift_add_module(planner
 # geometry/src/strict_json.h: the strict JSON reader shared with the scenario parser (internal).
 target_include_directories(ezlift_planner PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src)
 target_link_libraries(ezlift_planner PUBLIC ezlift::geometry ezlift_ompl PRIVATE ezlift::meshes nlohmann_json::nlohmann_json Threads::Threads)
+# Precompiled headers (build speed only; see the top-level CMakeLists.txt); ezlift::compare
+# reuses them.
+target_precompile_headers(ezlift_planner PRIVATE
+  <algorithm> <cmath> <functional> <limits> <map> <memory> <optional> <set> <sstream>
+  <stdexcept> <string> <utility> <vector>
+  <Eigen/Core> <nlohmann/json.hpp>
+  <ompl/base/OptimizationObjective.h> <ompl/base/Planner.h> <ompl/base/PlannerData.h>
+  <ompl/base/ProblemDefinition.h> <ompl/base/SpaceInformation.h>
+  <ompl/base/goals/GoalSampleableRegion.h> <ompl/geometric/PathGeometric.h>
+  <ompl/util/RandomNumbers.h>)

@@ -10,6 +10,21 @@ else()
 endif()
 include(GoogleTest)
 
+# One precompiled header for every test program (build speed only; see the top-level
+# CMakeLists.txt): gtest, Eigen, OMPL and the common standard headers, compiled once by this
+# never-run program with the test programs' flags and reused by each of them.
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_pch_main.cpp "int main() { return 0; }\n")
+add_executable(ezlift_test_pch EXCLUDE_FROM_ALL ${CMAKE_CURRENT_BINARY_DIR}/test_pch_main.cpp)
+set_target_properties(ezlift_test_pch PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+target_link_libraries(ezlift_test_pch PRIVATE GTest::gtest_main Threads::Threads Eigen3::Eigen ezlift_ompl)
+target_compile_options(ezlift_test_pch PRIVATE ${EZLIFT_WARNINGS})
+target_precompile_headers(ezlift_test_pch PRIVATE
+  <algorithm> <atomic> <chrono> <cmath> <cstdint> <cstdio> <cstring> <filesystem> <fstream>
+  <functional> <limits> <map> <memory> <random> <set> <sstream> <stdexcept> <string> <thread>
+  <vector>
+  <gtest/gtest.h> <Eigen/Core> <Eigen/Geometry>
+  <ompl/base/SpaceInformation.h> <ompl/base/ProblemDefinition.h> <ompl/geometric/PathGeometric.h>)
+
 # ezlift_add_test(NAME SOURCES... LIBS ...): one GoogleTest executable, its tests registered
 # with ctest. Test data lives in tests/data (EZLIFT_TEST_DATA_DIR).
 function(ezlift_add_test name)
@@ -23,6 +38,7 @@ function(ezlift_add_test name)
     EZLIFT_BINARY_DIR="${PROJECT_BINARY_DIR}"
     EZLIFT_TEST_TIME_SCALE=${EZLIFT_TEST_TIME_SCALE})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  target_precompile_headers(${name} REUSE_FROM ezlift_test_pch)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
@@ -96,6 +112,17 @@ set_tests_properties(cli_planners PROPERTIES TIMEOUT 900)
 add_test(NAME cli_hardening COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli_hardening.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data ${EZLIFT_TEST_TIME_SCALE})
 set_tests_properties(cli_hardening PROPERTIES TIMEOUT 600)
 # (CLI tests above this line)
+# ctest -j starts the tests with the highest COST first. A fresh build tree has no timings of
+# earlier runs (Testing/Temporary/CTestCostData.txt), and these long script tests, declared
+# last, would otherwise start last and leave one core idle at the end: their costs are their
+# rough Release run times in seconds (the gtest cases take well under 10 s each).
+set_tests_properties(cli_bad_input PROPERTIES COST 35)
+set_tests_properties(viewer_browser PROPERTIES COST 23)
+set_tests_properties(figures cli PROPERTIES COST 22)
+set_tests_properties(cli_figures PROPERTIES COST 18)
+set_tests_properties(cli_hardening PROPERTIES COST 17)
+set_tests_properties(montecarlo_cli montecarlo_slurm PROPERTIES COST 13)
+set_tests_properties(cli_planners PROPERTIES COST 12)
 
 # ---- API reference: doxygen over the installed headers, failing on any warning ----
 if(EZLIFT_DOXYGEN)
@@ -113,7 +140,7 @@ add_subdirectory(fuzz)
 # test is about packaging, which the plain build checks)
 if(NOT EZLIFT_SANITIZE)
   add_test(NAME consumer_find_package COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
-  set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 600)
+  set_tests_properties(consumer_find_package PROPERTIES TIMEOUT 600 COST 26)
 endif()
 
 if(EZLIFT_BUILD_BENCHMARKS)

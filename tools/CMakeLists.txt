@@ -30,6 +30,12 @@ target_compile_definitions(ezlift PRIVATE
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(ezlift PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(ezlift PRIVATE ${EZLIFT_WARNINGS})
+# Precompiled headers (build speed only; see the top-level CMakeLists.txt). Not CLI11: only
+# cli/main.cpp includes it.
+target_precompile_headers(ezlift PRIVATE
+  <algorithm> <cmath> <cstdint> <filesystem> <iostream> <memory> <sstream> <string> <vector>
+  <Eigen/Core> <nlohmann/json.hpp>
+  <ompl/base/SpaceInformation.h> <ompl/geometric/PathGeometric.h>)
 install(TARGETS ezlift)
 install(DIRECTORY figures/ DESTINATION ${EZLIFT_FIGURES_INSTALL_SUBDIR}
   FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)

@@ -19,6 +19,10 @@ STAGES=",${EZLIFT_TEST_STAGES:-release,asan,tsan,fuzz},"
 FUZZ_SECONDS=${EZLIFT_FUZZ_SECONDS:-15}
 FUZZ_SEED=${EZLIFT_FUZZ_SEED:-1}
 JOBS=$(nproc)
+# New build trees use Ninja when installed (tools/setup.sh installs it): it keeps every core busy
+# across target boundaries. An existing build tree keeps its generator.
+bash tools/setup.sh
+if [ -z "${CMAKE_GENERATOR:-}" ] && command -v ninja >/dev/null 2>&1; then export CMAKE_GENERATOR=Ninja; fi
 
 # Not run under ASan: the Slurm cluster test (daemons, no ezlift code beyond what montecarlo_cli
 # covers), doxygen and the consumer package test (no ezlift code runs; the latter is not built in

@@ -6,6 +6,7 @@ cd "$(dirname "$0")/.."
 
 packages=(
   build-essential cmake pkg-config
+  ninja-build lld  # faster builds: tools/build.sh and tools/run_tests.sh use Ninja, CMake links with lld
   libfcl-dev libccd-dev libompl-dev libeigen3-dev libassimp-dev
   nlohmann-json3-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
