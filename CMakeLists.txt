@@ -44,12 +44,14 @@ endif()
 
 # Build speed (CI builds every tree from scratch on 2 cores; docs/ci_time.md has the figures):
 #  - precompiled headers for the heavy headers (OMPL, Eigen, nlohmann/json, gtest) of the
-#    libraries, the CLI and the tests (one shared by every test program). Not with ccache as the
-#    compiler launcher: ccache does not cache translation units that use a precompiled header
-#    (without extra sloppiness settings), so a ccache build keeps plain includes.
+#    libraries, the CLI and the tests (one shared by every test program), with clang (the
+#    sanitizer builds) only: there they save 2-3 s of each heavy translation unit, while g++
+#    spends as much making its .gch files as it saves. Not with ccache as the compiler launcher:
+#    ccache does not cache translation units that use a precompiled header (without extra
+#    sloppiness settings), so a ccache build keeps plain includes.
 #    -DCMAKE_DISABLE_PRECOMPILE_HEADERS=ON switches them off.
 #  - lld (Debian package lld, tools/setup.sh) as the linker when the compiler accepts it.
-if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache")
+if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache" OR NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   set(CMAKE_DISABLE_PRECOMPILE_HEADERS ON)
 endif()
 option(EZLIFT_USE_LLD "Link with lld (-fuse-ld=lld) when the compiler accepts it" ON)
