@@ -28,7 +28,9 @@ class ScaledRange final : public RangeModel {
   std::string name() const override;
   /// The base model's parameters followed by the scale (empty if the base publishes none).
   std::vector<double> shapeParameters() const override;
+  /// The unscaled model.
   const RangeModel& base() const { return *base_; }
+  /// The factor s.
   double scale() const { return scale_; }
 
  private:

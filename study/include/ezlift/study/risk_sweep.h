@@ -38,15 +38,15 @@ std::string riskSweepKindName(RiskSweepKind kind);
 struct RiskSweepOptions {
   geometry::Scenario scenario;          ///< the nominal scenario
   std::string scenario_source = "<default>";  ///< named in messages
-  RiskSweepKind kind = RiskSweepKind::kScales;
+  RiskSweepKind kind = RiskSweepKind::kScales;  ///< what the levels are
   std::vector<double> levels;           ///< 1 to 1000 distinct levels
-  std::string planner = "connect-rrtstar";
+  std::string planner = "connect-rrtstar";  ///< one of planner::plannerNames()
   std::string checker = "analytic";     ///< "analytic" or "mesh"
   double mesh_max_error = 1e-3;         ///< LU, for the mesh checker
   double time_s = 1.0;                  ///< budget per run (s)
   int runs = 1;                         ///< K runs per level, seeds seed, seed + 1, …; 1 ≤ K ≤ 1000
   int jobs = 1;                         ///< runs at once, 1 ≤ J ≤ 256
-  std::uint32_t seed = 1;
+  std::uint32_t seed = 1;               ///< the first run's OMPL seed (run k: seed + k)
   std::string out_dir;                  ///< DIR
   /// The `ezlift` executable that runs each plan in a process of its own (a fresh process per
   /// run reproduces OMPL's seeding). Empty: this process's own executable.
@@ -55,10 +55,10 @@ struct RiskSweepOptions {
 
 /// One level's outcome.
 struct RiskLevelOutcome {
-  std::size_t index = 0;
-  double level = 0.0;
-  bool solved = false;
-  int runs_solved = 0;
+  std::size_t index = 0;                ///< into RiskSweepOptions::levels
+  double level = 0.0;                   ///< the scale or the probability bound
+  bool solved = false;                  ///< some run gave a verified path (meeting the bound)
+  int runs_solved = 0;                  ///< how many runs did
   double length = 0.0;                  ///< LU, of the kept path
   double margin = 0.0;                  ///< its certified margin (+∞ possible)
   std::optional<double> engagement_probability;  ///< when some zone has range_sigma > 0
