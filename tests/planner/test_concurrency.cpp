@@ -128,6 +128,7 @@ TEST(Concurrency, PlansAndQueriesOnSharedWorldsEqualSingleThreaded) {
       bad[t] += mismatches(answer(workloads[(t + 1) % kThreads], analytic, mesh, scenario.vehicle.turn_radius),
                            expected[(t + 1) % kThreads]);
       planner::PlanOptions opt;
+      opt.planner = "rrtstar";  // reliably solves the default scenario at 1500 iterations, whatever the seed order
       opt.iterations = 1500;
       opt.seed = 7;
       const CollisionChecker& checker = *checkers[t % 2];
