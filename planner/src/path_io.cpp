@@ -94,6 +94,19 @@ PathRecord makePathRecord(const PlanResult& result, const geometry::Scenario& sc
   return r;
 }
 
+PathRecord makeRiskLevelRecord(PlanResult& result, const geometry::Scenario& nominal, const PlanOptions& options,
+                               const RiskLevel& level) {
+  PathRecord record = makePathRecord(result, nominal, options, level);
+  const auto& p = record.risk ? record.risk->engagement_probability : std::nullopt;
+  if (result.solved && level.max_risk && p && !(*p <= *level.max_risk)) {
+    result.solved = false;
+    result.message = "the path's engagement probability " + Json(*p).dump() + " exceeds max_risk " +
+                     Json(*level.max_risk).dump();
+    record = makePathRecord(result, nominal, options, level);
+  }
+  return record;
+}
+
 namespace {
 Json marginJson(double m) { return std::isfinite(m) ? Json(m) : Json(nullptr); }
 }  // namespace

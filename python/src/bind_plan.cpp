@@ -156,13 +156,7 @@ std::unique_ptr<Plan> runPlan(const geometry::Scenario& nominal, const std::stri
       const geometry::AnalyticChecker analytic(scenario.zones, scenario.domain);
       out->result = planner::planPath(scenario, analytic, opt);
     }
-    out->record = planner::makePathRecord(out->result, nominal, opt, level);
-    if (out->result.solved && level.max_risk && out->record.risk && out->record.risk->engagement_probability &&
-        !(*out->record.risk->engagement_probability <= *level.max_risk)) {
-      out->result.solved = false;  // cannot happen if the scheme's proof holds; never return such a path
-      out->result.message = "the path's engagement probability exceeds max_risk";
-      out->record = planner::makePathRecord(out->result, nominal, opt, level);
-    }
+    out->record = planner::makeRiskLevelRecord(out->result, nominal, opt, level);
   }
   if (!first_seed) first_seed = opt.seed;  // planPath has seeded OMPL
   return out;

@@ -32,7 +32,11 @@ for checker in analytic mesh; do
 done
 # Every planner on the mixed scenario: solved (then verified) or no solution within the budget (3).
 for planner in rrtstar informed-rrtstar sorrtstar bitstar abitstar aitstar fmtstar prmstar rrtconnect connect-rrtstar; do
-  "$EZ" plan --scenario "$S" --planner "$planner" --iterations 800 --output "$TMP/pl.json" -q 2>"$TMP/err"
+  # SORRT*'s OMPL leak is suppressed by its full allocation stack (tools/sanitizers/lsan.supp),
+  # which ASan's fast unwinder does not record (as in test_cli_planners.sh).
+  opts="${ASAN_OPTIONS:-}"
+  [ "$planner" = sorrtstar ] && opts="${opts}:fast_unwind_on_malloc=0"
+  ASAN_OPTIONS="$opts" "$EZ" plan --scenario "$S" --planner "$planner" --iterations 800 --output "$TMP/pl.json" -q 2>"$TMP/err"
   code=$?
   if [ "$code" -eq 0 ]; then
     check "verify-$planner" 0 "$EZ" verify --scenario "$S" --path "$TMP/pl.json"

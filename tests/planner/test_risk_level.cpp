@@ -98,6 +98,24 @@ TEST(RiskLevel, MaxRiskPlanMeetsItsBoundAndTheRiskBlockRoundTrips) {
   EXPECT_EQ(pathRecordToJson(back), pathRecordToJson(record));
 }
 
+TEST(RiskLevel, APathAboveTheBoundIsNeverReturned) {
+  // A path planned against the nominal zones, recorded as if planned for a bound it misses.
+  const geometry::Scenario s = withSigmas(0.1);
+  const geometry::AnalyticChecker checker(s.zones, s.domain);
+  PlanOptions opt;
+  opt.planner = "rrtstar";
+  opt.iterations = 1500;
+  PlanResult result = planPath(s, checker, opt);
+  ASSERT_TRUE(result.solved) << result.message;
+  RiskLevel level;
+  level.max_risk = 1e-300;
+  const PathRecord record = makeRiskLevelRecord(result, s, opt, level);
+  EXPECT_FALSE(result.solved);
+  EXPECT_NE(result.message.find("exceeds max_risk"), std::string::npos) << result.message;
+  EXPECT_EQ(record.status, "no_solution");
+  EXPECT_FALSE(record.risk.has_value());
+}
+
 TEST(RiskLevel, BadRiskBlocksAreRejected) {
   const std::string head = R"({"status": "solved", "start": [0,0,0], "turn_radius": 0.1, "segments": [])";
   for (const auto& [tail, field] : std::vector<std::pair<std::string, std::string>>{

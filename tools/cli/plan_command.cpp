@@ -110,15 +110,7 @@ int runPlan(const PlanCommandOptions& o) {
   const geometry::CollisionChecker& used = world ? static_cast<const geometry::CollisionChecker&>(*world) : *checker;
   planner::PlanResult result = planner::planPath(planning, used, opt);
 
-  planner::PathRecord record = planner::makePathRecord(result, scenario, opt, level);
-  if (result.solved && level.max_risk && record.risk && record.risk->engagement_probability &&
-      !(*record.risk->engagement_probability <= *level.max_risk)) {
-    // Cannot happen if the scheme's proof holds (risk_level.h); never return such a path.
-    result.solved = false;
-    result.message = "the path's engagement probability " + std::to_string(*record.risk->engagement_probability) +
-                     " exceeds --max-risk";
-    record = planner::makePathRecord(result, scenario, opt, level);
-  }
+  const planner::PathRecord record = planner::makeRiskLevelRecord(result, scenario, opt, level);
   if (o.output) {
     try {
       planner::savePathRecord(record, *o.output);

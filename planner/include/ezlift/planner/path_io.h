@@ -61,6 +61,12 @@ struct PathRecord {
 PathRecord makePathRecord(const PlanResult& result, const geometry::Scenario& scenario, const PlanOptions& options,
                           const RiskLevel& level = {});
 
+/// makePathRecord for a result planned against the zones of `level`, with its bound enforced: a
+/// solved result whose certified engagement probability exceeds level.max_risk (impossible if
+/// the scheme of risk_level.h holds) is marked not solved, with the reason in result.message,
+/// and recorded as no_solution: such a path is never returned.
+PathRecord makeRiskLevelRecord(PlanResult& result, const geometry::Scenario& nominal, const PlanOptions& options,
+                               const RiskLevel& level);
 /// JSON text of a record (numbers written exactly: reading it back gives the same doubles).
 std::string pathRecordToJson(const PathRecord& record);
 
