@@ -594,6 +594,43 @@ void checkOffHeader(const std::string& path, const std::string& head, std::uintm
   }
 }
 
+/// A binary glTF (GLB) container's lengths checked against the file before assimp sees it:
+/// assimp 5.2 allocates a chunk's declared length before reading it, so a 4 KB file declaring a
+/// 1.9 GB JSON chunk took 1.8 GB of memory (found by fuzzing). The 12-byte header's total
+/// length and every 8-byte chunk header's length must fit in the file. Throws InputError.
+void checkGlbHeader(const std::string& path, std::uintmax_t file_size) {
+  const auto bad = [&](const std::string& why) { throw InputError(path, kFileField, "malformed GLB: " + why); };
+  std::ifstream in(path, std::ios::binary);
+  const auto u32 = [&](std::uint64_t offset, std::uint32_t* out) {
+    unsigned char b[4];
+    in.seekg(static_cast<std::streamoff>(offset));
+    if (!in.read(reinterpret_cast<char*>(b), 4)) return false;
+    *out = static_cast<std::uint32_t>(b[0]) | static_cast<std::uint32_t>(b[1]) << 8 |
+           static_cast<std::uint32_t>(b[2]) << 16 | static_cast<std::uint32_t>(b[3]) << 24;
+    return true;
+  };
+  std::uint32_t total = 0;
+  if (file_size < 12 || !u32(8, &total)) bad("shorter than its 12-byte header");
+  if (total > file_size) {
+    bad("declares " + std::to_string(total) + " bytes, the file has " + std::to_string(file_size));
+  }
+  std::uint32_t version = 0;
+  (void)u32(4, &version);
+  if (version == 1) {  // glTF 1.0 binary: a 20-byte header whose content length follows the total
+    std::uint32_t content = 0;
+    if (total < 20 || !u32(12, &content) || content > total - 20) bad("content length past the end of the file");
+    return;
+  }
+  for (std::uint64_t pos = 12; pos + 8 <= total;) {
+    std::uint32_t length = 0;
+    if (!u32(pos, &length)) bad("truncated chunk header at byte " + std::to_string(pos));
+    if (length > total - pos - 8) {
+      bad("chunk at byte " + std::to_string(pos) + " declares " + std::to_string(length) + " bytes, past the end of the file");
+    }
+    pos += 8 + static_cast<std::uint64_t>(length);
+  }
+}
+
 bool endsWithOffExtension(const std::string& path) {
   std::string ext = fs::path(path).extension().string();
   for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -666,6 +703,8 @@ std::vector<NamedMesh> importMeshes(const std::string& path) {
     if (endsWithOffExtension(path) || (first.size() >= 3 && first.compare(first.size() - 3, 3, "OFF") == 0)) {
       checkOffHeader(path, head, fs::file_size(path, ec));
     }
+    // assimp recognises binary glTF by its magic "glTF", whatever the extension.
+    if (head.compare(0, 4, "glTF") == 0) checkGlbHeader(path, fs::file_size(path, ec));
   }
 
   Assimp::Importer importer;

@@ -205,6 +205,8 @@ MonteCarloProtocol protocolFromJson(const std::string& text, const std::string& 
     j = Json::parse(text);
   } catch (const Json::parse_error& e) {
     fail("(json)", "invalid JSON at byte " + std::to_string(e.byte));
+  } catch (const Json::exception&) {  // e.g. out_of_range: a number beyond a double
+    fail("(json)", "a number is out of range of a double");
   }
   if (!j.is_object()) fail("(root)", "expected an object");
   static const std::set<std::string> keys = {"zones", "scenarios", "budgets", "budget_unit", "planners", "checkers",

@@ -281,6 +281,8 @@ std::pair<MonteCarloProtocol, Shard> parseStudyDirectoryJson(const std::string& 
     j = Json::parse(text);
   } catch (const Json::parse_error& e) {
     throw InputError(path, "(json)", "invalid JSON at byte " + std::to_string(e.byte));
+  } catch (const Json::exception&) {  // out_of_range: a number beyond a double (found by fuzzing)
+    throw InputError(path, "(json)", "a number is out of range of a double");
   }
   if (!j.is_object() || !j.contains("format") || j["format"] != kFormat) {
     throw InputError(path, "format", std::string("expected \"") + kFormat + "\"");

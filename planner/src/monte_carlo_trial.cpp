@@ -26,6 +26,8 @@ class LineReader {
       j_ = Json::parse(line);
     } catch (const Json::parse_error& e) {
       fail("(json)", "invalid JSON at byte " + std::to_string(e.byte));
+    } catch (const Json::exception&) {  // e.g. out_of_range: a number beyond a double (found by fuzzing)
+      fail("(json)", "a number is out of range of a double");
     }
     if (!j_.is_object()) fail("(root)", "expected an object");
   }
