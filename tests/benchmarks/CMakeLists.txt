@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
-# Benchmarks print figures; they are built with the suite but run by hand (see README):
+# Benchmarks print figures; they are built with the suite but run by hand (see docs/benchmarks.md):
 #   build/bin/bench_collision
 add_executable(bench_collision bench_collision.cpp)
 target_link_libraries(bench_collision PRIVATE ezlift::meshes ezlift::geometry benchmark::benchmark)

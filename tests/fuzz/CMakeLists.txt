@@ -1,4 +1,4 @@
-# Fuzz targets (see README, "Sanitizers and fuzzing"). Each fuzz_NAME.cpp defines
+# Fuzz targets (see docs/testing.md). Each fuzz_NAME.cpp defines
 # LLVMFuzzerTestOneInput and checks properties with FUZZ_CHECK; tests/fuzz/corpus/NAME/ is its
 # seed corpus and holds every input that once crashed it (regressions).
 #  - EZLIFT_FUZZ=ON (clang): libFuzzer programs build/bin/fuzz_NAME; a run:

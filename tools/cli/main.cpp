@@ -1,5 +1,5 @@
 // The `ezlift` command line: argument parsing only. Everything it does is library API; the run
-// functions in commands.h call it. Exit codes: see ezlift/geometry/input_error.h and README.
+// functions in commands.h call it. Exit codes: see ezlift/geometry/input_error.h and docs/cli.md.
 #include <cstdint>
 #include <exception>
 #include <iostream>

@@ -279,7 +279,7 @@ def _vector(src, field_name, v, n, allow_null_last=False):
 
 
 def load_scenario(file_path):
-    """Reads a scenario file (format in the README). Checks what the figures rely on; `ezlift`
+    """Reads a scenario file (format in docs/file_formats.md). Checks what the figures rely on; `ezlift`
     itself validates strictly before it calls this. Raises FigureInputError."""
     src = str(file_path)
     j = _read_json(src)

@@ -7,7 +7,7 @@
 
 namespace ezlift {
 
-/// Process exit codes of the `ezlift` command (documented in the README).
+/// Process exit codes of the `ezlift` command (documented in the README and docs/cli.md).
 enum ExitCode : int {
   kExitOk = 0,           ///< success (`plan`: solved)
   kExitInternal = 1,     ///< internal error (a bug; please report)
