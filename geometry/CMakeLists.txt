@@ -19,7 +19,10 @@ ezlift_add_module(geometry
   src/text_file.cpp
   src/termination_cleanup.cpp
   src/strict_json.cpp
-  src/dubins.cpp
+  src/dubins_construction.cpp
+  src/dubins_fixed_heading.cpp
+  src/dubins_free_heading.cpp
+  src/dubins_path.cpp
   src/scenario_io.cpp
   src/scenario_generator.cpp
   src/default_scenario.cpp

@@ -48,6 +48,9 @@ ezlift_add_test(test_engagement_zone geometry/test_engagement_zone.cpp LIBS ezli
 ezlift_add_test(test_path_risk geometry/test_path_risk.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_analytic_checker geometry/test_analytic_checker.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_dubins geometry/test_dubins.cpp LIBS ezlift::geometry)
+# White-box: the Dubins solver's fast trigonometry (geometry/src, not installed).
+ezlift_add_test(test_fast_trig geometry/test_fast_trig.cpp LIBS ezlift::geometry)
+target_include_directories(test_fast_trig PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src)
 ezlift_add_test(test_scenario_io geometry/test_scenario_io.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_scenario_generator geometry/test_scenario_generator.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_termination_cleanup geometry/test_termination_cleanup.cpp LIBS ezlift::geometry)

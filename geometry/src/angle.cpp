@@ -4,7 +4,7 @@
 
 namespace ezlift::geometry {
 
-double wrapToTwoPi(double angle_rad) {
+double detail::wrapToTwoPiSlow(double angle_rad) {
   if (!std::isfinite(angle_rad)) return angle_rad;
   double a = std::fmod(angle_rad, kTwoPi);
   if (a < 0.0) a += kTwoPi;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "ezlift/geometry/angle.h"
+
 namespace ezlift::geometry {
 namespace {
 constexpr double kSqrt1_2 = 0.70710678118654752440;
@@ -20,7 +22,7 @@ double logStandardNormalCdf(double x) {
   // Φ(x) = φ(x)/|x| · (1 − 1/x² + 3/x⁴ − …), to well below double precision here.
   const double x2 = x * x;
   const double series = 1.0 - 1.0 / x2 + 3.0 / (x2 * x2) - 15.0 / (x2 * x2 * x2);
-  return -0.5 * x2 - std::log(-x) - 0.5 * std::log(2.0 * M_PI) + std::log(series);
+  return -0.5 * x2 - std::log(-x) - 0.5 * std::log(kTwoPi) + std::log(series);
 }
 
 double standardNormalUpperQuantile(double q) {

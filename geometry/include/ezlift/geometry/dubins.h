@@ -14,7 +14,7 @@
 /// Every other input
 /// returns a valid path whose integrated end state matches the target to about 1e-10·max(1, R)
 /// LU in position and about 1e-10 rad in heading (plus ~1e-15 relative to the coordinates' size;
-/// see dubins.cpp for where tiny tolerances are used). The start heading of a returned path is
+/// see geometry/src/dubins_construction.h for where tiny tolerances are used). The start heading of a returned path is
 /// wrapped to [0, 2π) so that huge unwrapped input headings do not swallow the turn angles.
 ///
 /// Thread safety: all functions are pure (no shared or static mutable state) and may be called
