@@ -116,10 +116,8 @@ double pieceClearance(const MotionPiece& piece, const std::vector<EngagementZone
   return best;
 }
 
-double meshPieceClearanceBound(double error_bound, double helix_chord_error, double min_capsule_radius,
-                               double r_max) {
-  const double delta = 2.05 * helix_chord_error + min_capsule_radius + 1e-12;
-  return error_bound + delta * std::sqrt(1.0 + r_max * r_max);
+double meshPieceClearanceBound(double error_bound, const meshes::MeshWorldOptions& options, double r_max) {
+  return error_bound + meshes::capsuleCoverDeviation(options) * std::sqrt(1.0 + r_max * r_max);
 }
 
 }  // namespace ezlift::compare

@@ -282,8 +282,7 @@ std::vector<ComparisonEntry> compareCheckers(const geometry::Scenario& scenario,
     entry.states = compareStates(analytic, *world, states, scenario.zones, entry.mesh.error_bound,
                                  options.max_listed_cases);
     say("  states done");
-    const double motion_bound = meshPieceClearanceBound(entry.mesh.error_bound, world_options.helix_chord_error,
-                                                        world_options.min_capsule_radius, r_max);
+    const double motion_bound = meshPieceClearanceBound(entry.mesh.error_bound, world_options, r_max);
     entry.motions = compareMotions(analytic, *world, pieces, scenario.zones, motion_bound, options.max_listed_cases);
     say("  motions done");
     entries.push_back(std::move(entry));

@@ -97,6 +97,15 @@ struct Segment {
 };
 
 // Covers a piece by capsules whose union contains it, each within one heading period.
+// The capsule cover's constants; capsuleCoverDeviation() states the bound they give.
+constexpr double kMaxChordTurn = 0.5;             // rad, largest turning angle of one chord
+constexpr double kCapsuleRelativeSlack = 1e-9;    // capsule radius over the chord's sagitta
+constexpr double kCapsuleAbsoluteSlack = 1e-12;   // LU, covers the chord ends' rounding
+// A point of a helix's cover lies at most this times helix_chord_error from the helix: the
+// capsule radius (1) plus the chord's distance from the helix (at most 1.05 sagitta for
+// δ ≤ kMaxChordTurn).
+constexpr double kCoverDeviationPerChordError = 2.05;
+
 template <typename Emit>
 void coverPiece(const MotionPiece& piece, const MeshWorldOptions& opt, Emit&& emit) {
   if (piece.turn == Turn::Straight) {
@@ -108,11 +117,12 @@ void coverPiece(const MotionPiece& piece, const MeshWorldOptions& opt, Emit&& em
   const double radius = piece.turn_radius;
   // Largest turning angle δ per chord with sagitta R(1 − cos(δ/2)) ≤ helix_chord_error.
   const double ratio = std::min(opt.helix_chord_error / radius, 1.0);
-  const double delta_max = std::min(2.0 * std::acos(1.0 - ratio), 0.5);
+  const double delta_max = std::min(2.0 * std::acos(1.0 - ratio), kMaxChordTurn);
   const double sweep = piece.length / radius;
   const int chords = std::max(1, static_cast<int>(std::ceil(sweep / delta_max)));
   const double delta = sweep / chords;
-  const double cap = std::max(radius * (1.0 - std::cos(0.5 * delta)) * (1.0 + 1e-9) + 1e-12,
+  const double cap = std::max(radius * (1.0 - std::cos(0.5 * delta)) * (1.0 + kCapsuleRelativeSlack) +
+                                  kCapsuleAbsoluteSlack,
                               opt.min_capsule_radius);
   // Chord ends on the circle: p(ψ) = centre + R·side·(sin ψ, −cos ψ), side = +1 left, −1 right,
   // with (cos ψ, sin ψ) advanced by a rotation of ±δ per chord instead of a sin/cos per end.
@@ -157,6 +167,11 @@ bool capsuleHitsMesh(const Segment& seg, const detail::CompactObbTree& tree, dou
 }
 
 }  // namespace
+
+double capsuleCoverDeviation(const MeshWorldOptions& options) {
+  return kCoverDeviationPerChordError * options.helix_chord_error + options.min_capsule_radius +
+         kCapsuleAbsoluteSlack;
+}
 
 struct MeshWorld::Impl {
   geometry::Domain domain;

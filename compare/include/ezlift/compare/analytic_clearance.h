@@ -28,6 +28,7 @@
 #include "ezlift/geometry/engagement_zone.h"
 #include "ezlift/geometry/lifted_state.h"
 #include "ezlift/geometry/motion_piece.h"
+#include "ezlift/meshes/mesh_world.h"
 
 namespace ezlift::compare {
 
@@ -42,13 +43,11 @@ double stateClearance(const geometry::LiftedState& state, const std::vector<geom
 /// Precondition: finite piece, length ≥ 0, turn_radius > 0. Thread-safe.
 double pieceClearance(const geometry::MotionPiece& piece, const std::vector<geometry::EngagementZone>& zones);
 
-/// The largest clearance a piece that the mesh world reports hit may have, given the mesh
-/// options: error_bound + δ·√(1 + r_max²), where δ bounds how far a point of the piece's capsule
-/// cover lies from the piece in the lifted frame: a capsule radius (≤ helix_chord_error·(1 + 1e-9)
-/// + 1e-12, or min_capsule_radius) plus the chord's distance from the helix, which is at most the
-/// sagitta times 1.05 for the chords' turning angle ≤ 0.5 rad. So δ ≤ 2.05·helix_chord_error +
-/// min_capsule_radius + 1e-12, used here. `r_max` is the largest zone range (LU).
-double meshPieceClearanceBound(double error_bound, double helix_chord_error, double min_capsule_radius,
-                               double r_max);
+/// The largest clearance a piece that the mesh world reports hit may have:
+/// error_bound + δ·√(1 + r_max²), where δ = meshes::capsuleCoverDeviation(options) bounds how
+/// far a point of the piece's capsule cover lies from the piece in the lifted frame (the mesh
+/// world's own figure, so this bound follows any change to its cover). `error_bound` is the
+/// meshes' proven error (LU), `r_max` the largest zone range (LU).
+double meshPieceClearanceBound(double error_bound, const meshes::MeshWorldOptions& options, double r_max);
 
 }  // namespace ezlift::compare

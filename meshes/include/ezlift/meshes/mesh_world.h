@@ -45,6 +45,15 @@ struct MeshWorldOptions {
   double min_capsule_radius = 1e-6;
 };
 
+/// How far (lifted frame, x and y in LU, ψ in rad) any point of the capsule cover that the mesh
+/// world sweeps along a motion piece may lie from the piece itself, for these options: a capsule
+/// radius (at most helix_chord_error·(1 + 10⁻⁹) + 10⁻¹² LU, or min_capsule_radius) plus a
+/// chord's distance from its helix (at most 1.05 sagitta, since no chord turns more than
+/// 0.5 rad). The bound is 2.05·helix_chord_error + min_capsule_radius + 10⁻¹²; it is what the
+/// mesh world adds on top of max_error along a piece (compare's clearance bound uses it).
+/// Precondition: options as MeshWorld accepts them. Pure, thread-safe.
+double capsuleCoverDeviation(const MeshWorldOptions& options);
+
 /// Query-time statistics are not kept: all queries are const and safe to call concurrently from
 /// several threads on a shared world (each call uses its own FCL request/result objects).
 ///
