@@ -66,10 +66,8 @@ inline constexpr std::size_t kMaxScenarioZones = 100000;
 inline constexpr double kMinDomainExtent = 1e-6;
 /// Smallest turn radius, relative to the scale of the start and goal positions (their largest
 /// coordinate or their distance), that can be planned and verified: positions carry rounding
-/// errors of about 1e-16 times that scale, and in units of R those become heading errors.
-/// Measured: with R = 1e-12 from (0, 0) to (1, 1) connect-rrtstar's and hybrid-astar's paths
-/// ended 2.6e-5 rad off the goal heading (below about 1e-200 LU every planner's did), while R =
-/// 1e-9 planned and verified with every planner, also at start and goal near (10^6, 10^6).
+/// errors of about 1e-16 times that scale, and in units of R those become heading errors
+/// (docs/design_notes.md).
 inline constexpr double kMinTurnRadiusPerScale = 1e-8;
 
 /// kMinTurnRadiusPerScale · max(|start.x|, |start.y|, |goal.x|, |goal.y|, |goal − start|) (LU).

@@ -6,14 +6,13 @@
 ///
 /// How a piece query works (all of it conservative, see checkPiece):
 /// - broadphase: a uniform grid over the obstacles' planar bounding boxes (every zone tube spans
-///   the whole heading period, so only the footprint separates obstacles; replacing FCL's
-///   DynamicAABBTree over the same boxes took a state query from 1785 to 718 instructions at
-///   N = 24, and its cost does not grow with N);
+///   the whole heading period, so only the footprint separates obstacles); its cost does not
+///   grow with N;
 /// - cover: the piece as capsules — one along a straight piece, chords of a helix padded by their
 ///   sagitta — split at the heading seam;
 /// - narrowphase: a traversal of FCL's BVH with a closed-form capsule–triangle distance at the
-///   leaves (FCL's own capsule–mesh collision runs GJK per triangle; its independent GJK missed
-///   3 % of surface crossings here), plus one exact point-in-solid test (point_in_mesh.h) per
+///   leaves (FCL's own capsule–mesh collision misses surface crossings, docs/design_notes.md),
+///   plus one exact point-in-solid test (point_in_mesh.h) per
 ///   connected run of capsules: a run that touches no triangle stays on the side of its first
 ///   point.
 

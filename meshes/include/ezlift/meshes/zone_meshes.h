@@ -48,9 +48,7 @@ std::vector<NamedMesh> meshZones(const std::vector<geometry::EngagementZone>& zo
 
 /// Largest total zone-mesh size (triangles) that requireMeshableZones (every zone's copy, as
 /// exported) and requireMeshableWorld (one mesh per distinct shape) accept: about 12 GB of
-/// distinct meshes in a MeshWorld (measured ≈ 600 bytes per triangle with FCL's BVHs and their
-/// one-cache-line node copies, 3.3 MB per shape at the default max_error), so about 3 600
-/// distinct shapes, or exported zones, at max_error 1e-3 and 36 000 at 1e-2.
+/// distinct meshes in a MeshWorld (docs/design_notes.md).
 inline constexpr std::size_t kMaxZoneMeshTriangles = 20000000;
 
 /// The total triangle count of meshZones(zones, options), from each distinct zone shape's ring

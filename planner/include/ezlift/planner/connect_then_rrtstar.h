@@ -93,13 +93,8 @@ class ConnectThenRRTstar : public ompl::base::Planner {
   static constexpr std::uint64_t kRestartFactor = 2;
   static constexpr std::uint64_t kMinRestartEvaluations = 256;
   static constexpr std::uint64_t kFirstSlice = 64;
-  // Hybrid A*'s slice is this many times RRT-Connect's. A hybrid A* expansion (one termination
-  // check) takes about half the time of an RRT-Connect termination check on N = 20 and 24
-  // scenarios, so hybrid A* gets about 4/5 of the time. Measured at 1 s, 6 seeds each, on
-  // hard scenarios (Monte Carlo N = 20 scenario 63, N = 24 scenarios 47, 51, 83): first paths at
-  // 0.05–0.41 s, against 0.07–0.74 s with a factor of 2; on 22 N = 24 scenarios the median first
-  // path took 27 ms, against 13 ms without hybrid A*, and the mean length at 1 s fell from
-  // 1.6897 to 1.6659 LU.
+  // Hybrid A*'s slice is this many times RRT-Connect's, so hybrid A* gets about 4/5 of the
+  // time (why 8: docs/design_notes.md).
   static constexpr std::uint64_t kAStarSliceFactor = 8;
   static constexpr std::uint64_t kMaxSlice = std::uint64_t{1} << 40;
   bool hybrid_astar_ = true;
