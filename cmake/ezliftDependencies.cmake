@@ -9,6 +9,9 @@
 #   ezlift::meshes    fcl (with its own ccd and octomap), assimp, Threads (link only)
 #   ezlift::planner   OMPL (public headers: the OMPL pieces derive from OMPL classes), through
 #                     the imported target ezlift_ompl below; nlohmann_json, Threads (link only)
+#   ezlift::compare   ezlift::meshes, ezlift::planner; nlohmann_json (link only)
+#   ezlift::study     ezlift::compare, ezlift::planner, ezlift::meshes; nlohmann_json, Threads
+#                     (link only)
 # Boost: OMPL's headers include Boost headers (libboost-dev, pulled in by libompl-dev) and
 # libompl.so carries its own Boost runtime dependencies, so no Boost library is linked here.
 include(CMakeFindDependencyMacro)

@@ -1,10 +1,10 @@
 # ezlift::compare — analytic against mesh collision checking: random query sampling, both
-# checkers' answers, clearances, timing, plan-level comparison and the report.
+# checkers' answers, clearances, timing and the report (with the records of the plan-level
+# comparison, which ezlift::study runs).
 ezlift_add_module(compare
   src/query_sampling.cpp
   src/analytic_clearance.cpp
   src/checker_comparison.cpp
-  src/plan_comparison.cpp
   src/comparison_report.cpp
 )
 target_link_libraries(ezlift_compare PUBLIC ezlift::geometry ezlift::meshes ezlift::planner

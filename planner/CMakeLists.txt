@@ -1,5 +1,6 @@
 # ezlift::planner — OMPL integration: robust Dubins state space, validity checking, sound motion
-# validation, planners by name, exact goal, verified results, path files, Monte Carlo studies.
+# validation, planners by name, exact goal, verified results, path files. Links geometry and OMPL
+# only (the studies that run many plans, with mesh checkers too, are ezlift::study).
 ezlift_add_module(planner
   src/robust_dubins_state_space.cpp
   src/zone_validity_checker.cpp
@@ -18,19 +19,12 @@ ezlift_add_module(planner
   src/risk_level.cpp
   src/path_io.cpp
   src/path_record_check.cpp
-  src/monte_carlo_protocol.cpp
-  src/monte_carlo_trial.cpp
-  src/monte_carlo_records.cpp
-  src/trials_file.cpp
-  src/child_process.cpp
-  src/monte_carlo_study.cpp
-  src/monte_carlo_summary.cpp
 )
 # geometry/src/strict_json.h: the strict JSON reader shared with the scenario parser (internal).
 target_include_directories(ezlift_planner PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src)
-target_link_libraries(ezlift_planner PUBLIC ezlift::geometry ezlift_ompl PRIVATE ezlift::meshes nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(ezlift_planner PUBLIC ezlift::geometry ezlift_ompl PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 # Precompiled headers (build speed only; see the top-level CMakeLists.txt); ezlift::compare
-# reuses them.
+# and ezlift::study reuse them.
 target_precompile_headers(ezlift_planner PRIVATE
   <algorithm> <cmath> <functional> <limits> <map> <memory> <optional> <set> <sstream>
   <stdexcept> <string> <utility> <vector>

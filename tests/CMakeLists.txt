@@ -73,12 +73,15 @@ ezlift_add_test(test_path_postprocessing planner/test_path_postprocessing.cpp LI
 ezlift_add_test(test_hybrid_astar planner/test_hybrid_astar.cpp LIBS ezlift::planner ezlift::meshes)
 ezlift_add_test(test_plan planner/test_plan.cpp planner/asan_slow_unwind.cpp LIBS ezlift::planner ezlift::meshes)
 ezlift_add_test(test_risk_level planner/test_risk_level.cpp LIBS ezlift::planner)
-ezlift_add_test(test_monte_carlo planner/test_monte_carlo.cpp LIBS ezlift::planner ezlift::geometry)
 # Plans and queries from several threads on shared worlds (also run under ThreadSanitizer).
 ezlift_add_test(test_concurrency planner/test_concurrency.cpp LIBS ezlift::planner ezlift::meshes)
 
 # ---- compare ----
 ezlift_add_test(test_checker_comparison compare/test_checker_comparison.cpp LIBS ezlift::compare nlohmann_json::nlohmann_json)
+
+# ---- study ----
+ezlift_add_test(test_monte_carlo study/test_monte_carlo.cpp LIBS ezlift::study ezlift::planner ezlift::geometry)
+ezlift_add_test(test_plan_comparison study/test_plan_comparison.cpp LIBS ezlift::study ezlift::compare nlohmann_json::nlohmann_json)
 
 # ---- command line ----
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data)

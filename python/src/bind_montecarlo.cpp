@@ -3,32 +3,32 @@
 #include <pybind11/stl.h>
 
 #include "bindings.h"
-#include "ezlift/planner/monte_carlo_protocol.h"
-#include "ezlift/planner/monte_carlo_study.h"
-#include "ezlift/planner/monte_carlo_summary.h"
-#include "ezlift/planner/monte_carlo_trial.h"
+#include "ezlift/study/monte_carlo_protocol.h"
+#include "ezlift/study/monte_carlo_study.h"
+#include "ezlift/study/monte_carlo_summary.h"
+#include "ezlift/study/monte_carlo_trial.h"
 
 namespace ezlift::python {
 
 void bindMonteCarlo(py::module_& m) {
   m.def("_run_study", [](const std::string& protocol_json, const py::object& dir, int jobs, const std::string& shard,
                          const py::object& program) {
-        const planner::MonteCarloProtocol protocol = planner::protocolFromJson(protocol_json, "<argument>");
-        planner::StudyOptions s;
+        const study::MonteCarloProtocol protocol = study::protocolFromJson(protocol_json, "<argument>");
+        study::StudyOptions s;
         s.dir = pathArg(dir, "dir");
         if (jobs < 1 || jobs > 256) throw InputError("<argument>", "jobs", "must be in [1, 256]");
         s.jobs = jobs;
-        s.shard = planner::parseShard(shard);
+        s.shard = study::parseShard(shard);
         if (program.is_none()) {
           if (jobs != 1) throw InputError("<argument>", "jobs", "in-process runs (no program) take jobs=1");
-          s.executor = planner::inProcessExecutor(protocol);
+          s.executor = study::inProcessExecutor(protocol);
         } else {
-          s.executor = planner::childProcessExecutor(pathArg(program, "program"), {"montecarlo", "worker", s.dir});
+          s.executor = study::childProcessExecutor(pathArg(program, "program"), {"montecarlo", "worker", s.dir});
         }
-        planner::StudyReport r;
+        study::StudyReport r;
         {
           py::gil_scoped_release release;
-          r = planner::runStudy(protocol, s);
+          r = study::runStudy(protocol, s);
         }
         py::dict d;
         d["trials_total"] = r.trials_total;
@@ -44,14 +44,14 @@ void bindMonteCarlo(py::module_& m) {
 
   m.def("_read_study", [](const py::object& dir) {
         const std::string d = pathArg(dir, "dir");
-        const auto [protocol, shard] = planner::readStudyDirectory(d);
-        const planner::StudyRecords records = planner::readStudyRecords(d);
+        const auto [protocol, shard] = study::readStudyDirectory(d);
+        const study::StudyRecords records = study::readStudyRecords(d);
         std::vector<std::string> trials, filters;
-        for (const auto& t : records.trials) trials.push_back(planner::trialToJsonLine(t));
-        for (const auto& f : records.filters) filters.push_back(planner::filterToJsonLine(f));
-        const planner::StudySummary summary = planner::summarizeStudy(protocol, records.trials, records.filters, shard);
-        return py::make_tuple(planner::protocolToJson(protocol), planner::shardToString(shard), trials, filters,
-                              planner::summaryTable(summary), planner::summaryCsv(summary));
+        for (const auto& t : records.trials) trials.push_back(study::trialToJsonLine(t));
+        for (const auto& f : records.filters) filters.push_back(study::filterToJsonLine(f));
+        const study::StudySummary summary = study::summarizeStudy(protocol, records.trials, records.filters, shard);
+        return py::make_tuple(study::protocolToJson(protocol), study::shardToString(shard), trials, filters,
+                              study::summaryTable(summary), study::summaryCsv(summary));
       }, py::arg("dir"));
 
 }

@@ -25,12 +25,12 @@
 #include "ezlift/geometry/scaled_range.h"
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/geometry/text_file.h"
-#include "ezlift/planner/child_process.h"
+#include "ezlift/study/child_process.h"
 #include "ezlift/planner/path_io.h"
 #include "ezlift/planner/path_record_check.h"
 #include "ezlift/planner/planner_factory.h"
 #include "ezlift/planner/risk_level.h"
-#include "ezlift/planner/trials_file.h"
+#include "ezlift/study/trials_file.h"
 
 namespace ezlift::study {
 namespace {
@@ -245,19 +245,19 @@ RiskSweepResult runRiskSweep(const RiskSweepOptions& o, const std::function<void
   validate(o);
   const std::string dir = o.out_dir;
   makeDirectory(dir, "--out");
-  const planner::detail::DirectoryLock lock(dir);  // before anything is written
+  const DirectoryLock lock(dir);  // before anything is written
   const fs::path d(dir);
   writeOrMatch((d / "sweep.json").string(), protocolJson(o).dump(1) + "\n", "protocol (levels, planner, checker, time, runs or seed)");
   const std::string scenario_file = (d / "scenario.json").string();
   writeOrMatch(scenario_file, geometry::scenarioToJson(o.scenario), "scenario");
   makeDirectory((d / "runs").string(), "--out");
-  const std::string exe = o.ezlift_executable.empty() ? planner::detail::currentExecutable() : o.ezlift_executable;
+  const std::string exe = o.ezlift_executable.empty() ? currentExecutable() : o.ezlift_executable;
 
   RiskSweepResult result;
   result.levels.resize(o.levels.size());
   std::vector<bool> done(o.levels.size(), false);
   const std::string levels_file = (d / "levels.jsonl").string();
-  planner::detail::TrialsFileAppender appender(levels_file);
+  TrialsFileAppender appender(levels_file);
   for (const std::string& line : appender.existing().lines) {
     RiskLevelOutcome out = outcomeFromLine(line, levels_file);
     if (out.index >= o.levels.size() || out.level != o.levels[out.index]) {
@@ -354,9 +354,9 @@ RiskSweepResult runRiskSweep(const RiskSweepOptions& o, const std::function<void
                                     "--output", runFile(t.level, t.run), "--quiet"};
       if (o.checker == "mesh") argv.insert(argv.end(), {"--max-error", exact(o.mesh_max_error)});
       argv.insert(argv.end(), {o.kind == RiskSweepKind::kScales ? "--range-scale" : "--max-risk", exact(o.levels[t.level])});
-      planner::detail::ChildResult child;
+      ChildResult child;
       try {
-        child = planner::detail::runChildProcess(argv);
+        child = runChildProcess(argv);
       } catch (...) {
         std::lock_guard<std::mutex> lk(mutex);
         if (!failure) failure = std::current_exception();

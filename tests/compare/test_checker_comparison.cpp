@@ -1,5 +1,5 @@
 // ezlift compare's engine: sampling, clearances, the confusion matrix on a fixed scenario, the
-// trade-off against max_error, the non-conservative test hook, the report, plan-level runs.
+// trade-off against max_error, the non-conservative test hook, the report (plan-level runs: tests/study/test_plan_comparison.cpp).
 #include <cmath>
 #include <random>
 
@@ -9,7 +9,6 @@
 #include "ezlift/compare/analytic_clearance.h"
 #include "ezlift/compare/checker_comparison.h"
 #include "ezlift/compare/comparison_report.h"
-#include "ezlift/compare/plan_comparison.h"
 #include "ezlift/compare/query_sampling.h"
 #include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/angle.h"
@@ -257,66 +256,6 @@ TEST(CheckerComparison, BadOptionsAreInputErrors) {
   EXPECT_THROW(compareCheckers(s, bad([](CompareOptions& o) { o.states = 1000000000; })), InputError);
   EXPECT_THROW(compareCheckers(s, bad([](CompareOptions& o) { o.test_shrink_factor = 0.0; })), InputError);
   EXPECT_THROW(compareCheckers(s, bad([](CompareOptions& o) { o.seam_fraction = 2.0; })), InputError);
-}
-
-TEST(PlanComparison, SameSeedSameRunAndEveryPathVerified) {
-  const geometry::Scenario scenario = geometry::defaultScenario();
-  const geometry::AnalyticChecker analytic(scenario.zones, scenario.domain);
-  PlanCompareOptions o;
-  o.iterations = 1500;
-  o.runs = 2;
-  o.first_seed = 5;
-  const PlanRunsSummary first = planRuns(scenario, analytic, o);
-  const PlanRunsSummary again = planRuns(scenario, analytic, o);
-  ASSERT_EQ(first.runs.size(), 2u);
-  EXPECT_EQ(first.checker, "analytic");
-  EXPECT_EQ(first.runs[0].seed, 5u);
-  EXPECT_EQ(first.runs[1].seed, 6u);
-  for (std::size_t k = 0; k < 2; ++k) {
-    // Each run plans in its own process with its own seed: reproducible in one process.
-    EXPECT_EQ(first.runs[k].solved, again.runs[k].solved);
-    EXPECT_EQ(first.runs[k].length, again.runs[k].length);
-    EXPECT_EQ(first.runs[k].state_checks, again.runs[k].state_checks);
-    if (first.runs[k].has_path) {
-      EXPECT_TRUE(first.runs[k].verified) << first.runs[k].message;
-    }
-    EXPECT_GT(first.runs[k].checks_per_s, 0.0);
-  }
-  EXPECT_EQ(first.verification_failures, 0);
-  EXPECT_GT(first.solved, 0);
-
-  const auto world = buildMeshWorld(scenario.zones, scenario.domain, meshes::MeshWorldOptions{1e-2}, 1.0);
-  const PlanRunsSummary mesh = planRuns(scenario, *world, o, 1e-2);
-  EXPECT_EQ(mesh.checker, "mesh");
-  EXPECT_EQ(mesh.verification_failures, 0);
-
-  o.planner = "nosuch";
-  EXPECT_THROW(planRuns(scenario, analytic, o), InputError);
-  o.planner = "rrtstar";
-  o.runs = 0;
-  EXPECT_THROW(planRuns(scenario, analytic, o), InputError);
-}
-
-TEST(PlanComparison, ShrunkMeshPathsFailVerificationAndTheReportExitsFour) {
-  const geometry::Scenario scenario = geometry::defaultScenario();
-  PlanCompareOptions o;
-  o.iterations = 3000;
-  o.runs = 1;
-  const auto world = buildMeshWorld(scenario.zones, scenario.domain, meshes::MeshWorldOptions{1e-2}, 0.6);
-  PlanSection section;
-  section.options = o;
-  section.checkers.push_back(planRuns(scenario, *world, o, 1e-2));
-  const PlanRun& run = section.checkers[0].runs.at(0);
-  ASSERT_TRUE(run.has_path) << run.message;
-  EXPECT_FALSE(run.verified);
-  EXPECT_FALSE(run.solved);  // planPath never reports a path the verifier rejects as solved
-  EXPECT_NE(run.message.find("verification"), std::string::npos) << run.message;
-  EXPECT_EQ(section.checkers[0].verification_failures, 1);
-  ComparisonReport report;
-  report.plan = section;  // no query entries: the plan alone decides
-  EXPECT_EQ(report.exitCode(), kExitDisagreement);
-  const nlohmann::json j = nlohmann::json::parse(reportToJson(report));
-  EXPECT_EQ(j.at("plan").at("checkers")[0].at("runs")[0].at("verified").get<bool>(), false);
 }
 
 TEST(CheckerComparison, EveryZoneModelHasNoAnalyticOnlyHit) {

@@ -28,7 +28,7 @@ fail() { echo "consumer test: $*" >&2; exit 1; }
 
 cmake --install "$BUILD_DIR" --prefix "$TMP/prefix" >/dev/null
 P="$TMP/prefix"
-for m in geometry meshes planner compare; do
+for m in geometry meshes planner compare study; do
   ls "$P"/include/ezlift/$m/*.h >/dev/null 2>&1 || fail "no headers under include/ezlift/$m"
   [ -f "$P/lib/libezlift_$m.a" ] || ls "$P"/lib*/libezlift_$m.* >/dev/null 2>&1 || fail "libezlift_$m not installed"
 done
@@ -37,6 +37,10 @@ for f in ezliftConfig.cmake ezliftConfigVersion.cmake ezliftTargets.cmake ezlift
   [ -f "$CMAKE_DIR/$f" ] || fail "$f not installed"
 done
 if stray=$(find "$P/include" -type f ! -name '*.h' | grep .); then fail "non-header files installed: $stray"; fi
+# Every installed header is public API: none may call itself internal.
+if internal=$(grep -rlE "not part of the stable API|namespace ezlift::[a-z]+::detail" "$P/include" | grep .); then
+  fail "installed headers that say they are internal: $internal"
+fi
 if [ -n "$PYTHON" ]; then
   for f in __init__.py __init__.pyi _ezlift.pyi montecarlo.py montecarlo.pyi py.typed; do
     [ -f "$P/$PY_DIR/ezlift/$f" ] || fail "Python package: $PY_DIR/ezlift/$f not installed"

@@ -11,7 +11,7 @@ set(fuzz_libs_path_file ezlift::planner ezlift::geometry)
 set(fuzz_libs_mesh_import ezlift::meshes)
 set(fuzz_libs_dubins ezlift::geometry)
 set(fuzz_libs_planner_params ezlift::planner ezlift::geometry)
-set(fuzz_libs_trial_records ezlift::planner ezlift::geometry)
+set(fuzz_libs_trial_records ezlift::study ezlift::planner ezlift::geometry)
 
 foreach(t ${EZLIFT_FUZZ_TARGETS})
   if(EZLIFT_FUZZ)

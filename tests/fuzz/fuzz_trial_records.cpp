@@ -17,14 +17,15 @@
 #include <tuple>
 
 #include "ezlift/geometry/input_error.h"
-#include "ezlift/planner/monte_carlo_records.h"
-#include "ezlift/planner/monte_carlo_study.h"
-#include "ezlift/planner/monte_carlo_summary.h"
-#include "ezlift/planner/trials_file.h"
+#include "ezlift/study/monte_carlo_records.h"
+#include "ezlift/study/monte_carlo_study.h"
+#include "ezlift/study/monte_carlo_summary.h"
+#include "ezlift/study/trials_file.h"
 #include "fuzz_check.h"
 
 using namespace ezlift;
 using namespace ezlift::planner;
+using namespace ezlift::study;
 
 namespace {
 
@@ -95,8 +96,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   StudyRecords records;
   try {
     if (!fixed) std::tie(protocol, shard) = parseStudyDirectoryJson(protocol_text, "<protocol>");
-    records = parseStudyRecords(protocol, shard, detail::parseTrialsText(filters_text, "<filters>").lines, "<filters>",
-                                detail::parseTrialsText(trials_text, "<trials>").lines, "<trials>");
+    records = parseStudyRecords(protocol, shard, parseTrialsText(filters_text, "<filters>").lines, "<filters>",
+                                parseTrialsText(trials_text, "<trials>").lines, "<trials>");
   } catch (const InputError& e) {
     const std::string what = e.what();
     FUZZ_CHECK(what.find('\n') == std::string::npos, "multi-line error: %s", what.c_str());

@@ -14,6 +14,7 @@
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/geometry/text_file.h"
 #include "ezlift/planner/plan.h"
+#include "ezlift/study/plan_comparison.h"
 
 namespace ezlift::cli {
 
@@ -64,7 +65,7 @@ int runCompare(const CompareCommandOptions& o) {
   plan_options.runs = o.runs;
   plan_options.first_seed = static_cast<std::uint32_t>(o.seed);
   if (o.plan) {
-    compare::validatePlanCompareOptions(plan_options);
+    study::validatePlanCompareOptions(plan_options);
     if (o.seed > 0xffffffffull) throw InputError("<argument>", "--seed", "must fit 32 bits with --plan");
   }
   // Fails early (before minutes of work) when the report could not be written.
@@ -86,14 +87,14 @@ int runCompare(const CompareCommandOptions& o) {
     compare::PlanSection section;
     section.options = plan_options;
     const geometry::AnalyticChecker analytic(scenario.zones, scenario.domain);
-    section.checkers.push_back(compare::planRuns(scenario, analytic, plan_options));
+    section.checkers.push_back(study::planRuns(scenario, analytic, plan_options));
     progress("planned with the analytic checker");
     for (double max_error : options.max_errors) {
       meshes::MeshWorldOptions world_options;
       world_options.max_error = max_error;
       const auto world =
           compare::buildMeshWorld(scenario.zones, scenario.domain, world_options, options.test_shrink_factor);
-      section.checkers.push_back(compare::planRuns(scenario, *world, plan_options, max_error));
+      section.checkers.push_back(study::planRuns(scenario, *world, plan_options, max_error));
       std::ostringstream msg;
       msg << "planned with the mesh checker at max_error " << max_error;
       progress(msg.str());

@@ -1,4 +1,4 @@
-// `ezlift montecarlo`: run, merge and summarise Monte Carlo studies (ezlift/planner/monte_carlo_*.h).
+// `ezlift montecarlo`: run, merge and summarise Monte Carlo studies (ezlift/study/monte_carlo_*.h).
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -15,9 +15,9 @@
 #include "ezlift/geometry/bez_range.h"
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/text_file.h"
-#include "ezlift/planner/child_process.h"
-#include "ezlift/planner/monte_carlo_study.h"
-#include "ezlift/planner/monte_carlo_summary.h"
+#include "ezlift/study/child_process.h"
+#include "ezlift/study/monte_carlo_study.h"
+#include "ezlift/study/monte_carlo_summary.h"
 
 namespace ezlift::cli {
 
@@ -57,16 +57,16 @@ std::string findOnPath(const std::string& name) {
 }  // namespace
 
 int runMonteCarlo(const MonteCarloOptions& o) {
-  planner::MonteCarloProtocol p;
-  p.unit = o.iterations ? planner::BudgetUnit::kIterations : planner::BudgetUnit::kSeconds;
+  study::MonteCarloProtocol p;
+  p.unit = o.iterations ? study::BudgetUnit::kIterations : study::BudgetUnit::kSeconds;
   p.zones = parseZones(o.zones);
   p.scenarios = o.scenarios;
-  p.budgets = planner::parseBudgets(o.budgets, p.unit, "--budgets");
+  p.budgets = study::parseBudgets(o.budgets, p.unit, "--budgets");
   p.planners = splitList(o.planners);
   p.checkers = splitList(o.checkers);
   p.seed = o.seed;
   const std::string filter = o.filter_budget.value_or(o.iterations ? "5000" : "10");
-  const auto fb = planner::parseBudgets(filter, p.unit, "--filter-budget");
+  const auto fb = study::parseBudgets(filter, p.unit, "--filter-budget");
   if (fb.size() != 1) throw InputError("<argument>", "--filter-budget", "expected one budget");
   p.filter_budget = fb.front();
   p.filter_planner = o.filter_planner;
@@ -78,28 +78,28 @@ int runMonteCarlo(const MonteCarloOptions& o) {
     p.speed_ratio = bez->speedRatio();
     p.capture_radius = bez->captureRadius();
   }
-  planner::validateProtocol(p);
+  study::validateProtocol(p);
   if (o.out.empty()) throw InputError("<argument>", "--out", "required: the study directory");
 
-  planner::StudyOptions s;
+  study::StudyOptions s;
   s.dir = o.out;
   s.jobs = o.jobs;
-  s.shard = planner::parseShard(o.shard);
+  s.shard = study::parseShard(o.shard);
   if (o.jobs < 1 || o.jobs > 256) throw InputError("<argument>", "--jobs", "must be in [1, 256]");
   if (o.dry_run) {
-    const auto scenarios = planner::studyScenarios(p, s.shard);
+    const auto scenarios = study::studyScenarios(p, s.shard);
     if (!o.quiet) {
       std::cerr << "ezlift montecarlo: shard " << o.shard << ": " << scenarios.size() << " scenarios, "
-                << planner::studyTrials(p, scenarios).size() << " trials (dry run: nothing run or written)\n";
+                << study::studyTrials(p, scenarios).size() << " trials (dry run: nothing run or written)\n";
     }
     return kExitOk;
   }
-  s.executor = planner::childProcessExecutor(planner::detail::currentExecutable(), {"montecarlo", "worker", o.out});
+  s.executor = study::childProcessExecutor(study::currentExecutable(), {"montecarlo", "worker", o.out});
   if (!o.quiet) {
     s.progress = &std::cerr;
     s.progress_is_terminal = ::isatty(2) == 1;
   }
-  const planner::StudyReport r = planner::runStudy(p, s);
+  const study::StudyReport r = study::runStudy(p, s);
   if (!o.quiet) {
     std::cerr << "ezlift montecarlo: " << r.trials_already_done + r.trials_run << "/" << r.trials_total << " trials of shard "
               << o.shard << " (" << r.trials_run << " now, " << r.trials_already_done << " from earlier runs; "
@@ -115,9 +115,9 @@ int runMonteCarlo(const MonteCarloOptions& o) {
 }
 
 int runMonteCarloWorker(const std::string& dir, const std::string& unit) {
-  const auto [protocol, shard] = planner::readStudyDirectory(dir);
+  const auto [protocol, shard] = study::readStudyDirectory(dir);
   (void)shard;
-  const std::string line = planner::runWorkUnit(protocol, planner::workUnitFromString(unit));
+  const std::string line = study::runWorkUnit(protocol, study::workUnitFromString(unit));
   std::cout << line << "\n" << std::flush;
   // The parent reads the record from this pipe: a lost one must not look like success.
   if (!std::cout) throw std::runtime_error("montecarlo worker: cannot write the record to stdout");
@@ -125,7 +125,7 @@ int runMonteCarloWorker(const std::string& dir, const std::string& unit) {
 }
 
 int runMonteCarloMerge(const MonteCarloMergeOptions& o) {
-  const planner::MergeReport r = planner::mergeStudies(o.out, o.dirs);
+  const study::MergeReport r = study::mergeStudies(o.out, o.dirs);
   if (!o.quiet) {
     std::cerr << "ezlift montecarlo merge: " << r.trials << " of " << r.expected_trials << " trials, " << r.filters
               << " reference runs from " << o.dirs.size() << " directories -> " << o.out;
@@ -142,13 +142,13 @@ int runMonteCarloMerge(const MonteCarloMergeOptions& o) {
 }
 
 int runMonteCarloSummary(const MonteCarloSummaryOptions& o) {
-  const auto [protocol, shard] = planner::readStudyDirectory(o.dir);
+  const auto [protocol, shard] = study::readStudyDirectory(o.dir);
   // Every record checked against the protocol and shard before anything is counted.
-  const planner::StudyRecords records = planner::readStudyRecords(o.dir);
-  const std::vector<planner::TrialRecord>& trials = records.trials;
-  const planner::StudySummary summary = planner::summarizeStudy(protocol, trials, records.filters, shard);
-  std::cout << planner::summaryTable(summary);
-  geometry::writeTextFileAtomically(o.dir + "/summary.csv", planner::summaryCsv(summary));
+  const study::StudyRecords records = study::readStudyRecords(o.dir);
+  const std::vector<study::TrialRecord>& trials = records.trials;
+  const study::StudySummary summary = study::summarizeStudy(protocol, trials, records.filters, shard);
+  std::cout << study::summaryTable(summary);
+  geometry::writeTextFileAtomically(o.dir + "/summary.csv", study::summaryCsv(summary));
   char host[256] = {0};
   if (::gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
   const std::string log_dir = o.dir + "/ompl";
@@ -159,7 +159,7 @@ int runMonteCarloSummary(const MonteCarloSummaryOptions& o) {
     if (::stat(log_dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) throw InputError(log_dir, "(directory)", "exists and is not a directory");
   }
   std::vector<std::string> logs;
-  for (const auto& [name, text] : planner::omplBenchmarkLogs(summary, trials, host)) {
+  for (const auto& [name, text] : study::omplBenchmarkLogs(summary, trials, host)) {
     geometry::writeTextFileAtomically(log_dir + "/" + name, text);
     logs.push_back(log_dir + "/" + name);
   }
@@ -174,7 +174,7 @@ int runMonteCarloSummary(const MonteCarloSummaryOptions& o) {
     argv.insert(argv.end(), logs.begin(), logs.end());
     argv.push_back("-d");
     argv.push_back(tmp);
-    const planner::detail::ChildResult r = planner::detail::runChildProcess(argv);
+    const study::ChildResult r = study::runChildProcess(argv);
     if (!r.ok()) {
       std::remove(tmp.c_str());
       std::cerr << "ezlift montecarlo summary: ompl_benchmark_statistics failed (" << r.describe() << "); no database written\n";

@@ -1,28 +1,19 @@
 #pragma once
 /// \file plan_comparison.h
-/// Plan level: does the choice of collision checker change the plan? Plans the same scenario K
-/// times with a checker, seeds first_seed … first_seed + K − 1, and verifies every path with the
+/// Plan level: does the choice of collision checker change the plan? The records of that
+/// comparison (its options, each run, the summary per checker), as `ezlift compare --plan`
+/// reports them (comparison_report.h). ezlift::study runs it (ezlift/study/plan_comparison.h):
+/// K runs per checker, seeds first_seed … first_seed + K − 1, every path verified with the
 /// independent analytic verifier (geometry/path_verifier.h).
-///
-/// Same seeds for every checker: OMPL takes its random seed once per process (see plan.h), so each
-/// run is planned in a child process (fork) that seeds OMPL with the run's seed, plans, verifies
-/// and sends the figures back through a pipe. The checker (e.g. a mesh world) is built once in
-/// the parent and inherited by the children. A run whose child dies (OMPL aborts on internal
-/// assertions, dependencies.md) is recorded as failed with the signal, not fatal. POSIX only.
-/// With a time budget, runs with the same seed still differ by timing; with `iterations` they
-/// are reproducible.
 
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "ezlift/geometry/collision_checker.h"
-#include "ezlift/geometry/scenario.h"
-
 namespace ezlift::compare {
 
-/// What planRuns plans, how long and how often.
+/// What study::planRuns plans, how long and how often.
 struct PlanCompareOptions {
   std::string planner = "rrtstar";         ///< one of planner::plannerNames()
   double time_s = 1.0;                     ///< per run (s), ignored with `iterations`
@@ -62,14 +53,5 @@ struct PlanRunsSummary {
   std::optional<double> median_first_solution_s;  ///< over runs that found one
   double median_checks_per_s = 0.0;  ///< over all runs
 };
-
-/// Throws ezlift::InputError for bad options: an unknown planner (field "--planner"), runs < 1 or
-/// > 10000, time not in (0, 1e6], iterations 0.
-void validatePlanCompareOptions(const PlanCompareOptions& options);
-
-/// Throws ezlift::InputError for bad options (validatePlanCompareOptions), endpoints inside a
-/// zone, and from the first run for whatever else planPath refuses (e.g. planner parameters).
-PlanRunsSummary planRuns(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
-                         const PlanCompareOptions& options, std::optional<double> max_error = std::nullopt);
 
 }  // namespace ezlift::compare

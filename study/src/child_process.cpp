@@ -1,4 +1,4 @@
-#include "ezlift/planner/child_process.h"
+#include "ezlift/study/child_process.h"
 
 #include <fcntl.h>
 #include <poll.h>
@@ -11,7 +11,7 @@
 #include <cstring>
 #include <stdexcept>
 
-namespace ezlift::planner::detail {
+namespace ezlift::study {
 
 std::string ChildResult::describe() const {
   if (signal != 0) {
@@ -115,4 +115,4 @@ ChildResult runChildProcess(const std::vector<std::string>& argv) {
   return result;
 }
 
-}  // namespace ezlift::planner::detail
+}  // namespace ezlift::study

@@ -26,10 +26,10 @@
 #include <string>
 #include <vector>
 
-#include "ezlift/planner/monte_carlo_protocol.h"
-#include "ezlift/planner/monte_carlo_trial.h"
+#include "ezlift/study/monte_carlo_protocol.h"
+#include "ezlift/study/monte_carlo_trial.h"
 
-namespace ezlift::planner {
+namespace ezlift::study {
 
 /// The checked records of a study directory.
 struct StudyRecords {
@@ -56,4 +56,4 @@ StudyRecords parseStudyRecords(const MonteCarloProtocol& protocol, const Shard& 
                                const std::vector<std::string>& filter_lines, const std::string& filter_path,
                                const std::vector<std::string>& trial_lines, const std::string& trial_path);
 
-}  // namespace ezlift::planner
+}  // namespace ezlift::study

@@ -1,4 +1,4 @@
-#include "ezlift/planner/monte_carlo_summary.h"
+#include "ezlift/study/monte_carlo_summary.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <set>
 #include <sstream>
 
-namespace ezlift::planner {
+namespace ezlift::study {
 
 namespace {
 
@@ -256,4 +256,4 @@ std::vector<std::pair<std::string, std::string>> omplBenchmarkLogs(const StudySu
   return out;
 }
 
-}  // namespace ezlift::planner
+}  // namespace ezlift::study

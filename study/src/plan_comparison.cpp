@@ -1,4 +1,4 @@
-#include "ezlift/compare/plan_comparison.h"
+#include "ezlift/study/plan_comparison.h"
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -18,7 +18,11 @@
 #include "ezlift/planner/plan.h"
 #include "ezlift/planner/planner_factory.h"
 
-namespace ezlift::compare {
+namespace ezlift::study {
+
+using compare::PlanCompareOptions;
+using compare::PlanRun;
+using compare::PlanRunsSummary;
 
 namespace {
 
@@ -194,4 +198,4 @@ PlanRunsSummary planRuns(const geometry::Scenario& scenario, const geometry::Col
   return summary;
 }
 
-}  // namespace ezlift::compare
+}  // namespace ezlift::study

@@ -27,11 +27,11 @@
 #include <string>
 #include <vector>
 
-#include "ezlift/planner/monte_carlo_protocol.h"
-#include "ezlift/planner/monte_carlo_records.h"
-#include "ezlift/planner/monte_carlo_trial.h"
+#include "ezlift/study/monte_carlo_protocol.h"
+#include "ezlift/study/monte_carlo_records.h"
+#include "ezlift/study/monte_carlo_trial.h"
 
-namespace ezlift::planner {
+namespace ezlift::study {
 
 /// One unit of work: a scenario's filter run, or a trial (for the budgets at `budget_indices`;
 /// empty = all).
@@ -88,7 +88,7 @@ struct StudyReport {
 
 /// Prepares DIR for `protocol` and `shard` (creating protocol.json, or checking it matches).
 /// Throws InputError(DIR/protocol.json, field, reason) on a mismatch or a corrupt file. With
-/// other processes about, call it holding detail::DirectoryLock(DIR) (runStudy does).
+/// other processes about, call it holding DirectoryLock(DIR) (trials_file.h) (runStudy does).
 void prepareStudyDirectory(const std::string& dir, const MonteCarloProtocol& protocol, const Shard& shard);
 /// Reads DIR/protocol.json. Throws InputError when it is missing or corrupt.
 std::pair<MonteCarloProtocol, Shard> readStudyDirectory(const std::string& dir);
@@ -124,4 +124,4 @@ std::vector<TrialRecord> readTrialRecords(const std::string& dir);
 /// readStudyRecords(dir).filters.
 std::vector<FilterRecord> readFilterRecords(const std::string& dir);
 
-}  // namespace ezlift::planner
+}  // namespace ezlift::study

@@ -16,10 +16,10 @@
 #include <utility>
 #include <vector>
 
-#include "ezlift/planner/monte_carlo_protocol.h"
-#include "ezlift/planner/monte_carlo_trial.h"
+#include "ezlift/study/monte_carlo_protocol.h"
+#include "ezlift/study/monte_carlo_trial.h"
 
-namespace ezlift::planner {
+namespace ezlift::study {
 
 /// One line of the summary: one (N, planner, checker, budget).
 struct SummaryRow {
@@ -87,4 +87,4 @@ std::vector<std::pair<std::string, std::string>> omplBenchmarkLogs(const StudySu
                                                                    const std::vector<TrialRecord>& trials,
                                                                    const std::string& hostname);
 
-}  // namespace ezlift::planner
+}  // namespace ezlift::study

@@ -12,7 +12,7 @@
 
 /// Internal infrastructure of the Monte Carlo tool and the command line (namespace `detail`):
 /// installed because the `ezlift` tool uses it, not part of the stable API.
-namespace ezlift::planner::detail {
+namespace ezlift::study {
 
 /// How a child process ended and what it wrote.
 struct ChildResult {
@@ -34,4 +34,4 @@ ChildResult runChildProcess(const std::vector<std::string>& argv);
 /// The absolute path of the running executable (/proc/self/exe).
 std::string currentExecutable();
 
-}  // namespace ezlift::planner::detail
+}  // namespace ezlift::study

@@ -26,12 +26,12 @@
 #include "ezlift/geometry/scenario.h"
 #include "ezlift/planner/plan.h"
 
-namespace ezlift::planner {
+namespace ezlift::study {
 
 /// What a budget counts.
 enum class BudgetUnit {
-  kSeconds,    ///< wall-clock seconds (PlanOptions::time_budget_s)
-  kIterations  ///< termination-condition evaluations (PlanOptions::iterations): deterministic
+  kSeconds,    ///< wall-clock seconds (planner::PlanOptions::time_budget_s)
+  kIterations  ///< termination-condition evaluations (planner::PlanOptions::iterations): deterministic
 };
 
 /// A computation budget as written on the command line ("0.5") and its value.
@@ -44,8 +44,8 @@ struct Budget {
 /// Written "NAME" (sound piece-wise motion checks) or "NAME+discrete" (OMPL's discrete motion
 /// validator, the paper's set-up; "rrtstar+discrete" is the paper-style baseline).
 struct PlannerVariant {
-  std::string name;  ///< one of plannerNames()
-  MotionValidation validation = MotionValidation::kPieces;  ///< kDiscrete for "NAME+discrete"
+  std::string name;  ///< one of planner::plannerNames()
+  planner::MotionValidation validation = planner::MotionValidation::kPieces;  ///< kDiscrete for "NAME+discrete"
 };
 
 /// Parses "NAME" or "NAME+discrete". Throws InputError("<argument>", field, ...) for an unknown
@@ -153,4 +153,4 @@ std::string trialKeyString(const TrialKey& key);
 /// The trials of the given scenarios, in study order.
 std::vector<TrialKey> studyTrials(const MonteCarloProtocol& protocol, const std::vector<ScenarioRef>& scenarios);
 
-}  // namespace ezlift::planner
+}  // namespace ezlift::study

@@ -17,7 +17,7 @@
 
 /// Internal infrastructure of the Monte Carlo tool and the command line (namespace `detail`):
 /// installed because the `ezlift` tool uses it, not part of the stable API.
-namespace ezlift::planner::detail {
+namespace ezlift::study {
 
 /// Largest trials or study file read (256 MiB; a 300-scenario study of six N and four
 /// configurations is about 10 MB): a larger one is refused before it is read.
@@ -88,4 +88,4 @@ class DirectoryLock {
   int fd_ = -1;
 };
 
-}  // namespace ezlift::planner::detail
+}  // namespace ezlift::study

@@ -1,4 +1,4 @@
-#include "ezlift/planner/monte_carlo_records.h"
+#include "ezlift/study/monte_carlo_records.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include "ezlift/geometry/input_error.h"
 
-namespace ezlift::planner {
+namespace ezlift::study {
 
 namespace {
 
@@ -150,4 +150,4 @@ StudyRecords parseStudyRecords(const MonteCarloProtocol& p, const Shard& shard, 
   return out;
 }
 
-}  // namespace ezlift::planner
+}  // namespace ezlift::study

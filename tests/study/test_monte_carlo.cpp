@@ -16,13 +16,13 @@
 #include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/dubins.h"
 #include "ezlift/geometry/input_error.h"
-#include "ezlift/planner/monte_carlo_study.h"
-#include "ezlift/planner/monte_carlo_summary.h"
-#include "ezlift/planner/trials_file.h"
+#include "ezlift/study/monte_carlo_study.h"
+#include "ezlift/study/monte_carlo_summary.h"
+#include "ezlift/study/trials_file.h"
 
 using namespace ezlift;
 using namespace ezlift::planner;
-using namespace ezlift::planner::detail;
+using namespace ezlift::study;
 
 namespace {
 

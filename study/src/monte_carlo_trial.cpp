@@ -1,4 +1,4 @@
-#include "ezlift/planner/monte_carlo_trial.h"
+#include "ezlift/study/monte_carlo_trial.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +11,7 @@
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/meshes/mesh_world.h"
 
-namespace ezlift::planner {
+namespace ezlift::study {
 
 using Json = nlohmann::json;
 
@@ -187,20 +187,20 @@ FilterRecord filterFromJsonLine(const std::string& line, const std::string& sour
   return r;
 }
 
-std::vector<BudgetOutcome> bestAcceptedByBudget(const PlanResult& result, const geometry::Scenario& scenario,
+std::vector<BudgetOutcome> bestAcceptedByBudget(const planner::PlanResult& result, const geometry::Scenario& scenario,
                                                 const geometry::CollisionChecker& checker,
                                                 const std::vector<Budget>& budgets, BudgetUnit unit, double run_budget,
                                                 int* rejected) {
   struct Candidate {
     double at;  // seconds or iterations at which it was reported
-    const PlannedPath* path;
+    const planner::PlannedPath* path;
     int accepted;  // -1 unknown, 0 no, 1 yes
   };
-  const auto when = [&](const CostSample& c) { return unit == BudgetUnit::kSeconds ? c.time_s : static_cast<double>(c.iteration); };
+  const auto when = [&](const planner::CostSample& c) { return unit == BudgetUnit::kSeconds ? c.time_s : static_cast<double>(c.iteration); };
   std::vector<Candidate> candidates;
   const std::size_t n = std::min(result.cost_history.size(), result.intermediate_paths.size());
   for (std::size_t i = 0; i < n; ++i) candidates.push_back({when(result.cost_history[i]), &result.intermediate_paths[i], -1});
-  const PlannedPath final_path{result.path, result.path_pieces};
+  const planner::PlannedPath final_path{result.path, result.path_pieces};
   if (!result.path.segments.empty() && !result.cost_history.empty()) {
     // The final path: found when its cost was last reported (planPath appends it otherwise).
     candidates.push_back({when(result.cost_history.back()), &final_path, result.solved ? 1 : 0});
@@ -218,7 +218,7 @@ std::vector<BudgetOutcome> bestAcceptedByBudget(const PlanResult& result, const 
         Candidate& c = candidates[i];
         if (!whole_run && c.at > b.value) continue;
         if (c.accepted < 0) {
-          c.accepted = checkPlannedPath(*c.path, scenario, checker).empty() ? 1 : 0;
+          c.accepted = planner::checkPlannedPath(*c.path, scenario, checker).empty() ? 1 : 0;
           if (!c.accepted) ++rejected_count;
         }
         if (c.accepted) {
@@ -235,9 +235,9 @@ std::vector<BudgetOutcome> bestAcceptedByBudget(const PlanResult& result, const 
   return out;
 }
 
-PlanOptions studyPlanOptions(const MonteCarloProtocol& protocol, const PlannerVariant& variant, double budget,
+planner::PlanOptions studyPlanOptions(const MonteCarloProtocol& protocol, const PlannerVariant& variant, double budget,
                              std::uint32_t seed) {
-  PlanOptions o;
+  planner::PlanOptions o;
   o.planner = variant.name;
   o.motion_validation = variant.validation;
   o.seed = seed;
@@ -253,7 +253,7 @@ PlanOptions studyPlanOptions(const MonteCarloProtocol& protocol, const PlannerVa
 FilterRecord runFilter(const MonteCarloProtocol& protocol, const ScenarioRef& ref) {
   const geometry::Scenario scenario = makeScenario(protocol, ref);
   const geometry::AnalyticChecker checker(scenario.zones, scenario.domain);
-  PlanOptions o = studyPlanOptions(protocol, parsePlannerVariant(protocol.filter_planner, "filter_planner"),
+  planner::PlanOptions o = studyPlanOptions(protocol, parsePlannerVariant(protocol.filter_planner, "filter_planner"),
                                    protocol.filter_budget.value, ref.planner_seed);
   o.keep_intermediate_paths = false;
   o.stop_at_first_solution = true;  // feasibility only: a solution within the budget
@@ -265,7 +265,7 @@ FilterRecord runFilter(const MonteCarloProtocol& protocol, const ScenarioRef& re
   r.planner = protocol.filter_planner;
   r.budget = protocol.filter_budget.key;
   try {
-    const PlanResult p = planPath(scenario, checker, o);
+    const planner::PlanResult p = planner::planPath(scenario, checker, o);
     r.feasible = p.solved;
     if (p.solved) r.length = p.length;
     r.planning_s = p.planning_s;
@@ -295,7 +295,7 @@ TrialRecord runTrial(const MonteCarloProtocol& protocol, const TrialKey& key, co
   r.scenario_seed = ref.scenario_seed;
   r.seed = ref.planner_seed;
   r.runs = 1;
-  const PlanResult p = planPath(scenario, *checker, studyPlanOptions(protocol, parsePlannerVariant(key.planner), run_budget, ref.planner_seed));
+  const planner::PlanResult p = planner::planPath(scenario, *checker, studyPlanOptions(protocol, parsePlannerVariant(key.planner), run_budget, ref.planner_seed));
   const std::vector<BudgetOutcome> outcomes =
       bestAcceptedByBudget(p, scenario, *checker, budgets, protocol.unit, run_budget, &r.rejected_paths);
   for (std::size_t i = 0; i < budgets.size(); ++i) r.budgets.emplace_back(budgets[i].key, outcomes[i]);
@@ -372,4 +372,4 @@ TrialRecord combineRuns(const MonteCarloProtocol& protocol, const std::vector<Tr
   return r;
 }
 
-}  // namespace ezlift::planner
+}  // namespace ezlift::study

@@ -30,10 +30,10 @@
 #include <vector>
 
 #include "ezlift/geometry/scenario.h"
-#include "ezlift/planner/monte_carlo_protocol.h"
+#include "ezlift/study/monte_carlo_protocol.h"
 #include "ezlift/planner/plan.h"
 
-namespace ezlift::planner {
+namespace ezlift::study {
 
 /// A budget's result within a trial.
 struct BudgetOutcome {
@@ -58,7 +58,7 @@ struct TrialRecord {
   double planning_s = 0.0;  ///< total over the trial's runs
   int runs = 0;             ///< planner runs (1, or one per budget for planners without the prefix property)
   std::optional<double> reference_length;  ///< the length of the reference run's (first) solution (LU)
-  std::string message;  ///< why not solved (planPath's message)
+  std::string message;  ///< why not solved (planner::planPath's message)
   std::string error;    ///< non-empty only when the trial's process failed
 };
 
@@ -94,14 +94,14 @@ std::string filterKeyString(int zones, int scenario);
 /// time_s <= b (seconds) or iteration <= b (iterations). Candidates are checked lazily (the
 /// newest within a budget first). `rejected` (optional) receives the number of candidates
 /// checked and rejected. Budgets larger than the run's are returned unsolved.
-std::vector<BudgetOutcome> bestAcceptedByBudget(const PlanResult& result, const geometry::Scenario& scenario,
+std::vector<BudgetOutcome> bestAcceptedByBudget(const planner::PlanResult& result, const geometry::Scenario& scenario,
                                                 const geometry::CollisionChecker& checker,
                                                 const std::vector<Budget>& budgets, BudgetUnit unit,
                                                 double run_budget, int* rejected = nullptr);
 
 /// The PlanOptions of a study run: planner variant, budget value in the protocol's unit, seed,
 /// intermediate paths kept.
-PlanOptions studyPlanOptions(const MonteCarloProtocol& protocol, const PlannerVariant& variant, double budget,
+planner::PlanOptions studyPlanOptions(const MonteCarloProtocol& protocol, const PlannerVariant& variant, double budget,
                              std::uint32_t seed);
 
 /// Runs the feasibility reference run of a scenario in this process: the filter planner with
@@ -125,4 +125,4 @@ TrialRecord failedTrial(const MonteCarloProtocol& protocol, const TrialKey& key,
 /// summed; first solution and `verified` from the run of the largest budget.
 TrialRecord combineRuns(const MonteCarloProtocol& protocol, const std::vector<TrialRecord>& runs);
 
-}  // namespace ezlift::planner
+}  // namespace ezlift::study

@@ -1,4 +1,4 @@
-#include "ezlift/planner/monte_carlo_study.h"
+#include "ezlift/study/monte_carlo_study.h"
 
 #include <sys/stat.h>
 #include <unistd.h>
@@ -25,19 +25,12 @@
 
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/text_file.h"
-#include "ezlift/planner/child_process.h"
-#include "ezlift/planner/monte_carlo_records.h"
-#include "ezlift/planner/trials_file.h"
+#include "ezlift/study/child_process.h"
+#include "ezlift/study/monte_carlo_records.h"
+#include "ezlift/study/trials_file.h"
 
-namespace ezlift::planner {
+namespace ezlift::study {
 
-using detail::ChildResult;
-using detail::DirectoryLock;
-using detail::readTrialsFile;
-using detail::runChildProcess;
-using detail::syncDirectoryOf;
-using detail::TrialsFileAppender;
-using detail::TrialsFileContents;
 
 using Json = nlohmann::json;
 
@@ -597,4 +590,4 @@ MergeReport mergeStudies(const std::string& out, const std::vector<std::string>&
   return report;
 }
 
-}  // namespace ezlift::planner
+}  // namespace ezlift::study

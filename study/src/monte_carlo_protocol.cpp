@@ -1,4 +1,4 @@
-#include "ezlift/planner/monte_carlo_protocol.h"
+#include "ezlift/study/monte_carlo_protocol.h"
 
 #include "ezlift/geometry/bez_range.h"
 
@@ -18,7 +18,7 @@
 #include "ezlift/meshes/zone_meshes.h"
 #include "ezlift/planner/planner_factory.h"
 
-namespace ezlift::planner {
+namespace ezlift::study {
 
 using Json = nlohmann::json;
 
@@ -74,11 +74,11 @@ PlannerVariant parsePlannerVariant(const std::string& text, const std::string& f
   const std::string suffix = kDiscreteSuffix;
   if (text.size() > suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0) {
     v.name = text.substr(0, text.size() - suffix.size());
-    v.validation = MotionValidation::kDiscrete;
+    v.validation = planner::MotionValidation::kDiscrete;
   } else if (text.find('+') != std::string::npos) {
     throw InputError("<argument>", field, "unknown planner variant '" + text + "' (the only suffix is +discrete)");
   }
-  const auto& names = plannerNames();
+  const auto& names = planner::plannerNames();
   if (std::find(names.begin(), names.end(), v.name) == names.end()) {
     std::string known;
     for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
@@ -134,7 +134,7 @@ void validateProtocol(const MonteCarloProtocol& p) {
     if (!seen.insert(pl).second) fail("--planners", "planner '" + pl + "' is listed twice");
   }
   const PlannerVariant filter = parsePlannerVariant(p.filter_planner, "--filter-planner");
-  if (filter.validation != MotionValidation::kPieces) fail("--filter-planner", "the reference run must use sound motion checks (no +discrete)");
+  if (filter.validation != planner::MotionValidation::kPieces) fail("--filter-planner", "the reference run must use sound motion checks (no +discrete)");
   if (p.checkers.empty()) fail("--checkers", "expected at least one checker");
   seen.clear();
   for (const auto& c : p.checkers) {
@@ -375,4 +375,4 @@ std::vector<TrialKey> studyTrials(const MonteCarloProtocol& p, const std::vector
   return out;
 }
 
-}  // namespace ezlift::planner
+}  // namespace ezlift::study

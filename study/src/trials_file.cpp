@@ -1,4 +1,4 @@
-#include "ezlift/planner/trials_file.h"
+#include "ezlift/study/trials_file.h"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -16,7 +16,7 @@
 
 #include "ezlift/geometry/input_error.h"
 
-namespace ezlift::planner::detail {
+namespace ezlift::study {
 
 namespace {
 
@@ -241,4 +241,4 @@ DirectoryLock::~DirectoryLock() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-}  // namespace ezlift::planner::detail
+}  // namespace ezlift::study
