@@ -81,6 +81,7 @@ ezlift_add_test(test_checker_comparison compare/test_checker_comparison.cpp LIBS
 
 # ---- study ----
 ezlift_add_test(test_monte_carlo study/test_monte_carlo.cpp LIBS ezlift::study ezlift::planner ezlift::geometry)
+ezlift_add_test(test_child_process study/test_child_process.cpp LIBS ezlift::study)
 ezlift_add_test(test_plan_comparison study/test_plan_comparison.cpp LIBS ezlift::study ezlift::compare nlohmann_json::nlohmann_json)
 
 # ---- command line ----

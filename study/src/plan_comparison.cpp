@@ -1,22 +1,17 @@
 #include "ezlift/study/plan_comparison.h"
 
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <csignal>
-#include <cstdio>
-#include <cstring>
-#include <sstream>
 #include <stdexcept>
+
+#include <nlohmann/json.hpp>
 
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/path_verifier.h"
-#include "ezlift/geometry/termination_cleanup.h"
 #include "ezlift/planner/plan.h"
 #include "ezlift/planner/planner_factory.h"
+#include "ezlift/study/child_process.h"
 
 namespace ezlift::study {
 
@@ -26,21 +21,16 @@ using compare::PlanRunsSummary;
 
 namespace {
 
-// Child → parent message: one line of fields separated by tabs.
-//   "R" solved length first_solution(−1: none) planning_s states motions pieces has_path verified message
-//   "E" file field reason      (an InputError)
-//   "X" what                   (any other exception)
-std::string clean(std::string s) {
-  for (char& c : s) {
-    if (c == '\t' || c == '\n' || c == '\r') c = ' ';
-  }
-  return s;
-}
+using Json = nlohmann::json;
 
-std::string runChild(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
-                     const PlanCompareOptions& options, std::uint32_t seed) {
-  std::ostringstream out;
-  out.precision(17);
+// The child's answer, one JSON line (child_process.h):
+//   {"run": {"solved": b, "length": x, "first_solution_s": x|null, "planning_s": x,
+//            "state_checks": n, "motion_checks": n, "piece_checks": n, "has_path": b,
+//            "verified": b, "message": "..."}}
+//   {"input_error": {"file": "...", "field": "...", "reason": "..."}}   planPath refused the run
+// Any other exception ends the child with its message on stderr (exit status 1).
+std::string planRunJob(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
+                       const PlanCompareOptions& options, std::uint32_t seed) {
   try {
     planner::PlanOptions plan_options;
     plan_options.planner = options.planner;
@@ -56,92 +46,55 @@ std::string runChild(const geometry::Scenario& scenario, const geometry::Collisi
       verified = v.valid;
       if (!v.valid && message.empty()) message = "verification: " + v.problems.front();
     }
-    out << "R\t" << r.solved << '\t' << r.length << '\t' << r.first_solution_s.value_or(-1.0) << '\t' << r.planning_s
-        << '\t' << r.state_checks << '\t' << r.motion_checks << '\t' << r.piece_checks << '\t' << has_path << '\t'
-        << verified << '\t' << clean(message);
+    Json run{{"solved", r.solved}, {"length", r.length}, {"planning_s", r.planning_s},
+             {"state_checks", r.state_checks}, {"motion_checks", r.motion_checks}, {"piece_checks", r.piece_checks},
+             {"has_path", has_path}, {"verified", verified}, {"message", message}};
+    run["first_solution_s"] = r.first_solution_s ? Json(*r.first_solution_s) : Json(nullptr);
+    return Json{{"run", run}}.dump() + "\n";
   } catch (const InputError& e) {
-    out << "E\t" << clean(e.file()) << '\t' << clean(e.field()) << '\t' << clean(e.reason());
-  } catch (const std::exception& e) {
-    out << "X\t" << clean(e.what());
+    return Json{{"input_error", {{"file", e.file()}, {"field", e.field()}, {"reason", e.reason()}}}}.dump() + "\n";
   }
-  return out.str();
 }
 
-std::vector<std::string> splitTabs(const std::string& s) {
-  std::vector<std::string> parts;
-  std::size_t a = 0;
-  while (true) {
-    const std::size_t b = s.find('\t', a);
-    parts.push_back(s.substr(a, b == std::string::npos ? std::string::npos : b - a));
-    if (b == std::string::npos) break;
-    a = b + 1;
+// Reads the child's answer back into `run` (throws what the child reported).
+void readPlanRunRecord(const std::string& line, PlanRun& run) {
+  Json j;
+  try {
+    j = Json::parse(line);
+    if (j.is_object() && j.size() == 1 && j.contains("input_error")) {
+      const Json& e = j.at("input_error");
+      throw InputError(e.at("file").get<std::string>(), e.at("field").get<std::string>(), e.at("reason").get<std::string>());
+    }
+    const Json& r = j.at("run");
+    run.solved = r.at("solved").get<bool>();
+    run.length = r.at("length").get<double>();
+    if (!r.at("first_solution_s").is_null()) run.first_solution_s = r.at("first_solution_s").get<double>();
+    run.planning_s = r.at("planning_s").get<double>();
+    run.state_checks = r.at("state_checks").get<std::uint64_t>();
+    run.motion_checks = r.at("motion_checks").get<std::uint64_t>();
+    run.piece_checks = r.at("piece_checks").get<std::uint64_t>();
+    run.has_path = r.at("has_path").get<bool>();
+    run.verified = r.at("verified").get<bool>();
+    run.message = r.at("message").get<std::string>();
+  } catch (const Json::exception&) {
+    throw std::runtime_error("planning run sent a malformed result");
   }
-  return parts;
 }
 
 PlanRun runIsolated(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
                     const PlanCompareOptions& options, std::uint32_t seed) {
   PlanRun run;
   run.seed = seed;
-  int fds[2];
-  if (pipe(fds) != 0) throw std::runtime_error(std::string("pipe: ") + std::strerror(errno));
-  std::fflush(nullptr);
-  // The child dies with this process (PR_SET_PDEATHSIG, also after kill -9) and is terminated
-  // when this process gets SIGTERM/SIGINT/SIGHUP (geometry/termination_cleanup.h).
-  const pid_t pid = geometry::forkChildProcess();
-  if (pid < 0) {
-    close(fds[0]);
-    close(fds[1]);
-    throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
-  }
-  if (pid == 0) {
-    close(fds[0]);
-    const std::string msg = runChild(scenario, checker, options, seed);
-    std::size_t done = 0;
-    while (done < msg.size()) {
-      const ssize_t w = write(fds[1], msg.data() + done, msg.size() - done);
-      if (w <= 0) break;
-      done += static_cast<std::size_t>(w);
-    }
-    close(fds[1]);
-    _exit(0);
-  }
-  close(fds[1]);
-  std::string msg;
-  char buffer[4096];
-  while (true) {
-    const ssize_t r = read(fds[0], buffer, sizeof buffer);
-    if (r > 0) {
-      msg.append(buffer, static_cast<std::size_t>(r));
-    } else if (r < 0 && errno == EINTR) {
-      continue;
-    } else {
-      break;
-    }
-  }
-  close(fds[0]);
-  const int status = geometry::waitChildProcess(pid);
-  if (status < 0) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
-  if (WIFSIGNALED(status)) {
-    run.message = "the planning process died with signal " + std::to_string(WTERMSIG(status)) +
-                  (WTERMSIG(status) == SIGABRT ? " (abort, e.g. an OMPL assertion)" : "");
+  const ChildResult child = runForkedJob([&] { return planRunJob(scenario, checker, options, seed); });
+  if (child.signal != 0) {
+    run.message = "the planning process died with signal " + std::to_string(child.signal) +
+                  (child.signal == SIGABRT ? " (abort, e.g. an OMPL assertion)" : "");
     return run;
   }
-  const std::vector<std::string> f = splitTabs(msg);
-  if (f.size() == 4 && f[0] == "E") throw InputError(f[1], f[2], f[3]);
-  if (f.size() == 2 && f[0] == "X") throw std::runtime_error("planning run failed: " + f[1]);
-  if (f.size() != 11 || f[0] != "R") throw std::runtime_error("planning run sent a malformed result");
-  run.solved = f[1] == "1";
-  run.length = std::stod(f[2]);
-  const double first = std::stod(f[3]);
-  if (first >= 0.0) run.first_solution_s = first;
-  run.planning_s = std::stod(f[4]);
-  run.state_checks = std::stoull(f[5]);
-  run.motion_checks = std::stoull(f[6]);
-  run.piece_checks = std::stoull(f[7]);
-  run.has_path = f[8] == "1";
-  run.verified = f[9] == "1";
-  run.message = f[10];
+  if (!child.ok()) {
+    throw std::runtime_error("planning run failed: " + (child.err.empty() ? child.describe() : child.err));
+  }
+  readPlanRunRecord(child.out, run);
   if (run.planning_s > 0.0) {
     run.checks_per_s = static_cast<double>(run.state_checks + run.piece_checks) / run.planning_s;
   }

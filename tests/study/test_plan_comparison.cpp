@@ -1,6 +1,9 @@
 // The plan-level comparison of `ezlift compare --plan` (ezlift/study/plan_comparison.h): every
 // run in a child process of its own, reproducible from its seed, every path verified; a mesh
 // that is not conservative makes paths fail verification and the report exit 4.
+#include <csignal>
+#include <cstdlib>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -13,6 +16,22 @@
 
 using namespace ezlift;
 using namespace ezlift::compare;
+
+namespace {
+// A checker whose process dies (as OMPL does on an internal assertion) on its first query.
+class AbortingChecker : public geometry::CollisionChecker {
+ public:
+  geometry::CollisionResult checkState(const geometry::LiftedState&) const override { die(); }
+  geometry::CollisionResult checkPiece(const geometry::MotionPiece&) const override { die(); }
+  std::string name() const override { return "aborting"; }
+
+ private:
+  [[noreturn]] static void die() {
+    std::signal(SIGABRT, SIG_DFL);
+    std::abort();
+  }
+};
+}  // namespace
 
 TEST(PlanComparison, SameSeedSameRunAndEveryPathVerified) {
   const geometry::Scenario scenario = geometry::defaultScenario();
@@ -72,4 +91,20 @@ TEST(PlanComparison, ShrunkMeshPathsFailVerificationAndTheReportExitsFour) {
   EXPECT_EQ(report.exitCode(), kExitDisagreement);
   const nlohmann::json j = nlohmann::json::parse(reportToJson(report));
   EXPECT_EQ(j.at("plan").at("checkers")[0].at("runs")[0].at("verified").get<bool>(), false);
+}
+
+TEST(PlanComparison, ARunWhoseProcessDiesIsRecordedNotFatal) {
+  const geometry::Scenario scenario = geometry::defaultScenario();
+  PlanCompareOptions o;
+  o.iterations = 100;
+  o.runs = 2;
+  const PlanRunsSummary s = study::planRuns(scenario, AbortingChecker(), o);
+  ASSERT_EQ(s.runs.size(), 2u);
+  EXPECT_EQ(s.checker, "aborting");
+  EXPECT_EQ(s.solved, 0);
+  for (const PlanRun& run : s.runs) {
+    EXPECT_FALSE(run.solved);
+    EXPECT_FALSE(run.has_path);
+    EXPECT_EQ(run.message, "the planning process died with signal 6 (abort, e.g. an OMPL assertion)");
+  }
 }

@@ -1,17 +1,23 @@
 #pragma once
 /// \file child_process.h
-/// Running a program as a child process and collecting its output (POSIX fork/exec).
+/// The one way ezlift::study runs a planning job in a child process, and collects what it wrote.
 ///
-/// The Monte Carlo study runs every planner run in a process of its own: OMPL seeds its random
-/// generators once per process (see PlanOptions::seed), so only a fresh process reproduces a
-/// run from its seed, and threads sharing one process would draw their generators' seeds in a
-/// timing-dependent order.
+/// Why a process per job: OMPL seeds its random generators once per process (see
+/// planner::PlanOptions::seed), so only a fresh process reproduces a run from its seed, and a
+/// planner that aborts (OMPL assertions) takes only its own process down. A job answers with one
+/// JSON line on its stdout (the Monte Carlo study's trial and filter records, monte_carlo_trial.h;
+/// the plan comparison's run records, plan_comparison.h); its exit status and stderr say why
+/// when it failed.
+///
+/// Two ways to start the child, one lifecycle: both fork through geometry::forkChildProcess, so
+/// the child dies with this process (PR_SET_PDEATHSIG, also after SIGKILL) and is terminated
+/// when this process gets SIGTERM/SIGINT/SIGHUP under geometry::installTerminationCleanup; both
+/// collect stdout and stderr through pipes and reap the child before returning. POSIX (Linux).
 
+#include <functional>
 #include <string>
 #include <vector>
 
-/// Internal infrastructure of the Monte Carlo tool and the command line (namespace `detail`):
-/// installed because the `ezlift` tool uses it, not part of the stable API.
 namespace ezlift::study {
 
 /// How a child process ended and what it wrote.
@@ -26,12 +32,24 @@ struct ChildResult {
   std::string describe() const;
 };
 
-/// Runs argv[0] (a path) with the arguments argv[1..], stdin from /dev/null, and waits for it.
-/// The child is killed (SIGKILL) if this process dies first. Thread-safe: several threads may
-/// run children at once. Throws std::runtime_error when the process cannot be started.
+/// Runs argv[0] (a path) with the arguments argv[1..] in a new process (fork + exec), stdin from
+/// /dev/null, and waits for it. Thread-safe: several threads may run children at once (the Monte
+/// Carlo study's workers exec the `ezlift` binary this way). Throws std::runtime_error when the
+/// process cannot be started or its output cannot be read; a program that cannot be executed
+/// gives exit status 127 with the reason on its stderr.
 ChildResult runChildProcess(const std::vector<std::string>& argv);
 
-/// The absolute path of the running executable (/proc/self/exe).
+/// Runs `job` in a forked copy of this process (no exec: the copy inherits every object, e.g. a
+/// mesh world built once by the caller) and waits for it. What `job` returns becomes the child's
+/// stdout, with exit status 0; an exception escaping it puts its what() on the child's stderr,
+/// with exit status 1. Nothing the child does (OMPL's seeding included) reaches this process. The
+/// child's own stderr stays this process's (only the exception message is captured).
+/// Precondition: no other thread of this process holds a lock the job needs (after fork only the
+/// calling thread exists); call from a single-threaded process, or exec (runChildProcess).
+/// Throws std::runtime_error when the child cannot be started or its output cannot be read.
+ChildResult runForkedJob(const std::function<std::string()>& job);
+
+/// The absolute path of the running executable (/proc/self/exe). Throws std::runtime_error.
 std::string currentExecutable();
 
 }  // namespace ezlift::study

@@ -17,6 +17,9 @@
 /// scenarios at positions p with p mod n == i, with all their trials (so each scenario's
 /// feasibility filter runs in exactly one shard). Trials are ordered scenario by scenario, then
 /// planner, then checker, as listed.
+///
+/// Errors and threads: bad parameters throw ezlift::InputError naming the field (the CLI's flag
+/// for arguments, the JSON key for protocol.json); every function is pure and thread-safe.
 
 #include <cstdint>
 #include <memory>

@@ -22,6 +22,8 @@
 ///   the scenario).
 /// The torn last line of a killed run is not a record (trials_file.h): it is ignored here, as
 /// on resume, where it is cut off and redone.
+///
+/// Threads: pure functions, safe from any number of threads.
 
 #include <string>
 #include <vector>

@@ -19,8 +19,14 @@
 ///
 /// ## Processes
 /// Every filter run and trial runs through a WorkExecutor; childProcessExecutor runs each in a
-/// fresh process of the given program (the `ezlift` binary), which makes results reproducible
-/// from their seeds (see child_process.h) and keeps a crashing planner from taking the study down.
+/// fresh process of the given program (the `ezlift` binary, `ezlift montecarlo worker DIR UNIT`)
+/// through runChildProcess (child_process.h), which makes results reproducible from their seeds
+/// and keeps a crashing planner from taking the study down; the unit's record is the last line
+/// of the child's stdout.
+///
+/// Errors and threads: bad directories and records throw ezlift::InputError (file, field,
+/// reason); runStudy runs `jobs` worker threads itself and must not be called twice at once on
+/// one directory (DirectoryLock refuses the second); the other functions are thread-safe.
 
 #include <functional>
 #include <iosfwd>

@@ -9,6 +9,9 @@
 /// counts as unsolved); mean length over the solved trials; the 95 % interval is
 /// mean ± t(0.975, n − 1) · s / √n with the sample standard deviation s (n − 1 in the
 /// denominator) and Student's t quantile (studentT975), absent for n < 2.
+///
+/// Errors and threads: pure functions of the records given (no I/O); safe to call from any
+/// number of threads.
 
 #include <cstddef>
 #include <optional>

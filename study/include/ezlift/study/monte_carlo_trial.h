@@ -23,6 +23,10 @@
 /// ## Filter line (DIR/filter.jsonl)
 /// {"zones": N, "scenario": k, "scenario_seed": s, "seed": ompl_seed, "feasible": true,
 ///  "length": 1.48, "planning_s": 10.0, "planner": "rrtstar", "budget": "10", "error": ""}
+///
+/// Errors and threads: the line parsers throw ezlift::InputError; runFilter and runTrial plan
+/// in this process (reproducible only as its first plan, see runTrial) and may be called from
+/// several threads on different trials; the rest is pure.
 
 #include <cstdint>
 #include <optional>

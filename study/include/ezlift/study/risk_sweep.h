@@ -48,8 +48,9 @@ struct RiskSweepOptions {
   int jobs = 1;                         ///< runs at once, 1 ≤ J ≤ 256
   std::uint32_t seed = 1;               ///< the first run's OMPL seed (run k: seed + k)
   std::string out_dir;                  ///< DIR
-  /// The `ezlift` executable that runs each plan in a process of its own (a fresh process per
-  /// run reproduces OMPL's seeding). Empty: this process's own executable.
+  /// The `ezlift` executable that runs each plan in a process of its own (`ezlift plan`, through
+  /// runChildProcess of child_process.h: a fresh process per run reproduces OMPL's seeding).
+  /// Empty: this process's own executable.
   std::string ezlift_executable;
 };
 

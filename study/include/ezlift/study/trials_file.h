@@ -15,8 +15,6 @@
 #include <string>
 #include <vector>
 
-/// Internal infrastructure of the Monte Carlo tool and the command line (namespace `detail`):
-/// installed because the `ezlift` tool uses it, not part of the stable API.
 namespace ezlift::study {
 
 /// Largest trials or study file read (256 MiB; a 300-scenario study of six N and four
