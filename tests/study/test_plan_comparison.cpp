@@ -31,6 +31,24 @@ class AbortingChecker : public geometry::CollisionChecker {
     std::abort();
   }
 };
+
+// A checker that reports every query in collision: planPath refuses the start (an InputError
+// raised in the child process).
+class BlockedChecker : public geometry::CollisionChecker {
+ public:
+  geometry::CollisionResult checkState(const geometry::LiftedState&) const override { return blocked(); }
+  geometry::CollisionResult checkPiece(const geometry::MotionPiece&) const override { return blocked(); }
+  std::string name() const override { return "blocked"; }
+
+ private:
+  static geometry::CollisionResult blocked() {
+    geometry::CollisionResult r;
+    r.free = false;
+    r.reason = geometry::CollisionResult::Reason::kZone;
+    r.zone = 0;
+    return r;
+  }
+};
 }  // namespace
 
 TEST(PlanComparison, SameSeedSameRunAndEveryPathVerified) {
@@ -106,5 +124,20 @@ TEST(PlanComparison, ARunWhoseProcessDiesIsRecordedNotFatal) {
     EXPECT_FALSE(run.solved);
     EXPECT_FALSE(run.has_path);
     EXPECT_EQ(run.message, "the planning process died with signal 6 (abort, e.g. an OMPL assertion)");
+  }
+}
+
+TEST(PlanComparison, AnInputErrorOfTheChildIsRethrownWhole) {
+  const geometry::Scenario scenario = geometry::defaultScenario();
+  PlanCompareOptions o;
+  o.iterations = 100;
+  o.runs = 1;
+  try {
+    study::planRuns(scenario, BlockedChecker(), o);
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_FALSE(e.field().empty());
+    EXPECT_FALSE(e.reason().empty());
+    EXPECT_NE(std::string(e.what()).find(e.reason()), std::string::npos) << e.what();
   }
 }
