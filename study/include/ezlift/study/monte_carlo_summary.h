@@ -9,6 +9,9 @@
 /// counts as unsolved); mean length over the solved trials; the 95 % interval is
 /// mean ± t(0.975, n − 1) · s / √n with the sample standard deviation s (n − 1 in the
 /// denominator) and Student's t quantile (studentT975), absent for n < 2.
+///
+/// Errors and threads: pure functions of the records given (no I/O); safe to call from any
+/// number of threads.
 
 #include <cstddef>
 #include <optional>
@@ -16,10 +19,10 @@
 #include <utility>
 #include <vector>
 
-#include "ezlift/planner/monte_carlo_protocol.h"
-#include "ezlift/planner/monte_carlo_trial.h"
+#include "ezlift/study/monte_carlo_protocol.h"
+#include "ezlift/study/monte_carlo_trial.h"
 
-namespace ezlift::planner {
+namespace ezlift::study {
 
 /// One line of the summary: one (N, planner, checker, budget).
 struct SummaryRow {
@@ -87,4 +90,4 @@ std::vector<std::pair<std::string, std::string>> omplBenchmarkLogs(const StudySu
                                                                    const std::vector<TrialRecord>& trials,
                                                                    const std::string& hostname);
 
-}  // namespace ezlift::planner
+}  // namespace ezlift::study

@@ -1,0 +1,55 @@
+#pragma once
+/// \file child_process.h
+/// The one way ezlift::study runs a planning job in a child process, and collects what it wrote.
+///
+/// Why a process per job: OMPL seeds its random generators once per process (see
+/// planner::PlanOptions::seed), so only a fresh process reproduces a run from its seed, and a
+/// planner that aborts (OMPL assertions) takes only its own process down. A job answers with one
+/// JSON line on its stdout (the Monte Carlo study's trial and filter records, monte_carlo_trial.h;
+/// the plan comparison's run records, plan_comparison.h); its exit status and stderr say why
+/// when it failed.
+///
+/// Two ways to start the child, one lifecycle: both fork through geometry::forkChildProcess, so
+/// the child dies with this process (PR_SET_PDEATHSIG, also after SIGKILL) and is terminated
+/// when this process gets SIGTERM/SIGINT/SIGHUP under geometry::installTerminationCleanup; both
+/// collect stdout and stderr through pipes and reap the child before returning. POSIX (Linux).
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace ezlift::study {
+
+/// How a child process ended and what it wrote.
+struct ChildResult {
+  int exit_code = -1;  ///< the exit status when the child exited normally, else -1
+  int signal = 0;      ///< the signal that ended the child, else 0
+  std::string out;     ///< everything it wrote on stdout
+  std::string err;     ///< everything it wrote on stderr (at most the last 64 KiB)
+  /// True iff the child exited normally with status 0.
+  bool ok() const { return exit_code == 0 && signal == 0; }
+  /// "exit status N" or "killed by signal N (NAME)".
+  std::string describe() const;
+};
+
+/// Runs argv[0] (a path) with the arguments argv[1..] in a new process (fork + exec), stdin from
+/// /dev/null, and waits for it. Thread-safe: several threads may run children at once (the Monte
+/// Carlo study's workers exec the `ezlift` binary this way). Throws std::runtime_error when the
+/// process cannot be started or its output cannot be read; a program that cannot be executed
+/// gives exit status 127 with the reason on its stderr.
+ChildResult runChildProcess(const std::vector<std::string>& argv);
+
+/// Runs `job` in a forked copy of this process (no exec: the copy inherits every object, e.g. a
+/// mesh world built once by the caller) and waits for it. What `job` returns becomes the child's
+/// stdout, with exit status 0; an exception escaping it puts its what() on the child's stderr,
+/// with exit status 1. Nothing the child does (OMPL's seeding included) reaches this process. The
+/// child's own stderr stays this process's (only the exception message is captured).
+/// Precondition: no other thread of this process holds a lock the job needs (after fork only the
+/// calling thread exists); call from a single-threaded process, or exec (runChildProcess).
+/// Throws std::runtime_error when the child cannot be started or its output cannot be read.
+ChildResult runForkedJob(const std::function<std::string()>& job);
+
+/// The absolute path of the running executable (/proc/self/exe). Throws std::runtime_error.
+std::string currentExecutable();
+
+}  // namespace ezlift::study
