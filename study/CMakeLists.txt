@@ -9,6 +9,10 @@ ezlift_add_module(study
   src/monte_carlo_trial.cpp
   src/monte_carlo_records.cpp
   src/monte_carlo_study.cpp
+  src/study_directory.cpp
+  src/study_merge.cpp
+  src/study_scheduler.cpp
+  src/work_unit.cpp
   src/monte_carlo_summary.cpp
   src/plan_comparison.cpp
   src/risk_sweep.cpp
