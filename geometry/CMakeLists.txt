@@ -13,6 +13,7 @@ ezlift_add_module(geometry
   src/path_risk.cpp
   src/motion_piece.cpp
   src/analytic_piece_check.cpp
+  src/zone_state_index.cpp
   src/analytic_checker.cpp
   src/control_path.cpp
   src/path_verifier.cpp

@@ -52,6 +52,9 @@ ezlift_add_test(test_scenario_io geometry/test_scenario_io.cpp LIBS ezlift::geom
 ezlift_add_test(test_scenario_generator geometry/test_scenario_generator.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_termination_cleanup geometry/test_termination_cleanup.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_zone_models geometry/test_zone_models.cpp LIBS ezlift::geometry)
+# White-box: the analytic state check's per-model fast tests (geometry/src, not installed).
+ezlift_add_test(test_zone_state_index geometry/test_zone_state_index.cpp LIBS ezlift::geometry)
+target_include_directories(test_zone_state_index PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src)
 # (helpers add geometry tests above this line)
 
 # ---- meshes ----

@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "ezlift/geometry/angle.h"
+#include "zone_state_index.h"
 
 namespace ezlift::geometry {
 namespace {
@@ -16,6 +17,7 @@ constexpr int kMaxGridCellsPerAxis = 512;
 AnalyticChecker::AnalyticChecker(std::vector<EngagementZone> zones, Domain domain,
                                  AnalyticCheckOptions options)
     : zones_(std::move(zones)), domain_(domain), options_(options) {
+  state_index_ = std::make_shared<const ZoneStateIndex>(zones_);
   if (zones_.empty()) return;
   double x0 = zones_[0].center().x(), x1 = x0, y0 = zones_[0].center().y(), y1 = y0;
   double max_r = 0.0;
@@ -130,24 +132,13 @@ std::vector<int> AnalyticChecker::zonesNearPiece(const MotionPiece& piece, doubl
 }
 
 int AnalyticChecker::zoneContaining(const LiftedState& state) const {
-  if (zones_.empty()) return -1;
-  const double gx = (state.x - grid_x0_) / cell_, gy = (state.y - grid_y0_) / cell_;
-  if (!(gx >= 0.0 && gy >= 0.0 && gx < grid_nx_ && gy < grid_ny_)) return -1;  // outside every disc (or NaN)
-  // One cell holds every zone whose disc box covers the point: no de-duplication needed.
-  int found = -1;
-  for (int i : cells_[static_cast<std::size_t>(gy) * grid_nx_ + static_cast<std::size_t>(gx)]) {
-    if (found >= 0 && i > found) break;  // cells list zones in increasing index order
-    const EngagementZone& z = zones_[i];
-    const double dx = state.x - z.center().x(), dy = state.y - z.center().y();
-    const double r = z.maxRange();
-    if (dx * dx + dy * dy > r * r) continue;  // outside the conservative disc: cheap reject
-    if (z.contains(state)) found = i;
-  }
-  return found;
+  return state_index_->firstContaining(state);
 }
 
 CollisionResult AnalyticChecker::checkState(const LiftedState& state) const {
-  if (!isFinite(state)) return CollisionResult::invalidInput();
+  if (!(std::isfinite(state.x) && std::isfinite(state.y) && std::isfinite(state.psi))) {
+    return CollisionResult::invalidInput();
+  }
   if (!domain_.contains(state.x, state.y)) return CollisionResult::domainExit(0.0);
   const int zone = zoneContaining(state);
   if (zone >= 0) return CollisionResult::zoneHit(zone, 0.0);

@@ -3,6 +3,7 @@
 /// The analytic collision checker: exact state checks and certified piece checks against a set
 /// of engagement zones and the operating domain.
 
+#include <memory>
 #include <vector>
 
 #include "ezlift/geometry/analytic_piece_check.h"
@@ -14,6 +15,8 @@
 #include "ezlift/geometry/motion_piece.h"
 
 namespace ezlift::geometry {
+
+class ZoneStateIndex;  // internal (geometry/src/zone_state_index.h)
 
 /// Answers "is this state / this piece free?" exactly (states) or certifiably (pieces; see
 /// analytic_piece_check.h). Zones are indexed in the order given. A uniform grid over the zones'
@@ -33,8 +36,9 @@ class AnalyticChecker final : public CollisionChecker {
   /// The options of the certified piece checks.
   const AnalyticCheckOptions& options() const { return options_; }
 
-  /// Index of the first zone (lowest index) whose closed solid contains the state, or −1.
-  /// Does not look at the domain.
+  /// Index of the first zone (lowest index) whose closed solid contains the state, or −1: the
+  /// first i with zones()[i].contains(state), computed by a per-model fast test
+  /// (docs/zone_models.md, "The state check"). Does not look at the domain.
   int zoneContaining(const LiftedState& state) const;
   /// Free = finite, inside the domain and in no zone.
   CollisionResult checkState(const LiftedState& state) const override;
@@ -60,6 +64,8 @@ class AnalyticChecker final : public CollisionChecker {
   double grid_x0_ = 0.0, grid_y0_ = 0.0, cell_ = 1.0;
   int grid_nx_ = 0, grid_ny_ = 0;
   std::vector<std::vector<int>> cells_;
+  // The state queries' own grid and per-model tests (shared: immutable).
+  std::shared_ptr<const ZoneStateIndex> state_index_;
 };
 
 }  // namespace ezlift::geometry

@@ -1,0 +1,239 @@
+#include "zone_state_index.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "ezlift/geometry/angle.h"
+#include "ezlift/geometry/bez_range.h"
+#include "ezlift/geometry/cardioid_range.h"
+#include "ezlift/geometry/scaled_range.h"
+#include "ezlift/geometry/table_range.h"
+#include "fast_sincos.h"
+
+namespace ezlift::geometry {
+namespace {
+
+constexpr int kMaxGridCellsPerAxis = 512;
+// Decision margin T = kDecisionMargin·(ρ_max + σ) and the disc/box inflation (see the header and
+// docs/zone_models.md for why these dominate every rounding error by a factor of ≥ 2¹⁷).
+constexpr double kDecisionMargin = 0x1p-30;
+constexpr double kDiscInflation = 0x1p-40;
+constexpr double kBoxSlack = 0x1p-50;
+// Below this d² (d < 2⁻⁴⁵⁰) contains decides: d² may have lost its relative precision.
+constexpr double kTinyD2 = 0x1p-900;
+// Beyond this radius r² could overflow: such zones are left to contains.
+constexpr double kMaxFastRadius = 0x1p500;
+
+// The table's angle α ∈ [0, π] from (W, Q) = d(cos α, sin α) without atan2: the diamond angle
+// P = W/(|W| + Q) decreases from 1 to −1 with |dα/dP| ≤ 2, so the kBuckets buckets of P of width
+// 2/kBuckets span at most 4/kBuckets = 1/32 rad of α each. Bucket j starts at the angle β_j with
+// P(β_j) = 1 − 2j/kBuckets; rotating (W, Q) by −β_j gives d(cos δ, sin δ), δ = α − β_j ∈
+// [−ε, 1/32 + ε] (ε: the rounding of P), and δ = atan t, t = tan δ, |t| < 0.0313, by its
+// alternating series to t⁹ (truncation ≤ |t|¹¹/11 < 3·10⁻¹⁸).
+constexpr int kBuckets = 128;
+
+struct Unwrapped {
+  const RangeModel* base;
+  double scale;
+};
+
+Unwrapped unwrap(const RangeModel& model) {
+  Unwrapped u{&model, 1.0};
+  while (const auto* s = dynamic_cast<const ScaledRange*>(u.base)) {
+    u.scale *= s->scale();
+    u.base = &s->base();
+  }
+  return u;
+}
+
+}  // namespace
+
+ZoneStateIndex::ZoneStateIndex(std::vector<EngagementZone> zones) : zones_(std::move(zones)) {
+  const int n = static_cast<int>(zones_.size());
+  kinds_.resize(zones_.size(), Kind::kContains);
+  by_zone_.resize(zones_.size());
+  std::vector<double> box_r(zones_.size());
+  for (int i = 0; i < n; ++i) {
+    const EngagementZone& z = zones_[static_cast<std::size_t>(i)];
+    const RangeModel& m = z.range();
+    const double r_max = m.maxRange();
+    const double r_disc = r_max * (1.0 + kDiscInflation);
+    Entry e{};
+    e.cx = z.center().x();
+    e.cy = z.center().y();
+    e.zone = i;
+    e.kind = Kind::kContains;
+    e.table = -1;
+    const bool fast = r_max > 0.0 && r_disc <= kMaxFastRadius && std::isfinite(m.slopeBound());
+    e.r2 = r_disc <= kMaxFastRadius ? r_disc * r_disc : std::numeric_limits<double>::infinity();
+    if (fast) {
+      const double t = kDecisionMargin * (r_max + m.slopeBound());
+      const Unwrapped u = unwrap(m);
+      if (const auto* c = dynamic_cast<const CardioidRange*>(u.base)) {
+        // ρ = A − k cos α, A = r_min + k, k = (r_max − r_min)/2; f = A·d − k·w − d² = d·(ρ − d).
+        const double r_min = u.scale * c->rMin(), k = 0.5 * (u.scale * c->rMax() - r_min);
+        e.kind = Kind::kCardioid;
+        e.p0 = r_min + k;
+        e.p1 = k;
+        e.p2 = t;
+      } else if (const auto* b = dynamic_cast<const BezRange*>(u.base)) {
+        // f = (b² − a²) − d² − 2a·w = b² − ‖p − c + a(cos ψ, sin ψ)‖² = (ρ − d)(d − ρ₋), where
+        // ρ₋ = −a cos α − S is the other root: b − a ≤ d − ρ₋ ≤ d + a + b ≤ 2(a + b)(1 + 2⁻⁴⁰).
+        const double a = u.scale * (b->speedRatio() * b->pursuerRange());
+        const double bb = u.scale * (b->pursuerRange() + b->captureRadius());
+        e.kind = Kind::kBez;
+        e.p0 = (bb - a) * (bb + a);
+        e.p1 = 2.0 * a;
+        e.p2 = t * 2.0 * (a + bb) * (1.0 + 0x1p-20);
+      } else if (const auto* tab = dynamic_cast<const TableRange*>(u.base)) {
+        const std::vector<double>& rho = tab->ranges();
+        e.kind = Kind::kTable;
+        e.p0 = u.scale;
+        e.p1 = t;
+        e.table = static_cast<std::int32_t>(tables_.size());
+        const double last = static_cast<double>(rho.size() - 1);
+        tables_.push_back({rho.data(), last / kPi, static_cast<std::int32_t>(rho.size() - 1)});
+      }
+    }
+    kinds_[static_cast<std::size_t>(i)] = e.kind;
+    by_zone_[static_cast<std::size_t>(i)] = e;
+    // The box covers the inflated disc even after the rounding of c ± r.
+    box_r[static_cast<std::size_t>(i)] =
+        r_disc * (1.0 + kBoxSlack) + kBoxSlack * (std::abs(e.cx) + std::abs(e.cy));
+  }
+  if (n == 0) return;
+  buckets_.resize(3 * kBuckets);
+  for (int j = 0; j < kBuckets; ++j) {
+    const double p = 1.0 - 2.0 * j / kBuckets;
+    const double beta = std::atan2(1.0 - std::abs(p), p);  // the diamond |x| + y = 1 at x = p
+    buckets_[3 * static_cast<std::size_t>(j)] = beta;
+    buckets_[3 * static_cast<std::size_t>(j) + 1] = std::cos(beta);
+    buckets_[3 * static_cast<std::size_t>(j) + 2] = std::sin(beta);
+  }
+  x_lo_ = y_lo_ = std::numeric_limits<double>::infinity();
+  x_hi_ = y_hi_ = -std::numeric_limits<double>::infinity();
+  double max_r = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const Entry& e = by_zone_[static_cast<std::size_t>(i)];
+    const double r = box_r[static_cast<std::size_t>(i)];
+    max_r = std::max(max_r, r);
+    x_lo_ = std::min(x_lo_, e.cx - r);
+    x_hi_ = std::max(x_hi_, e.cx + r);
+    y_lo_ = std::min(y_lo_, e.cy - r);
+    y_hi_ = std::max(y_hi_, e.cy + r);
+  }
+  const double extent = std::max(x_hi_ - x_lo_, y_hi_ - y_lo_);
+  const double cell = std::max({max_r, extent / kMaxGridCellsPerAxis, 1e-12});
+  if (std::isfinite(extent) && std::isfinite(cell)) {
+    inv_cell_ = 1.0 / cell;
+    nx_ = std::clamp(static_cast<int>(std::ceil((x_hi_ - x_lo_) / cell)), 1, kMaxGridCellsPerAxis);
+    ny_ = std::clamp(static_cast<int>(std::ceil((y_hi_ - y_lo_) / cell)), 1, kMaxGridCellsPerAxis);
+  } else {
+    inv_cell_ = 0.0;  // one cell (every index computation below yields 0)
+    nx_ = ny_ = 1;
+  }
+  // The query's cell of a coordinate v ≥ lo; monotone in v, so a box maps onto a cell range that
+  // holds every query point of the box.
+  const auto cellOf = [this](double v, double lo, int cells) {
+    const double f = (v - lo) * inv_cell_;
+    return f < cells ? static_cast<int>(f) : cells - 1;
+  };
+  const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
+  std::vector<std::uint32_t> count(cells + 1, 0);
+  const auto forCells = [&](int i, auto&& f) {
+    const Entry& e = by_zone_[static_cast<std::size_t>(i)];
+    const double r = box_r[static_cast<std::size_t>(i)];
+    const int x0 = cellOf(e.cx - r, x_lo_, nx_), x1 = cellOf(e.cx + r, x_lo_, nx_);
+    const int y0 = cellOf(e.cy - r, y_lo_, ny_), y1 = cellOf(e.cy + r, y_lo_, ny_);
+    for (int cy = y0; cy <= y1; ++cy) {
+      for (int cx = x0; cx <= x1; ++cx) f(static_cast<std::size_t>(cy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(cx));
+    }
+  };
+  for (int i = 0; i < n; ++i) forCells(i, [&](std::size_t c) { ++count[c + 1]; });
+  for (std::size_t c = 0; c < cells; ++c) count[c + 1] += count[c];
+  cell_start_ = count;
+  entries_.resize(count[cells]);
+  for (int i = 0; i < n; ++i) {
+    forCells(i, [&](std::size_t c) { entries_[count[c]++] = by_zone_[static_cast<std::size_t>(i)]; });
+  }
+}
+
+int ZoneStateIndex::decide(const Entry& e, double dx, double dy, double d2, double c, double s) const {
+  if (!(d2 >= kTinyD2)) return -1;
+  switch (e.kind) {
+    case Kind::kCardioid: {
+      const double d = std::sqrt(d2);
+      const double f = e.p0 * d - e.p1 * (c * dx + s * dy) - d2;  // d·(ρ − d)
+      const double t = e.p2 * d;
+      return f > t ? 1 : (f < -t ? 0 : -1);
+    }
+    case Kind::kBez: {
+      const double f = e.p0 - d2 - e.p1 * (c * dx + s * dy);  // (ρ − d)(d − ρ₋)
+      return f > e.p2 ? 1 : (f < -e.p2 ? 0 : -1);
+    }
+    case Kind::kTable: {
+      // (W, Q) = d(cos α, |sin α|), α = ψ − λ folded into [0, π] (the table is even).
+      const double w = c * dx + s * dy, q = std::abs(s * dx - c * dy);
+      const double p = w / (std::abs(w) + q);  // in [−1, 1] (|w| ≤ |w| + q)
+      const int j = std::min(static_cast<int>((1.0 - p) * (0.5 * kBuckets)), kBuckets - 1);
+      const double* b = buckets_.data() + 3 * j;  // β_j, cos β_j, sin β_j
+      const double x = w * b[1] + q * b[2];  // d cos δ > 0
+      const double y = q * b[1] - w * b[2];  // d sin δ
+      const double t = y / x, t2 = t * t;
+      const double delta = t + t * t2 * (-1.0 / 3 + t2 * (1.0 / 5 + t2 * (-1.0 / 7 + t2 * (1.0 / 9))));
+      const Table& tab = tables_[static_cast<std::size_t>(e.table)];
+      const double u = std::max(0.0, (b[0] + delta) * tab.inv_step);
+      const int i = std::min(static_cast<int>(u), tab.last - 1);
+      const double rho = e.p0 * (tab.rho[i] + (std::min(u, static_cast<double>(tab.last)) - i) * (tab.rho[i + 1] - tab.rho[i]));
+      const double g = rho - std::sqrt(d2);
+      return g > e.p1 ? 1 : (g < -e.p1 ? 0 : -1);
+    }
+    case Kind::kContains:
+      break;
+  }
+  return -1;
+}
+
+int ZoneStateIndex::fastTest(int zone, double dx, double dy, double c, double s) const {
+  return decide(by_zone_[static_cast<std::size_t>(zone)], dx, dy, dx * dx + dy * dy, c, s);
+}
+
+int ZoneStateIndex::firstContainingSlow(const LiftedState& state, std::size_t cell) const {
+  for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
+    const Entry& e = entries_[k];
+    const double dx = state.x - e.cx, dy = state.y - e.cy;
+    if (dx * dx + dy * dy > e.r2) continue;
+    if (zones_[static_cast<std::size_t>(e.zone)].contains(state)) return e.zone;
+  }
+  return -1;
+}
+
+int ZoneStateIndex::firstContaining(const LiftedState& state) const {
+  const double x = state.x, y = state.y;
+  if (!(x >= x_lo_ && x <= x_hi_ && y >= y_lo_ && y <= y_hi_)) return -1;  // in no box (or NaN)
+  const double fx = (x - x_lo_) * inv_cell_, fy = (y - y_lo_) * inv_cell_;
+  const int ix = fx < nx_ ? static_cast<int>(fx) : nx_ - 1;
+  const int iy = fy < ny_ ? static_cast<int>(fy) : ny_ - 1;
+  const std::size_t cell = static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(ix);
+  if (!(std::abs(state.psi) <= kFastSinCosMaxArg)) return firstContainingSlow(state, cell);
+  const Entry* e = entries_.data() + cell_start_[cell];
+  const Entry* const end = entries_.data() + cell_start_[cell + 1];
+  SinCos cs{0.0, 0.0};
+  bool have_cs = false;
+  for (; e != end; ++e) {
+    const double dx = x - e->cx, dy = y - e->cy, d2 = dx * dx + dy * dy;
+    if (d2 > e->r2) continue;  // outside the (inflated) conservative disc
+    if (!have_cs) {
+      cs = fastSinCos(state.psi);
+      have_cs = true;
+    }
+    const int r = decide(*e, dx, dy, d2, cs.cos, cs.sin);
+    if (r > 0) return e->zone;
+    if (r < 0 && zones_[static_cast<std::size_t>(e->zone)].contains(state)) return e->zone;
+  }
+  return -1;
+}
+
+}  // namespace ezlift::geometry
