@@ -5,7 +5,7 @@
 /// For |ψ| ≤ kFastSinCosMaxArg: ψ = kπ/2 + r with k the nearest integer to 2ψ/π and
 /// r = (ψ − k·P1) − k·P2 (P1 + P2 = π/2 to ~2⁻⁸⁵; P1 has 33 significant bits, so k·P1 and the
 /// first subtraction are exact for |k| < 2²⁰), then the Taylor polynomials of sin r to r¹⁵ and of
-/// cos r to r¹⁶ on |r| ≤ π/4 (+ rounding): alternating series with decreasing terms, so the
+/// cos r to r¹⁶ on |r| ≤ π/4 (+ rounding), by Estrin's scheme: alternating series with decreasing terms, so the
 /// truncation errors are at most (π/4)¹⁷/17! < 5·10⁻¹⁷ and (π/4)¹⁸/18! < 3·10⁻¹⁸. The absolute
 /// error of each result is a few units of 2⁻⁵³ (test_zone_state_index checks ≤ 4·10⁻¹⁶ against
 /// std::sin/std::cos); callers that decide by it must charge such an error (zone_state_index.h
@@ -34,24 +34,17 @@ inline SinCos fastSinCos(double psi) {
   const int k = static_cast<int>(kf + (kf >= 0.0 ? 0.5 : -0.5));  // |k| < 2^17: no overflow
   const double kd = static_cast<double>(k);
   const double r = (psi - kd * kP1) - kd * kP2;
-  const double r2 = r * r;
-  // sin r = r − r³/3! + … − r¹⁵/15!;  cos r = 1 − r²/2! + … + r¹⁶/16!.
-  const double sr =
-      r + r * r2 *
-              (-1.0 / 6 +
-               r2 * (1.0 / 120 +
-                     r2 * (-1.0 / 5040 +
-                           r2 * (1.0 / 362880 +
-                                 r2 * (-1.0 / 39916800 +
-                                       r2 * (1.0 / 6227020800.0 + r2 * (-1.0 / 1307674368000.0)))))));
-  const double cr =
-      1.0 + r2 * (-0.5 +
-                  r2 * (1.0 / 24 +
-                        r2 * (-1.0 / 720 +
-                              r2 * (1.0 / 40320 +
-                                    r2 * (-1.0 / 3628800 +
-                                          r2 * (1.0 / 479001600.0 +
-                                                r2 * (-1.0 / 87178291200.0 + r2 * (1.0 / 20922789888000.0))))))));
+  // sin r = r + r·z·S(z), cos r = 1 + z·C(z), z = r², with S(z) = −1/3! + z/5! − … − z⁶/15! and
+  // C(z) = −1/2! + z/4! − … + z⁷/16!, evaluated by Estrin's scheme (shorter dependency chains
+  // than Horner; every term is far below the leading 1 or r, so the rounding stays ~1 ulp).
+  const double z = r * r, z2 = z * z, z4 = z2 * z2;
+  const double s_poly = (-1.0 / 6 + z * (1.0 / 120)) + z2 * (-1.0 / 5040 + z * (1.0 / 362880)) +
+                        z4 * ((-1.0 / 39916800 + z * (1.0 / 6227020800.0)) + z2 * (-1.0 / 1307674368000.0));
+  const double c_poly = (-0.5 + z * (1.0 / 24)) + z2 * (-1.0 / 720 + z * (1.0 / 40320)) +
+                        z4 * ((-1.0 / 3628800 + z * (1.0 / 479001600.0)) +
+                              z2 * (-1.0 / 87178291200.0 + z * (1.0 / 20922789888000.0)));
+  const double sr = r + (r * z) * s_poly;
+  const double cr = 1.0 + z * c_poly;
   // Quadrant q = k mod 4 without a branch: (cos ψ, sin ψ) = rotations of (cr, sr) by qπ/2.
   // The factors are 0 or ±1, so the products and sums below are exact.
   static constexpr double kCc[4] = {1, 0, -1, 0}, kCs[4] = {0, -1, 0, 1};
