@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <utility>
 
 #include "ezlift/geometry/angle.h"
@@ -33,6 +34,14 @@ constexpr double kMaxFastRadius = 0x1p500;
 // [−ε, 1/32 + ε] (ε: the rounding of P), and δ = atan t, t = tan δ, |t| < 0.0313, by its
 // alternating series to t⁹ (truncation ≤ |t|¹¹/11 < 3·10⁻¹⁸).
 constexpr int kBuckets = 128;
+// Bucket j's range of ρ is taken over [β_j − ε, β_{j+1} + ε]: the computed bucket of a state holds
+// its exact α to within the rounding of (W, Q) and P (a few 2⁻⁵³ rad).
+constexpr double kBucketWidening = 0x1p-30;
+
+double bucketStart(int j) {
+  const double p = 1.0 - 2.0 * j / kBuckets;
+  return j >= kBuckets ? kPi : std::atan2(1.0 - std::abs(p), p);  // the diamond |x| + y = 1 at x = p
+}
 
 struct Unwrapped {
   const RangeModel* base;
@@ -55,6 +64,7 @@ ZoneStateIndex::ZoneStateIndex(std::vector<EngagementZone> zones) : zones_(std::
   kinds_.resize(zones_.size(), Kind::kContains);
   by_zone_.resize(zones_.size());
   std::vector<double> box_r(zones_.size());
+  std::map<const TableRange*, std::int32_t> table_of;  // one Table per distinct TableRange
   for (int i = 0; i < n; ++i) {
     const EngagementZone& z = zones_[static_cast<std::size_t>(i)];
     const RangeModel& m = z.range();
@@ -88,13 +98,10 @@ ZoneStateIndex::ZoneStateIndex(std::vector<EngagementZone> zones) : zones_(std::
         e.p1 = 2.0 * a;
         e.p2 = t * 2.0 * (a + bb) * (1.0 + 0x1p-20);
       } else if (const auto* tab = dynamic_cast<const TableRange*>(u.base)) {
-        const std::vector<double>& rho = tab->ranges();
         e.kind = Kind::kTable;
         e.p0 = u.scale;
         e.p1 = t;
-        e.table = static_cast<std::int32_t>(tables_.size());
-        const double last = static_cast<double>(rho.size() - 1);
-        tables_.push_back({rho.data(), last / kPi, static_cast<std::int32_t>(rho.size() - 1)});
+        e.table = tableIndex(*tab, table_of);
       }
     }
     kinds_[static_cast<std::size_t>(i)] = e.kind;
@@ -106,8 +113,7 @@ ZoneStateIndex::ZoneStateIndex(std::vector<EngagementZone> zones) : zones_(std::
   if (n == 0) return;
   buckets_.resize(3 * kBuckets);
   for (int j = 0; j < kBuckets; ++j) {
-    const double p = 1.0 - 2.0 * j / kBuckets;
-    const double beta = std::atan2(1.0 - std::abs(p), p);  // the diamond |x| + y = 1 at x = p
+    const double beta = bucketStart(j);
     buckets_[3 * static_cast<std::size_t>(j)] = beta;
     buckets_[3 * static_cast<std::size_t>(j) + 1] = std::cos(beta);
     buckets_[3 * static_cast<std::size_t>(j) + 2] = std::sin(beta);
@@ -160,6 +166,32 @@ ZoneStateIndex::ZoneStateIndex(std::vector<EngagementZone> zones) : zones_(std::
   }
 }
 
+std::int32_t ZoneStateIndex::tableIndex(const TableRange& model, std::map<const TableRange*, std::int32_t>& known) {
+  const auto it = known.find(&model);
+  if (it != known.end()) return it->second;
+  const std::vector<double>& rho = model.ranges();
+  const std::size_t last = rho.size() - 1;
+  Table t{rho.data(), static_cast<double>(last) / kPi, static_cast<std::int32_t>(last), {}};
+  // min and max of the piecewise-linear ρ over each widened bucket: its ends and the nodes inside.
+  t.bounds.resize(2 * kBuckets);
+  for (int j = 0; j < kBuckets; ++j) {
+    const double a0 = std::max(0.0, bucketStart(j) - kBucketWidening);
+    const double a1 = std::min(kPi, bucketStart(j + 1) + kBucketWidening);
+    double lo = std::min(model.range(a0), model.range(a1)), hi = std::max(model.range(a0), model.range(a1));
+    const std::size_t k0 = static_cast<std::size_t>(std::max(0.0, std::floor(a0 * t.inv_step)));
+    for (std::size_t k = k0; k <= last && static_cast<double>(k) * kPi / static_cast<double>(last) <= a1 + 1e-12; ++k) {
+      if (static_cast<double>(k) * kPi / static_cast<double>(last) < a0 - 1e-12) continue;
+      lo = std::min(lo, rho[k]);
+      hi = std::max(hi, rho[k]);
+    }
+    t.bounds[2 * static_cast<std::size_t>(j)] = lo;
+    t.bounds[2 * static_cast<std::size_t>(j) + 1] = hi;
+  }
+  tables_.push_back(std::move(t));
+  known.emplace(&model, static_cast<std::int32_t>(tables_.size() - 1));
+  return static_cast<std::int32_t>(tables_.size() - 1);
+}
+
 int ZoneStateIndex::decide(const Entry& e, double dx, double dy, double d2, double c, double s) const {
   if (!(d2 >= kTinyD2)) return -1;
   switch (e.kind) {
@@ -178,16 +210,21 @@ int ZoneStateIndex::decide(const Entry& e, double dx, double dy, double d2, doub
       const double w = c * dx + s * dy, q = std::abs(s * dx - c * dy);
       const double p = w / (std::abs(w) + q);  // in [−1, 1] (|w| ≤ |w| + q)
       const int j = std::min(static_cast<int>((1.0 - p) * (0.5 * kBuckets)), kBuckets - 1);
+      const Table& tab = tables_[static_cast<std::size_t>(e.table)];
+      // ρ over the bucket lies in [lo, hi]: most states are decided here.
+      const double d = std::sqrt(d2);
+      const double* lh = tab.bounds.data() + 2 * j;
+      if (d < e.p0 * lh[0] - e.p1) return 1;
+      if (d > e.p0 * lh[1] + e.p1) return 0;
       const double* b = buckets_.data() + 3 * j;  // β_j, cos β_j, sin β_j
       const double x = w * b[1] + q * b[2];  // d cos δ > 0
       const double y = q * b[1] - w * b[2];  // d sin δ
       const double t = y / x, t2 = t * t;
       const double delta = t + t * t2 * (-1.0 / 3 + t2 * (1.0 / 5 + t2 * (-1.0 / 7 + t2 * (1.0 / 9))));
-      const Table& tab = tables_[static_cast<std::size_t>(e.table)];
       const double u = std::max(0.0, (b[0] + delta) * tab.inv_step);
       const int i = std::min(static_cast<int>(u), tab.last - 1);
       const double rho = e.p0 * (tab.rho[i] + (std::min(u, static_cast<double>(tab.last)) - i) * (tab.rho[i + 1] - tab.rho[i]));
-      const double g = rho - std::sqrt(d2);
+      const double g = rho - d;
       return g > e.p1 ? 1 : (g < -e.p1 ? 0 : -1);
     }
     case Kind::kContains:

@@ -17,10 +17,12 @@
 /// Immutable after construction, thread-safe. Keeps copies of the zones (which share the models).
 
 #include <cstdint>
+#include <map>
 #include <vector>
 
 #include "ezlift/geometry/engagement_zone.h"
 #include "ezlift/geometry/lifted_state.h"
+#include "ezlift/geometry/table_range.h"
 
 namespace ezlift::geometry {
 
@@ -57,8 +59,10 @@ class ZoneStateIndex {
     const double* rho;  // the samples (owned by the TableRange, which zones_ keeps alive)
     double inv_step;    // (K − 1)/π
     std::int32_t last;  // K − 1
+    std::vector<double> bounds;  // per angle bucket j: min and max of ρ over it (widened), unscaled
   };
 
+  std::int32_t tableIndex(const TableRange& model, std::map<const TableRange*, std::int32_t>& known);
   int decide(const Entry& e, double dx, double dy, double d2, double c, double s) const;
   int firstContainingSlow(const LiftedState& state, std::size_t cell) const;
 
