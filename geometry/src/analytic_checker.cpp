@@ -140,7 +140,7 @@ CollisionResult AnalyticChecker::checkState(const LiftedState& state) const {
     return CollisionResult::invalidInput();
   }
   if (!domain_.contains(state.x, state.y)) return CollisionResult::domainExit(0.0);
-  const int zone = zoneContaining(state);
+  const int zone = state_index_->firstContaining(state);
   if (zone >= 0) return CollisionResult::zoneHit(zone, 0.0);
   return CollisionResult::clear();
 }

@@ -13,6 +13,8 @@
 /// Pure and thread-safe.
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace ezlift::geometry {
 
@@ -30,9 +32,14 @@ inline SinCos fastSinCos(double psi) {
   constexpr double kTwoOverPi = 6.36619772367581382433e-01;
   constexpr double kP1 = 1.57079632673412561417e+00;  // π/2, first 33 bits (fdlibm pio2_1)
   constexpr double kP2 = 6.07710050650619224932e-11;  // π/2 − kP1 (fdlibm pio2_1t)
-  const double kf = psi * kTwoOverPi;
-  const int k = static_cast<int>(kf + (kf >= 0.0 ? 0.5 : -0.5));  // |k| < 2^17: no overflow
-  const double kd = static_cast<double>(k);
+  // k = the nearest integer to 2ψ/π by the 1.5·2⁵² trick (round to nearest in the default
+  // rounding mode; exact for |2ψ/π| < 2⁵¹); its low bits are those of the sum's significand.
+  constexpr double kRound = 0x1.8p52;
+  const double shifted = psi * kTwoOverPi + kRound;
+  const double kd = shifted - kRound;
+  std::uint64_t bits;
+  std::memcpy(&bits, &shifted, sizeof bits);
+  const int q = static_cast<int>(bits & 3u);  // k mod 4 (two's complement for k < 0)
   const double r = (psi - kd * kP1) - kd * kP2;
   // sin r = r + r·z·S(z), cos r = 1 + z·C(z), z = r², with S(z) = −1/3! + z/5! − … − z⁶/15! and
   // C(z) = −1/2! + z/4! − … + z⁷/16!, evaluated by Estrin's scheme (shorter dependency chains
@@ -49,7 +56,6 @@ inline SinCos fastSinCos(double psi) {
   // The factors are 0 or ±1, so the products and sums below are exact.
   static constexpr double kCc[4] = {1, 0, -1, 0}, kCs[4] = {0, -1, 0, 1};
   static constexpr double kSc[4] = {0, 1, 0, -1}, kSs[4] = {1, 0, -1, 0};
-  const int q = k & 3;
   return {kCc[q] * cr + kCs[q] * sr, kSc[q] * cr + kSs[q] * sr};
 }
 

@@ -255,20 +255,27 @@ int ZoneStateIndex::firstContaining(const LiftedState& state) const {
   const int iy = fy < ny_ ? static_cast<int>(fy) : ny_ - 1;
   const std::size_t cell = static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(ix);
   if (!(std::abs(state.psi) <= kFastSinCosMaxArg)) return firstContainingSlow(state, cell);
-  const Entry* e = entries_.data() + cell_start_[cell];
+  // The disc test of every entry first, as a bit mask (no branch per entry: which entries pass
+  // is unpredictable), then the fast tests of the passing ones in zone order.
+  const Entry* chunk = entries_.data() + cell_start_[cell];
   const Entry* const end = entries_.data() + cell_start_[cell + 1];
-  SinCos cs{0.0, 0.0};
-  bool have_cs = false;
-  for (; e != end; ++e) {
-    const double dx = x - e->cx, dy = y - e->cy, d2 = dx * dx + dy * dy;
-    if (d2 > e->r2) continue;  // outside the (inflated) conservative disc
-    if (!have_cs) {
-      cs = fastSinCos(state.psi);
-      have_cs = true;
+  // cos ψ and sin ψ before the grid's loads: their latency overlaps the disc tests.
+  const SinCos cs = fastSinCos(state.psi);
+  for (; chunk < end; chunk += 64) {
+    const int n = static_cast<int>(std::min<std::ptrdiff_t>(end - chunk, 64));
+    std::uint64_t mask = 0;
+    for (int k = 0; k < n; ++k) {
+      const double dx = x - chunk[k].cx, dy = y - chunk[k].cy;
+      mask |= static_cast<std::uint64_t>(dx * dx + dy * dy <= chunk[k].r2) << k;
     }
-    const int r = decide(*e, dx, dy, d2, cs.cos, cs.sin);
-    if (r > 0) return e->zone;
-    if (r < 0 && zones_[static_cast<std::size_t>(e->zone)].contains(state)) return e->zone;
+    while (mask != 0) {
+      const Entry& e = chunk[__builtin_ctzll(mask)];
+      mask &= mask - 1;
+      const double dx = x - e.cx, dy = y - e.cy;
+      const int r = decide(e, dx, dy, dx * dx + dy * dy, cs.cos, cs.sin);
+      if (r > 0) return e.zone;
+      if (r < 0 && zones_[static_cast<std::size_t>(e.zone)].contains(state)) return e.zone;
+    }
   }
   return -1;
 }
