@@ -26,11 +26,11 @@ import ezlift
 
 
 def cpp_ns(build, rounds):
-    out = subprocess.run([os.path.join(build, "bin", "bench_collision"), "--benchmark_filter=^(Analytic|Mesh)State(Distinct)?/24$",
+    out = subprocess.run([os.path.join(build, "bin", "bench_collision"), "--benchmark_filter=^(Analytic|Mesh)State(Distinct)?/N:24/model:0$",
                           f"--benchmark_repetitions={rounds}", "--benchmark_min_time=0.3", "--benchmark_format=json"],
                          check=True, capture_output=True, text=True).stdout
     runs = [b for b in json.loads(out)["benchmarks"] if b.get("run_type") == "iteration"]
-    return {(k, w): [b["cpu_time"] for b in runs if b["name"] == k + ("Distinct" if w == "distinct" else "") + "/24"]
+    return {(k, w): [b["cpu_time"] for b in runs if b["name"] == k + ("Distinct" if w == "distinct" else "") + "/N:24/model:0"]
             for k in ("AnalyticState", "MeshState") for w in ("distinct", "cycled")}
 
 
