@@ -3,7 +3,8 @@
 // AnalyticChecker::zoneContaining against a brute-force long-double evaluation of the model's
 // formula (issue 16's text) on random states, states within 10⁻¹⁵ … 10⁻⁶ of the zone boundary,
 // on the table's sample angles and the angle buckets' edges, near the centre and at the cusp;
-// zoneContaining equal to EngagementZone::contains on every state; and a grid of mixed zones.
+// zoneContaining equal to EngagementZone::contains on every state; a grid of mixed zones; a cell
+// of 150 zones.
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -339,4 +340,31 @@ TEST(ZoneStateIndex, EmptyAndDegenerateZones) {
   EXPECT_EQ(v.zoneContaining({1e-9, 0, 0}), -1);
   EXPECT_EQ(v.zoneContaining({1e-9, 0, kPi}), 0);
   EXPECT_EQ(v.zoneContaining({0, 0, 0}), 0);
+}
+
+// More than 64 zones in one cell (the disc tests run in chunks of 64): still the first zone
+// whose contains accepts.
+TEST(ZoneStateIndex, CrowdedCell) {
+  std::mt19937_64 rng(12);
+  std::uniform_real_distribution<double> u(-0.01, 0.01), h(0.0, kTwoPi), r(0.02, 0.2);
+  std::vector<EngagementZone> zones;
+  for (int i = 0; i < 150; ++i) {
+    const Eigen::Vector2d c(0.5 + u(rng), 0.5 + u(rng));
+    if (i % 3 == 0) zones.push_back(EngagementZone::cardioid(c, r(rng)));
+    if (i % 3 == 1) zones.emplace_back(c, std::make_shared<BezRange>(r(rng), 0.5, 0.0));
+    if (i % 3 == 2) zones.emplace_back(c, std::make_shared<TableRange>(std::vector<double>{r(rng), 0.0, r(rng)}));
+  }
+  const AnalyticChecker checker(zones, Domain{});
+  std::uniform_real_distribution<double> p(0.2, 0.8);
+  int late = 0;
+  for (int i = 0; i < caseCount(20000); ++i) {
+    const LiftedState s{p(rng), p(rng), h(rng)};
+    int brute = -1;
+    for (int k = 0; k < static_cast<int>(zones.size()) && brute < 0; ++k) {
+      if (zones[static_cast<std::size_t>(k)].contains(s)) brute = k;
+    }
+    ASSERT_EQ(checker.zoneContaining(s), brute) << s.x << " " << s.y << " " << s.psi;
+    late += brute >= 64;
+  }
+  EXPECT_GT(late, 0);  // some answers come from the second chunk
 }
