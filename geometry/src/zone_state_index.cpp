@@ -192,7 +192,7 @@ std::int32_t ZoneStateIndex::tableIndex(const TableRange& model, std::map<const 
   return static_cast<std::int32_t>(tables_.size() - 1);
 }
 
-int ZoneStateIndex::decide(const Entry& e, double dx, double dy, double d2, double c, double s) const {
+__attribute__((always_inline)) inline int ZoneStateIndex::decide(const Entry& e, double dx, double dy, double d2, double c, double s) const {
   if (!(d2 >= kTinyD2)) return -1;
   switch (e.kind) {
     case Kind::kCardioid: {

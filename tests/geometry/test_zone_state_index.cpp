@@ -1,7 +1,7 @@
 // The analytic state check's fast per-model tests (geometry/src/zone_state_index.h, white-box):
 // fastSinCos against libm; for every model (cardioid, BEZ, tables, scaled), the fast test and
 // AnalyticChecker::zoneContaining against a brute-force long-double evaluation of the model's
-// formula (issue 16's text) on random states, states within 10⁻¹⁵ … 10⁻⁶ of the zone boundary,
+// formula (issue 16's text) on random states, states within 10⁻¹⁵ … 10⁻³ of the zone boundary,
 // on the table's sample angles and the angle buckets' edges, near the centre and at the cusp;
 // zoneContaining equal to EngagementZone::contains on every state; a grid of mixed zones; a cell
 // of 150 zones.
