@@ -14,6 +14,8 @@ ezlift_add_module(planner
   src/planner_param_bounds.cpp
   src/planner_factory.cpp
   src/free_heading_goal.cpp
+  src/problem_setup.cpp
+  src/ompl_seed.cpp
   src/plan.cpp
   src/risk_level.cpp
   src/path_io.cpp

@@ -75,7 +75,9 @@ ezlift_add_test(test_plan planner/test_plan.cpp planner/asan_slow_unwind.cpp LIB
 ezlift_add_test(test_risk_level planner/test_risk_level.cpp LIBS ezlift::planner)
 ezlift_add_test(test_monte_carlo planner/test_monte_carlo.cpp LIBS ezlift::planner ezlift::geometry)
 # Plans and queries from several threads on shared worlds (also run under ThreadSanitizer).
-ezlift_add_test(test_concurrency planner/test_concurrency.cpp LIBS ezlift::planner ezlift::meshes)
+# With ProblemSetup's tests (two setups on two threads; white-box: planner/src's neighbour grid).
+ezlift_add_test(test_concurrency planner/test_concurrency.cpp planner/test_problem_setup.cpp LIBS ezlift::planner ezlift::meshes)
+target_include_directories(test_concurrency PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 
 # ---- compare ----
 ezlift_add_test(test_checker_comparison compare/test_checker_comparison.cpp LIBS ezlift::compare nlohmann_json::nlohmann_json)

@@ -70,8 +70,8 @@ void ConnectThenRRTstar::setProblemDefinition(const ob::ProblemDefinitionPtr& pd
 void ConnectThenRRTstar::setup() {
   ob::Planner::setup();
   // Exact Dubins neighbours (OMPL's default structure re-solves O(n log k) Dubins paths per
-  // query); the planar grid comes from NearestNeighborGrid::forThisThread(), as for RRT*.
-  optimiser_->setNearestNeighbors<DubinsNearestNeighbors>();
+  // query) on the grid of this problem's state space, as for RRT*.
+  if (const auto grid = neighborGridFor(*si_)) optimiser_->setDubinsNeighbors(*grid);
   connect_->setup();
   astar_->setup();
   optimiser_->setup();

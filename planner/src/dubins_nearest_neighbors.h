@@ -1,30 +1,43 @@
 #pragma once
 /// \file dubins_nearest_neighbors.h
-/// Private to ezlift::planner (not installed): the neighbour structures planPath installs in
-/// OMPL's RRT* and RRT-Connect.
+/// Private to ezlift::planner (not installed): the neighbour structures of ezlift's tree planners
+/// (OMPL's RRT* family as makePlanner makes them, DubinsRRTConnect, ConnectThenRRTstar).
 /// Neighbour queries under the (asymmetric, non-metric) Dubins distance for OMPL's tree planners.
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <utility>
 #include <vector>
 
+#include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/datastructures/NearestNeighborsSqrtApprox.h>
 
+#include "ezlift/planner/robust_dubins_state_space.h"
+
 namespace ezlift::planner {
 
-/// Planar layout of the grid of the structures created afterwards on the same thread (OMPL
-/// planners create their nearest-neighbour structures without arguments).
+/// Planar layout of a structure's grid, given to its constructor.
 struct NearestNeighborGrid {
   double x_min = 0.0, y_min = 0.0, x_max = 1.0, y_max = 1.0;
   double cell = 0.05;         ///< LU
   double turn_radius = 0.0;  ///< LU; > 0 enables the heading lower bound R·|Δψ|
-  static NearestNeighborGrid& forThisThread() {
-    thread_local NearestNeighborGrid grid;
-    return grid;
-  }
 };
+
+/// The grid of a planning problem on `si`: the bounds of its RobustDubinsStateSpace (the
+/// scenario's domain, see ProblemSetup), cells of 1/24 of the longer side, the heading bound
+/// with R·(1 − 1e-9). A function of the space alone, so every planner built on `si` (by
+/// planPath, a ProblemSetup or makePlanner directly) gets the grid of its own problem. nullopt
+/// for another state space (the planners then keep OMPL's default structure).
+inline std::optional<NearestNeighborGrid> neighborGridFor(const ompl::base::SpaceInformation& si) {
+  const auto* space = dynamic_cast<const RobustDubinsStateSpace*>(si.getStateSpace().get());
+  if (space == nullptr) return std::nullopt;
+  const ompl::base::RealVectorBounds& b = space->getBounds();
+  const double width = b.high[0] - b.low[0], height = b.high[1] - b.low[1];
+  return NearestNeighborGrid{b.low[0], b.low[1], b.high[0], b.high[1], std::max(width, height) / 24.0,
+                             space->turnRadius() * (1.0 - 1e-9)};
+}
 
 /// OMPL's choice for non-metric spaces (NearestNeighborsSqrtApprox) with exact, pruned k- and
 /// r-neighbour queries under the two-way distance min(d(e → q), d(q → e)): RRT* takes both its
@@ -48,7 +61,7 @@ class DubinsNearestNeighborsImpl : public ompl::NearestNeighborsSqrtApprox<T> {
   using Base = ompl::NearestNeighborsSqrtApprox<T>;
 
  public:
-  DubinsNearestNeighborsImpl() : grid_(NearestNeighborGrid::forThisThread()) {
+  explicit DubinsNearestNeighborsImpl(const NearestNeighborGrid& grid) : grid_(grid) {
     nx_ = std::clamp(static_cast<int>(std::ceil((grid_.x_max - grid_.x_min) / grid_.cell)), 1, 512);
     ny_ = std::clamp(static_cast<int>(std::ceil((grid_.y_max - grid_.y_min) / grid_.cell)), 1, 512);
     cell_x_ = (grid_.x_max - grid_.x_min) / nx_;

@@ -8,27 +8,17 @@
 #include <memory>
 #include <mutex>
 
-#include <ompl/base/DiscreteMotionValidator.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
-#include <ompl/base/SpaceInformation.h>
-#include <ompl/base/goals/GoalSampleableRegion.h>
-#include <ompl/base/goals/GoalState.h>
-#include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/planners/rrt/RRTstar.h>
-#include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
 
 #include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/dubins.h"
 #include "ezlift/geometry/input_error.h"
-#include "ezlift/geometry/scenario_io.h"
-#include "ezlift/planner/dubins_motion_validator.h"
-#include "dubins_nearest_neighbors.h"
-#include "free_heading_goal.h"
-#include "planar_heuristic_path_length.h"
+#include "ezlift/planner/ompl_seed.h"
+#include "ezlift/planner/problem_setup.h"
 #include "ezlift/planner/robust_dubins_state_space.h"
-#include "ezlift/planner/zone_validity_checker.h"
+#include "free_heading_goal.h"
 
 namespace ezlift::planner {
 
@@ -85,27 +75,6 @@ PlannedPath plannedPathThrough(std::vector<LiftedState> states, const geometry::
 
 }  // namespace
 
-void requireFreeEndpoints(const geometry::Scenario& scenario, const std::string& source_name) {
-  for (std::size_t i = 0; i < scenario.zones.size(); ++i) {
-    const auto& z = scenario.zones[i];
-    if (z.contains(scenario.start)) {
-      throw InputError(source_name, "start", "the start state lies inside engagement zone " + std::to_string(i));
-    }
-    if (scenario.goal.heading) {
-      if (z.contains(scenario.goal.state())) {
-        throw InputError(source_name, "goal", "the goal state lies inside engagement zone " + std::to_string(i));
-      }
-    } else {
-      // Free heading: some heading is free iff d > min over headings of ρ = minRange().
-      const double d = (scenario.goal.position - z.center()).norm();
-      if (d <= z.range().minRange()) {
-        throw InputError(source_name, "goal",
-                         "the goal position is threatened by engagement zone " + std::to_string(i) + " at every heading");
-      }
-    }
-  }
-}
-
 namespace {
 
 // Every piece in its own (forward) direction with the planner's checker: whatever the planner
@@ -142,83 +111,96 @@ std::string checkPlannedPath(const ControlPath& path, const geometry::Scenario& 
   return recheckPiecesAndVerify(path.pieces(), path, scenario, checker, report);
 }
 
-PlanResult planPath(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
-                    const PlanOptions& options) {
+namespace {
+
+void requireValidBudget(const PlanOptions& options) {
   if (!options.iterations && !(std::isfinite(options.time_budget_s) && options.time_budget_s > 0.0)) {
-    throw InputError("<argument>", "--time", "the budget must be a finite number of seconds > 0");
+    throw InputError("<argument>", "PlanOptions::time_budget_s", "the budget must be a finite number of seconds > 0");
   }
   if (options.iterations && (*options.iterations == 0 || *options.iterations > kMaxPlanIterations)) {
-    throw InputError("<argument>", "--iterations", "must be between 1 and " + std::to_string(kMaxPlanIterations));
+    throw InputError("<argument>", "PlanOptions::iterations", "must be between 1 and " + std::to_string(kMaxPlanIterations));
   }
-  requireFreeEndpoints(scenario, "<scenario>");
-  // The checker may be more conservative than the zones (a mesh with a large max_error): a start
-  // or goal it calls blocked would only make the planner fail with OMPL's multi-line errors.
-  if (!checker.checkState(scenario.start).free) {
-    throw InputError("<scenario>", "start", "the " + checker.name() + " checker reports the start state in collision");
-  }
-  if (scenario.goal.heading && !checker.checkState(scenario.goal.state()).free) {
-    throw InputError("<scenario>", "goal", "the " + checker.name() + " checker reports the goal state in collision");
-  }
+}
 
-  geometry::validateScenario(scenario, "<scenario>");  // a hand-built scenario: R, domain, zones
-  // OMPL takes its seed once per process, before its first generator exists; later calls
-  // would only print an error.
-  static std::once_flag seeded;
-  std::call_once(seeded, [&] { ompl::RNG::setSeed(options.seed); });
+// makePlanner's errors name the command line's flags (planner_factory.h); planPath's name
+// PlanOptions' fields.
+ob::PlannerPtr makeOptionsPlanner(ProblemSetup& setup, const PlanOptions& options) {
+  try {
+    return setup.makePlanner(options.planner, options.params);
+  } catch (const InputError& e) {
+    if (e.field() == "--planner") throw InputError(e.file(), "PlanOptions::planner", e.reason());
+    if (e.field() == "--param") throw InputError(e.file(), "PlanOptions::params", e.reason());
+    throw;
+  }
+}
+
+// Every evaluation of the termination condition is counted (the iteration budget's unit, and
+// the `iteration` of each cost sample). PRM* evaluates it from two threads: atomic.
+ob::PlannerTerminationCondition budgetCondition(const PlanOptions& options, std::atomic<std::uint64_t>& iteration_count,
+                                                const std::atomic<bool>& found) {
+  ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(options.time_budget_s);
+  if (options.iterations) {
+    const std::uint64_t limit = *options.iterations;
+    ptc = ob::PlannerTerminationCondition([&iteration_count, limit] { return ++iteration_count > limit; });
+  } else {
+    ptc = ob::PlannerTerminationCondition([&iteration_count, timed = ptc] {
+      ++iteration_count;
+      return timed.eval();
+    });
+  }
+  if (options.stop_at_first_solution) {
+    ptc = ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition([&found] { return found.load(); }));
+  }
+  return ptc;
+}
+
+// The solution of the problem definition as a path, re-checked and verified (planPath's last step).
+void acceptSolution(const ob::ProblemDefinition& pdef, const geometry::Scenario& scenario,
+                    const geometry::CollisionChecker& checker, PlanResult& result) {
+  auto* geometric = pdef.getSolutionPath()->as<og::PathGeometric>();
+  std::vector<LiftedState> states;
+  for (const ob::State* s : geometric->getStates()) states.push_back(RobustDubinsStateSpace::toLifted(s));
+  PlannedPath planned = plannedPathThrough(states, scenario);
+  result.piece_checks += planned.pieces.size();
+  const std::string rejected = checkPlannedPath(planned, scenario, checker, &result.verification);
+  result.path = std::move(planned.controls);  // when rejected: kept for diagnosis
+  result.path_pieces = std::move(planned.pieces);
+  if (!rejected.empty()) {
+    result.message = rejected;
+    return;
+  }
+  result.length = result.path.length();
+  result.solved = true;
+  if (!result.first_solution_s) result.first_solution_s = result.planning_s;
+  if (result.cost_history.empty() || std::abs(result.cost_history.back().length - result.length) > 1e-9) {
+    result.cost_history.push_back({result.planning_s, result.length, result.iterations});
+  }
+}
+
+}  // namespace
+
+PlanResult planPath(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
+                    const PlanOptions& options) {
+  requireValidBudget(options);
+  ProblemSetup setup(scenario, checker, options.motion_validation);  // validates the scenario
+  // After validation, before the first OMPL random generator (building the setup makes none).
+  seedOmplOnce(options.seed);
 
   PlanResult result;
   result.planner = options.planner;
   result.checker = checker.name();
-  const double radius = scenario.vehicle.turn_radius;
-
-  auto space = std::make_shared<RobustDubinsStateSpace>(radius);
-  ob::RealVectorBounds bounds(2);
-  bounds.setLow(0, scenario.domain.x_min);
-  bounds.setHigh(0, scenario.domain.x_max);
-  bounds.setLow(1, scenario.domain.y_min);
-  bounds.setHigh(1, scenario.domain.y_max);
-  space->setBounds(bounds);
-  auto si = std::make_shared<ob::SpaceInformation>(space);
-  auto counters = std::make_shared<CheckCounters>();
-  si->setStateValidityChecker(std::make_shared<ZoneValidityChecker>(si, checker, counters));
-  if (options.motion_validation == MotionValidation::kPieces) {
-    si->setMotionValidator(std::make_shared<DubinsMotionValidator>(si, checker, counters));
-  } else {
-    si->setMotionValidator(std::make_shared<ob::DiscreteMotionValidator>(si));
-  }
-  si->setup();
-
-  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  ob::ScopedState<> start(space), goal(space);
-  RobustDubinsStateSpace::fromLifted(scenario.start, start.get());
-  pdef->addStartState(start);
-  if (scenario.goal.heading) {
-    RobustDubinsStateSpace::fromLifted(scenario.goal.state(), goal.get());
-    auto g = std::make_shared<ob::GoalState>(si);
-    g->setState(goal);
-    g->setThreshold(1e-9);
-    pdef->setGoal(g);
-  } else {
-    auto g = std::make_shared<FreeHeadingGoal>(si, scenario.goal.position);
-    if (g->maxSampleCount() == 0) {
-      // Some heading is free (requireFreeEndpoints), but too narrow a band for the scan; no
-      // planner is run on a goal with no valid state (FMT* would crash on it).
-      result.message = "no valid goal heading among " + std::to_string(kFreeHeadingGoalScan) +
-                       " evenly spaced ones (the " + checker.name() + " checker blocks the others)";
-      return result;
-    }
-    pdef->setGoal(g);
-  }
-  if (needsPlanarCostHeuristic(options.planner)) {
-    pdef->setOptimizationObjective(std::make_shared<PlanarHeuristicPathLength>(si, scenario.goal.position));
-  } else {
-    pdef->setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
+  if (!setup.goalHasValidState()) {
+    // Some heading is free (requireFreeEndpoints), but too narrow a band for the scan.
+    result.message = "no valid goal heading among " + std::to_string(kFreeHeadingGoalScan) +
+                     " evenly spaced ones (the " + checker.name() + " checker blocks the others)";
+    return result;
   }
 
   const auto t0 = std::chrono::steady_clock::now();
   std::atomic<std::uint64_t> iteration_count{0};
   std::atomic<bool> found{false};
   std::mutex history_mutex;
+  const ob::ProblemDefinitionPtr& pdef = setup.problemDefinition();
   pdef->setIntermediateSolutionCallback(
       [&](const ob::Planner*, const std::vector<const ob::State*>& states, const ob::Cost cost) {
         std::lock_guard<std::mutex> lock(history_mutex);
@@ -237,63 +219,20 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
         }
       });
 
-  ob::PlannerPtr planner = makePlanner(options.planner, si, options.params);
-  planner->setProblemDefinition(pdef);
-  // Tree planners: exact neighbour queries pruned by the planar lower bound of the Dubins length
-  // (OMPL's default re-solves O(n log k) Dubins paths per query on this non-metric space).
-  NearestNeighborGrid& grid = NearestNeighborGrid::forThisThread();
-  grid = {scenario.domain.x_min, scenario.domain.y_min, scenario.domain.x_max, scenario.domain.y_max,
-          std::max(scenario.domain.width(), scenario.domain.height()) / 24.0, radius * (1.0 - 1e-9)};
-  // (ezlift's rrtconnect, DubinsRRTConnect, builds its own exact structures from the grid.)
-  if (auto* rrtstar = dynamic_cast<og::RRTstar*>(planner.get())) {
-    rrtstar->setNearestNeighbors<DubinsNearestNeighbors>();
-  }
+  const ob::PlannerPtr planner = makeOptionsPlanner(setup, options);
   planner->setup();
-
-  // Every evaluation of the termination condition is counted (the iteration budget's unit, and
-  // the `iteration` of each cost sample). PRM* evaluates it from two threads: atomic.
-  ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(options.time_budget_s);
-  if (options.iterations) {
-    const std::uint64_t limit = *options.iterations;
-    ptc = ob::PlannerTerminationCondition([&iteration_count, limit] { return ++iteration_count > limit; });
-  } else {
-    ptc = ob::PlannerTerminationCondition([&iteration_count, timed = ptc] {
-      ++iteration_count;
-      return timed.eval();
-    });
-  }
-  if (options.stop_at_first_solution) {
-    ptc = ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition([&found] { return found.load(); }));
-  }
-  const ob::PlannerStatus status = planner->solve(ptc);
+  const ob::PlannerStatus status = planner->solve(budgetCondition(options, iteration_count, found));
   result.planning_s = seconds(t0);
   result.iterations = std::min<std::uint64_t>(iteration_count.load(), options.iterations.value_or(UINT64_MAX));
-  result.state_checks = counters->states.load();
-  result.motion_checks = counters->motions.load();
-  result.piece_checks = counters->pieces.load();
+  result.state_checks = setup.counters().states.load();
+  result.motion_checks = setup.counters().motions.load();
+  result.piece_checks = setup.counters().pieces.load();
 
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
     result.message = "no exact solution within the budget";
     return result;
   }
-  auto* geometric = pdef->getSolutionPath()->as<og::PathGeometric>();
-  std::vector<LiftedState> states;
-  for (const ob::State* s : geometric->getStates()) states.push_back(RobustDubinsStateSpace::toLifted(s));
-  PlannedPath planned = plannedPathThrough(states, scenario);
-  result.piece_checks += planned.pieces.size();
-  const std::string rejected = checkPlannedPath(planned, scenario, checker, &result.verification);
-  result.path = std::move(planned.controls);  // when rejected: kept for diagnosis
-  result.path_pieces = std::move(planned.pieces);
-  if (!rejected.empty()) {
-    result.message = rejected;
-    return result;
-  }
-  result.length = result.path.length();
-  result.solved = true;
-  if (!result.first_solution_s) result.first_solution_s = result.planning_s;
-  if (result.cost_history.empty() || std::abs(result.cost_history.back().length - result.length) > 1e-9) {
-    result.cost_history.push_back({result.planning_s, result.length, result.iterations});
-  }
+  acceptSolution(*pdef, scenario, checker, result);
   return result;
 }
 

@@ -21,6 +21,7 @@
 #include "ezlift/planner/dubins_hybrid_astar.h"
 #include "ezlift/planner/dubins_rrt_connect.h"
 #include "ezlift/planner/planner_param_bounds.h"
+#include "dubins_nearest_neighbors.h"
 
 namespace ezlift::planner {
 
@@ -29,13 +30,31 @@ namespace og = ompl::geometric;
 
 namespace {
 
+// An OMPL RRT* planner whose neighbour structure, on a RobustDubinsStateSpace, is ezlift's exact
+// one on the grid of that space (OMPL's default re-solves O(n log k) Dubins paths per query on
+// this non-metric space). Installed at the first setup(), as OMPL's setNearestNeighbors() would.
+template <typename Base>
+class WithDubinsNeighbors : public Base {
+ public:
+  using Base::Base;
+  void setup() override {
+    if (!this->nn_) {
+      if (const auto grid = neighborGridFor(*this->si_)) {
+        Base::clear();
+        this->nn_ = std::make_shared<DubinsNearestNeighbors<typename Base::Motion*>>(*grid);
+      }
+    }
+    Base::setup();
+  }
+};
+
 using Maker = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
 
 const std::map<std::string, Maker>& makers() {
   static const std::map<std::string, Maker> m = {
-      {"rrtstar", [](const auto& si) { return std::make_shared<og::RRTstar>(si); }},
-      {"informed-rrtstar", [](const auto& si) { return std::make_shared<og::InformedRRTstar>(si); }},
-      {"sorrtstar", [](const auto& si) { return std::make_shared<og::SORRTstar>(si); }},
+      {"rrtstar", [](const auto& si) { return std::make_shared<WithDubinsNeighbors<og::RRTstar>>(si); }},
+      {"informed-rrtstar", [](const auto& si) { return std::make_shared<WithDubinsNeighbors<og::InformedRRTstar>>(si); }},
+      {"sorrtstar", [](const auto& si) { return std::make_shared<WithDubinsNeighbors<og::SORRTstar>>(si); }},
       {"bitstar", [](const auto& si) { return std::make_shared<og::BITstar>(si); }},
       {"abitstar", [](const auto& si) { return std::make_shared<og::ABITstar>(si); }},
       {"aitstar", [](const auto& si) { return std::make_shared<og::AITstar>(si); }},

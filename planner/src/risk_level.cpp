@@ -1,9 +1,12 @@
 #include "ezlift/planner/risk_level.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/normal_distribution.h"
+#include "ezlift/geometry/scaled_range.h"
+#include "ezlift/planner/problem_setup.h"
 
 namespace ezlift::planner {
 
@@ -30,6 +33,20 @@ std::vector<double> planningScales(const geometry::Scenario& scenario, const Ris
     if (sigma > 0.0) scales[i] *= std::max(1.0, 1.0 + sigma * z) * (1.0 + kMaxRiskScaleInflation);
   }
   return scales;
+}
+
+PlanningScenario planningScenario(const geometry::Scenario& nominal, const RiskLevel& level,
+                                  const std::string& scenario_name, const std::string& range_scale_field,
+                                  const std::string& max_risk_field) {
+  const std::vector<double> scales = planningScales(nominal, level, "<argument>", range_scale_field, max_risk_field);
+  PlanningScenario out;
+  out.scaled = std::any_of(scales.begin(), scales.end(), [](double x) { return x != 1.0; });
+  out.scenario = out.scaled ? geometry::scaleZoneRanges(nominal, scales) : nominal;
+  if (out.scaled) {
+    requireFreeEndpoints(out.scenario,
+                         scenario_name + " (zones scaled for " + range_scale_field + "/" + max_risk_field + ")");
+  }
+  return out;
 }
 
 }  // namespace ezlift::planner

@@ -9,6 +9,8 @@
 #include <ompl/base/State.h>
 #include <ompl/geometric/planners/rrt/InformedRRTstar.h>
 
+#include "dubins_nearest_neighbors.h"
+
 namespace ezlift::planner {
 
 /// og::InformedRRTstar plus seed(). Everything else is OMPL's.
@@ -26,6 +28,14 @@ class SeededInformedRRTstar : public ompl::geometric::InformedRRTstar {
   /// Returns false, and changes nothing, when states.front() is not a start state of the
   /// problem, the path has fewer than two states, or the last state does not satisfy the goal.
   bool seed(const std::vector<const ompl::base::State*>& states);
+
+  /// Replaces the neighbour structure with DubinsNearestNeighbors on `grid`, as OMPL's
+  /// setNearestNeighbors() does (clears the planner, then runs setup()).
+  void setDubinsNeighbors(const NearestNeighborGrid& grid) {
+    clear();
+    nn_ = std::make_shared<DubinsNearestNeighbors<Motion*>>(grid);
+    setup();
+  }
 };
 
 }  // namespace ezlift::planner

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -12,7 +13,6 @@
 #include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/path_risk.h"
 #include "ezlift/geometry/path_verifier.h"
-#include "ezlift/geometry/scaled_range.h"
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/meshes/mesh_world.h"
 #include "ezlift/meshes/zone_meshes.h"
@@ -79,6 +79,22 @@ py::dict riskDict(const geometry::PathRisk& r) {
   return d;
 }
 
+// planPath's errors name PlanOptions' fields; plan()'s name its arguments.
+planner::PlanResult planWithArgumentNames(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
+                                          const planner::PlanOptions& options) {
+  const std::map<std::string, std::string> arguments = {{"PlanOptions::planner", "planner"},
+                                                        {"PlanOptions::params", "params"},
+                                                        {"PlanOptions::time_budget_s", "time"},
+                                                        {"PlanOptions::iterations", "iterations"}};
+  try {
+    return planner::planPath(scenario, checker, options);
+  } catch (const InputError& e) {
+    const auto argument = arguments.find(e.field());
+    if (argument == arguments.end()) throw;
+    throw InputError(e.file(), argument->second, e.reason());
+  }
+}
+
 std::unique_ptr<Plan> runPlan(const geometry::Scenario& nominal, const std::string& planner_name,
                               const py::object& checker, std::optional<double> time, std::optional<long long> iterations,
                               long long seed, const py::object& params, double max_error, bool baseline,
@@ -114,10 +130,9 @@ std::unique_ptr<Plan> runPlan(const geometry::Scenario& nominal, const std::stri
   planner::RiskLevel level;
   level.range_scale = range_scale;
   level.max_risk = max_risk;
-  const std::vector<double> scales = planner::planningScales(nominal, level, "<argument>", "range_scale", "max_risk");
-  const bool scaled = std::any_of(scales.begin(), scales.end(), [](double x) { return x != 1.0; });
-  const geometry::Scenario scenario = scaled ? geometry::scaleZoneRanges(nominal, scales) : nominal;
-  if (scaled) planner::requireFreeEndpoints(scenario, "<scenario> (zones scaled for range_scale/max_risk)");
+  const planner::PlanningScenario planning = planner::planningScenario(nominal, level, "<scenario>", "range_scale", "max_risk");
+  const bool scaled = planning.scaled;
+  const geometry::Scenario& scenario = planning.scenario;
   const Checker* given = nullptr;
   std::string kind;
   if (py::isinstance<py::str>(checker)) {
@@ -148,13 +163,13 @@ std::unique_ptr<Plan> runPlan(const geometry::Scenario& nominal, const std::stri
   {
     py::gil_scoped_release release;
     if (given) {
-      out->result = planner::planPath(scenario, given->checker(), opt);
+      out->result = planWithArgumentNames(scenario, given->checker(), opt);
     } else if (kind == "mesh") {
       const meshes::MeshWorld world(scenario.zones, scenario.domain, meshes::MeshWorldOptions{max_error});
-      out->result = planner::planPath(scenario, world, opt);
+      out->result = planWithArgumentNames(scenario, world, opt);
     } else {
       const geometry::AnalyticChecker analytic(scenario.zones, scenario.domain);
-      out->result = planner::planPath(scenario, analytic, opt);
+      out->result = planWithArgumentNames(scenario, analytic, opt);
     }
     out->record = planner::makeRiskLevelRecord(out->result, nominal, opt, level);
   }

@@ -3,7 +3,7 @@
 // heading, no zones), then assignments, each a byte choosing one of the planner's declared
 // parameters followed by its value up to a NUL byte (any bytes).
 // Properties: makePlanner/planPath either throw InputError with a one-line message naming
-// "--param", or plan within the 100-iteration budget (libFuzzer's -timeout and -rss_limit_mb
+// "--param" (makePlanner) or "PlanOptions::params" (planPath), or plan within the 100-iteration budget (libFuzzer's -timeout and -rss_limit_mb
 // catch a parameter that makes a planner ignore its budget or allocate without bound), and a
 // solved path passes the independent verifier.
 #include <cstdint>
@@ -84,7 +84,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (const InputError& e) {
     const std::string what = e.what();
     FUZZ_CHECK(what.find('\n') == std::string::npos, "multi-line error: %s", what.c_str());
-    FUZZ_CHECK(what.find("--param") != std::string::npos, "error does not name --param: %s", what.c_str());
+    FUZZ_CHECK(e.field() == "PlanOptions::params", "error does not name PlanOptions::params: %s", what.c_str());
     return 0;
   }
   if (result.solved) {

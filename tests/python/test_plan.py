@@ -136,7 +136,7 @@ def test_plan_errors():
     s = ezlift.default_scenario()
     with pytest.raises(ezlift.InputError, match="no-such-planner") as e:
         ezlift.plan(s, planner="no-such-planner", time=0.1)
-    assert isinstance(e.value, ValueError) and e.value.field == "--planner"
+    assert isinstance(e.value, ValueError) and e.value.field == "planner"
     with pytest.raises(ezlift.InputError, match="time: time and iterations are exclusive"):
         ezlift.plan(s, time=1, iterations=10)
     with pytest.raises(ezlift.InputError, match=r"time: must be a number of seconds in \(0, 1e6\]"):

@@ -2,6 +2,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <memory>
 
 #include "commands.h"
@@ -9,7 +10,6 @@
 #include "ezlift/geometry/default_scenario.h"
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/geometry/path_risk.h"
-#include "ezlift/geometry/scaled_range.h"
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/geometry/text_file.h"
 #include "ezlift/meshes/mesh_io.h"
@@ -36,6 +36,22 @@ std::vector<planner::PlannerParam> parseParams(const std::vector<std::string>& r
     out.emplace_back(p.substr(0, eq), p.substr(eq + 1));
   }
   return out;
+}
+
+// planPath's errors name PlanOptions' fields; the command line's name its flags.
+planner::PlanResult planWithFlagNames(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
+                                      const planner::PlanOptions& options) {
+  const std::map<std::string, std::string> kFlags = {{"PlanOptions::planner", "--planner"},
+                                                            {"PlanOptions::params", "--param"},
+                                                            {"PlanOptions::time_budget_s", "--time"},
+                                                            {"PlanOptions::iterations", "--iterations"}};
+  try {
+    return planner::planPath(scenario, checker, options);
+  } catch (const InputError& e) {
+    const auto flag = kFlags.find(e.field());
+    if (flag == kFlags.end()) throw;
+    throw InputError(e.file(), flag->second, e.reason());
+  }
 }
 
 std::string formatMargin(double m) { return std::isfinite(m) ? std::to_string(m) : std::string("inf"); }
@@ -83,10 +99,10 @@ int runPlan(const PlanCommandOptions& o) {
   planner::RiskLevel level;
   level.range_scale = o.range_scale;
   level.max_risk = o.max_risk;
-  const std::vector<double> scales = planner::planningScales(scenario, level, "<argument>", "--range-scale", "--max-risk");
-  const bool scaled = std::any_of(scales.begin(), scales.end(), [](double x) { return x != 1.0; });
-  const geometry::Scenario planning = scaled ? geometry::scaleZoneRanges(scenario, scales) : scenario;
-  if (scaled) planner::requireFreeEndpoints(planning, source + " (zones scaled for --range-scale/--max-risk)");
+  const planner::PlanningScenario scaled_scenario =
+      planner::planningScenario(scenario, level, source, "--range-scale", "--max-risk");
+  const bool scaled = scaled_scenario.scaled;
+  const geometry::Scenario& planning = scaled_scenario.scenario;
   if (o.view) checkViewScenario(scenario, source, ViewOptions{}.mesh_max_error);
 
   planner::PlanOptions opt;
@@ -108,7 +124,7 @@ int runPlan(const PlanCommandOptions& o) {
     checker = std::make_unique<geometry::AnalyticChecker>(planning.zones, planning.domain);
   }
   const geometry::CollisionChecker& used = world ? static_cast<const geometry::CollisionChecker&>(*world) : *checker;
-  planner::PlanResult result = planner::planPath(planning, used, opt);
+  planner::PlanResult result = planWithFlagNames(planning, used, opt);
 
   const planner::PathRecord record = planner::makeRiskLevelRecord(result, scenario, opt, level);
   if (o.output) {

@@ -42,8 +42,8 @@ namespace ezlift::planner {
 /// Dubins path's pieces as tree nodes, each sub-edge checked on its own in its flying direction,
 /// and keeps the free prefix grown from the tree (so a blocked edge still extends the tree).
 /// Nearest neighbours: ExactDubinsNearestNeighbors (exact one-way nearest; the goal tree's
-/// distance function is swapped so its queries measure sample → node); the planar grid is taken
-/// from NearestNeighborGrid::forThisThread() at setup(). Not thread-safe (one solve at a time).
+/// distance function is swapped so its queries measure sample → node) on a planar grid over the
+/// state space's bounds, built at setup(). Not thread-safe (one solve at a time).
 class DubinsRRTConnect : public ompl::base::Planner {
  public:
   /// The state space must be a RobustDubinsStateSpace (throws std::invalid_argument otherwise

@@ -1,7 +1,7 @@
 #pragma once
 /// \file plan.h
-/// Planning a minimum-time path through the engagement zones: the OMPL problem (state space,
-/// validity, motion validation, exact goal), the anytime budget, and the verified result.
+/// Planning a minimum-time path through the engagement zones: a ProblemSetup (problem_setup.h),
+/// a planner by name, the anytime budget, and the verified result.
 
 #include <cstdint>
 #include <optional>
@@ -14,14 +14,9 @@
 #include "ezlift/geometry/scenario.h"
 #include "ezlift/planner/planned_path.h"
 #include "ezlift/planner/planner_factory.h"
+#include "ezlift/planner/problem_setup.h"
 
 namespace ezlift::planner {
-
-/// How motions are validated.
-enum class MotionValidation {
-  kPieces,   ///< ezlift: each straight/helical piece of the Dubins path checked whole (sound)
-  kDiscrete  ///< OMPL's DiscreteMotionValidator at its default resolution (the paper's set-up; not sound)
-};
 
 /// Largest iteration budget accepted (planning time grows faster than linearly in it: on the
 /// default scenario RRT* takes about 8 s for 2·10^4 iterations and 2 min for 10^5).
@@ -39,9 +34,10 @@ struct PlanOptions {
   /// Bound by planner iterations instead of time: the same seed then gives the same path.
   /// 1 ≤ iterations ≤ kMaxPlanIterations.
   std::optional<std::uint64_t> iterations;
-  /// Seed of OMPL's random number generators. OMPL seeds its generators once per process: the
-  /// first plan of a process takes this seed and later plans in the same process ignore theirs,
-  /// so only the first plan of a process is reproducible from its seed.
+  /// Seed of OMPL's random number generators. OMPL seeds its generators once per process
+  /// (seedOmplOnce, ompl_seed.h): the first plan of a process takes this seed and later plans in
+  /// the same process ignore theirs, so only the first plan of a process is reproducible from
+  /// its seed.
   std::uint32_t seed = 1;
   /// kPieces (sound, the default) or the paper's discrete baseline.
   MotionValidation motion_validation = MotionValidation::kPieces;
@@ -86,24 +82,24 @@ struct PlanResult {
   std::string message;
 };
 
-/// Throws ezlift::InputError when the scenario's start state, or its goal (for a free goal
-/// heading: every heading at the goal position), lies inside an engagement zone.
-void requireFreeEndpoints(const geometry::Scenario& scenario, const std::string& source_name);
-
 /// Plans from the scenario's start to *exactly* its goal (position and heading; heading free
 /// when the goal heading is null) with the chosen planner, validating states and motions with
-/// `checker`. The returned path is re-checked piece by piece in its own direction and passes the
-/// independent verifier (verifyPath) or the result is not solved. Throws InputError for bad
-/// options (planner, parameters, budget: time finite and > 0, iterations in
-/// [1, kMaxPlanIterations]), for a scenario validateScenario refuses, for endpoints inside a zone, and for a start (or a fixed-heading
-/// goal) that `checker` reports in collision (e.g. a mesh checker with a huge max_error).
+/// `checker`: a ProblemSetup(scenario, checker, options.motion_validation), the planner from its
+/// makePlanner, solved within the budget. The returned path is re-checked piece by piece in its
+/// own direction and passes the independent verifier (verifyPath) or the result is not solved.
+/// Throws InputError for bad options, file "<argument>", the field named after PlanOptions
+/// ("PlanOptions::planner", "PlanOptions::params", "PlanOptions::time_budget_s": finite and > 0,
+/// "PlanOptions::iterations": in [1, kMaxPlanIterations]), and as the ProblemSetup constructor
+/// for the scenario (validateScenario, endpoints inside a zone, a start or fixed-heading goal that
+/// `checker` reports in collision, e.g. a mesh checker with a huge max_error).
 ///
-/// Thread-safety: each call builds its own OMPL objects and only reads `checker`, but it sets
-/// process-wide OMPL state (the seed, once per process — see PlanOptions::seed). It leaves OMPL's
+/// Thread-safety: each call builds its own ProblemSetup and planner and only reads `checker`, but
+/// seeds OMPL's process-wide sequence (seedOmplOnce; see PlanOptions::seed). It leaves OMPL's
 /// log level alone (the `ezlift` command line sets it to errors only). Concurrent calls on shared
 /// checkers give the same check answers as single-threaded ones (tests/planner/test_concurrency.cpp,
-/// also run under ThreadSanitizer), but their paths depend on the interleaving; run parallel
-/// plans in separate processes for reproducible results.
+/// also run under ThreadSanitizer), but the paths of random planners depend on the interleaving
+/// (OMPL hands out its generators' seeds in creation order); run parallel plans in separate
+/// processes for reproducible results.
 PlanResult planPath(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
                     const PlanOptions& options = {});
 

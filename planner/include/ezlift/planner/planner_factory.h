@@ -26,14 +26,17 @@ bool isAnytimePlanner(const std::string& name);
 /// True for a planner that needs planar-distance heuristics instead of Dubins lengths on this
 /// space: aitstar (its reverse search reads the motion heuristic backwards and OMPL 1.5.2 then
 /// aborts on an assertion) and sorrtstar (its ordered sampler loops, ignoring the budget, once no
-/// sample can beat the best cost under the exact heuristic). planPath gives them the objective
-/// of planner/src/planar_heuristic_path_length.h; the others get the exact forward Dubins length.
+/// sample can beat the best cost under the exact heuristic). ProblemSetup::makePlanner gives them
+/// the objective of planner/src/planar_heuristic_path_length.h; the others get the exact forward
+/// Dubins length.
 bool needsPlanarCostHeuristic(const std::string& name);
 
 /// Creates the named planner on `si` and applies `params` (after ezlift's defaults for this
-/// problem). Throws ezlift::InputError (field "--planner" or "--param") for an unknown planner,
-/// an unknown parameter, a value OMPL rejects, or a setting that is unsound on the forward-only
-/// Dubins space (RRT*'s delay_collision_checking=0 reuses a neighbour → new validity result for
+/// problem). On a RobustDubinsStateSpace, the tree planners (the RRT* family, rrtconnect,
+/// connect-rrtstar) build ezlift's exact Dubins nearest-neighbour structures at setup(), on a
+/// grid over that space's bounds: a planner depends on `si` alone. Throws ezlift::InputError
+/// (field "--planner" or "--param") for an unknown planner, an unknown parameter, a value OMPL
+/// rejects, or a setting that is unsound on the forward-only Dubins space (RRT*'s delay_collision_checking=0 reuses a neighbour → new validity result for
 /// the new → neighbour edge when rewiring).
 ompl::base::PlannerPtr makePlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si,
                                    const std::vector<PlannerParam>& params = {});

@@ -36,4 +36,22 @@ std::vector<double> planningScales(const geometry::Scenario& scenario, const Ris
                                    const std::string& range_scale_field = "range_scale",
                                    const std::string& max_risk_field = "max_risk");
 
+/// The scenario planned against at `level`: `nominal` with its zones' ranges scaled by
+/// planningScales (geometry::scaleZoneRanges); `scaled` is false, and the scenario `nominal`
+/// itself, when every scale is 1.
+struct PlanningScenario {
+  geometry::Scenario scenario;
+  bool scaled = false;
+};
+
+/// PlanningScenario of `nominal` at `level`. Throws ezlift::InputError as planningScales does
+/// (file "<argument>", the two field names given), and, when the scaled zones cover the start or
+/// the goal, as requireFreeEndpoints with the file
+/// "<scenario_name> (zones scaled for <range_scale_field>/<max_risk_field>)". The nominal
+/// endpoints are the caller's to check. Thread-safe.
+PlanningScenario planningScenario(const geometry::Scenario& nominal, const RiskLevel& level,
+                                  const std::string& scenario_name = "<scenario>",
+                                  const std::string& range_scale_field = "range_scale",
+                                  const std::string& max_risk_field = "max_risk");
+
 }  // namespace ezlift::planner
