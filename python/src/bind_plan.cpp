@@ -17,6 +17,7 @@
 #include "ezlift/meshes/mesh_world.h"
 #include "ezlift/meshes/zone_meshes.h"
 #include "ezlift/planner/path_io.h"
+#include "ezlift/planner/ompl_seed.h"
 #include "ezlift/planner/path_record_check.h"
 #include "ezlift/planner/plan.h"
 #include "ezlift/planner/planner_factory.h"
@@ -34,9 +35,6 @@ struct Plan {
   planner::PathRecord record;
   double speed = 1.0;
 };
-
-// The seed of the first plan of this process: OMPL seeds its generators once per process.
-std::optional<std::uint32_t> first_seed;
 
 std::string paramText(const py::handle& v) {
   if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "1" : "0";
@@ -151,6 +149,8 @@ std::unique_ptr<Plan> runPlan(const geometry::Scenario& nominal, const std::stri
   } else {
     throw InputError("<argument>", "checker", "must be 'analytic', 'mesh' or an ezlift.CollisionChecker");
   }
+  // OMPL seeds its generators once per process (ompl_seed.h): the first plan's seed.
+  const std::optional<std::uint32_t> first_seed = planner::omplSeed();
   if (first_seed && *first_seed != opt.seed) {
     const std::string w = "OMPL seeds its generators once per process: this plan continues the random sequence of the "
                           "first plan (seed " + std::to_string(*first_seed) + "), not seed " + std::to_string(opt.seed) +
@@ -173,7 +173,6 @@ std::unique_ptr<Plan> runPlan(const geometry::Scenario& nominal, const std::stri
     }
     out->record = planner::makeRiskLevelRecord(out->result, nominal, opt, level);
   }
-  if (!first_seed) first_seed = opt.seed;  // planPath has seeded OMPL
   return out;
 }
 
