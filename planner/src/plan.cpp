@@ -134,6 +134,38 @@ ob::PlannerPtr makeOptionsPlanner(ProblemSetup& setup, const PlanOptions& option
   }
 }
 
+// What planPath records while the planner runs: the termination checks (see budgetCondition)
+// and every solution the planner reports (time, cost, iteration; with keep_intermediate_paths
+// the path). Solutions may be reported from two threads (PRM*).
+struct RunRecorder {
+  RunRecorder(const geometry::Scenario& s, const PlanOptions& o, PlanResult& r) : scenario(s), options(o), result(r) {}
+
+  void recordSolution(const std::vector<const ob::State*>& states, const ob::Cost cost) {
+    std::lock_guard<std::mutex> lock(mutex);
+    const double t = seconds(t0);
+    if (!result.first_solution_s) result.first_solution_s = t;
+    found = true;
+    result.cost_history.push_back({t, cost.value(), iteration_count.load()});
+    if (options.keep_intermediate_paths) {
+      // Planners hand over the states start → goal or (RRT*) goal → start.
+      std::vector<LiftedState> lifted = toLifted(states);
+      const auto to_start = [&](const LiftedState& q) { return std::hypot(q.x - scenario.start.x, q.y - scenario.start.y); };
+      if (lifted.size() > 1 && to_start(lifted.back()) < to_start(lifted.front())) {
+        std::reverse(lifted.begin(), lifted.end());
+      }
+      result.intermediate_paths.push_back(plannedPathThrough(lifted, scenario));
+    }
+  }
+
+  const geometry::Scenario& scenario;
+  const PlanOptions& options;
+  PlanResult& result;
+  const std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  std::atomic<std::uint64_t> iteration_count{0};
+  std::atomic<bool> found{false};
+  std::mutex mutex;
+};
+
 // Every evaluation of the termination condition is counted (the iteration budget's unit, and
 // the `iteration` of each cost sample). PRM* evaluates it from two threads: atomic.
 ob::PlannerTerminationCondition budgetCondition(const PlanOptions& options, std::atomic<std::uint64_t>& iteration_count,
@@ -196,34 +228,17 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
     return result;
   }
 
-  const auto t0 = std::chrono::steady_clock::now();
-  std::atomic<std::uint64_t> iteration_count{0};
-  std::atomic<bool> found{false};
-  std::mutex history_mutex;
+  RunRecorder run(scenario, options, result);  // the planning time starts here
   const ob::ProblemDefinitionPtr& pdef = setup.problemDefinition();
   pdef->setIntermediateSolutionCallback(
-      [&](const ob::Planner*, const std::vector<const ob::State*>& states, const ob::Cost cost) {
-        std::lock_guard<std::mutex> lock(history_mutex);
-        const double t = seconds(t0);
-        if (!result.first_solution_s) result.first_solution_s = t;
-        found = true;
-        result.cost_history.push_back({t, cost.value(), iteration_count.load()});
-        if (options.keep_intermediate_paths) {
-          // Planners hand over the states start → goal or (RRT*) goal → start.
-          std::vector<LiftedState> lifted = toLifted(states);
-          const auto to_start = [&](const LiftedState& q) { return std::hypot(q.x - scenario.start.x, q.y - scenario.start.y); };
-          if (lifted.size() > 1 && to_start(lifted.back()) < to_start(lifted.front())) {
-            std::reverse(lifted.begin(), lifted.end());
-          }
-          result.intermediate_paths.push_back(plannedPathThrough(lifted, scenario));
-        }
+      [&run](const ob::Planner*, const std::vector<const ob::State*>& states, const ob::Cost cost) {
+        run.recordSolution(states, cost);
       });
-
   const ob::PlannerPtr planner = makeOptionsPlanner(setup, options);
   planner->setup();
-  const ob::PlannerStatus status = planner->solve(budgetCondition(options, iteration_count, found));
-  result.planning_s = seconds(t0);
-  result.iterations = std::min<std::uint64_t>(iteration_count.load(), options.iterations.value_or(UINT64_MAX));
+  const ob::PlannerStatus status = planner->solve(budgetCondition(options, run.iteration_count, run.found));
+  result.planning_s = seconds(run.t0);
+  result.iterations = std::min<std::uint64_t>(run.iteration_count.load(), options.iterations.value_or(UINT64_MAX));
   result.state_checks = setup.counters().states.load();
   result.motion_checks = setup.counters().motions.load();
   result.piece_checks = setup.counters().pieces.load();
