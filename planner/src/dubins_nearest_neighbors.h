@@ -54,8 +54,8 @@ inline std::optional<NearestNeighborGrid> neighborGridFor(const ompl::base::Spac
 /// nearest() did exactly that at the paper's corner goal). `T` is an OMPL motion pointer (has
 /// a `state` member holding an SE(2) state); distFun_(element, query) is the element → query
 /// Dubins length. With `kExactNearest`, nearest() is exact too (one-way, element → query): RRT-
-/// Connect needs it to ever reach the other tree. Not thread-safe for concurrent modification,
-/// like OMPL's structures.
+/// Connect needs it to ever reach the other tree. Not thread-safe: one query or modification at
+/// a time (queries share a scratch buffer, as OMPL's nearest() shares its offset).
 template <typename T, bool kExactNearest>
 class DubinsNearestNeighborsImpl : public ompl::NearestNeighborsSqrtApprox<T> {
   using Base = ompl::NearestNeighborsSqrtApprox<T>;
@@ -133,10 +133,7 @@ class DubinsNearestNeighborsImpl : public ompl::NearestNeighborsSqrtApprox<T> {
   }
 
  private:
-  static std::vector<std::pair<double, T>>& scratch() {
-    thread_local std::vector<std::pair<double, T>> v;
-    return v;
-  }
+  std::vector<std::pair<double, T>>& scratch() const { return scratch_; }
   static const ompl::base::SE2StateSpace::StateType& se2(const T& t) {
     return *t->state->template as<ompl::base::SE2StateSpace::StateType>();
   }
@@ -184,6 +181,7 @@ class DubinsNearestNeighborsImpl : public ompl::NearestNeighborsSqrtApprox<T> {
   int nx_ = 1, ny_ = 1;
   double cell_x_ = 1.0, cell_y_ = 1.0;
   std::vector<std::vector<T>> cells_;
+  mutable std::vector<std::pair<double, T>> scratch_;  // candidates of one query
 };
 
 /// RRT*'s structure: exact two-way k/r-neighbours, OMPL's approximate nearest().
