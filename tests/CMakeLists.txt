@@ -80,7 +80,9 @@ ezlift_add_test(test_hybrid_astar planner/test_hybrid_astar.cpp LIBS ezlift::pla
 ezlift_add_test(test_plan planner/test_plan.cpp planner/asan_slow_unwind.cpp LIBS ezlift::planner ezlift::meshes)
 ezlift_add_test(test_risk_level planner/test_risk_level.cpp LIBS ezlift::planner)
 # Plans and queries from several threads on shared worlds (also run under ThreadSanitizer).
-ezlift_add_test(test_concurrency planner/test_concurrency.cpp LIBS ezlift::planner ezlift::meshes)
+# With ProblemSetup's tests (two setups on two threads; white-box: planner/src's neighbour grid).
+ezlift_add_test(test_concurrency planner/test_concurrency.cpp planner/test_problem_setup.cpp LIBS ezlift::planner ezlift::meshes)
+target_include_directories(test_concurrency PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 
 # ---- compare ----
 ezlift_add_test(test_checker_comparison compare/test_checker_comparison.cpp LIBS ezlift::compare nlohmann_json::nlohmann_json)
