@@ -12,6 +12,9 @@
 #include "ezlift/geometry/angle.h"
 
 namespace ezlift::geometry::detail {
+
+/// Largest |x| (rad) sinCos evaluates by its polynomials; beyond (and for NaN) it calls libm.
+inline constexpr double kFastTrigMaxArg = 1e5;
 //
 // The fixed-heading solver spends a large part of its time in sin/cos and atan2, and the
 // library's are general (any argument, errno) and slower on the arguments used here. These use
@@ -50,7 +53,7 @@ inline double pick(bool cond, double a, double b) {
 /// s = sin x, c = cos x: reduced to r ∈ [−π/4, π/4] by the nearest multiple q of π/2
 /// (Cody–Waite with π/2 in two parts; q·kPio2Hi is exact for |q| < 2^20).
 EZLIFT_ALWAYS_INLINE void sinCos(double x, double& s, double& c) {
-  if (!(std::abs(x) < 1e5)) {
+  if (!(std::abs(x) < kFastTrigMaxArg)) {
     s = std::sin(x);
     c = std::cos(x);
     return;

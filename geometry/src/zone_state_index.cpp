@@ -11,7 +11,7 @@
 #include "ezlift/geometry/cardioid_range.h"
 #include "ezlift/geometry/scaled_range.h"
 #include "ezlift/geometry/table_range.h"
-#include "fast_sincos.h"
+#include "fast_trig.h"
 
 namespace ezlift::geometry {
 namespace {
@@ -254,13 +254,14 @@ int ZoneStateIndex::firstContaining(const LiftedState& state) const {
   const int ix = fx < nx_ ? static_cast<int>(fx) : nx_ - 1;
   const int iy = fy < ny_ ? static_cast<int>(fy) : ny_ - 1;
   const std::size_t cell = static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(ix);
-  if (!(std::abs(state.psi) <= kFastSinCosMaxArg)) return firstContainingSlow(state, cell);
+  if (!(std::abs(state.psi) < detail::kFastTrigMaxArg)) return firstContainingSlow(state, cell);
   // The disc test of every entry first, as a bit mask (no branch per entry: which entries pass
   // is unpredictable), then the fast tests of the passing ones in zone order.
   const Entry* chunk = entries_.data() + cell_start_[cell];
   const Entry* const end = entries_.data() + cell_start_[cell + 1];
   // cos ψ and sin ψ before the grid's loads: their latency overlaps the disc tests.
-  const SinCos cs = fastSinCos(state.psi);
+  double sin_psi, cos_psi;
+  detail::sinCos(state.psi, sin_psi, cos_psi);
   for (; chunk < end; chunk += 64) {
     const int n = static_cast<int>(std::min<std::ptrdiff_t>(end - chunk, 64));
     std::uint64_t mask = 0;
@@ -272,7 +273,7 @@ int ZoneStateIndex::firstContaining(const LiftedState& state) const {
       const Entry& e = chunk[__builtin_ctzll(mask)];
       mask &= mask - 1;
       const double dx = x - e.cx, dy = y - e.cy;
-      const int r = decide(e, dx, dy, dx * dx + dy * dy, cs.cos, cs.sin);
+      const int r = decide(e, dx, dy, dx * dx + dy * dy, cos_psi, sin_psi);
       if (r > 0) return e.zone;
       if (r < 0 && zones_[static_cast<std::size_t>(e.zone)].contains(state)) return e.zone;
     }

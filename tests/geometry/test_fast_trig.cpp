@@ -32,6 +32,21 @@ TEST(FastTrig, SinCosMatchesLibmOnRandomArguments) {
   for (int i = 0; i < caseCount(100'000); ++i) expectSinCos(far(rng), 1e-15);
 }
 
+TEST(FastTrig, SinCosAcrossTheWholePolynomialRange) {
+  // The analytic state check charges 4e-16 for sinCos at any heading below kFastTrigMaxArg.
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> wide(-detail::kFastTrigMaxArg, detail::kFastTrigMaxArg);
+  std::uniform_int_distribution<int> quadrant(-40000, 40000);
+  std::uniform_real_distribution<double> tiny(-1e-9, 1e-9);
+  for (int i = 0; i < caseCount(400'000); ++i) {
+    switch (i % 3) {
+      case 0: expectSinCos(wide(rng), 4e-16); break;
+      case 1: expectSinCos(quadrant(rng) * (kPi / 2) + tiny(rng), 4e-16); break;  // the reduction's seams
+      default: expectSinCos(quadrant(rng) * (kPi / 4) * (1 + tiny(rng)), 4e-16);  // the polynomials' ends
+    }
+  }
+}
+
 TEST(FastTrig, SinCosAtReductionBoundariesAndSpecialValues) {
   for (int k = -40; k <= 40; ++k) {
     const double x = k * (kPi / 4.0);

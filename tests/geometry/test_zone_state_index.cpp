@@ -1,5 +1,5 @@
 // The analytic state check's fast per-model tests (geometry/src/zone_state_index.h, white-box):
-// fastSinCos against libm; for every model (cardioid, BEZ, tables, scaled), the fast test and
+// For every model (cardioid, BEZ, tables, scaled), the fast test and
 // AnalyticChecker::zoneContaining against a brute-force long-double evaluation of the model's
 // formula (issue 16's text) on random states, states within 10⁻¹⁵ … 10⁻³ of the zone boundary,
 // on the table's sample angles and the angle buckets' edges, near the centre and at the cusp;
@@ -20,7 +20,7 @@
 #include "ezlift/geometry/cardioid_range.h"
 #include "ezlift/geometry/scaled_range.h"
 #include "ezlift/geometry/table_range.h"
-#include "fast_sincos.h"
+#include "fast_trig.h"
 #include "test_case_count.h"
 #include "zone_state_index.h"
 
@@ -139,33 +139,6 @@ Real exactMargin(const EngagementZone& z, const Formula& f, const LiftedState& s
 
 }  // namespace
 
-TEST(FastSinCos, MatchesLibm) {
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> wide(-kFastSinCosMaxArg, kFastSinCosMaxArg), turn(0.0, kTwoPi);
-  std::uniform_int_distribution<int> quadrant(-40000, 40000);
-  std::uniform_real_distribution<double> tiny(-1e-9, 1e-9);
-  double worst = 0.0;
-  const int n = caseCount(2000000);
-  for (int i = 0; i < n; ++i) {
-    double x = 0;
-    switch (i % 4) {
-      case 0: x = turn(rng); break;
-      case 1: x = wide(rng); break;
-      case 2: x = quadrant(rng) * (kPi / 2) + tiny(rng); break;  // next to the reduction's seams
-      default: x = quadrant(rng) * (kPi / 4) * (1 + tiny(rng));     // at the polynomials' ends
-    }
-    const SinCos f = fastSinCos(x);
-    worst = std::max({worst, std::abs(f.cos - std::cos(x)), std::abs(f.sin - std::sin(x))});
-  }
-  EXPECT_LE(worst, 4e-16);
-  std::printf("fastSinCos: worst absolute difference from libm over %d arguments: %.3g\n", n, worst);
-  for (double x : {0.0, -0.0, kPi / 4, kPi / 2, kPi, -kPi, kFastSinCosMaxArg, -kFastSinCosMaxArg}) {
-    EXPECT_NEAR(fastSinCos(x).cos, std::cos(x), 4e-16) << x;
-    EXPECT_NEAR(fastSinCos(x).sin, std::sin(x), 4e-16) << x;
-  }
-  EXPECT_EQ(fastSinCos(1e6).cos, std::cos(1e6));  // beyond the range: libm
-  EXPECT_TRUE(std::isnan(fastSinCos(NAN).sin));
-}
 
 // Every model: the fast test decides almost every state, every decision agrees with the exact
 // (long-double) d ≤ ρ(α) test, and zoneContaining equals contains on every state.
@@ -224,8 +197,9 @@ TEST(ZoneStateIndex, FastTestMatchesTheFormulaOnEveryModel) {
       ASSERT_EQ(checker.zoneContaining(s) == 0, reference) << s.x << " " << s.y << " " << s.psi;
       const Real g = exactMargin(z, m.formula, s);
       const double dx = s.x - c.x(), dy = s.y - c.y();
-      const SinCos cs = fastSinCos(s.psi);
-      const int fast = dx * dx + dy * dy > r_max * r_max * (1 + 1e-12) ? 0 : index.fastTest(0, dx, dy, cs.cos, cs.sin);
+      double cs_sin, cs_cos;
+      detail::sinCos(s.psi, cs_sin, cs_cos);
+      const int fast = dx * dx + dy * dy > r_max * r_max * (1 + 1e-12) ? 0 : index.fastTest(0, dx, dy, cs_cos, cs_sin);
       if (fast >= 0) {
         ++decided;
         // A decision is never wrong, wherever the state is (the margin T ≫ rounding).
@@ -263,8 +237,9 @@ TEST(ZoneStateIndex, FastTestDecidesRandomStates) {
     for (int i = 0; i < n; ++i) {
       const double dx = r * unit(rng), dy = r * unit(rng);
       if (dx * dx + dy * dy > r * r) continue;
-      const SinCos cs = fastSinCos(heading(rng));
-      undecided += index.fastTest(0, dx, dy, cs.cos, cs.sin) < 0;
+      double cs_sin, cs_cos;
+      detail::sinCos(heading(rng), cs_sin, cs_cos);
+      undecided += index.fastTest(0, dx, dy, cs_cos, cs_sin) < 0;
     }
     EXPECT_LE(undecided, 2);
   }
