@@ -93,6 +93,33 @@ Eigen::Vector3d anyPerpendicular(const Eigen::Vector3d& n) {
   return n.cross(Eigen::Vector3d::Unit(axis)).normalized();
 }
 
+/// u turned by the minimal rotation that takes the direction of a to that of b (a, b non-zero):
+/// what Eigen::Quaterniond::FromTwoVectors(a, b) * u computes, written out because that
+/// function instantiates a JacobiSVD (for the half-turn case) that took ~24 CPU-s of this
+/// file's compilation under the sanitizers and ~12 s under g++ (docs/ci_time.md). For a and b
+/// (nearly) opposite, the half turn is about anyPerpendicular(a) instead of the SVD's axis.
+Eigen::Vector3d rotateMinimally(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                const Eigen::Vector3d& u) {
+  const Eigen::Vector3d v0 = a.normalized();
+  const Eigen::Vector3d v1 = b.normalized();
+  const double c = v1.dot(v0);
+  Eigen::Vector3d q_vec;  // the rotation's unit quaternion (q_w, q_vec)
+  double q_w = 0.0;
+  if (c < -1.0 + 1e-12) {  // Eigen's dummy_precision<double>()
+    const double w2 = (1.0 + std::max(c, -1.0)) * 0.5;
+    q_w = std::sqrt(w2);
+    q_vec = anyPerpendicular(v0) * std::sqrt(1.0 - w2);
+  } else {
+    const double s = std::sqrt((1.0 + c) * 2.0);
+    q_vec = v0.cross(v1) * (1.0 / s);
+    q_w = s * 0.5;
+  }
+  // Eigen's quaternion-vector product.
+  Eigen::Vector3d uv = q_vec.cross(u);
+  uv += uv;
+  return u + q_w * uv + q_vec.cross(uv);
+}
+
 // ---- scene building --------------------------------------------------------------------
 
 aiVector3D toAi(const Eigen::Vector3d& v) {
@@ -310,7 +337,7 @@ TriangleMesh tubeAroundPolyline(const std::vector<Eigen::Vector3d>& points, doub
       }
     }
     // Carry the frame along with the minimal rotation (no twist).
-    u = Eigen::Quaterniond::FromTwoVectors(normal_prev, normal) * u;
+    u = rotateMinimally(normal_prev, normal, u);
     u = (u - u.dot(normal) * normal);
     u = u.norm() < 1e-9 ? anyPerpendicular(normal) : u.normalized();
     const Eigen::Vector3d v = normal.cross(u);
