@@ -42,6 +42,26 @@ if(EZLIFT_FUZZ)
   # not this instrumentation, which only slows their compilation.
   set(EZLIFT_FUZZ_COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
 endif()
+# ezlift_hot_numeric_sources(FILES...): the few pure-numeric sources where the sanitizer tests
+# spend most of their time (the Dubins solver, the analytic checks; docs/ci_time.md has the
+# profile). There UBSan's pointer checks (null, alignment, object-size, vptr, pointer-overflow)
+# on every Eigen expression stop clang from inlining Eigen's 4-lane kernels, and libFuzzer's
+# comparison tracing (trace-cmp, for matching integer magic values in parsers) counts loop
+# compares: 0.43 s against 0.13 s for 10^5 shortestDubinsDistance calls. ASan still checks every
+# memory access (null dereferences and out-of-bounds included), UBSan every arithmetic check,
+# and the coverage counters stay, so the fuzzers still see these sources.
+function(ezlift_hot_numeric_sources)
+  set(opts "")
+  if(EZLIFT_SANITIZE MATCHES "undefined")
+    list(APPEND opts -fno-sanitize=alignment,null,object-size,vptr,pointer-overflow)
+  endif()
+  if(EZLIFT_FUZZ)
+    list(APPEND opts -fno-sanitize-coverage=trace-cmp)
+  endif()
+  if(opts)
+    set_source_files_properties(${ARGN} PROPERTIES COMPILE_OPTIONS "${opts}")
+  endif()
+endfunction()
 
 # Build speed (CI builds every tree from scratch on 2 cores; docs/ci_time.md has the figures):
 #  - precompiled headers for the heavy headers (OMPL, Eigen, nlohmann/json, gtest) of the

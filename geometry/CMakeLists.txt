@@ -24,6 +24,10 @@ ezlift_add_module(geometry
   src/scenario_generator.cpp
   src/default_scenario.cpp
 )
+# Sanitizer builds: lighter instrumentation for the hot numeric code (top-level CMakeLists.txt):
+# the Dubins solver (src/dubins*.cpp, however it is split) and the analytic checks.
+file(GLOB ezlift_dubins_sources RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} CONFIGURE_DEPENDS src/dubins*.cpp)
+ezlift_hot_numeric_sources(${ezlift_dubins_sources} src/analytic_piece_check.cpp src/analytic_checker.cpp)
 target_link_libraries(ezlift_geometry PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 # Precompiled headers (build speed only; see the top-level CMakeLists.txt).
 target_precompile_headers(ezlift_geometry PRIVATE
