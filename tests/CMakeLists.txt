@@ -1,12 +1,17 @@
 find_package(GTest REQUIRED)
 
-# Sanitized code runs several times slower: tests with wall-clock budgets multiply them by
-# EZLIFT_TEST_TIME_SCALE, and timing assertions (ns per query) are left out (EZLIFT_SANITIZED).
+# Sanitized code runs several times slower: wall-clock limits (how long a run may take) are
+# multiplied by EZLIFT_TEST_TIME_SCALE, the planning budgets of test_plan (how long an anytime
+# planner runs, in full) by EZLIFT_TEST_BUDGET_SCALE, and timing assertions (ns per query) are
+# left out (EZLIFT_SANITIZED). Planning under ASan+UBSan is about 2-3x slower than the Release
+# build (docs/ci_time.md), so 3x budgets reach as far as the Release budgets do.
 if(EZLIFT_SANITIZE)
   set(EZLIFT_TEST_TIME_SCALE 6)
+  set(EZLIFT_TEST_BUDGET_SCALE 3)
   add_compile_definitions(EZLIFT_SANITIZED=1)
 else()
   set(EZLIFT_TEST_TIME_SCALE 1)
+  set(EZLIFT_TEST_BUDGET_SCALE 1)
 endif()
 include(GoogleTest)
 
@@ -36,7 +41,8 @@ function(ezlift_add_test name)
   target_compile_definitions(${name} PRIVATE
     EZLIFT_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     EZLIFT_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    EZLIFT_TEST_TIME_SCALE=${EZLIFT_TEST_TIME_SCALE})
+    EZLIFT_TEST_TIME_SCALE=${EZLIFT_TEST_TIME_SCALE}
+    EZLIFT_TEST_BUDGET_SCALE=${EZLIFT_TEST_BUDGET_SCALE})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   target_precompile_headers(${name} REUSE_FROM ezlift_test_pch)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

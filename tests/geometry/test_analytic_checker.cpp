@@ -7,6 +7,7 @@
 
 #include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/angle.h"
+#include "test_case_count.h"
 
 using namespace ezlift::geometry;
 
@@ -40,7 +41,7 @@ TEST(AnalyticPieceCheck, NeverMissesWhatDenseSamplingFinds) {
                                              EngagementZone::cardioid({0, 0}, 0.15, 0.05),
                                              EngagementZone::cardioid({0, 0}, 0.3, 0.0)};
   int hits = 0, frees = 0;
-  for (int i = 0; i < 30000; ++i) {
+  for (int i = 0; i < ezlift::test::caseCount(30000); ++i) {
     const auto& z = zones[i % zones.size()];
     const MotionPiece p = randomPiece(rng, z.center(), 0.35);
     const double certified = firstThreatArcLength(p, z);
@@ -58,8 +59,8 @@ TEST(AnalyticPieceCheck, NeverMissesWhatDenseSamplingFinds) {
       EXPECT_LE(z.scaledClearance(st), AnalyticCheckOptions{}.tolerance * z.maxRange() + 1e-15);
     }
   }
-  EXPECT_GT(hits, 3000);
-  EXPECT_GT(frees, 3000);
+  EXPECT_GT(hits, ezlift::test::caseCount(3000));
+  EXPECT_GT(frees, ezlift::test::caseCount(3000));
 }
 
 TEST(AnalyticPieceCheck, StraightTangentToCardioid) {

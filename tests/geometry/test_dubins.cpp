@@ -645,7 +645,7 @@ TEST(Dubins, ExtremeScales) {
 
 TEST(Dubins, FreeHeadingIsShortestToPoint) {
   PairGenerator gen(99u);
-  constexpr int kPairs = 1500;
+  const int kPairs = ezlift::test::caseCount(1500);  // 150 under the sanitizers: all 12 categories
   constexpr int kHeadings = 720;
   int failures = 0;
   for (int i = 0; i < kPairs; ++i) {

@@ -14,6 +14,7 @@
 #include "ezlift/meshes/mesh_world.h"
 #include "ezlift/geometry/input_error.h"
 #include "ezlift/meshes/zone_meshes.h"
+#include "test_case_count.h"
 
 using namespace ezlift;
 using namespace ezlift::geometry;
@@ -98,7 +99,7 @@ TEST(MeshWorld, PiecesAgreeWithAnalyticWithinTheErrorBand) {
   std::uniform_real_distribution<double> len(0.0, 0.3);
   std::uniform_int_distribution<int> turn(0, 2);
   int both_hit = 0, both_free = 0;
-  for (int i = 0; i < 100000; ++i) {
+  for (int i = 0; i < ezlift::test::caseCount(100000); ++i) {
     const MotionPiece p{randomStateNear(rng, zones), static_cast<Turn>(turn(rng)), len(rng), 0.1};
     const CollisionResult a = exact.checkPiece(p), m = world.checkPiece(p);
     ASSERT_FALSE(!a.free && m.free) << "mesh missed a piece: " << p.start.x << " " << p.start.y << " "
@@ -109,8 +110,8 @@ TEST(MeshWorld, PiecesAgreeWithAnalyticWithinTheErrorBand) {
     both_hit += !a.free && !m.free;
     both_free += a.free && m.free;
   }
-  EXPECT_GT(both_hit, 10000);
-  EXPECT_GT(both_free, 10000);
+  EXPECT_GT(both_hit, ezlift::test::caseCount(10000));
+  EXPECT_GT(both_free, ezlift::test::caseCount(10000));
 }
 
 TEST(MeshWorld, SeamCrossingHelixIsAnsweredOnBothSides) {

@@ -14,6 +14,7 @@
 
 #include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/engagement_zone.h"
+#include "test_case_count.h"
 #include "ezlift/meshes/cardioid_mesher.h"
 #include "ezlift/meshes/point_in_mesh.h"
 
@@ -344,8 +345,8 @@ TEST(PointInMesh, NonConvexTorus) {
   EXPECT_TRUE(pim.contains({-1.0, 0.0, 0.0}));
   EXPECT_TRUE(pim.contains({0.0, 1.0, 0.0}));
   EXPECT_TRUE(pim.contains({0.0, -1.0, 0.0}));  // the ray crosses the tube twice more ahead
-  compareWithOracle(t, randomPoints(t, 4000, 7, 0.2), "torus random");
-  compareWithOracle(t, degeneratePoints(t, 4000, 8), "torus degenerate");
+  compareWithOracle(t, randomPoints(t, ezlift::test::caseCount(4000), 7, 0.2), "torus random");
+  compareWithOracle(t, degeneratePoints(t, ezlift::test::caseCount(4000), 8), "torus degenerate");
 }
 
 TEST(PointInMesh, ZoneMeshAgainstWindingNumber) {

@@ -24,7 +24,10 @@ using namespace ezlift::planner;
 
 namespace {
 
-// Wall-clock budgets are multiplied by this in sanitizer builds (tests/CMakeLists.txt).
+// Planning budgets (s an anytime planner runs) are multiplied by this in sanitizer builds
+// (tests/CMakeLists.txt).
+constexpr double kBudgetScale = EZLIFT_TEST_BUDGET_SCALE;
+// Wall-clock upper bounds (planners that stop at their first solution) by this one.
 constexpr double kTimeScale = EZLIFT_TEST_TIME_SCALE;
 
 Scenario smallScenario() {
@@ -40,7 +43,7 @@ TEST(Plan, AnalyticCheckerSolvesAndVerifies) {
   const Scenario s = smallScenario();
   const AnalyticChecker checker(s.zones, s.domain);
   PlanOptions opt;
-  opt.time_budget_s = 0.5 * kTimeScale;
+  opt.time_budget_s = 0.5 * kBudgetScale;
   const PlanResult r = planPath(s, checker, opt);
   ASSERT_TRUE(r.solved) << r.message;
   EXPECT_TRUE(verifyPath(r.path, s).valid);
@@ -63,7 +66,7 @@ TEST(Plan, MeshCheckerSolvesAndVerifies) {
   const Scenario s = smallScenario();
   const meshes::MeshWorld world(s.zones, s.domain);
   PlanOptions opt;
-  opt.time_budget_s = 0.5 * kTimeScale;
+  opt.time_budget_s = 0.5 * kBudgetScale;
   const PlanResult r = planPath(s, world, opt);
   ASSERT_TRUE(r.solved) << r.message;
   EXPECT_EQ(r.checker, "mesh");
@@ -77,7 +80,7 @@ TEST(Plan, EveryPlannerGivesVerifiedPathsOrNothing) {
   for (const auto& name : plannerNames()) {
     PlanOptions opt;
     opt.planner = name;
-    opt.time_budget_s = 0.3 * kTimeScale;
+    opt.time_budget_s = 0.3 * kBudgetScale;
     const PlanResult r = planPath(s, checker, opt);
     if (r.solved) {
       ++solved;
@@ -92,7 +95,7 @@ TEST(Plan, FreeGoalHeading) {
   s.goal.heading.reset();
   const AnalyticChecker checker(s.zones, s.domain);
   PlanOptions opt;
-  opt.time_budget_s = 0.3 * kTimeScale;
+  opt.time_budget_s = 0.3 * kBudgetScale;
   const PlanResult r = planPath(s, checker, opt);
   ASSERT_TRUE(r.solved) << r.message;
   EXPECT_TRUE(verifyPath(r.path, s).valid);
@@ -105,7 +108,7 @@ TEST(Plan, SeamCrossingGoalHeading) {
   s.goal.heading = 0.2;  // the path must cross ψ = 0 ≡ 2π somewhere
   const meshes::MeshWorld world(s.zones, s.domain);
   PlanOptions opt;
-  opt.time_budget_s = 0.3 * kTimeScale;
+  opt.time_budget_s = 0.3 * kBudgetScale;
   const PlanResult r = planPath(s, world, opt);
   ASSERT_TRUE(r.solved) << r.message;
   EXPECT_TRUE(verifyPath(r.path, s).valid);
@@ -121,7 +124,7 @@ TEST(Plan, BoxedInStartGivesNoSolution) {
   }
   const AnalyticChecker checker(s.zones, s.domain);
   PlanOptions opt;
-  opt.time_budget_s = 0.3 * kTimeScale;
+  opt.time_budget_s = 0.3 * kBudgetScale;
   const PlanResult r = planPath(s, checker, opt);
   EXPECT_FALSE(r.solved);
   EXPECT_FALSE(r.message.empty());
@@ -201,7 +204,7 @@ TEST(PathIo, RoundTripAndStrictness) {
   const Scenario s = smallScenario();
   const AnalyticChecker checker(s.zones, s.domain);
   PlanOptions opt;
-  opt.time_budget_s = 0.2 * kTimeScale;
+  opt.time_budget_s = 0.2 * kBudgetScale;
   const PlanResult r = planPath(s, checker, opt);
   ASSERT_TRUE(r.solved);
   const PathRecord rec = makePathRecord(r, s, opt);
@@ -393,7 +396,7 @@ TEST(Plan, IntermediateSolutionsAreCompleteVerifiedPaths) {
   const Scenario s = smallScenario();
   const AnalyticChecker checker(s.zones, s.domain);
   PlanOptions opt;
-  opt.time_budget_s = 0.5 * kTimeScale;
+  opt.time_budget_s = 0.5 * kBudgetScale;
   opt.keep_intermediate_paths = true;
   const PlanResult r = planPath(s, checker, opt);
   ASSERT_TRUE(r.solved) << r.message;
