@@ -5,7 +5,7 @@
 #
 # What needs what (the libraries are static, so private link dependencies are needed by the
 # consumer's link too):
-#   ezlift::geometry  Eigen3 (public headers), nlohmann_json (link only)
+#   ezlift::geometry  Eigen3, nlohmann_json (public headers: ezlift/io/strict_json.h)
 #   ezlift::meshes    fcl (with its own ccd and octomap), assimp, Threads (link only)
 #   ezlift::planner   OMPL (public headers: the OMPL pieces derive from OMPL classes), through
 #                     the imported target ezlift_ompl below; nlohmann_json, Threads (link only)

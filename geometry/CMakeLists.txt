@@ -1,9 +1,13 @@
 # ezlift::geometry — EZ models, analytic checks, lifted-space math, Dubins, scenarios.
-# Depends on Eigen and nlohmann-json only.
+# Depends on Eigen and nlohmann-json only. It also holds the I/O layer (include/ezlift/io,
+# namespace ezlift::io): InputError, the strict JSON reader, the atomic writers.
 ezlift_add_module(geometry
   src/angle.cpp
   src/lifted_state.cpp
-  src/input_error.cpp
+  src/io/input_error.cpp
+  src/io/strict_json.cpp
+  src/io/text_file.cpp
+  src/io/atomic_file.cpp
   src/cardioid_range.cpp
   src/bez_range.cpp
   src/table_range.cpp
@@ -16,15 +20,13 @@ ezlift_add_module(geometry
   src/analytic_checker.cpp
   src/control_path.cpp
   src/path_verifier.cpp
-  src/text_file.cpp
   src/termination_cleanup.cpp
-  src/strict_json.cpp
   src/dubins.cpp
   src/scenario_io.cpp
   src/scenario_generator.cpp
   src/default_scenario.cpp
 )
-target_link_libraries(ezlift_geometry PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(ezlift_geometry PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 # Precompiled headers (build speed only; see the top-level CMakeLists.txt).
 target_precompile_headers(ezlift_geometry PRIVATE
   <algorithm> <cmath> <limits> <memory> <stdexcept> <string> <utility> <vector>

@@ -26,8 +26,6 @@ ezlift_add_module(planner
   src/monte_carlo_study.cpp
   src/monte_carlo_summary.cpp
 )
-# geometry/src/strict_json.h: the strict JSON reader shared with the scenario parser (internal).
-target_include_directories(ezlift_planner PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src)
 target_link_libraries(ezlift_planner PUBLIC ezlift::geometry ezlift_ompl PRIVATE ezlift::meshes nlohmann_json::nlohmann_json Threads::Threads)
 # Precompiled headers (build speed only; see the top-level CMakeLists.txt); ezlift::compare
 # reuses them.

@@ -9,7 +9,7 @@
 
 #include "ezlift/compare/analytic_clearance.h"
 #include "ezlift/geometry/analytic_checker.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/meshes/cardioid_mesher.h"
 #include "ezlift/meshes/zone_meshes.h"
 

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/motion_piece.h"
 
 namespace ezlift::compare {
@@ -133,11 +133,9 @@ int ComparisonReport::verificationFailures() const {
   return n;
 }
 
-int ComparisonReport::exitCode() const {
-  return analyticOnlyTotal() == 0 && verificationFailures() == 0 ? kExitOk : kExitDisagreement;
-}
+bool ComparisonReport::meshMissedNothing() const { return analyticOnlyTotal() == 0 && verificationFailures() == 0; }
 
-std::string reportToJson(const ComparisonReport& r) {
+std::string reportToJson(const ComparisonReport& r, int exit_code) {
   json entries = json::array();
   for (const auto& e : r.entries) {
     json mesh = {{"max_error", number(e.mesh.max_error)},
@@ -161,11 +159,11 @@ std::string reportToJson(const ComparisonReport& r) {
             {"entries", std::move(entries)},
             {"plan", r.plan ? planJson(*r.plan) : json(nullptr)},
             {"analytic_only_total", r.analyticOnlyTotal()},
-            {"exit_code", r.exitCode()}};
+            {"exit_code", exit_code}};
   return j.dump(2) + "\n";
 }
 
-std::string reportToText(const ComparisonReport& r) {
+std::string reportToText(const ComparisonReport& r, int exit_code) {
   std::ostringstream o;
   o << "ezlift compare: scenario " << r.scenario << ", seed " << r.options.seed << ", " << r.options.states
     << " states, " << r.options.motions << " motions (length <= " << r.options.max_motion_length << " LU)\n";
@@ -286,9 +284,9 @@ std::string reportToText(const ComparisonReport& r) {
       o << line;
     }
   }
-  o << "\nresult: " << (r.exitCode() == kExitOk ? "the mesh missed no collision (exit 0)"
-                                                   : "the mesh MISSED collisions the analytic check found (exit 4)")
-    << "\n";
+  o << "\nresult: "
+    << (r.meshMissedNothing() ? "the mesh missed no collision" : "the mesh MISSED collisions the analytic check found")
+    << " (exit " << exit_code << ")\n";
   return o.str();
 }
 

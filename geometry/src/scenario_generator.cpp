@@ -9,7 +9,7 @@
 #include <utility>
 
 #include "ezlift/geometry/cardioid_range.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/scenario_io.h"
 
 namespace ezlift::geometry {

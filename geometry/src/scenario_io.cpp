@@ -1,6 +1,8 @@
 #include "ezlift/geometry/scenario_io.h"
-#include "ezlift/geometry/text_file.h"
-#include "strict_json.h"
+#include "ezlift/io/atomic_file.h"
+#include "ezlift/io/input_error.h"
+#include "ezlift/io/strict_json.h"
+#include "ezlift/io/text_file.h"
 
 
 #include <algorithm>
@@ -27,12 +29,12 @@ namespace ezlift::geometry {
 namespace {
 
 using Json = nlohmann::json;
-using detail::childIndex;
-using detail::childKey;
-using detail::displayPath;
+using io::childIndex;
+using io::childKey;
+using io::displayPath;
 
 [[noreturn]] void fail(const std::string& file, const std::string& field, const std::string& reason) {
-  detail::failInput(file, field, reason);
+  io::failInput(file, field, reason);
 }
 
 /// Shortest text that reads back as the same double (nlohmann's number output); "nan"/"inf"
@@ -412,7 +414,7 @@ EngagementZone readZone(const Reader& r, const Json& j, std::size_t i) {
     if (m.name == model) keys = &m;
   }
   if (keys == nullptr) {
-    r.fail(path + ".model", "unknown model \"" + detail::oneLine(model) + "\" (supported: " + supportedModels() + ")");
+    r.fail(path + ".model", "unknown model \"" + io::oneLine(model) + "\" (supported: " + supportedModels() + ")");
   }
   // A zone holds the common keys and its own model's keys only.
   std::vector<const char*> required = common_required, optional = keys->optional;
@@ -463,7 +465,7 @@ std::string arrayText(std::initializer_list<double> values) {
 }  // namespace
 
 Scenario parseScenario(const std::string& json_text, const std::string& source_name) {
-  const Json root = detail::parseStrictJson(json_text, source_name, {64, kMaxScenarioZones});
+  const Json root = io::parseStrictJson(json_text, source_name, {64, kMaxScenarioZones});
   const Reader r(source_name);
   r.object(root, "", {"domain", "vehicle", "start", "goal", "zones"});
 
@@ -494,7 +496,7 @@ Scenario parseScenario(const std::string& json_text, const std::string& source_n
 }
 
 Scenario loadScenario(const std::string& path) {
-  return parseScenario(readTextFile(path, kMaxScenarioFileBytes), path);
+  return parseScenario(io::readTextFile(path, kMaxScenarioFileBytes), path);
 }
 
 double minTurnRadiusFor(const LiftedState& start, const Eigen::Vector2d& goal) {
@@ -564,7 +566,7 @@ std::string scenarioToJson(const Scenario& s) {
 }
 
 void saveScenario(const Scenario& scenario, const std::string& path) {
-  writeTextFileAtomically(path, scenarioToJson(scenario));  // throws before touching the disk if invalid
+  io::writeFileAtomically(path, scenarioToJson(scenario));  // throws before touching the disk if invalid
 }
 
 }  // namespace ezlift::geometry

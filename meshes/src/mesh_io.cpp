@@ -24,9 +24,10 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/termination_cleanup.h"
-#include "ezlift/geometry/text_file.h"
+#include "ezlift/io/atomic_file.h"
+#include "ezlift/io/text_file.h"
 
 namespace ezlift::meshes {
 
@@ -351,9 +352,9 @@ MeshFormat checkMeshOutput(const std::string& path, const std::string& field) {
   } catch (const InputError& e) {
     throw InputError(path, field, e.reason());
   }
-  // The same rule as every text output (geometry/text_file.h): a regular file is replaced
+  // The same rule as every text output (io/text_file.h): a regular file is replaced
   // through a temporary name, a device or FIFO is written in place, nothing new in /dev.
-  if (geometry::checkOutputFile(path, field) == geometry::OutputKind::kInPlace && format == MeshFormat::Gltf2) {
+  if (io::checkOutputFile(path, field) == io::OutputKind::kInPlace && format == MeshFormat::Gltf2) {
     throw InputError(path, field, "a .gltf writes its buffers to a .bin file beside it: not possible for a device or FIFO (use .glb)");
   }
   return format;
@@ -362,13 +363,6 @@ MeshFormat checkMeshOutput(const std::string& path, const std::string& field) {
 void exportMeshes(const std::string& path, const std::vector<NamedMesh>& meshes,
                   const std::optional<PathGeometry>& path_geometry) {
   const MeshFormat format = checkMeshOutput(path, kOutputField);
-  const bool in_place = geometry::checkOutputFile(path, kOutputField) == geometry::OutputKind::kInPlace;
-  const fs::path target(path);
-  const fs::path file_name = target.filename();
-  std::error_code ec;
-  // In place (a device or FIFO): exported in a private directory, then copied into the target.
-  const fs::path dir = in_place ? fs::temp_directory_path(ec) : (target.has_parent_path() ? target.parent_path() : fs::path("."));
-
   // ---- what to write
   if (meshes.empty() && !path_geometry) throw MeshError("nothing to export: no meshes and no path");
   std::vector<std::string> names;
@@ -415,47 +409,18 @@ void exportMeshes(const std::string& path, const std::vector<NamedMesh>& meshes,
   }
   const std::unique_ptr<aiScene> scene = buildScene(std::move(ai_meshes));
 
-  // ---- write into a fresh directory beside the target, then rename into place
-  std::string templ = (dir / ("." + file_name.string() + ".tmp-XXXXXX")).string();
-  std::vector<char> buf(templ.begin(), templ.end());
-  buf.push_back('\0');
-  if (::mkdtemp(buf.data()) == nullptr) {
-    const int err = errno;
-    throw InputError(path, kOutputField,
-                     "cannot write in directory '" + dir.string() + "': " + errnoText(err));
-  }
-  const TempDirGuard tmp{fs::path(buf.data())};
-  const geometry::TerminationCleanupPath cleanup(tmp.dir().string());  // removed on SIGTERM too
-  const fs::path tmp_file = tmp.dir() / file_name;
-
+  // ---- export into a fresh directory beside the target, then move into place (io/atomic_file.h;
+  // a device or FIFO gets the main file copied in)
+  io::AtomicFileSet staged(path, kOutputField);
+  std::error_code ec;
   Assimp::Exporter exporter;
-  if (exporter.Export(scene.get(), exportId(format), tmp_file.string()) != AI_SUCCESS) {
+  if (exporter.Export(scene.get(), exportId(format), staged.stagedPath()) != AI_SUCCESS) {
     throw InputError(path, kOutputField, "cannot write: " + oneLine(exporter.GetErrorString()));
   }
-  if (!fs::is_regular_file(tmp_file, ec)) {
+  if (!fs::is_regular_file(staged.stagedPath(), ec)) {
     throw InputError(path, kOutputField, "cannot write: the exporter produced no file");
   }
-  if (in_place) {
-    geometry::writeFileInPlace(path, tmp_file.string());
-    return;
-  }
-  // Side files (glTF's .bin) first, the main file last: a main file never refers to a missing
-  // side file.
-  std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(tmp.dir(), ec)) {
-    if (entry.path().filename() != file_name) files.push_back(entry.path());
-  }
-  if (ec) throw InputError(path, kOutputField, "cannot write: " + ec.message());
-  std::sort(files.begin(), files.end());
-  files.push_back(tmp_file);
-  for (const auto& f : files) {
-    const fs::path dest = dir / f.filename();
-    if (std::rename(f.c_str(), dest.c_str()) != 0) {
-      const int err = errno;
-      throw InputError(path, kOutputField,
-                       "cannot write '" + dest.string() + "': " + errnoText(err));
-    }
-  }
+  staged.commit();
 }
 
 namespace {
@@ -646,7 +611,7 @@ namespace {
 /// extension, by which assimp picks its reader; without one assimp sniffs the content) and
 /// import that, the errors naming the original.
 std::vector<NamedMesh> importStreamedMeshes(const std::string& path) {
-  const std::string bytes = geometry::readTextFile(path, kMaxStreamedMeshBytes);
+  const std::string bytes = io::readTextFile(path, kMaxStreamedMeshBytes);
   std::error_code ec;
   std::string templ = (fs::temp_directory_path(ec) / "ezlift-mesh-XXXXXX").string();
   std::vector<char> buf(templ.begin(), templ.end());
@@ -657,7 +622,7 @@ std::vector<NamedMesh> importStreamedMeshes(const std::string& path) {
   const TempDirGuard tmp{fs::path(buf.data())};
   const geometry::TerminationCleanupPath cleanup(tmp.dir().string());
   const std::string copy = (tmp.dir() / ("input" + fs::path(path).extension().string())).string();
-  geometry::writeTextFileAtomically(copy, bytes);
+  io::writeFileAtomically(copy, bytes);
   try {
     return importMeshes(copy);
   } catch (const InputError& e) {

@@ -5,7 +5,7 @@
 #include <map>
 #include <utility>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 
 #include <algorithm>
 #include <cmath>

@@ -7,9 +7,10 @@
 #include <nlohmann/json.hpp>
 
 #include "ezlift/geometry/dubins.h"
-#include "ezlift/geometry/input_error.h"
-#include "ezlift/geometry/text_file.h"
-#include "strict_json.h"
+#include "ezlift/io/atomic_file.h"
+#include "ezlift/io/input_error.h"
+#include "ezlift/io/strict_json.h"
+#include "ezlift/io/text_file.h"
 
 namespace ezlift::planner {
 
@@ -49,7 +50,7 @@ class Reader {
     if (!j.is_object()) fail(field.empty() ? "(root)" : field, "expected an object");
     for (const auto& [k, v] : j.items()) {
       (void)v;
-      if (!keys.count(k)) fail(geometry::detail::childKey(field, k), "unknown key");
+      if (!keys.count(k)) fail(io::childKey(field, k), "unknown key");
     }
   }
 
@@ -152,7 +153,7 @@ PathRecord parsePathRecord(const std::string& text, const std::string& source) {
   const Reader rd(source);
   // Strict: a duplicate key (which nlohmann would silently resolve to the last one), a number
   // beyond a double (found by fuzzing) or a syntax error is one line naming the field.
-  const Json j = geometry::detail::parseStrictJson(text, source);
+  const Json j = io::parseStrictJson(text, source);
   rd.onlyKeys(j, "", {"status", "length", "start", "goal", "turn_radius", "segments", "waypoints", "planner", "checker",
                       "seed", "time_budget_s", "iterations", "first_solution_s", "cost_history", "collision_checks",
                       "risk", "range_scale", "max_risk"});
@@ -257,11 +258,11 @@ PathRecord parsePathRecord(const std::string& text, const std::string& source) {
 }
 
 PathRecord loadPathRecord(const std::string& path) {
-  return parsePathRecord(geometry::readTextFile(path), path);
+  return parsePathRecord(io::readTextFile(path), path);
 }
 
 void savePathRecord(const PathRecord& record, const std::string& path) {
-  geometry::writeTextFileAtomically(path, pathRecordToJson(record));
+  io::writeFileAtomically(path, pathRecordToJson(record));
 }
 
 }  // namespace ezlift::planner

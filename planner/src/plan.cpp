@@ -21,7 +21,7 @@
 
 #include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/dubins.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/planner/dubins_motion_validator.h"
 #include "dubins_nearest_neighbors.h"

@@ -16,7 +16,7 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/geometric/planners/rrt/SORRTstar.h>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/planner/connect_then_rrtstar.h"
 #include "ezlift/planner/dubins_hybrid_astar.h"
 #include "ezlift/planner/dubins_rrt_connect.h"

@@ -7,7 +7,7 @@
 #include <regex>
 #include <sstream>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 
 namespace ezlift::planner {
 

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/normal_distribution.h"
 
 namespace ezlift::planner {

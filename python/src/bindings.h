@@ -12,7 +12,7 @@
 
 #include "ezlift/geometry/collision_checker.h"
 #include "ezlift/geometry/control_path.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/lifted_state.h"
 #include "ezlift/geometry/scenario.h"
 

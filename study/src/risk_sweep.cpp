@@ -21,10 +21,11 @@
 
 #include <nlohmann/json.hpp>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/scaled_range.h"
 #include "ezlift/geometry/scenario_io.h"
-#include "ezlift/geometry/text_file.h"
+#include "ezlift/io/atomic_file.h"
+#include "ezlift/io/text_file.h"
 #include "ezlift/planner/child_process.h"
 #include "ezlift/planner/path_io.h"
 #include "ezlift/planner/path_record_check.h"
@@ -115,14 +116,14 @@ Json protocolJson(const RiskSweepOptions& o) {
 void writeOrMatch(const std::string& path, const std::string& text, const std::string& what) {
   std::error_code ec;
   if (fs::exists(fs::symlink_status(path, ec))) {
-    const std::string old = geometry::readTextFile(path);
+    const std::string old = io::readTextFile(path);
     if (old != text) {
       throw InputError(path, "(file)", "this directory holds a sweep with another " + what +
                                            " (use a new --out directory, or the same options to resume)");
     }
     return;
   }
-  geometry::writeTextFileAtomically(path, text);
+  io::writeFileAtomically(path, text);
 }
 
 RiskLevelOutcome outcomeFromLine(const std::string& line, const std::string& source) {
@@ -394,8 +395,8 @@ RiskSweepResult runRiskSweep(const RiskSweepOptions& o, const std::function<void
 
   result.pareto_front = riskParetoFront(result.levels, o.kind);
   result.non_monotone = nonMonotone(result.levels, o.kind);
-  geometry::writeTextFileAtomically((d / "pareto.json").string(), paretoJson(result, o));
-  geometry::writeTextFileAtomically((d / "pareto.csv").string(), paretoCsv(result, o.kind));
+  io::writeFileAtomically((d / "pareto.json").string(), paretoJson(result, o));
+  io::writeFileAtomically((d / "pareto.csv").string(), paretoCsv(result, o.kind));
   return result;
 }
 

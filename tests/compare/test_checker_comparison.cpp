@@ -17,7 +17,7 @@
 #include "ezlift/geometry/default_scenario.h"
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/geometry/table_range.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 
 using namespace ezlift;
 using namespace ezlift::compare;
@@ -198,8 +198,8 @@ TEST(CheckerComparison, ShrunkMeshHookMakesAnalyticOnlyHitsAndExitFour) {
     EXPECT_EQ(analytic.zoneContaining(c.query.start), c.analytic.zone);
   }
   for (const auto& c : e.motions.analytic_only_cases) EXPECT_FALSE(analytic.checkPiece(c.query).free);
-  EXPECT_EQ(report.exitCode(), kExitDisagreement);
-  EXPECT_NE(reportToText(report).find("ANALYTIC-ONLY"), std::string::npos);
+  EXPECT_FALSE(report.meshMissedNothing());
+  EXPECT_NE(reportToText(report, 4).find("ANALYTIC-ONLY"), std::string::npos);
 
   // The listing is capped, the count is not.
   o.max_listed_cases = 3;
@@ -213,8 +213,8 @@ TEST(ComparisonReport, JsonHasTheDocumentedFields) {
   report.scenario = "<default>";
   report.options.max_errors = {1e-2, 2e-3};
   report.entries = fixedSweep();
-  EXPECT_EQ(report.exitCode(), kExitOk);
-  const nlohmann::json j = nlohmann::json::parse(reportToJson(report));
+  EXPECT_TRUE(report.meshMissedNothing());
+  const nlohmann::json j = nlohmann::json::parse(reportToJson(report, 0));
   ASSERT_EQ(j.at("entries").size(), 2u);
   for (const auto& e : j.at("entries")) {
     for (const char* kind : {"states", "motions"}) {
@@ -314,8 +314,8 @@ TEST(PlanComparison, ShrunkMeshPathsFailVerificationAndTheReportExitsFour) {
   EXPECT_EQ(section.checkers[0].verification_failures, 1);
   ComparisonReport report;
   report.plan = section;  // no query entries: the plan alone decides
-  EXPECT_EQ(report.exitCode(), kExitDisagreement);
-  const nlohmann::json j = nlohmann::json::parse(reportToJson(report));
+  EXPECT_FALSE(report.meshMissedNothing());
+  const nlohmann::json j = nlohmann::json::parse(reportToJson(report, 4));
   EXPECT_EQ(j.at("plan").at("checkers")[0].at("runs")[0].at("verified").get<bool>(), false);
 }
 

@@ -9,7 +9,7 @@
 #include <fstream>
 #include <string>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/meshes/mesh_io.h"
 #include "ezlift/meshes/triangle_mesh.h"
 #include "fuzz_check.h"

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "ezlift/geometry/default_scenario.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/path_verifier.h"
 #include "ezlift/planner/path_io.h"
 #include "ezlift/planner/path_record_check.h"

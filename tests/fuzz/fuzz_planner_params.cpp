@@ -16,7 +16,7 @@
 
 #include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/default_scenario.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/path_verifier.h"
 #include "ezlift/planner/plan.h"
 #include "ezlift/planner/planner_factory.h"

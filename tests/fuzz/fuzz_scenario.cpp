@@ -7,7 +7,7 @@
 #include <string>
 
 #include "ezlift/geometry/analytic_checker.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/planner/plan.h"
 #include "fuzz_check.h"

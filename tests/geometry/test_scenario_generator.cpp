@@ -12,7 +12,7 @@
 
 #include "ezlift/geometry/bez_range.h"
 #include "ezlift/geometry/default_scenario.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/scenario_generator.h"
 #include "ezlift/geometry/scenario_io.h"
 

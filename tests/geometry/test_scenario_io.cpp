@@ -23,7 +23,7 @@
 #include "ezlift/geometry/cardioid_range.h"
 #include "ezlift/geometry/table_range.h"
 #include "ezlift/geometry/default_scenario.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/scenario_io.h"
 
 using namespace ezlift::geometry;

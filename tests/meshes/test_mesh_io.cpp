@@ -25,7 +25,7 @@
 #include <assimp/scene.h>
 #include <gtest/gtest.h>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/meshes/triangle_mesh.h"
 
 namespace fs = std::filesystem;
@@ -490,7 +490,7 @@ TEST_F(MeshIoTest, ExportRejectsBadLocations) {
   expectInputError([&] { exportMeshes("/proc/ezlift_test_mesh_io.obj", meshes); },
                    "/proc/ezlift_test_mesh_io.obj", "--output", "cannot create a file in /proc");
   EXPECT_FALSE(fs::exists("/proc/ezlift_test_mesh_io.obj"));
-  // The rule of every text output (geometry::checkOutputFile): nothing new under /dev.
+  // The rule of every text output (io::checkOutputFile): nothing new under /dev.
   expectInputError([&] { exportMeshes("/dev/ezlift_test_mesh_io.obj", meshes); },
                    "/dev/ezlift_test_mesh_io.obj", "--output", "cannot create a file in /dev");
   EXPECT_FALSE(fs::exists("/dev/ezlift_test_mesh_io.obj"));

@@ -12,7 +12,7 @@
 #include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/cardioid_range.h"
 #include "ezlift/meshes/mesh_world.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/meshes/zone_meshes.h"
 
 using namespace ezlift;

@@ -10,7 +10,7 @@
 #include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/default_scenario.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/path_verifier.h"
 #include "ezlift/geometry/scenario_generator.h"
 #include "ezlift/meshes/mesh_world.h"

@@ -9,7 +9,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/util/Console.h>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/planner/planner_factory.h"
 #include "ezlift/planner/planner_param_bounds.h"
 #include "ezlift/planner/robust_dubins_state_space.h"

@@ -7,7 +7,7 @@
 
 #include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/default_scenario.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/normal_distribution.h"
 #include "ezlift/geometry/scaled_range.h"
 #include "ezlift/planner/path_io.h"

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "exit_code.h"
+
 namespace ezlift::geometry {
 struct Scenario;
 }
@@ -171,7 +173,7 @@ int runFigureScript(const std::vector<std::string>& args);
 int drawPlanFigure(const std::string& figure, const geometry::Scenario& scenario,
                    const planner::PathRecord& record);
 /// Throws InputError(figure, "--figure", ...) unless `figure` ends in .png/.svg and both
-/// FILE.png and FILE.svg can be written (geometry::checkOutputFile). Returns the two files.
+/// FILE.png and FILE.svg can be written (io::checkOutputFile). Returns the two files.
 std::vector<std::string> checkFigureOutput(const std::string& figure);
 
 /// An output file and the option that names it.

@@ -10,9 +10,10 @@
 #include "ezlift/compare/plan_comparison.h"
 #include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/default_scenario.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/scenario_io.h"
-#include "ezlift/geometry/text_file.h"
+#include "ezlift/io/atomic_file.h"
+#include "ezlift/io/text_file.h"
 #include "ezlift/planner/plan.h"
 
 namespace ezlift::cli {
@@ -69,7 +70,7 @@ int runCompare(const CompareCommandOptions& o) {
   }
   // Fails early (before minutes of work) when the report could not be written.
   if (o.output) {
-    (void)geometry::checkOutputFile(*o.output, "--output");
+    (void)io::checkOutputFile(*o.output, "--output");
     if (o.scenario) requireOutputsAreNotInputs({{"--output", *o.output}}, {{"--scenario", *o.scenario}});
   }
   g_quiet = o.quiet;
@@ -101,10 +102,12 @@ int runCompare(const CompareCommandOptions& o) {
     report.plan = std::move(section);
   }
 
-  if (o.output) geometry::writeTextFileAtomically(*o.output, compare::reportToJson(report));
-  std::cout << compare::reportToText(report);
+  // The verdict is the library's; the exit code that says it is the command line's.
+  const int code = report.meshMissedNothing() ? kExitOk : kExitDisagreement;
+  if (o.output) io::writeFileAtomically(*o.output, compare::reportToJson(report, code));
+  std::cout << compare::reportToText(report, code);
   if (o.output && !o.quiet) std::cerr << "ezlift compare: report -> " << *o.output << "\n";
-  return report.exitCode();
+  return code;
 }
 
 }  // namespace ezlift::cli

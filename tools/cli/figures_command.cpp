@@ -27,11 +27,12 @@
 #include "commands.h"
 #include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/default_scenario.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/path_verifier.h"
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/geometry/termination_cleanup.h"
-#include "ezlift/geometry/text_file.h"
+#include "ezlift/io/atomic_file.h"
+#include "ezlift/io/text_file.h"
 #include "ezlift/meshes/mesh_io.h"
 #include "ezlift/meshes/zone_meshes.h"
 #include "ezlift/planner/path_io.h"
@@ -291,7 +292,7 @@ int runFigures(const FiguresOptions& o) {
     if (o.color_by_margin) args.push_back("--color-by-margin");
     if (o.mesh) {
       const std::string mesh_file = (tmp.path() / "given_zones.obj").string();
-      geometry::writeTextFileAtomically(mesh_file, geometry::readTextFile(*o.mesh, std::size_t{1} << 30));
+      io::writeFileAtomically(mesh_file, io::readTextFile(*o.mesh, std::size_t{1} << 30));
       requireMeshesOfScenario(mesh_file, *o.mesh, scenario, o.scenario.value_or("<default>"));
       args.insert(args.end(), {"--mesh", mesh_file});
     } else if (!scenario.zones.empty()) {
@@ -343,14 +344,14 @@ std::vector<std::string> checkFigureOutput(const std::string& figure) {
   std::vector<std::string> files;
   for (const char* e : {".png", ".svg"}) {
     const std::string f = fs::path(p).replace_extension(e).string();
-    (void)geometry::checkOutputFile(f, "--figure");
+    (void)io::checkOutputFile(f, "--figure");
     files.push_back(f);
   }
   return files;
 }
 
 int runSample(const SampleOptions& o) {
-  if (o.output) (void)geometry::checkOutputFile(*o.output, "--output");  // before any work
+  if (o.output) (void)io::checkOutputFile(*o.output, "--output");  // before any work
   const geometry::Scenario scenario = o.scenario ? geometry::loadScenario(*o.scenario) : geometry::defaultScenario();
   const planner::PathRecord record = planner::loadPathRecord(o.path);
   if (record.status != "solved") {
@@ -385,7 +386,7 @@ int runSample(const SampleOptions& o) {
     out << times[k] << "," << arcs[k] << "," << q.x << "," << q.y << "," << q.psi << "\n";
   }
   if (o.output) {
-    geometry::writeTextFileAtomically(*o.output, out.str());
+    io::writeFileAtomically(*o.output, out.str());
   } else {
     std::cout << out.str();
   }

@@ -2,10 +2,10 @@
 
 #include "commands.h"
 #include "zone_model_options.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/scenario_generator.h"
 #include "ezlift/geometry/scenario_io.h"
-#include "ezlift/geometry/text_file.h"
+#include "ezlift/io/text_file.h"
 
 namespace ezlift::cli {
 
@@ -14,7 +14,7 @@ int runGenerate(const GenerateOptions& options) {
     throw InputError("<argument>", "--zones",
                      "must be between 0 and " + std::to_string(geometry::kMaxScenarioZones));
   }
-  if (options.output) (void)geometry::checkOutputFile(*options.output, "--output");  // before the work
+  if (options.output) (void)io::checkOutputFile(*options.output, "--output");  // before the work
   geometry::GeneratorOptions gen;
   gen.zones = options.zones;
   gen.seed = options.seed;

@@ -1,5 +1,5 @@
 // The `ezlift` command line: argument parsing only. Everything it does is library API; the run
-// functions in commands.h call it. Exit codes: see ezlift/geometry/input_error.h and README.
+// functions in commands.h call it. Exit codes: see exit_code.h and README.
 #include <cstdint>
 #include <exception>
 #include <iostream>
@@ -11,7 +11,7 @@
 #include <ompl/util/Console.h>
 
 #include "commands.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/termination_cleanup.h"
 #include "ezlift/meshes/triangle_mesh.h"
 
@@ -243,7 +243,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::string msg = e.what();
     std::cerr << "ezlift: usage error: " << msg << " (see ezlift --help)\n";
-    return kExitBadInput;
+    return cli::kExitBadInput;
   }
 
   // SIGTERM, SIGINT, SIGHUP: stop the children and remove the temporary files, then die of it.
@@ -264,16 +264,16 @@ int main(int argc, char** argv) {
     if (view_cmd->parsed()) return cli::runView(view);
   } catch (const InputError& e) {
     std::cerr << "ezlift: " << e.what() << "\n";
-    return kExitBadInput;
+    return cli::kExitBadInput;
   } catch (const meshes::MeshError& e) {
     std::cerr << "ezlift: " << e.what() << "\n";
-    return kExitBadInput;
+    return cli::kExitBadInput;
   } catch (const std::invalid_argument& e) {
     std::cerr << "ezlift: invalid argument: " << e.what() << "\n";
-    return kExitBadInput;
+    return cli::kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "ezlift: internal error: " << e.what() << "\n";
-    return kExitInternal;
+    return cli::kExitInternal;
   }
-  return kExitInternal;
+  return cli::kExitInternal;
 }

@@ -13,8 +13,9 @@
 #include "commands.h"
 #include "zone_model_options.h"
 #include "ezlift/geometry/bez_range.h"
-#include "ezlift/geometry/input_error.h"
-#include "ezlift/geometry/text_file.h"
+#include "ezlift/io/input_error.h"
+#include "ezlift/io/atomic_file.h"
+#include "ezlift/io/text_file.h"
 #include "ezlift/planner/child_process.h"
 #include "ezlift/planner/monte_carlo_study.h"
 #include "ezlift/planner/monte_carlo_summary.h"
@@ -148,7 +149,7 @@ int runMonteCarloSummary(const MonteCarloSummaryOptions& o) {
   const std::vector<planner::TrialRecord>& trials = records.trials;
   const planner::StudySummary summary = planner::summarizeStudy(protocol, trials, records.filters, shard);
   std::cout << planner::summaryTable(summary);
-  geometry::writeTextFileAtomically(o.dir + "/summary.csv", planner::summaryCsv(summary));
+  io::writeFileAtomically(o.dir + "/summary.csv", planner::summaryCsv(summary));
   char host[256] = {0};
   if (::gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
   const std::string log_dir = o.dir + "/ompl";
@@ -160,7 +161,7 @@ int runMonteCarloSummary(const MonteCarloSummaryOptions& o) {
   }
   std::vector<std::string> logs;
   for (const auto& [name, text] : planner::omplBenchmarkLogs(summary, trials, host)) {
-    geometry::writeTextFileAtomically(log_dir + "/" + name, text);
+    io::writeFileAtomically(log_dir + "/" + name, text);
     logs.push_back(log_dir + "/" + name);
   }
   std::string outputs = o.dir + "/summary.csv, " + log_dir + "/*.log";

@@ -1,5 +1,5 @@
 // Outputs are checked before a command's work ("outputs checked before work"): every output
-// of a command follows geometry::checkOutputFile's rule, and no two outputs name one file.
+// of a command follows io::checkOutputFile's rule, and no two outputs name one file.
 #include <sys/stat.h>
 
 #include <filesystem>
@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "commands.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 
 namespace ezlift::cli {
 

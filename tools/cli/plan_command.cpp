@@ -7,11 +7,11 @@
 #include "commands.h"
 #include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/default_scenario.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/path_risk.h"
 #include "ezlift/geometry/scaled_range.h"
 #include "ezlift/geometry/scenario_io.h"
-#include "ezlift/geometry/text_file.h"
+#include "ezlift/io/text_file.h"
 #include "ezlift/meshes/mesh_io.h"
 #include "ezlift/meshes/mesh_world.h"
 #include "ezlift/meshes/zone_meshes.h"
@@ -55,7 +55,7 @@ int runPlan(const PlanCommandOptions& o) {
   // Every output is checked before the planning budget is spent, each error naming its option.
   std::vector<NamedOutput> outputs;
   if (o.output) {
-    (void)geometry::checkOutputFile(*o.output, "--output");
+    (void)io::checkOutputFile(*o.output, "--output");
     outputs.push_back({"--output", *o.output});
   }
   if (o.mesh_output) {

@@ -7,7 +7,7 @@
 
 #include "commands.h"
 #include "ezlift/geometry/default_scenario.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/study/risk_sweep.h"
 

@@ -32,11 +32,12 @@
 #include "ezlift/geometry/path_risk.h"
 #include "ezlift/geometry/table_range.h"
 #include "ezlift/geometry/default_scenario.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/motion_piece.h"
 #include "ezlift/geometry/path_verifier.h"
 #include "ezlift/geometry/scenario_io.h"
-#include "ezlift/geometry/text_file.h"
+#include "ezlift/io/atomic_file.h"
+#include "ezlift/io/text_file.h"
 #include "ezlift/meshes/zone_meshes.h"
 #include "ezlift/planner/path_io.h"
 
@@ -320,8 +321,8 @@ std::string base64(const std::string& bytes) {
 }
 
 void checkViewOutput(const std::string& output, const std::string& option) {
-  // The one output rule of every ezlift output (geometry/text_file.h), after the extension.
-  if (geometry::checkOutputFile(output, option) == geometry::OutputKind::kInPlace) return;
+  // The one output rule of every ezlift output (io/text_file.h), after the extension.
+  if (io::checkOutputFile(output, option) == io::OutputKind::kInPlace) return;
   const std::string ext = fs::path(output).extension().string();
   if (ext != ".html" && ext != ".htm") throw InputError(output, option, "must end in .html");
 }
@@ -364,16 +365,16 @@ int writeViewPage(const std::string& output, const geometry::Scenario& scenario,
       return kExitMissingDependency;
     }
   }
-  const std::string tmpl = geometry::readTextFile((viewer / "viewer.html").string());
-  const std::string module = geometry::readTextFile((viewer / "ezlift_viewer.js").string());
+  const std::string tmpl = io::readTextFile((viewer / "viewer.html").string());
+  const std::string module = io::readTextFile((viewer / "ezlift_viewer.js").string());
   std::string lower = module;
   std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
   if (lower.find("</script") != std::string::npos) throw std::runtime_error("ezlift_viewer.js contains </script");
   const nlohmann::json import_map = {
       {"imports",
-       {{"three", "data:text/javascript;base64," + base64(geometry::readTextFile((three / "three.module.min.js").string()))},
+       {{"three", "data:text/javascript;base64," + base64(io::readTextFile((three / "three.module.min.js").string()))},
         {"three/addons/controls/OrbitControls.js",
-         "data:text/javascript;base64," + base64(geometry::readTextFile((three / "OrbitControls.js").string()))}}}};
+         "data:text/javascript;base64," + base64(io::readTextFile((three / "OrbitControls.js").string()))}}}};
 
   const PageFrame frame(scenario.domain);
   const auto state = [](const geometry::LiftedState& q) { return nlohmann::json{q.x, q.y, q.psi}; };
@@ -400,7 +401,7 @@ int writeViewPage(const std::string& output, const geometry::Scenario& scenario,
              {"IMPORTMAP", scriptSafeJson(import_map)},
              {"DATA", scriptSafeJson(data)},
              {"VIEWER", module}});
-  geometry::writeTextFileAtomically(output, page);
+  io::writeFileAtomically(output, page);
   return kExitOk;
 }
 

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "ezlift/geometry/bez_range.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 
 namespace ezlift::cli {
 namespace {

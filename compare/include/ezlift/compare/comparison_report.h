@@ -1,7 +1,7 @@
 #pragma once
 /// \file comparison_report.h
 /// The report of `ezlift compare`: the query-level entries (one per max-error), the optional
-/// plan-level section, the exit code, and the two renderings (JSON file, text table).
+/// plan-level section, the verdict, and the two renderings (JSON file, text table).
 
 #include <optional>
 #include <string>
@@ -30,16 +30,19 @@ struct ComparisonReport {
   std::uint64_t analyticOnlyTotal() const;
   /// Plan runs whose path failed the analytic verifier, over all checkers.
   int verificationFailures() const;
-  /// kExitOk when the mesh missed nothing (analyticOnlyTotal() == 0 and no plan path failed
-  /// verification), kExitDisagreement otherwise.
-  int exitCode() const;
+  /// True when the mesh missed nothing: analyticOnlyTotal() == 0 and no plan path failed
+  /// verification (`ezlift compare` then exits 0, else 4).
+  bool meshMissedNothing() const;
 };
 
 /// The report as JSON (2-space indented, trailing newline). Schema (lengths LU, angles rad, times
 /// as named): see the README section "ezlift compare". Non-finite numbers become null.
-std::string reportToJson(const ComparisonReport& report);
+/// `exit_code` is recorded as the report's "exit_code": the process exit code the caller returns
+/// for it (the command line's vocabulary, not the library's).
+std::string reportToJson(const ComparisonReport& report, int exit_code);
 
-/// The report as a readable plain-text table (what `ezlift compare` prints on stdout).
-std::string reportToText(const ComparisonReport& report);
+/// The report as a readable plain-text table (what `ezlift compare` prints on stdout); its last
+/// line states meshMissedNothing() and `exit_code`.
+std::string reportToText(const ComparisonReport& report, int exit_code);
 
 }  // namespace ezlift::compare

@@ -53,7 +53,7 @@
 #include <cstddef>
 #include <string>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/scenario.h"
 
 namespace ezlift::geometry {

@@ -46,7 +46,7 @@ enum class MeshFormat { Obj, StlBinary, Ply, Gltf2, Glb2 };
 MeshFormat meshFormatForPath(const std::string& path);
 
 /// Checks, before any work, that exportMeshes could write `path`: a supported extension and
-/// the output rule of every ezlift output (geometry::checkOutputFile: a regular file or a new
+/// the output rule of every ezlift output (io::checkOutputFile: a regular file or a new
 /// one in a writable directory is replaced through a temporary name, an existing device or FIFO
 /// is written in place, nothing is created under /dev/ or /proc/; a .gltf, which writes a .bin
 /// beside it, cannot go to a device or FIFO). Throws InputError(path, field, reason).

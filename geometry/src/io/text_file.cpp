@@ -1,45 +1,26 @@
-#include "ezlift/geometry/text_file.h"
+#include "ezlift/io/text_file.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <atomic>
 #include <cerrno>
 #include <filesystem>
 #include <system_error>
 #include <vector>
 
-#include "ezlift/geometry/input_error.h"
-#include "ezlift/geometry/termination_cleanup.h"
+#include "ezlift/io/input_error.h"
+#include "posix_fd.h"
 
-namespace ezlift::geometry {
+namespace ezlift::io {
 namespace {
 
-std::string errnoText(int err) { return std::error_code(err, std::generic_category()).message(); }
+using detail::errnoText;
+using detail::Fd;
 
 [[noreturn]] void fail(const std::string& path, const std::string& reason) {
   throw InputError(path, "(file)", reason);
 }
-
-class Fd {
- public:
-  explicit Fd(int fd) : fd_(fd) {}
-  ~Fd() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  Fd(const Fd&) = delete;
-  Fd& operator=(const Fd&) = delete;
-  int get() const { return fd_; }
-  int close() {
-    const int r = ::close(fd_);
-    fd_ = -1;
-    return r;
-  }
-
- private:
-  int fd_;
-};
 
 }  // namespace
 
@@ -74,31 +55,6 @@ std::string readTextFile(const std::string& path, std::size_t max_bytes) {
   if (text.empty()) fail(path, "file is empty");
   return text;
 }
-
-namespace {
-
-/// Writes to an existing non-regular target (a character device such as /dev/null or
-/// /dev/stdout, or a FIFO with a reader) in place: there is nothing to rename over.
-void writeStream(const std::string& path, const std::string& text) {
-  // O_NONBLOCK on open only: a FIFO without a reader fails (ENXIO) instead of blocking.
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NONBLOCK);
-  if (fd < 0) fail(path, "cannot open for writing: " + errnoText(errno));
-  Fd guard(fd);
-  const int flags = ::fcntl(fd, F_GETFL);
-  if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0) fail(path, "fcntl failed: " + errnoText(errno));
-  std::size_t written = 0;
-  while (written < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      fail(path, "write failed: " + errnoText(errno));
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  if (guard.close() != 0) fail(path, "close failed: " + errnoText(errno));
-}
-
-}  // namespace
 
 OutputKind checkOutputFile(const std::string& path, const std::string& field) {
   namespace fs = std::filesystem;
@@ -150,64 +106,28 @@ void writeFileInPlace(const std::string& path, const std::string& source_file) {
       fail(path, "read failed: " + errnoText(errno));
     }
     if (n == 0) break;
-    std::size_t written = 0;
-    while (written < static_cast<std::size_t>(n)) {
-      const ssize_t w = ::write(fd, buf.data() + written, static_cast<std::size_t>(n) - written);
-      if (w < 0) {
-        if (errno == EINTR) continue;
-        fail(path, "write failed: " + errnoText(errno));
-      }
-      written += static_cast<std::size_t>(w);
+    if (const int err = detail::writeAll(fd, buf.data(), static_cast<std::size_t>(n))) {
+      fail(path, "write failed: " + errnoText(err));
     }
   }
   if (guard.close() != 0) fail(path, "close failed: " + errnoText(errno));
 }
 
-void writeTextFileAtomically(const std::string& path, const std::string& text) {
-  namespace fs = std::filesystem;
-  if (checkOutputFile(path) == OutputKind::kInPlace) {
-    writeStream(path, text);
-    return;
-  }
-  const fs::path target(path);
-  const fs::path dir = target.parent_path();
-  const std::string dir_text = dir.empty() ? std::string(".") : dir.string();
+namespace detail {
 
-  static std::atomic<unsigned long> counter{0};
-  std::string tmp;
-  int fd = -1;
-  for (int attempt = 0; attempt < 100 && fd < 0; ++attempt) {
-    tmp = (dir / ("." + target.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
-                  std::to_string(counter.fetch_add(1))))
-              .string();
-    fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && errno != EEXIST) fail(path, "cannot create a file in " + dir_text + ": " + errnoText(errno));
-  }
-  if (fd < 0) fail(path, "cannot create a temporary file in " + dir_text);
-  Fd guard(fd);
-  const TerminationCleanupPath cleanup(tmp);  // removed if a termination signal arrives now
-  const auto abandon = [&](const std::string& what, int err) {
-    if (guard.get() >= 0) guard.close();
-    ::unlink(tmp.c_str());
-    fail(path, what + ": " + errnoText(err));
-  };
+int writeAll(int fd, const char* data, std::size_t size) {
   std::size_t written = 0;
-  while (written < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
+  while (written < size) {
+    const ssize_t n = ::write(fd, data + written, size - written);
     if (n < 0) {
       if (errno == EINTR) continue;
-      abandon("write failed", errno);
+      return errno;
     }
     written += static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0) abandon("fsync failed", errno);
-  if (guard.close() != 0) abandon("close failed", errno);
-  if (::rename(tmp.c_str(), path.c_str()) != 0) abandon("cannot replace the file", errno);
-  const int dfd = ::open(dir_text.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd >= 0) {
-    ::fsync(dfd);
-    ::close(dfd);
-  }
+  return 0;
 }
 
-}  // namespace ezlift::geometry
+}  // namespace detail
+
+}  // namespace ezlift::io

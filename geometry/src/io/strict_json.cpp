@@ -1,4 +1,4 @@
-#include "strict_json.h"
+#include "ezlift/io/strict_json.h"
 
 #include <cctype>
 #include <cmath>
@@ -7,36 +7,10 @@
 #include <utility>
 #include <vector>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
+#include "ezlift/io/text_file.h"
 
-namespace ezlift::geometry::detail {
-
-/// Makes any text safe for a one-line message: control characters become escapes.
-std::string oneLine(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (const char ch : s) {
-    const auto c = static_cast<unsigned char>(ch);
-    if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\r') {
-      out += "\\r";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (c < 0x20 || c == 0x7f) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", static_cast<unsigned>(c));
-      out += buf;
-    } else {
-      out += ch;
-    }
-  }
-  return out;
-}
-
-[[noreturn]] void failInput(const std::string& file, const std::string& field, const std::string& reason) {
-  throw InputError(file, field, reason);  // which makes each part one line
-}
+namespace ezlift::io {
 
 std::string childKey(const std::string& path, const std::string& key) {
   bool plain = !key.empty();
@@ -239,4 +213,8 @@ Json parseStrictJson(const std::string& text, const std::string& source, const S
   return sax.take();
 }
 
-}  // namespace ezlift::geometry::detail
+Json readStrictJsonFile(const std::string& path, const StrictJsonLimits& limits, std::size_t max_bytes) {
+  return parseStrictJson(readTextFile(path, max_bytes), path, limits);
+}
+
+}  // namespace ezlift::io
