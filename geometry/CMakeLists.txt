@@ -18,6 +18,7 @@ ezlift_add_module(geometry
   src/motion_piece.cpp
   src/analytic_piece_check.cpp
   src/analytic_checker.cpp
+  src/checker_kind.cpp
   src/control_path.cpp
   src/path_verifier.cpp
   src/termination_cleanup.cpp

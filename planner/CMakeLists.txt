@@ -12,6 +12,7 @@ ezlift_add_module(planner
   src/path_shortcut.cpp
   src/waypoint_perturbation.cpp
   src/planner_param_bounds.cpp
+  src/planner_kind.cpp
   src/planner_factory.cpp
   src/free_heading_goal.cpp
   src/plan.cpp

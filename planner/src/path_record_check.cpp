@@ -5,6 +5,7 @@
 #include <string>
 
 #include "ezlift/geometry/angle.h"
+#include "ezlift/geometry/checker_kind.h"
 
 namespace ezlift::planner {
 namespace {
@@ -89,8 +90,8 @@ geometry::VerificationReport verifyPathRecord(const PathRecord& record, const ge
     problem("iterations: " + std::to_string(*record.iterations) + " is outside plan's [1, 1e7]");
   }
   if (record.seed > 0xffffffffull) problem("seed: " + std::to_string(record.seed) + " does not fit 32 bits (plan --seed)");
-  if (!record.checker.empty() && record.checker != "analytic" && record.checker != "mesh") {
-    problem("checker: \"" + record.checker + "\" is neither \"analytic\" nor \"mesh\"");
+  if (!record.checker.empty() && !geometry::findCheckerKind(record.checker)) {
+    problem("checker: \"" + record.checker + "\" is neither " + geometry::checkerNameList(", ", " nor ", "\""));
   }
 
   const auto& h = record.cost_history;

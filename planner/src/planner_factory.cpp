@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <functional>
 #include <map>
 #include <stdexcept>
 
@@ -29,35 +28,37 @@ namespace og = ompl::geometric;
 
 namespace {
 
-using Maker = std::function<ob::PlannerPtr(const ob::SpaceInformationPtr&)>;
-
-const std::map<std::string, Maker>& makers() {
-  static const std::map<std::string, Maker> m = {
-      {"rrtstar", [](const auto& si) { return std::make_shared<og::RRTstar>(si); }},
-      {"informed-rrtstar", [](const auto& si) { return std::make_shared<og::InformedRRTstar>(si); }},
-      {"sorrtstar", [](const auto& si) { return std::make_shared<og::SORRTstar>(si); }},
-      {"bitstar", [](const auto& si) { return std::make_shared<og::BITstar>(si); }},
-      {"abitstar", [](const auto& si) { return std::make_shared<og::ABITstar>(si); }},
-      {"aitstar", [](const auto& si) { return std::make_shared<og::AITstar>(si); }},
-      {"fmtstar", [](const auto& si) { return std::make_shared<og::FMT>(si); }},
-      {"prmstar", [](const auto& si) { return std::make_shared<og::PRMstar>(si); }},
-      {"rrtconnect", [](const auto& si) { return std::make_shared<DubinsRRTConnect>(si); }},
-      {"connect-rrtstar", [](const auto& si) { return std::make_shared<ConnectThenRRTstar>(si); }},
-      {"hybrid-astar", [](const auto& si) { return std::make_shared<DubinsHybridAStar>(si); }},
-  };
-  return m;
+ob::PlannerPtr newPlanner(PlannerKind kind, const ob::SpaceInformationPtr& si) {
+  switch (kind) {
+    case PlannerKind::kRrtStar: return std::make_shared<og::RRTstar>(si);
+    case PlannerKind::kInformedRrtStar: return std::make_shared<og::InformedRRTstar>(si);
+    case PlannerKind::kSorrtStar: return std::make_shared<og::SORRTstar>(si);
+    case PlannerKind::kBitStar: return std::make_shared<og::BITstar>(si);
+    case PlannerKind::kAbitStar: return std::make_shared<og::ABITstar>(si);
+    case PlannerKind::kAitStar: return std::make_shared<og::AITstar>(si);
+    case PlannerKind::kFmtStar: return std::make_shared<og::FMT>(si);
+    case PlannerKind::kPrmStar: return std::make_shared<og::PRMstar>(si);
+    case PlannerKind::kRrtConnect: return std::make_shared<DubinsRRTConnect>(si);
+    case PlannerKind::kConnectRrtStar: return std::make_shared<ConnectThenRRTstar>(si);
+    case PlannerKind::kHybridAStar: return std::make_shared<DubinsHybridAStar>(si);
+  }
+  throw std::logic_error("makePlanner: a planner kind without a constructor");
 }
 
 // ezlift's defaults for the Dubins problem (applied before the user's parameters).
-std::vector<PlannerParam> defaultsFor(const std::string& name) {
-  if (name == "rrtstar" || name == "informed-rrtstar" || name == "sorrtstar" || name == "connect-rrtstar") {
-    // r-disc neighbours: with k-nearest, OMPL's RRT* only rewires a neighbour whose distance
-    // *to* the new state is below the range, which on the forward-only Dubins space rules out
-    // rewiring anything only reachable from the new state (the goal among them).
-    return {{"range", "0.3"}, {"goal_bias", "0.05"}, {"delay_collision_checking", "1"}, {"use_k_nearest", "0"}};
+std::vector<PlannerParam> defaultsFor(PlannerKind kind) {
+  switch (kind) {
+    case PlannerKind::kRrtStar:
+    case PlannerKind::kInformedRrtStar:
+    case PlannerKind::kSorrtStar:
+    case PlannerKind::kConnectRrtStar:
+      // r-disc neighbours: with k-nearest, OMPL's RRT* only rewires a neighbour whose distance
+      // *to* the new state is below the range, which on the forward-only Dubins space rules out
+      // rewiring anything only reachable from the new state (the goal among them).
+      return {{"range", "0.3"}, {"goal_bias", "0.05"}, {"delay_collision_checking", "1"}, {"use_k_nearest", "0"}};
+    case PlannerKind::kRrtConnect: return {{"range", "0.3"}};
+    default: return {};
   }
-  if (name == "rrtconnect") return {{"range", "0.3"}};
-  return {};
 }
 
 bool isFalseValue(const std::string& v) { return v == "0" || v == "false" || v == "False" || v == "FALSE"; }
@@ -95,26 +96,29 @@ void requireConsistentSampling(const std::string& name, const ob::Planner& plann
 }  // namespace
 
 const std::vector<std::string>& plannerNames() {
-  static const std::vector<std::string> names = {"rrtstar", "informed-rrtstar", "sorrtstar", "bitstar", "abitstar",
-                                                 "aitstar", "fmtstar",          "prmstar",   "rrtconnect", "connect-rrtstar",
-                                                 "hybrid-astar"};
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& row : plannerKinds()) out.emplace_back(row.name);
+    return out;
+  }();
   return names;
 }
 
-bool isAnytimePlanner(const std::string& name) { return name != "rrtconnect" && name != "fmtstar" && name != "hybrid-astar"; }
+bool isAnytimePlanner(const std::string& name) {
+  const PlannerKindInfo* row = findPlannerKind(name);
+  return row && row->anytime;
+}
 
-bool needsPlanarCostHeuristic(const std::string& name) { return name == "aitstar" || name == "sorrtstar"; }
+bool needsPlanarCostHeuristic(const std::string& name) {
+  const PlannerKindInfo* row = findPlannerKind(name);
+  return row && row->planar_cost_heuristic;
+}
 
 ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPtr& si,
                            const std::vector<PlannerParam>& params) {
-  const auto it = makers().find(name);
-  if (it == makers().end()) {
-    std::string known;
-    for (const auto& n : plannerNames()) known += (known.empty() ? "" : ", ") + n;
-    throw InputError("<argument>", "--planner", "unknown planner '" + name + "' (known: " + known + ")");
-  }
-  ob::PlannerPtr planner = it->second(si);
-  std::vector<PlannerParam> all = defaultsFor(name);
+  const PlannerKind kind = parsePlannerKind(name).kind;
+  ob::PlannerPtr planner = newPlanner(kind, si);
+  std::vector<PlannerParam> all = defaultsFor(kind);
   all.insert(all.end(), params.begin(), params.end());
   requireConsistentSampling(name, *planner, all);
   // OMPL's setters of the dependent switches check the others as they are at that moment:

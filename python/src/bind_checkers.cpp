@@ -7,6 +7,7 @@
 
 #include "bindings.h"
 #include "ezlift/geometry/analytic_checker.h"
+#include "ezlift/geometry/checker_kind.h"
 #include "ezlift/geometry/dubins.h"
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/meshes/mesh_world.h"
@@ -176,7 +177,7 @@ Sound: a state or motion reported free never enters a zone nor leaves the domain
           }, py::arg("paths"), "A list of ezlift.ControlPath (start state + control segments) -> (n,) bool, True where the path\n"
              "enters a zone or leaves the domain (every piece checked).")
       .def("__repr__", [](const Checker& c) {
-        return "<ezlift." + std::string(c.checker().name() == "mesh" ? "MeshChecker" : "AnalyticChecker") + " over " +
+        return "<ezlift." + std::string(c.checker().name() == geometry::checkerKindName(geometry::CheckerKind::kMesh) ? "MeshChecker" : "AnalyticChecker") + " over " +
                std::to_string(c.scenario.zones.size()) + " zones>";
       });
 

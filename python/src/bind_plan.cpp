@@ -10,6 +10,7 @@
 
 #include "bindings.h"
 #include "ezlift/geometry/analytic_checker.h"
+#include "ezlift/geometry/checker_kind.h"
 #include "ezlift/geometry/path_risk.h"
 #include "ezlift/geometry/path_verifier.h"
 #include "ezlift/geometry/scaled_range.h"
@@ -119,22 +120,28 @@ std::unique_ptr<Plan> runPlan(const geometry::Scenario& nominal, const std::stri
   const geometry::Scenario scenario = scaled ? geometry::scaleZoneRanges(nominal, scales) : nominal;
   if (scaled) planner::requireFreeEndpoints(scenario, "<scenario> (zones scaled for range_scale/max_risk)");
   const Checker* given = nullptr;
-  std::string kind;
+  const std::string checker_names = geometry::checkerNameList(", ", ", ", "'");
+  geometry::CheckerKind kind = geometry::kDefaultCheckerKind;
   if (py::isinstance<py::str>(checker)) {
-    kind = checker.cast<std::string>();
-    if (kind != "analytic" && kind != "mesh") {
-      throw InputError("<argument>", "checker", "must be 'analytic', 'mesh' or an ezlift.CollisionChecker, got '" + kind + "'");
+    const std::string name = checker.cast<std::string>();
+    const geometry::CheckerKindInfo* row = geometry::findCheckerKind(name);
+    if (!row) {
+      throw InputError("<argument>", "checker", "must be " + checker_names + " or an ezlift.CollisionChecker, got '" + name + "'");
     }
+    kind = row->kind;
     if (!std::isfinite(max_error) || max_error <= 0.0) throw InputError("<argument>", "max_error", "must be a finite number > 0");
-    if (kind == "mesh") meshes::requireMeshableZones(scenario.zones, {max_error}, "<scenario>");
+    if (kind == geometry::CheckerKind::kMesh) meshes::requireMeshableZones(scenario.zones, {max_error}, "<scenario>");
   } else if (py::isinstance<Checker>(checker)) {
     given = checker.cast<const Checker*>();
-    if (scaled) throw InputError("<argument>", "checker", "give 'analytic' or 'mesh' with range_scale or max_risk (the checker is built for the scaled zones)");
+    if (scaled) {
+      throw InputError("<argument>", "checker", "give " + geometry::checkerNameList(", ", " or ", "'") +
+                                                    " with range_scale or max_risk (the checker is built for the scaled zones)");
+    }
     if (geometry::scenarioToJson(given->scenario) != geometry::scenarioToJson(scenario)) {
       throw InputError("<argument>", "checker", "was built for another scenario");
     }
   } else {
-    throw InputError("<argument>", "checker", "must be 'analytic', 'mesh' or an ezlift.CollisionChecker");
+    throw InputError("<argument>", "checker", "must be " + checker_names + " or an ezlift.CollisionChecker");
   }
   if (first_seed && *first_seed != opt.seed) {
     const std::string w = "OMPL seeds its generators once per process: this plan continues the random sequence of the "
@@ -149,7 +156,7 @@ std::unique_ptr<Plan> runPlan(const geometry::Scenario& nominal, const std::stri
     py::gil_scoped_release release;
     if (given) {
       out->result = planner::planPath(scenario, given->checker(), opt);
-    } else if (kind == "mesh") {
+    } else if (kind == geometry::CheckerKind::kMesh) {
       const meshes::MeshWorld world(scenario.zones, scenario.domain, meshes::MeshWorldOptions{max_error});
       out->result = planner::planPath(scenario, world, opt);
     } else {
@@ -225,7 +232,8 @@ path file `ezlift plan --output` writes.)doc")
         return os.str();
       });
 
-  m.def("plan", &runPlan, py::arg("scenario"), py::arg("planner") = "connect-rrtstar", py::arg("checker") = "analytic",
+  m.def("plan", &runPlan, py::arg("scenario"), py::arg("planner") = planner::plannerKindName(planner::kDefaultPlannerKind),
+        py::arg("checker") = geometry::checkerKindName(geometry::kDefaultCheckerKind),
         py::arg("time") = py::none(), py::arg("iterations") = py::none(), py::arg("seed") = 1,
         py::arg("params") = py::none(), py::arg("max_error") = 1e-3, py::arg("baseline") = false,
         py::arg("stop_at_first_solution") = false, py::arg("range_scale") = 1.0, py::arg("max_risk") = py::none(), R"doc(

@@ -22,14 +22,16 @@
 #include <nlohmann/json.hpp>
 
 #include "ezlift/io/input_error.h"
+#include "ezlift/geometry/checker_kind.h"
 #include "ezlift/geometry/scaled_range.h"
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/io/atomic_file.h"
+#include "ezlift/io/strict_json.h"
 #include "ezlift/io/text_file.h"
 #include "ezlift/planner/child_process.h"
 #include "ezlift/planner/path_io.h"
 #include "ezlift/planner/path_record_check.h"
-#include "ezlift/planner/planner_factory.h"
+#include "ezlift/planner/planner_kind.h"
 #include "ezlift/planner/risk_level.h"
 #include "ezlift/planner/trials_file.h"
 
@@ -75,14 +77,11 @@ void validate(const RiskSweepOptions& o) {
   if (!(std::isfinite(o.time_s) && o.time_s > 0.0 && o.time_s <= 1e6)) {
     throw InputError("<argument>", "--time", "must be a number of seconds in (0, 1e6]");
   }
-  if (o.checker != "analytic" && o.checker != "mesh") {
-    throw InputError("<argument>", "--checker", "must be 'analytic' or 'mesh', got '" + o.checker + "'");
-  }
+  (void)geometry::parseCheckerKind(o.checker, "<argument>", "--checker");
   if (!(std::isfinite(o.mesh_max_error) && o.mesh_max_error > 0.0)) {
     throw InputError("<argument>", "--max-error", "must be a finite number > 0");
   }
-  const auto names = planner::plannerNames();
-  if (std::find(names.begin(), names.end(), o.planner) == names.end()) {
+  if (!planner::findPlannerKind(o.planner)) {
     throw InputError("<argument>", "--planner", "unknown planner '" + o.planner + "'");
   }
   if (o.out_dir.empty()) throw InputError("<argument>", "--out", "empty directory name");
@@ -127,10 +126,17 @@ void writeOrMatch(const std::string& path, const std::string& text, const std::s
 }
 
 RiskLevelOutcome outcomeFromLine(const std::string& line, const std::string& source) {
-  const Json j = Json::parse(line, nullptr, false);
   auto bad = [&](const std::string& field) {
     return InputError(source, field, "malformed level record (the file was edited or damaged)");
   };
+  // The strict reader (a duplicate key or a number beyond a double is damage too); any of its
+  // errors is reported as the damaged record it is.
+  Json j;
+  try {
+    j = io::parseStrictJson(line, source);
+  } catch (const InputError&) {
+    throw bad("(line)");
+  }
   if (!j.is_object()) throw bad("(line)");
   RiskLevelOutcome o;
   try {
@@ -353,7 +359,7 @@ RiskSweepResult runRiskSweep(const RiskSweepOptions& o, const std::function<void
                                     "--checker", o.checker, "--time", exact(o.time_s),
                                     "--seed", std::to_string(static_cast<std::uint64_t>(o.seed) + t.run),
                                     "--output", runFile(t.level, t.run), "--quiet"};
-      if (o.checker == "mesh") argv.insert(argv.end(), {"--max-error", exact(o.mesh_max_error)});
+      if (geometry::parseCheckerKind(o.checker) == geometry::CheckerKind::kMesh) argv.insert(argv.end(), {"--max-error", exact(o.mesh_max_error)});
       argv.insert(argv.end(), {o.kind == RiskSweepKind::kScales ? "--range-scale" : "--max-risk", exact(o.levels[t.level])});
       planner::detail::ChildResult child;
       try {

@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "exit_code.h"
+#include "ezlift/geometry/checker_kind.h"
+#include "ezlift/planner/planner_kind.h"
 
 namespace ezlift::geometry {
 struct Scenario;
@@ -44,8 +46,8 @@ int runGenerate(const GenerateOptions& options);
 
 struct PlanCommandOptions {
   std::optional<std::string> scenario;  ///< none: the embedded default scenario
-  std::string planner = "connect-rrtstar";
-  std::string checker = "analytic";     ///< analytic | mesh
+  std::string planner = planner::plannerKindName(planner::kDefaultPlannerKind);
+  std::string checker = geometry::checkerKindName(geometry::kDefaultCheckerKind);  ///< analytic | mesh
   double time_s = 1.0;
   std::optional<std::uint64_t> iterations;
   std::uint32_t seed = 1;
@@ -130,8 +132,8 @@ struct RiskCommandOptions {
   std::optional<std::string> scenario;  ///< none: the embedded default scenario
   std::optional<std::string> scales;     ///< "S1,S2,..."
   std::optional<std::string> max_risks;  ///< "E1,E2,..."
-  std::string planner = "connect-rrtstar";
-  std::string checker = "analytic";
+  std::string planner = planner::plannerKindName(planner::kDefaultPlannerKind);
+  std::string checker = geometry::checkerKindName(geometry::kDefaultCheckerKind);
   double max_error = 1e-3;
   double time_s = 1.0;
   int runs = 1;

@@ -97,8 +97,8 @@ int main(int argc, char** argv) {
   cli::PlanCommandOptions plan;
   auto* plan_cmd = app.add_subcommand("plan", "Plan a minimum-time path from start to goal around the engagement zones");
   plan_cmd->add_option("--scenario", plan.scenario, "Scenario JSON file (default: the embedded default scenario)");
-  plan_cmd->add_option("--planner", plan.planner, "connect-rrtstar (default: RRT-Connect's first path, then informed RRT*), rrtstar (the paper's), informed-rrtstar, sorrtstar, bitstar, abitstar, aitstar, fmtstar, prmstar, rrtconnect, hybrid-astar");
-  plan_cmd->add_option("--checker", plan.checker, "Collision checker: analytic (default) or mesh");
+  plan_cmd->add_option("--planner", plan.planner, planner::plannerHelp());
+  plan_cmd->add_option("--checker", plan.checker, "Collision checker: " + geometry::checkerHelp());
   auto* plan_time = plan_cmd->add_option("--time", plan.time_s, "Computation budget in seconds (default 1)")->check(kDecimal);
   plan_cmd->add_option("--iterations", plan.iterations, "Bound by planner iterations instead of time (deterministic for a seed)")
       ->check(unsignedBetween(1, kMaxIterations))
@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
   mc_cmd->add_option("--scenarios", mc.scenarios, "Scenarios M per N (default 50)");
   mc_cmd->add_option("--budgets", mc.budgets, "Budgets, comma-separated, in s (or iterations with --iterations); results keyed as written");
   mc_cmd->add_option("--planners", mc.planners, "Planners, comma-separated; NAME+discrete = OMPL's discrete motion validator (rrtstar+discrete: the paper's baseline)");
-  mc_cmd->add_option("--checkers", mc.checkers, "Checkers, comma-separated: analytic, mesh (default analytic)");
+  mc_cmd->add_option("--checkers", mc.checkers, "Checkers, comma-separated: " + geometry::checkerNameList(", ", ", ") + " (default " + geometry::checkerKindName(geometry::kDefaultCheckerKind) + ")");
   mc_cmd->add_option("--seed", mc.seed, "Study seed (default 1): scenario k of size N is the same everywhere");
   mc_cmd->add_option("--filter-budget", mc.filter_budget, "Budget of the feasibility reference run (default 10 s, or 5000 iterations)");
   mc_cmd->add_option("--filter-planner", mc.filter_planner, "Planner of the reference run (default rrtstar, analytic checker)");
@@ -192,8 +192,8 @@ int main(int argc, char** argv) {
   risk_cmd->add_option("--scenario", risk.scenario, "Scenario JSON file (default: the embedded default scenario)");
   risk_cmd->add_option("--scales", risk.scales, "Range scales S1,S2,... (each > 0; plan --range-scale)");
   risk_cmd->add_option("--max-risks", risk.max_risks, "Engagement probability bounds E1,E2,... in (0, 1) (plan --max-risk; needs zones with range_sigma)");
-  risk_cmd->add_option("--planner", risk.planner, "Planner of every run (default connect-rrtstar)");
-  risk_cmd->add_option("--checker", risk.checker, "analytic (default) or mesh");
+  risk_cmd->add_option("--planner", risk.planner, "Planner of every run (default " + planner::plannerKindName(planner::kDefaultPlannerKind) + ")");
+  risk_cmd->add_option("--checker", risk.checker, geometry::checkerHelp());
   risk_cmd->add_option("--max-error", risk.max_error, "Mesh tolerance in LU for --checker mesh (default 1e-3)")->check(kDecimal);
   risk_cmd->add_option("--time", risk.time_s, "Budget per run in seconds (default 1)")->check(kDecimal);
   risk_cmd->add_option("--runs", risk.runs, "Runs per level, seeds SEED, SEED+1, ... (default 1)")->check(kNonEmpty);

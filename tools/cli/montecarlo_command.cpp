@@ -167,25 +167,25 @@ int runMonteCarloSummary(const MonteCarloSummaryOptions& o) {
   std::string outputs = o.dir + "/summary.csv, " + log_dir + "/*.log";
   const std::string stats = findOnPath("ompl_benchmark_statistics");
   if (!stats.empty()) {
-    // A name of this process's own: two summaries of one directory at once (summary takes no
-    // lock, so that a running study can be summarised) must not write one temporary file.
-    const std::string db = o.dir + "/benchmark.db", tmp = db + ".tmp." + std::to_string(::getpid());
-    std::remove(tmp.c_str());
-    std::vector<std::string> argv = {stats};
-    argv.insert(argv.end(), logs.begin(), logs.end());
-    argv.push_back("-d");
-    argv.push_back(tmp);
-    const planner::detail::ChildResult r = planner::detail::runChildProcess(argv);
-    if (!r.ok()) {
-      std::remove(tmp.c_str());
-      std::cerr << "ezlift montecarlo summary: ompl_benchmark_statistics failed (" << r.describe() << "); no database written\n";
-    } else if (std::rename(tmp.c_str(), db.c_str()) != 0) {
-      const int e = errno;  // the rename's own error, not the child's status
-      std::remove(tmp.c_str());
-      std::cerr << "ezlift montecarlo summary: cannot rename " << tmp << " to " << db << ": " << std::strerror(e)
-                << "; no database written\n";
-    } else {
-      outputs += ", " + db;
+    // The tool writes the database into a staging directory of this process's own (io::AtomicFileSet):
+    // two summaries of one directory at once (summary takes no lock, so that a running study can
+    // be summarised) never share a temporary file, and a failed run leaves nothing behind.
+    const std::string db = o.dir + "/benchmark.db";
+    try {
+      io::AtomicFileSet staged(db);
+      std::vector<std::string> argv = {stats};
+      argv.insert(argv.end(), logs.begin(), logs.end());
+      argv.push_back("-d");
+      argv.push_back(staged.stagedPath());
+      const planner::detail::ChildResult r = planner::detail::runChildProcess(argv);
+      if (!r.ok()) {
+        std::cerr << "ezlift montecarlo summary: ompl_benchmark_statistics failed (" << r.describe() << "); no database written\n";
+      } else {
+        staged.commit();
+        outputs += ", " + db;
+      }
+    } catch (const InputError& e) {
+      std::cerr << "ezlift montecarlo summary: " << e.what() << "; no database written\n";
     }
   } else if (!o.quiet) {
     std::cerr << "ezlift montecarlo summary: ompl_benchmark_statistics not found (Debian package ompl-demos): no Planner Arena database\n";

@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "ezlift/geometry/analytic_checker.h"
+#include "ezlift/geometry/checker_kind.h"
 #include "ezlift/geometry/default_scenario.h"
 #include "ezlift/io/input_error.h"
 #include "ezlift/geometry/path_risk.h"
@@ -43,9 +44,7 @@ std::string formatMargin(double m) { return std::isfinite(m) ? std::to_string(m)
 }  // namespace
 
 int runPlan(const PlanCommandOptions& o) {
-  if (o.checker != "analytic" && o.checker != "mesh") {
-    throw InputError("<argument>", "--checker", "must be 'analytic' or 'mesh', got '" + o.checker + "'");
-  }
+  const geometry::CheckerKind checker_kind = geometry::parseCheckerKind(o.checker, "<argument>", "--checker");
   if (!o.iterations && !(std::isfinite(o.time_s) && o.time_s > 0.0 && o.time_s <= 1e6)) {
     throw InputError("<argument>", "--time", "must be a number of seconds in (0, 1e6]");
   }
@@ -100,9 +99,9 @@ int runPlan(const PlanCommandOptions& o) {
   std::unique_ptr<geometry::CollisionChecker> checker;
   std::unique_ptr<meshes::MeshWorld> world;
   // The world holds one mesh per distinct zone shape; an export writes one per zone.
-  if (o.checker == "mesh") meshes::requireMeshableWorld(planning.zones, {o.max_error}, source);
+  if (checker_kind == geometry::CheckerKind::kMesh) meshes::requireMeshableWorld(planning.zones, {o.max_error}, source);
   if (o.mesh_output) meshes::requireMeshableZones(scenario.zones, {o.max_error}, source);
-  if (o.checker == "mesh") {
+  if (checker_kind == geometry::CheckerKind::kMesh) {
     world = std::make_unique<meshes::MeshWorld>(planning.zones, planning.domain, meshes::MeshWorldOptions{o.max_error});
   } else {
     checker = std::make_unique<geometry::AnalyticChecker>(planning.zones, planning.domain);

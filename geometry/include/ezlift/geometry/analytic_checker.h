@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "ezlift/geometry/analytic_piece_check.h"
+#include "ezlift/geometry/checker_kind.h"
 #include "ezlift/geometry/collision_checker.h"
 #include "ezlift/geometry/collision_result.h"
 #include "ezlift/geometry/domain.h"
@@ -42,7 +43,7 @@ class AnalyticChecker final : public CollisionChecker {
   /// the zone whose threat begins earliest along the piece (domain exits take part in the same
   /// ordering).
   CollisionResult checkPiece(const MotionPiece& piece) const override;
-  std::string name() const override { return "analytic"; }
+  std::string name() const override { return checkerKindName(CheckerKind::kAnalytic); }
 
   /// Indices (increasing) of every zone whose conservative disc comes within `margin` LU of the
   /// planar bounding box of `piece` (for a turn, its whole turning circle's): a superset of the

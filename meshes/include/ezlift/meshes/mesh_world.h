@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "ezlift/geometry/checker_kind.h"
 #include "ezlift/geometry/collision_checker.h"
 #include "ezlift/geometry/collision_result.h"
 #include "ezlift/geometry/domain.h"
@@ -105,7 +106,7 @@ class MeshWorld final : public geometry::CollisionChecker {
   /// On a hit, `zone` is the obstacle hit by the earliest cover element (lowest index on ties)
   /// and `arc_length` that element's start.
   geometry::CollisionResult checkPiece(const geometry::MotionPiece& piece) const override;
-  std::string name() const override { return "mesh"; }
+  std::string name() const override { return geometry::checkerKindName(geometry::CheckerKind::kMesh); }
 
  private:
   struct Impl;

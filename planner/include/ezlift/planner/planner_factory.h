@@ -9,25 +9,23 @@
 
 #include <ompl/base/Planner.h>
 
+#include "ezlift/planner/planner_kind.h"
+
 namespace ezlift::planner {
 
 /// A parameter assignment "name=value", named as OMPL names it (e.g. range, goal_bias, rewire_factor).
 using PlannerParam = std::pair<std::string, std::string>;
 
-/// The planner names ezlift offers: rrtstar (default; the paper's), informed-rrtstar, sorrtstar,
-/// bitstar, abitstar, aitstar, fmtstar, prmstar (asymptotically optimal) and rrtconnect (fast first
-/// feasible path: ezlift's DubinsRRTConnect, whose goal tree grows backward, not OMPL's RRTConnect,
-/// whose goal tree grows forward out of the goal and is trapped by a goal heading out of the domain).
+/// The planner names ezlift offers, in the order of the table plannerKinds() (planner_kind.h):
+/// asymptotically optimal ones, rrtconnect (fast first feasible path: ezlift's DubinsRRTConnect,
+/// whose goal tree grows backward, not OMPL's RRTConnect, whose goal tree grows forward out of
+/// the goal and is trapped by a goal heading out of the domain), connect-rrtstar, hybrid-astar.
 const std::vector<std::string>& plannerNames();
 
-/// True if the planner keeps improving its solution until the budget is spent.
+/// PlannerKindInfo::anytime of the planner `name` (false for an unknown name).
 bool isAnytimePlanner(const std::string& name);
 
-/// True for a planner that needs planar-distance heuristics instead of Dubins lengths on this
-/// space: aitstar (its reverse search reads the motion heuristic backwards and OMPL 1.5.2 then
-/// aborts on an assertion) and sorrtstar (its ordered sampler loops, ignoring the budget, once no
-/// sample can beat the best cost under the exact heuristic). planPath gives them the objective
-/// of planner/src/planar_heuristic_path_length.h; the others get the exact forward Dubins length.
+/// PlannerKindInfo::planar_cost_heuristic of the planner `name` (false for an unknown name).
 bool needsPlanarCostHeuristic(const std::string& name);
 
 /// Creates the named planner on `si` and applies `params` (after ezlift's defaults for this

@@ -21,7 +21,9 @@
 #include <string>
 #include <vector>
 
+#include "ezlift/geometry/checker_kind.h"
 #include "ezlift/geometry/scenario.h"
+#include "ezlift/planner/planner_kind.h"
 
 namespace ezlift::study {
 
@@ -40,8 +42,8 @@ struct RiskSweepOptions {
   std::string scenario_source = "<default>";  ///< named in messages
   RiskSweepKind kind = RiskSweepKind::kScales;  ///< what the levels are
   std::vector<double> levels;           ///< 1 to 1000 distinct levels
-  std::string planner = "connect-rrtstar";  ///< one of planner::plannerNames()
-  std::string checker = "analytic";     ///< "analytic" or "mesh"
+  std::string planner = planner::plannerKindName(planner::kDefaultPlannerKind);  ///< planner_kind.h
+  std::string checker = geometry::checkerKindName(geometry::kDefaultCheckerKind);  ///< checker_kind.h
   double mesh_max_error = 1e-3;         ///< LU, for the mesh checker
   double time_s = 1.0;                  ///< budget per run (s)
   int runs = 1;                         ///< K runs per level, seeds seed, seed + 1, …; 1 ≤ K ≤ 1000
