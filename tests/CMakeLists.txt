@@ -49,6 +49,9 @@ ezlift_add_test(test_path_risk geometry/test_path_risk.cpp LIBS ezlift::geometry
 ezlift_add_test(test_analytic_checker geometry/test_analytic_checker.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_dubins geometry/test_dubins.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_scenario_io geometry/test_scenario_io.cpp LIBS ezlift::geometry)
+ezlift_add_test(test_strict_json io/test_strict_json.cpp LIBS ezlift::geometry)
+ezlift_add_test(test_atomic_file io/test_atomic_file.cpp LIBS ezlift::geometry)
+ezlift_add_test(test_checker_kind geometry/test_checker_kind.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_scenario_generator geometry/test_scenario_generator.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_termination_cleanup geometry/test_termination_cleanup.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_zone_models geometry/test_zone_models.cpp LIBS ezlift::geometry)
@@ -66,6 +69,7 @@ target_include_directories(test_mesh_narrowphase PRIVATE ${PROJECT_SOURCE_DIR}/m
 
 # ---- planner ----
 ezlift_add_test(test_planner_factory planner/test_planner_factory.cpp LIBS ezlift::planner)
+ezlift_add_test(test_planner_kind planner/test_planner_kind.cpp LIBS ezlift::planner)
 # White-box: the free-heading goal (planner/src, not installed).
 ezlift_add_test(test_free_heading_goal planner/test_free_heading_goal.cpp LIBS ezlift::planner)
 target_include_directories(test_free_heading_goal PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)

@@ -11,6 +11,7 @@
 #include "ezlift/geometry/default_scenario.h"
 #include "ezlift/geometry/scenario_generator.h"
 #include "ezlift/geometry/scenario_io.h"
+#include "ezlift/io/strict_json.h"
 
 namespace ezlift::python {
 
@@ -48,6 +49,16 @@ EngagementZone zoneFromJson(const std::string& zone_text, const std::string& sou
     if (!nlohmann::json::parse(zone_text).is_object()) throw InputError(source, "zone", "expected a JSON object");
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(source, "zone", "invalid JSON at byte " + std::to_string(e.byte));
+  } catch (const nlohmann::json::exception&) {
+    // Valid syntax the strict reader refuses (a number beyond a double escaped as nlohmann's
+    // out_of_range): its InputError names the field, within the zone.
+    try {
+      (void)io::parseStrictJson(zone_text, source);
+    } catch (const InputError& e) {
+      const std::string& f = e.field();
+      throw InputError(e.file(), f.empty() || f == "(root)" || f == "(json)" ? "zone" : f.front() == '[' ? "zone" + f : "zone." + f, e.reason());
+    }
+    throw InputError(source, "zone", "invalid JSON");
   }
   const std::string text =
       R"({"domain": {"x": [0, 1], "y": [0, 1]}, "vehicle": {"speed": 1, "turn_radius": 0.1}, )"

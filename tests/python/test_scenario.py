@@ -102,6 +102,9 @@ def test_bad_files_name_file_field_and_reason(tmp_path):
         ezlift.Zone.from_json("{")
     with pytest.raises(ezlift.InputError, match="zone: expected a JSON object"):
         ezlift.Zone.from_json("[1]")
+    # Valid syntax the strict reader refuses is an InputError naming the field, not nlohmann's error.
+    with pytest.raises(ezlift.InputError, match=r"<argument>: zone\.r_max: number out of range of a double"):
+        ezlift.Zone.from_json('{"center": [0, 0], "r_max": 1e400}')
     with pytest.raises(ezlift.InputError, match="center"):
         ezlift.Zone((0, float("nan")), r_max=0.1)
     with pytest.raises(ezlift.InputError, match="zones"):
