@@ -17,7 +17,7 @@ enum class CheckerKind {
 
 /// The row of the table for one checker.
 struct CheckerKindInfo {
-  CheckerKind kind;
+  CheckerKind kind;  ///< the checker
   const char* name;  ///< "analytic", as written on the command line and in files
 };
 

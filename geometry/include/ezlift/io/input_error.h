@@ -30,7 +30,8 @@ class InputError : public std::runtime_error {
   std::string reason_;
 };
 
-/// Makes any text safe for a one-line message: control characters become escapes (\n, \x01).
+/// Makes any text safe for a one-line message: control characters become escapes (a newline a
+/// backslash and 'n', another control byte a backslash, 'x' and two hex digits).
 std::string oneLine(const std::string& s);
 
 /// Throws InputError(file, field, reason) (whose constructor makes each part one line).

@@ -33,12 +33,14 @@ nlohmann::json parseStrictJson(const std::string& text, const std::string& sourc
 nlohmann::json readStrictJsonFile(const std::string& path, const StrictJsonLimits& limits = {},
                                   std::size_t max_bytes = std::size_t{64} << 20);
 
-/// JSON paths as fields of messages: childKey("zones[0]", "r_max") = "zones[0].r_max",
-/// childKey("", "goal") = "goal"; a key that is not [A-Za-z0-9_]+ is quoted and escaped in
-/// brackets: childKey("", "") = "[\"\"]", childKey("vehicle", "a b") = "vehicle[\"a b\"]";
-/// childIndex("zones", 3) = "zones[3]"; displayPath("") = "(root)".
+/// The field of object member `key` at JSON path `path`, as messages name it:
+/// childKey("zones[0]", "r_max") = "zones[0].r_max", childKey("", "goal") = "goal"; a key that is
+/// not [A-Za-z0-9_]+ is quoted and escaped in brackets: childKey("", "") = "[\"\"]",
+/// childKey("vehicle", "a b") = "vehicle[\"a b\"]".
 std::string childKey(const std::string& path, const std::string& key);
+/// The field of array element `i` at JSON path `path`: childIndex("zones", 3) = "zones[3]".
 std::string childIndex(const std::string& path, std::size_t i);
+/// A JSON path as a message's field: the path itself, "(root)" for the empty path.
 std::string displayPath(const std::string& path);
 
 }  // namespace ezlift::io

@@ -26,7 +26,7 @@ enum class PlannerKind {
 
 /// The row of the table for one planner.
 struct PlannerKindInfo {
-  PlannerKind kind;
+  PlannerKind kind;         ///< the planner
   const char* name;         ///< "rrtstar", as written on the command line and in files
   const char* help;         ///< --help remark after the name ("the paper's"), or ""
   bool anytime;             ///< keeps improving its solution until the budget is spent
