@@ -13,6 +13,7 @@ ezlift_add_module(planner
   src/path_shortcut.cpp
   src/waypoint_perturbation.cpp
   src/planner_param_bounds.cpp
+  src/planner_kind.cpp
   src/planner_factory.cpp
   src/free_heading_goal.cpp
   src/problem_setup.cpp
@@ -22,8 +23,6 @@ ezlift_add_module(planner
   src/path_io.cpp
   src/path_record_check.cpp
 )
-# geometry/src/strict_json.h: the strict JSON reader shared with the scenario parser (internal).
-target_include_directories(ezlift_planner PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src)
 target_link_libraries(ezlift_planner PUBLIC ezlift::geometry ezlift_ompl PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 # Precompiled headers (build speed only; see the top-level CMakeLists.txt); ezlift::compare
 # and ezlift::study reuse them.

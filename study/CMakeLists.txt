@@ -17,8 +17,6 @@ ezlift_add_module(study
   src/plan_comparison.cpp
   src/risk_sweep.cpp
 )
-# geometry/src/strict_json.h: the strict JSON reader shared with the scenario parser (internal).
-target_include_directories(ezlift_study PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src)
 target_link_libraries(ezlift_study PUBLIC ezlift::geometry ezlift::planner ezlift::compare
                       PRIVATE ezlift::meshes nlohmann_json::nlohmann_json Threads::Threads)
 # Precompiled headers: ezlift::planner's (same flags; build speed only).

@@ -14,7 +14,7 @@
 
 #include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/dubins.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/planner/ompl_seed.h"
 #include "ezlift/planner/problem_setup.h"
 #include "ezlift/planner/robust_dubins_state_space.h"

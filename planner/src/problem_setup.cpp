@@ -6,7 +6,7 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/planner/dubins_motion_validator.h"
 #include "ezlift/planner/zone_validity_checker.h"

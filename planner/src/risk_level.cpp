@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/normal_distribution.h"
 #include "ezlift/geometry/scaled_range.h"
 #include "ezlift/planner/problem_setup.h"

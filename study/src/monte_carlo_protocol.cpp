@@ -11,9 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/scenario_generator.h"
-#include "strict_json.h"  // detail::childKey
+#include "ezlift/io/strict_json.h"
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/meshes/zone_meshes.h"
 #include "ezlift/planner/planner_factory.h"
@@ -200,21 +200,14 @@ std::string protocolToJson(const MonteCarloProtocol& p) {
 
 MonteCarloProtocol protocolFromJson(const std::string& text, const std::string& source) {
   const auto fail = [&](const std::string& field, const std::string& reason) -> void { throw InputError(source, field, reason); };
-  Json j;
-  try {
-    j = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    fail("(json)", "invalid JSON at byte " + std::to_string(e.byte));
-  } catch (const Json::exception&) {  // e.g. out_of_range: a number beyond a double
-    fail("(json)", "a number is out of range of a double");
-  }
+  const Json j = io::parseStrictJson(text, source);  // duplicate keys, 1e400, trailing text: errors
   if (!j.is_object()) fail("(root)", "expected an object");
   static const std::set<std::string> keys = {"zones", "scenarios", "budgets", "budget_unit", "planners", "checkers",
                                              "seed", "filter_budget", "filter_planner", "max_error"};
   static const std::set<std::string> model_keys = {"zone_model", "pursuer_range", "speed_ratio", "capture_radius"};
   for (const auto& [k, v] : j.items()) {
     (void)v;
-    if (!keys.count(k) && !model_keys.count(k)) fail(geometry::detail::childKey("", k), "unknown key");
+    if (!keys.count(k) && !model_keys.count(k)) fail(io::childKey("", k), "unknown key");
   }
   if (j.contains("zone_model")) {
     for (const auto& k : model_keys) {

@@ -5,7 +5,7 @@
 #include <map>
 #include <set>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 
 namespace ezlift::study {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/study/monte_carlo_records.h"
 #include "ezlift/study/trials_file.h"
 #include "study_directory.h"

@@ -8,7 +8,8 @@
 #include <nlohmann/json.hpp>
 
 #include "ezlift/geometry/analytic_checker.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
+#include "ezlift/io/strict_json.h"
 #include "ezlift/meshes/mesh_world.h"
 
 namespace ezlift::study {
@@ -22,13 +23,7 @@ Json optionalNumber(const std::optional<double>& v) { return v ? Json(*v) : Json
 class LineReader {
  public:
   LineReader(const std::string& line, std::string source) : source_(std::move(source)) {
-    try {
-      j_ = Json::parse(line);
-    } catch (const Json::parse_error& e) {
-      fail("(json)", "invalid JSON at byte " + std::to_string(e.byte));
-    } catch (const Json::exception&) {  // e.g. out_of_range: a number beyond a double (found by fuzzing)
-      fail("(json)", "a number is out of range of a double");
-    }
+    j_ = io::parseStrictJson(line, source_);  // duplicate keys, 1e400, trailing text: errors
     if (!j_.is_object()) fail("(root)", "expected an object");
   }
   [[noreturn]] void fail(const std::string& field, const std::string& reason) const { throw InputError(source_, field, reason); }

@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/path_verifier.h"
 #include "ezlift/planner/plan.h"
 #include "ezlift/planner/planner_factory.h"

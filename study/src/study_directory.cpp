@@ -12,8 +12,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "ezlift/geometry/input_error.h"
-#include "ezlift/geometry/text_file.h"
+#include "ezlift/io/input_error.h"
+#include "ezlift/io/strict_json.h"
+#include "ezlift/io/atomic_file.h"
+#include "ezlift/io/text_file.h"
 #include "ezlift/study/monte_carlo_records.h"
 #include "ezlift/study/monte_carlo_study.h"
 #include "ezlift/study/trials_file.h"
@@ -82,7 +84,7 @@ void prepareStudyDirectory(const std::string& dir, const MonteCarloProtocol& pro
     if (exists(trialsPath(dir)) || exists(filterPath(dir))) {
       throw InputError(protocolPath(dir), "(file)", "missing, but the directory holds results: refusing to guess their protocol");
     }
-    geometry::writeTextFileAtomically(protocolPath(dir), directoryJson(protocol, shard));
+    io::writeFileAtomically(protocolPath(dir), directoryJson(protocol, shard));
     return;
   }
   const auto [stored, stored_shard] = readStudyDirectory(dir);
@@ -100,18 +102,11 @@ void prepareStudyDirectory(const std::string& dir, const MonteCarloProtocol& pro
 std::pair<MonteCarloProtocol, Shard> readStudyDirectory(const std::string& dir) {
   const std::string path = protocolPath(dir);
   if (!isDirectory(dir)) throw InputError(dir, "(directory)", "not a directory");
-  return parseStudyDirectoryJson(geometry::readTextFile(path, 1 << 20), path);
+  return parseStudyDirectoryJson(io::readTextFile(path, 1 << 20), path);
 }
 
 std::pair<MonteCarloProtocol, Shard> parseStudyDirectoryJson(const std::string& text, const std::string& path) {
-  Json j;
-  try {
-    j = Json::parse(text);
-  } catch (const Json::parse_error& e) {
-    throw InputError(path, "(json)", "invalid JSON at byte " + std::to_string(e.byte));
-  } catch (const Json::exception&) {  // out_of_range: a number beyond a double (found by fuzzing)
-    throw InputError(path, "(json)", "a number is out of range of a double");
-  }
+  const Json j = io::parseStrictJson(text, path);
   if (!j.is_object() || !j.contains("format") || j["format"] != kFormat) {
     throw InputError(path, "format", std::string("expected \"") + kFormat + "\"");
   }

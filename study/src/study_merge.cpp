@@ -3,8 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "ezlift/geometry/input_error.h"
-#include "ezlift/geometry/text_file.h"
+#include "ezlift/io/input_error.h"
+#include "ezlift/io/atomic_file.h"
+#include "ezlift/io/text_file.h"
 #include "ezlift/study/monte_carlo_records.h"
 #include "ezlift/study/monte_carlo_study.h"
 #include "ezlift/study/trials_file.h"
@@ -73,9 +74,9 @@ MergeReport mergeStudies(const std::string& out, const std::vector<std::string>&
   // Two merges into one new directory: the second is refused instead of mixing its files in.
   const DirectoryLock lock(out);
   if (!isEmptyDirectory(out, "lock")) throw InputError(out, "(directory)", "exists and is not empty: merge into a new directory");
-  if (!filters_text.empty()) geometry::writeTextFileAtomically(filterPath(out), filters_text);
-  if (!trials_text.empty()) geometry::writeTextFileAtomically(trialsPath(out), trials_text);
-  geometry::writeTextFileAtomically(protocolPath(out), directoryJson(protocol, Shard{}));
+  if (!filters_text.empty()) io::writeFileAtomically(filterPath(out), filters_text);
+  if (!trials_text.empty()) io::writeFileAtomically(trialsPath(out), trials_text);
+  io::writeFileAtomically(protocolPath(out), directoryJson(protocol, Shard{}));
   return report;
 }
 

@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <thread>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/study/monte_carlo_records.h"
 
 namespace ezlift::study::detail {

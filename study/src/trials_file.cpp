@@ -14,7 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 
 namespace ezlift::study {
 

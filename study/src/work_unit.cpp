@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/study/child_process.h"
 #include "ezlift/study/monte_carlo_records.h"
 #include "ezlift/study/monte_carlo_study.h"

@@ -16,7 +16,7 @@
 #include <string>
 #include <tuple>
 
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/study/monte_carlo_records.h"
 #include "ezlift/study/monte_carlo_study.h"
 #include "ezlift/study/monte_carlo_summary.h"

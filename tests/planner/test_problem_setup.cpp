@@ -19,7 +19,7 @@
 #include "dubins_nearest_neighbors.h"
 #include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/default_scenario.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/geometry/path_verifier.h"
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/planner/plan.h"

@@ -15,7 +15,7 @@
 
 #include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/dubins.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/study/monte_carlo_study.h"
 #include "ezlift/study/monte_carlo_summary.h"
 #include "ezlift/study/trials_file.h"

@@ -11,7 +11,7 @@
 #include "ezlift/compare/comparison_report.h"
 #include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/default_scenario.h"
-#include "ezlift/geometry/input_error.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/study/plan_comparison.h"
 
 using namespace ezlift;
@@ -106,8 +106,8 @@ TEST(PlanComparison, ShrunkMeshPathsFailVerificationAndTheReportExitsFour) {
   EXPECT_EQ(section.checkers[0].verification_failures, 1);
   ComparisonReport report;
   report.plan = section;  // no query entries: the plan alone decides
-  EXPECT_EQ(report.exitCode(), kExitDisagreement);
-  const nlohmann::json j = nlohmann::json::parse(reportToJson(report));
+  EXPECT_FALSE(report.meshMissedNothing());
+  const nlohmann::json j = nlohmann::json::parse(reportToJson(report, 4));
   EXPECT_EQ(j.at("plan").at("checkers")[0].at("runs")[0].at("verified").get<bool>(), false);
 }
 

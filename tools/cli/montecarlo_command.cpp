@@ -13,8 +13,9 @@
 #include "commands.h"
 #include "zone_model_options.h"
 #include "ezlift/geometry/bez_range.h"
-#include "ezlift/geometry/input_error.h"
-#include "ezlift/geometry/text_file.h"
+#include "ezlift/io/atomic_file.h"
+#include "ezlift/io/input_error.h"
+#include "ezlift/io/text_file.h"
 #include "ezlift/study/child_process.h"
 #include "ezlift/study/monte_carlo_study.h"
 #include "ezlift/study/monte_carlo_summary.h"
@@ -148,7 +149,7 @@ int runMonteCarloSummary(const MonteCarloSummaryOptions& o) {
   const std::vector<study::TrialRecord>& trials = records.trials;
   const study::StudySummary summary = study::summarizeStudy(protocol, trials, records.filters, shard);
   std::cout << study::summaryTable(summary);
-  geometry::writeTextFileAtomically(o.dir + "/summary.csv", study::summaryCsv(summary));
+  io::writeFileAtomically(o.dir + "/summary.csv", study::summaryCsv(summary));
   char host[256] = {0};
   if (::gethostname(host, sizeof host - 1) != 0) host[0] = '\0';
   const std::string log_dir = o.dir + "/ompl";
@@ -160,31 +161,31 @@ int runMonteCarloSummary(const MonteCarloSummaryOptions& o) {
   }
   std::vector<std::string> logs;
   for (const auto& [name, text] : study::omplBenchmarkLogs(summary, trials, host)) {
-    geometry::writeTextFileAtomically(log_dir + "/" + name, text);
+    io::writeFileAtomically(log_dir + "/" + name, text);
     logs.push_back(log_dir + "/" + name);
   }
   std::string outputs = o.dir + "/summary.csv, " + log_dir + "/*.log";
   const std::string stats = findOnPath("ompl_benchmark_statistics");
   if (!stats.empty()) {
-    // A name of this process's own: two summaries of one directory at once (summary takes no
-    // lock, so that a running study can be summarised) must not write one temporary file.
-    const std::string db = o.dir + "/benchmark.db", tmp = db + ".tmp." + std::to_string(::getpid());
-    std::remove(tmp.c_str());
-    std::vector<std::string> argv = {stats};
-    argv.insert(argv.end(), logs.begin(), logs.end());
-    argv.push_back("-d");
-    argv.push_back(tmp);
-    const study::ChildResult r = study::runChildProcess(argv);
-    if (!r.ok()) {
-      std::remove(tmp.c_str());
-      std::cerr << "ezlift montecarlo summary: ompl_benchmark_statistics failed (" << r.describe() << "); no database written\n";
-    } else if (std::rename(tmp.c_str(), db.c_str()) != 0) {
-      const int e = errno;  // the rename's own error, not the child's status
-      std::remove(tmp.c_str());
-      std::cerr << "ezlift montecarlo summary: cannot rename " << tmp << " to " << db << ": " << std::strerror(e)
-                << "; no database written\n";
-    } else {
-      outputs += ", " + db;
+    // The tool writes the database into a staging directory of this process's own (io::AtomicFileSet):
+    // two summaries of one directory at once (summary takes no lock, so that a running study can
+    // be summarised) never share a temporary file, and a failed run leaves nothing behind.
+    const std::string db = o.dir + "/benchmark.db";
+    try {
+      io::AtomicFileSet staged(db);
+      std::vector<std::string> argv = {stats};
+      argv.insert(argv.end(), logs.begin(), logs.end());
+      argv.push_back("-d");
+      argv.push_back(staged.stagedPath());
+      const study::ChildResult r = study::runChildProcess(argv);
+      if (!r.ok()) {
+        std::cerr << "ezlift montecarlo summary: ompl_benchmark_statistics failed (" << r.describe() << "); no database written\n";
+      } else {
+        staged.commit();
+        outputs += ", " + db;
+      }
+    } catch (const InputError& e) {
+      std::cerr << "ezlift montecarlo summary: " << e.what() << "; no database written\n";
     }
   } else if (!o.quiet) {
     std::cerr << "ezlift montecarlo summary: ompl_benchmark_statistics not found (Debian package ompl-demos): no Planner Arena database\n";

@@ -54,15 +54,21 @@ void requireFreeEndpoints(const geometry::Scenario& scenario, const std::string&
 /// see ompl_seed.h.
 class ProblemSetup {
  public:
+  /// Builds and checks the problem (see the class comment for what it holds and throws).
   ProblemSetup(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
                MotionValidation motion_validation = MotionValidation::kPieces);
   ProblemSetup(const ProblemSetup&) = delete;
   ProblemSetup& operator=(const ProblemSetup&) = delete;
 
+  /// The scenario (a copy).
   const geometry::Scenario& scenario() const { return scenario_; }
+  /// The checker every query goes to.
   const geometry::CollisionChecker& checker() const { return checker_; }
+  /// ezlift's forward Dubins state space of the scenario.
   const std::shared_ptr<RobustDubinsStateSpace>& stateSpace() const { return space_; }
+  /// Its space information (validity checker, motion validator), set up.
   const ompl::base::SpaceInformationPtr& spaceInformation() const { return si_; }
+  /// Start, exact goal and path-length objective.
   const ompl::base::ProblemDefinitionPtr& problemDefinition() const { return pdef_; }
   /// Queries made by the validity checker and the motion validator so far.
   const CheckCounters& counters() const { return *counters_; }

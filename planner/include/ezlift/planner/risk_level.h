@@ -40,8 +40,8 @@ std::vector<double> planningScales(const geometry::Scenario& scenario, const Ris
 /// planningScales (geometry::scaleZoneRanges); `scaled` is false, and the scenario `nominal`
 /// itself, when every scale is 1.
 struct PlanningScenario {
-  geometry::Scenario scenario;
-  bool scaled = false;
+  geometry::Scenario scenario;  ///< what the planner checks against
+  bool scaled = false;          ///< some zone's range is scaled (scale ≠ 1)
 };
 
 /// PlanningScenario of `nominal` at `level`. Throws ezlift::InputError as planningScales does

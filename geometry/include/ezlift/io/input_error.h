@@ -1,22 +1,12 @@
 #pragma once
 /// \file input_error.h
-/// The error type for bad user input, and ezlift's documented process exit codes.
+/// The error type for bad user input, thrown by every reader and validator of ezlift.
+/// (The process exit codes are the command line's, tools/cli/exit_code.h.)
 
 #include <stdexcept>
 #include <string>
 
-namespace ezlift {
-
-/// Process exit codes of the `ezlift` command (documented in the README and docs/cli.md).
-enum ExitCode : int {
-  kExitOk = 0,           ///< success (`plan`: solved)
-  kExitInternal = 1,     ///< internal error (a bug; please report)
-  kExitBadInput = 2,     ///< bad input or usage error
-  kExitNoSolution = 3,   ///< `plan`: no solution within the budget
-  kExitDisagreement = 4,  ///< `compare`: the mesh missed a collision the analytic check found
-  kExitInvalidPath = 5,   ///< `verify`: the path fails verification
-  kExitMissingDependency = 6  ///< `figures`, `plan --figure`: python3/matplotlib/numpy missing; `view`, `plan --view`: three.js or the viewer missing
-};
+namespace ezlift::io {
 
 /// Bad input: names the file (or "<default>", "<argument>"), the field (JSON-pointer-like path,
 /// e.g. "zones[3].r_max") and the reason. what() is the one-line message
@@ -40,4 +30,16 @@ class InputError : public std::runtime_error {
   std::string reason_;
 };
 
+/// Makes any text safe for a one-line message: control characters become escapes (a newline a
+/// backslash and 'n', another control byte a backslash, 'x' and two hex digits).
+std::string oneLine(const std::string& s);
+
+/// Throws InputError(file, field, reason) (whose constructor makes each part one line).
+[[noreturn]] void failInput(const std::string& file, const std::string& field, const std::string& reason);
+
+}  // namespace ezlift::io
+
+namespace ezlift {
+/// The project-wide name of io::InputError (every module throws it as ezlift::InputError).
+using io::InputError;
 }  // namespace ezlift
