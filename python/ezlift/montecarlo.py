@@ -18,12 +18,17 @@ Study.__doc__ = ("A study directory's checked records: protocol (dict), shard ('
 
 
 def protocol(zones, budgets, planners=("rrtstar",), checkers=("analytic",), scenarios=50, iterations=False,
-             seed=1, filter_budget=None, filter_planner="rrtstar", max_error=1e-3):
+             seed=1, filter_budget=None, filter_planner="connect-rrtstar", max_error=1e-3,
+             feasibility="any_solved"):
     """A study protocol as a dict (the "protocol" object of DIR/protocol.json), with the
     defaults of `ezlift montecarlo`: budgets are seconds, or iterations with iterations=True
     (deterministic); the feasibility reference run gets 10 s or 5000 iterations unless
-    filter_budget says otherwise. Budgets are kept as written (strings): they key the results."""
-    return {
+    filter_budget says otherwise. Budgets are kept as written (strings): they key the results.
+    feasibility="any_solved" counts a scenario solved by the reference run or by any trial
+    (every trial is planned); "reference" only those the reference run solves (the paper's)."""
+    if feasibility not in ("any_solved", "reference"):
+        raise ValueError('feasibility must be "any_solved" or "reference"')
+    p = {
         "zones": [int(n) for n in zones],
         "scenarios": int(scenarios),
         "budgets": [str(b) for b in budgets],
@@ -35,6 +40,9 @@ def protocol(zones, budgets, planners=("rrtstar",), checkers=("analytic",), scen
         "filter_planner": filter_planner,
         "max_error": float(max_error),
     }
+    if feasibility == "any_solved":
+        p["feasibility"] = "any_solved"
+    return p
 
 
 def run(dir, protocol, jobs=1, shard="0/1", program=None):

@@ -189,6 +189,8 @@ std::string protocolToJson(const MonteCarloProtocol& p) {
   j["filter_budget"] = p.filter_budget.key;
   j["filter_planner"] = p.filter_planner;
   j["max_error"] = p.max_error;
+  // Absent: the reference run decides (older studies' files unchanged).
+  if (p.feasibility == Feasibility::kAnySolved) j["feasibility"] = "any_solved";
   if (p.zone_model != "cardioid") {  // absent: the cardioid (older studies' files unchanged)
     j["zone_model"] = p.zone_model;
     j["pursuer_range"] = p.pursuer_range;
@@ -214,7 +216,7 @@ MonteCarloProtocol protocolFromJson(const std::string& text, const std::string& 
   static const std::set<std::string> model_keys = {"zone_model", "pursuer_range", "speed_ratio", "capture_radius"};
   for (const auto& [k, v] : j.items()) {
     (void)v;
-    if (!keys.count(k) && !model_keys.count(k)) fail(geometry::detail::childKey("", k), "unknown key");
+    if (!keys.count(k) && !model_keys.count(k) && k != "feasibility") fail(geometry::detail::childKey("", k), "unknown key");
   }
   if (j.contains("zone_model")) {
     for (const auto& k : model_keys) {
@@ -255,6 +257,11 @@ MonteCarloProtocol protocolFromJson(const std::string& text, const std::string& 
     p.seed = j.at("seed").get<std::uint64_t>();
     p.filter_budget = parseOneBudget(j.at("filter_budget").get<std::string>(), p.unit, "filter_budget");
     p.filter_planner = j.at("filter_planner").get<std::string>();
+    p.feasibility = Feasibility::kReference;  // files written before the key existed
+    if (j.contains("feasibility")) {
+      if (j.at("feasibility") != "any_solved") fail("feasibility", "must be \"any_solved\" (absent: the reference run decides)");
+      p.feasibility = Feasibility::kAnySolved;
+    }
     if (!j.at("max_error").is_number()) fail("max_error", "expected a number");
     p.max_error = j.at("max_error").get<double>();
     if (j.contains("zone_model")) {

@@ -77,7 +77,9 @@ void checkTrialRecord(const MonteCarloProtocol& p, const Shard& shard, const Tri
   if (std::find(p.checkers.begin(), p.checkers.end(), r.key.checker) == p.checkers.end()) {
     fail("checker", "'" + r.key.checker + "' is not one of the protocol's checkers (" + list(p.checkers) + ")");
   }
-  if (r.planned != r.feasible) fail("planned", "must equal feasible (only feasible scenarios are planned)");
+  const bool any_solved = p.feasibility == Feasibility::kAnySolved;
+  if (any_solved && !r.planned) fail("planned", "must be true (feasibility any_solved plans every trial)");
+  if (!any_solved && r.planned != r.feasible) fail("planned", "must equal feasible (only feasible scenarios are planned)");
   std::vector<std::string> keys;
   if (budget_indices.empty()) {
     for (const auto& b : p.budgets) keys.push_back(b.key);
@@ -94,7 +96,7 @@ void checkTrialRecord(const MonteCarloProtocol& p, const Shard& shard, const Tri
     if (!seen.insert(key).second) fail(f, "listed twice");
     if (o.solved != o.length.has_value()) fail(f, "a solved budget has a length, an unsolved one null");
     if (o.length && (!std::isfinite(*o.length) || *o.length < 0.0)) fail(f + ".length", "expected a finite length >= 0");
-    if (o.solved && !r.feasible) fail(f + ".solved", "a trial of an infeasible scenario solves nothing");
+    if (o.solved && !r.feasible && !any_solved) fail(f + ".solved", "a trial of an infeasible scenario solves nothing");
     if (o.solved && !r.error.empty()) fail(f + ".solved", "a trial whose process failed (error) solves nothing");
   }
   for (const auto& k : keys) {

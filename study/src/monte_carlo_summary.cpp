@@ -44,6 +44,23 @@ const BudgetOutcome* outcomeFor(const TrialRecord& t, const std::string& key) {
   return nullptr;
 }
 
+/// The scenarios ("N/k") the success rates are over: those the reference run solved (every
+/// trial carries its verdict) and those some trial solved at some budget. The second set adds
+/// nothing under Feasibility::kReference, where only reference-feasible scenarios are planned.
+std::set<std::string> feasibleScenarios(const std::vector<TrialRecord>& trials) {
+  std::set<std::string> out;
+  for (const auto& t : trials) {
+    bool solved = t.feasible;
+    for (const auto& b : t.budgets) solved = solved || b.second.solved;
+    if (solved) out.insert(filterKeyString(t.key.zones, t.key.scenario));
+  }
+  return out;
+}
+
+bool countsAsFeasible(const std::set<std::string>& feasible, const TrialRecord& t) {
+  return feasible.count(filterKeyString(t.key.zones, t.key.scenario)) > 0;
+}
+
 }  // namespace
 
 double studentT975(std::size_t dof) {
@@ -68,6 +85,7 @@ StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vecto
   const auto index = static_cast<std::size_t>(shard.index), count = static_cast<std::size_t>(shard.count);
   const std::size_t in_shard = index < total ? (total - index + count - 1) / count : 0;
   s.trials_expected = in_shard * protocol.planners.size() * protocol.checkers.size();
+  const std::set<std::string> feasible = feasibleScenarios(trials);
   for (int n : protocol.zones) {
     ZoneCountSummary z;
     z.zones = n;
@@ -75,7 +93,7 @@ StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vecto
     for (const auto& f : filters) {
       if (f.zones != n || !seen.insert(f.scenario).second) continue;
       ++z.scenarios_decided;
-      if (!f.feasible) ++z.infeasible;
+      if (!f.feasible && !feasible.count(filterKeyString(f.zones, f.scenario))) ++z.infeasible;
     }
     s.per_zone_count.push_back(z);
   }
@@ -94,7 +112,7 @@ StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vecto
           std::size_t firsts = 0;
           double checks = 0.0, planning_s = 0.0, spent_s = 0.0;
           for (const auto& t : trials) {
-            if (t.key.zones != n || t.key.planner != planner || t.key.checker != checker || !t.feasible) continue;
+            if (t.key.zones != n || t.key.planner != planner || t.key.checker != checker || !countsAsFeasible(feasible, t)) continue;
             ++row.feasible;
             if (!t.error.empty()) ++row.failed;
             const BudgetOutcome* o = outcomeFor(t, b.key);
@@ -148,7 +166,8 @@ std::string summaryTable(const StudySummary& s) {
   const bool seconds = s.protocol.unit == BudgetUnit::kSeconds;
   o << "ezlift Monte Carlo summary: " << s.trials_present << " of " << s.trials_expected << " trials present; budgets in "
     << (seconds ? "s" : "iterations") << "; feasibility: " << s.protocol.filter_planner << " (analytic) with budget "
-    << s.protocol.filter_budget.key << "\n";
+    << s.protocol.filter_budget.key
+    << (s.protocol.feasibility == Feasibility::kAnySolved ? ", or solved by any trial" : "") << "\n";
   for (const auto& z : s.per_zone_count) {
     o << "\nN = " << z.zones << ": " << (z.scenarios_decided - z.infeasible) << " of " << z.scenarios_decided
       << " decided scenarios feasible (" << z.infeasible << " infeasible, recorded; " << s.protocol.scenarios << " in the protocol)\n";
@@ -203,6 +222,7 @@ std::string summaryCsv(const StudySummary& s) {
 
 std::vector<std::pair<std::string, std::string>> omplBenchmarkLogs(const StudySummary& s, const std::vector<TrialRecord>& trials,
                                                                    const std::string& hostname) {
+  const std::set<std::string> feasible = feasibleScenarios(trials);
   std::vector<std::pair<std::string, std::string>> out;
   const MonteCarloProtocol& p = s.protocol;
   const bool seconds = p.unit == BudgetUnit::kSeconds;
@@ -215,7 +235,9 @@ std::vector<std::pair<std::string, std::string>> omplBenchmarkLogs(const StudySu
         for (const auto& checker : p.checkers) {
           std::vector<const TrialRecord*> runs;
           for (const auto& t : trials) {
-            if (t.key.zones == n && t.key.planner == planner && t.key.checker == checker && t.feasible) runs.push_back(&t);
+            if (t.key.zones == n && t.key.planner == planner && t.key.checker == checker && countsAsFeasible(feasible, t)) {
+              runs.push_back(&t);
+            }
           }
           runs_max = std::max(runs_max, runs.size());
           std::string name = planner + "_" + checker;

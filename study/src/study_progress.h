@@ -25,7 +25,9 @@ class Progress {
   void trialDone(const TrialRecord& r) {
     std::lock_guard<std::mutex> lock(mutex_);
     ++done_;
-    if (r.feasible) {
+    bool solved_somewhere = false;  // feasibility any_solved: a trial can decide it
+    for (const auto& b : r.budgets) solved_somewhere = solved_somewhere || b.second.solved;
+    if (r.feasible || solved_somewhere) {
       ++feasible_;
       for (const auto& [key, o] : r.budgets) {
         if (key == max_key_ && o.solved) ++solved_;

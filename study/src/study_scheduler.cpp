@@ -56,7 +56,7 @@ void StudyScheduler::releaseLocked(const FilterRecord& filter, std::vector<Trial
   auto it = waiting_.find(filterKeyString(filter.zones, filter.scenario));
   if (it == waiting_.end()) return;
   for (const auto& t : it->second) {
-    if (filter.feasible) {
+    if (filter.feasible || protocol_.feasibility == Feasibility::kAnySolved) {
       ready_.push_back(t);
     } else {
       infeasible.push_back(infeasibleTrial(protocol_, t));
@@ -65,7 +65,7 @@ void StudyScheduler::releaseLocked(const FilterRecord& filter, std::vector<Trial
   waiting_.erase(it);
 }
 
-void StudyScheduler::runTrialUnits(const TrialKey& t, std::optional<double> reference_length) {
+void StudyScheduler::runTrialUnits(const TrialKey& t, const FilterRecord& reference) {
   const PlannerVariant variant = parsePlannerVariant(t.planner);
   std::vector<std::vector<std::size_t>> runs;
   if (budgetsFromOneRun(variant.name)) {
@@ -91,7 +91,8 @@ void StudyScheduler::runTrialUnits(const TrialKey& t, std::optional<double> refe
                   : results.size() == 1 ? results.front()
                                         : combineRuns(protocol_, results);
   if (!error.empty()) ++failed_;
-  r.reference_length = reference_length;
+  r.feasible = reference.feasible;  // the reference run's verdict (monte_carlo_trial.h)
+  r.reference_length = reference.length;
   recordTrial(r);
 }
 
@@ -141,8 +142,7 @@ void StudyScheduler::work() {
     if (!ready_.empty()) {
       const TrialKey t = ready_.front();
       ready_.pop_front();
-      const auto f = filters_.find(filterKeyString(t.zones, t.scenario));
-      const std::optional<double> reference = f == filters_.end() ? std::nullopt : f->second.length;
+      const FilterRecord reference = filters_.at(filterKeyString(t.zones, t.scenario));  // ready: decided
       lk.unlock();
       runTrialUnits(t, reference);
       continue;

@@ -2,7 +2,8 @@
 // Private to ezlift::study: runs a Monte Carlo study's outstanding units on a pool of threads.
 //
 // Each scenario's feasibility filter runs first; once its verdict is known, the scenario's trials
-// become ready (feasible) or are recorded as infeasible without running (infeasible). A filter
+// become ready (feasible, or every scenario under Feasibility::kAnySolved) or are recorded as
+// infeasible without running. A filter
 // whose unit fails is not recorded: its scenario's trials stay undone, and a resumed run retries
 // it. A failed trial is recorded with its error. A failure to record (e.g. a full disk) stops
 // every worker and is rethrown by run() after the units in flight end: never lost silently.
@@ -59,7 +60,7 @@ class StudyScheduler {
   /// `infeasible` as records to be written once the lock is released.
   void releaseLocked(const FilterRecord& filter, std::vector<TrialRecord>& infeasible);
   /// Runs a trial's units (one per budget unless the planner reports every budget from one run).
-  void runTrialUnits(const TrialKey& trial, std::optional<double> reference_length);
+  void runTrialUnits(const TrialKey& trial, const FilterRecord& reference);
   void runFilterUnit(const ScenarioRef& scenario);
 
   const MonteCarloProtocol& protocol_;

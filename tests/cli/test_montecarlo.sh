@@ -12,10 +12,11 @@ fail=0
 ok() { pass=$((pass + 1)); }
 bad() { echo "FAIL $*"; fail=$((fail + 1)); }
 
-# The study used throughout: 2 x 2 scenarios, 2 planners, 2 checkers; the tiny reference budget
-# leaves some scenarios infeasible (recorded as such).
-PROTO=(--zones 4,8 --scenarios 2 --budgets 100,300 --iterations --filter-budget 150
-       --planners rrtstar,rrtstar+discrete --checkers analytic,mesh --max-error 1e-2)
+# The study used throughout: 2 x 2 scenarios, 2 planners, 2 checkers; the paper's feasibility
+# (the reference run decides) with plain RRT* and a tiny reference budget leaves some scenarios
+# infeasible (recorded as such).
+PROTO=(--zones 4,8 --scenarios 2 --budgets 100,300 --iterations --filter-budget 150 --filter-planner rrtstar
+       --feasibility reference --planners rrtstar,rrtstar+discrete --checkers analytic,mesh --max-error 1e-2)
 
 COMPARE="$(dirname "$0")/compare_studies.py"
 
@@ -42,6 +43,19 @@ grep -q '"feasible":false' "$TMP/a/trials.jsonl" && ok || bad "no infeasible sce
 # Resuming a finished study runs nothing.
 run study-resume-finished 0 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/a"
 grep -q "(0 now, 16 from earlier runs; 0 reference runs" "$TMP/err" && ok || bad "finished study re-ran trials: $(cat "$TMP/err")"
+
+# ---- the default feasibility: a scenario any trial solves counts, though the reference run missed it ----
+run study-any-solved 0 "$EZ" montecarlo --zones 4 --scenarios 2 --budgets 2000 --iterations --filter-budget 1 \
+  --planners connect-rrtstar --checkers analytic --out "$TMP/any" --quiet
+python3 - "$TMP/any/trials.jsonl" <<'EOF' && ok || bad "any-solved: trials of reference-infeasible scenarios not planned or not solved"
+import json, sys
+lines = [json.loads(l) for l in open(sys.argv[1])]
+assert len(lines) == 2 and all(not j["feasible"] and j["planned"] and j["budgets"]["2000"]["solved"] for j in lines), lines
+EOF
+run summary-any-solved 0 "$EZ" montecarlo summary "$TMP/any"
+grep -q "2 of 2 decided scenarios feasible" "$TMP/out" && ok || bad "any-solved summary: $(grep 'decided' "$TMP/out")"
+run bad-feasibility 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 10 --iterations --planners rrtstar \
+  --checkers analytic --feasibility sometimes --out "$TMP/badf"
 
 # ---- one anytime run == a separate run per budget (prefix property, same seed) ----
 python3 - "$TMP/a/trials.jsonl" >"$TMP/pick" <<'EOF'

@@ -35,6 +35,8 @@ MonteCarloProtocol smallProtocol() {
   p.planners = {"rrtstar", "rrtstar+discrete"};
   p.checkers = {"analytic"};
   p.filter_budget = {"1000", 1000};
+  p.filter_planner = "rrtstar";
+  p.feasibility = Feasibility::kReference;  // the paper's protocol; AnySolved... tests the other
   return p;
 }
 
@@ -736,4 +738,64 @@ TEST(TrialsFile, AFailedAppendLeavesNoTornLineBehind) {
   std::signal(SIGXFSZ, previous);
   EXPECT_EQ(readFile(path), record + "\n");
   std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+TEST(MonteCarloStudy, AnySolvedFeasibilityKeepsScenariosTheReferenceRunMissed) {
+  for (const Feasibility mode : {Feasibility::kAnySolved, Feasibility::kReference}) {
+    const bool any = mode == Feasibility::kAnySolved;
+    const std::string dir = tempDir(any ? "any_solved" : "reference");
+    MonteCarloProtocol p = smallProtocol();
+    p.zones = {4};
+    p.scenarios = 1;
+    p.budgets = parseBudgets("2000", p.unit);
+    p.planners = {"connect-rrtstar"};
+    p.feasibility = mode;
+    const WorkExecutor real = inProcessExecutor(p);
+    StudyOptions o;
+    o.dir = dir;
+    o.executor = [&](const WorkUnit& u) -> std::string {
+      if (u.kind != WorkUnit::Kind::kFilter) return real(u);
+      const ScenarioRef s = scenarioRef(p, u.zones, u.scenario);  // the reference run "misses" it
+      FilterRecord f;
+      f.zones = u.zones;
+      f.scenario = u.scenario;
+      f.scenario_seed = s.scenario_seed;
+      f.seed = s.planner_seed;
+      f.planner = p.filter_planner;
+      f.budget = p.filter_budget.key;
+      f.feasible = false;
+      return filterToJsonLine(f);
+    };
+    runStudy(p, o);
+    const StudyRecords records = readStudyRecords(dir);  // every record re-checked on reading
+    ASSERT_EQ(records.trials.size(), 1u);
+    const TrialRecord& t = records.trials.front();
+    EXPECT_FALSE(t.feasible);  // the reference run's verdict, whatever the mode
+    EXPECT_EQ(t.planned, any);
+    ASSERT_EQ(t.budgets.size(), 1u);
+    EXPECT_EQ(t.budgets.front().second.solved, any) << t.message;
+    const StudySummary s = summarizeStudy(p, records.trials, records.filters, Shard{});
+    EXPECT_EQ(s.per_zone_count.front().infeasible, any ? 0u : 1u);
+    ASSERT_EQ(s.rows.size(), 1u);
+    EXPECT_EQ(s.rows.front().feasible, any ? 1u : 0u);
+    EXPECT_EQ(s.rows.front().solved, any ? 1u : 0u);
+    EXPECT_EQ(protocolFromJson(protocolToJson(p), "protocol").feasibility, mode);
+    // The records' rules follow the mode: under any_solved every trial is planned.
+    TrialRecord unplanned = t;
+    unplanned.planned = false;
+    unplanned.budgets.front().second = BudgetOutcome{};
+    if (any) {
+      EXPECT_THROW(checkTrialRecord(p, Shard{}, unplanned, "t"), InputError);
+    } else {
+      EXPECT_NO_THROW(checkTrialRecord(p, Shard{}, unplanned, "t"));
+    }
+    std::system(("rm -rf '" + dir + "'").c_str());
+  }
+  // A protocol.json written before the key existed is read as the paper's protocol.
+  MonteCarloProtocol p = smallProtocol();
+  std::string text = protocolToJson(p);
+  EXPECT_EQ(text.find("feasibility"), std::string::npos);
+  EXPECT_EQ(protocolFromJson(text, "protocol").feasibility, Feasibility::kReference);
+  text.insert(text.size() - 1, ",\"feasibility\":\"sometimes\"");
+  EXPECT_THROW(protocolFromJson(text, "protocol"), InputError);
 }

@@ -93,7 +93,8 @@ struct MonteCarloOptions {
   std::string checkers = "analytic"; ///< "analytic,mesh"
   std::uint64_t seed = 1;
   std::optional<std::string> filter_budget;  ///< default 10 (s) or 5000 (iterations)
-  std::string filter_planner = "rrtstar";
+  std::string filter_planner = "connect-rrtstar";
+  std::string feasibility = "any-solved";  ///< or "reference"
   bool iterations = false;           ///< budgets count iterations instead of seconds
   double max_error = 1e-3;
   std::string model = "cardioid";             ///< cardioid | bez

@@ -157,7 +157,10 @@ int main(int argc, char** argv) {
   mc_cmd->add_option("--checkers", mc.checkers, "Checkers, comma-separated: analytic, mesh (default analytic)");
   mc_cmd->add_option("--seed", mc.seed, "Study seed (default 1): scenario k of size N is the same everywhere");
   mc_cmd->add_option("--filter-budget", mc.filter_budget, "Budget of the feasibility reference run (default 10 s, or 5000 iterations)");
-  mc_cmd->add_option("--filter-planner", mc.filter_planner, "Planner of the reference run (default rrtstar, analytic checker)");
+  mc_cmd->add_option("--filter-planner", mc.filter_planner, "Planner of the reference run (default connect-rrtstar, analytic checker)");
+  mc_cmd->add_option("--feasibility", mc.feasibility,
+                     "Which scenarios the success rates are over: any-solved (default: solved by the reference run or "
+                     "by any trial; every trial is planned) or reference (solved by the reference run, the paper's)");
   mc_cmd->add_flag("--iterations", mc.iterations, "Budgets count planner iterations (deterministic) instead of seconds");
   mc_cmd->add_option("--max-error", mc.max_error, "Mesh tolerance in LU for the mesh checker (default 1e-3)");
   mc_cmd->add_option("--model", mc.model, "Zone model of the scenarios: cardioid (default, r_max 0.15) or bez");

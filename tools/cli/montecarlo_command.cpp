@@ -70,6 +70,10 @@ int runMonteCarlo(const MonteCarloOptions& o) {
   if (fb.size() != 1) throw InputError("<argument>", "--filter-budget", "expected one budget");
   p.filter_budget = fb.front();
   p.filter_planner = o.filter_planner;
+  if (o.feasibility != "any-solved" && o.feasibility != "reference") {
+    throw InputError("<argument>", "--feasibility", "must be any-solved or reference");
+  }
+  p.feasibility = o.feasibility == "reference" ? study::Feasibility::kReference : study::Feasibility::kAnySolved;
   p.max_error = o.max_error;
   if (const auto bez = std::dynamic_pointer_cast<const geometry::BezRange>(
           zoneRangeFromOptions(o.model, o.pursuer_range, o.speed_ratio, o.capture_radius))) {

@@ -61,6 +61,17 @@ PlannerVariant parsePlannerVariant(const std::string& text, const std::string& f
 /// trials run once per budget.
 bool budgetsFromOneRun(const std::string& planner_name);
 
+/// Which scenarios a study's success rates are over.
+enum class Feasibility {
+  /// Those the reference run (filter_planner, filter_budget) solves; the trials of the others
+  /// are recorded unplanned (the paper's protocol; protocol.json files without "feasibility").
+  kReference,
+  /// Those any run solves, the reference run or any trial at any budget: every trial is
+  /// planned, so a hard scenario the reference run misses still counts if some configuration
+  /// solves it ("feasibility": "any_solved").
+  kAnySolved
+};
+
 /// Everything that defines a study (see the file comment); stored as DIR/protocol.json.
 struct MonteCarloProtocol {
   std::vector<int> zones;                 ///< N values, each in [0, kMaxScenarioZones], distinct
@@ -71,7 +82,9 @@ struct MonteCarloProtocol {
   std::vector<std::string> checkers;      ///< "analytic" and/or "mesh"
   std::uint64_t seed = 1;                 ///< S, the study seed
   Budget filter_budget{"10", 10.0};       ///< budget of the feasibility reference run (same unit)
-  std::string filter_planner = "rrtstar"; ///< reference planner (analytic checker, sound motions)
+  std::string filter_planner = "connect-rrtstar";  ///< reference planner (analytic checker, sound motions)
+  /// Which scenarios count (see Feasibility); a protocol.json without the key is kReference.
+  Feasibility feasibility = Feasibility::kAnySolved;
   double max_error = 1e-3;                ///< mesh checker tolerance (LU)
   /// Zone model of the generated scenarios: "cardioid" (the paper's r_max 0.15) or "bez"
   /// (BezRange with the three numbers below; same placement). protocol.json holds the model

@@ -6,7 +6,8 @@
 /// table, a CSV and OMPL benchmark logs (for `ompl_benchmark_statistics` / Planner Arena).
 ///
 /// Statistics: success rate = solved / feasible trials present (a trial whose process failed
-/// counts as unsolved); mean length over the solved trials; the 95 % interval is
+/// counts as unsolved), where a scenario is feasible when the reference run solved it or, under
+/// Feasibility::kAnySolved, any trial solved it at any budget; mean length over the solved trials; the 95 % interval is
 /// mean ± t(0.975, n − 1) · s / √n with the sample standard deviation s (n − 1 in the
 /// denominator) and Student's t quantile (studentT975), absent for n < 2.
 ///

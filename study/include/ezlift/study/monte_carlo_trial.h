@@ -13,8 +13,9 @@
 /// `budgets` is keyed by each budget as written on the command line, in protocol order; its
 /// length (LU) is that of the best path found within the budget that passed the planner's
 /// forward re-check and the independent verifier (null when none). `feasible` is the scenario's
-/// filter verdict: infeasible scenarios get one line per trial with planned = false and no
-/// solved budget. `verified`: the run's final path passed both checks (false when the planner
+/// filter verdict. Under Feasibility::kReference the trials of an infeasible scenario get one line
+/// each with planned = false and no solved budget; under kAnySolved every trial is planned and
+/// may solve a scenario the reference run did not. `verified`: the run's final path passed both checks (false when the planner
 /// returned none or a rejected one); `rejected_paths`: improving solutions that failed them
 /// (the paper-style baseline's unsound motion checks). `checks` counts state + motion + piece
 /// checks. `first_solution_s` is null when nothing was found. `error` is non-empty only when the
@@ -51,7 +52,7 @@ struct TrialRecord {
   std::uint64_t scenario_seed = 0;  ///< generator seed
   std::uint32_t seed = 1;           ///< OMPL seed
   bool feasible = true;             ///< the scenario's filter verdict
-  bool planned = true;              ///< false for infeasible scenarios
+  bool planned = true;              ///< false for infeasible scenarios (Feasibility::kReference)
   /// (budget key, outcome), in protocol order.
   std::vector<std::pair<std::string, BudgetOutcome>> budgets;
   std::optional<double> first_solution_s;  ///< s, null when nothing was found
@@ -114,7 +115,7 @@ planner::PlanOptions studyPlanOptions(const MonteCarloProtocol& protocol, const 
 /// spend the rest of the budget to decide that).
 FilterRecord runFilter(const MonteCarloProtocol& protocol, const ScenarioRef& scenario);
 
-/// Runs a feasible scenario's trial in this process: one anytime run at the largest of
+/// Runs a scenario's trial in this process: one anytime run at the largest of
 /// `budget_indices`' budgets (indices into protocol.budgets; empty = all), giving the result of
 /// each of those budgets. Determinism: OMPL seeds its generators once per process, so only the
 /// first plan of a process reproduces its seed; the study runs every trial in its own process.
