@@ -1,7 +1,10 @@
 # ezlift::meshes — twisted-cardioid meshing, FCL BVH world, assimp import/export.
 ezlift_add_module(meshes
   src/triangle_mesh.cpp
-  src/mesh_io.cpp
+  src/mesh_export.cpp
+  src/mesh_import.cpp
+  src/mesh_input_guards.cpp
+  src/polyline_tube.cpp
   src/cardioid_mesher.cpp
   src/point_in_mesh.cpp
   src/mesh_world.cpp
