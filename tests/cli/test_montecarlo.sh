@@ -127,7 +127,7 @@ run bad-iter-budget 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 0.5 --i
 run bad-checker 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 1 --checkers fcl --out "$TMP/x3"
 run bad-jobs 2 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/x4" --jobs 0
 run no-out 2 "$EZ" montecarlo "${PROTO[@]}"
-run mixed-resume 2 "$EZ" montecarlo --zones 4,8 --scenarios 3 --budgets 100,300 --iterations --filter-budget 150 \
+run mixed-resume 2 "$EZ" montecarlo --zones 4,8 --scenarios 3 --budgets 100,300 --iterations --filter-budget 150 --filter-planner rrtstar --feasibility reference \
   --planners rrtstar,rrtstar+discrete --checkers analytic,mesh --max-error 1e-2 --out "$TMP/a"
 grep -q "protocol.scenarios" "$TMP/err" && ok || bad "mixed resume message: $(cat "$TMP/err")"
 run mixed-shard-resume 2 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/s0" --shard 1/3
