@@ -6,6 +6,7 @@ add_executable(ezlift
   cli/mesh_command.cpp
   cli/generate_command.cpp
   cli/zone_model_options.cpp
+  cli/decimal_list.cpp
   cli/plan_command.cpp
   cli/compare_command.cpp
   cli/montecarlo_command.cpp

@@ -14,6 +14,7 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/datastructures/NearestNeighborsSqrtApprox.h>
 
+#include "ezlift/geometry/angle.h"
 #include "ezlift/planner/robust_dubins_state_space.h"
 
 namespace ezlift::planner {
@@ -164,7 +165,7 @@ class DubinsNearestNeighborsImpl : public ompl::NearestNeighborsSqrtApprox<T> {
           if (x < 0 || x >= nx_) continue;
           for (const T& e : cells_[static_cast<std::size_t>(y) * nx_ + x]) {
             const auto& es = se2(e);
-            const double dpsi = std::abs(std::remainder(q.getYaw() - es.getYaw(), 2.0 * M_PI));
+            const double dpsi = std::abs(std::remainder(q.getYaw() - es.getYaw(), geometry::kTwoPi));
             const double lb = std::max(std::hypot(es.getX() - q.getX(), es.getY() - q.getY()), grid_.turn_radius * dpsi);
             if (lb > bound()) continue;
             // Neighbours in either direction: RRT* picks parents (e → query) and rewires

@@ -393,7 +393,7 @@ for v in -1 abc "" nan 1e30; do
   run_case "compare-states-$v" 2 "$EZ" compare --states "$v" --motions 10 --max-error 0.02
   run_case "compare-motions-$v" 2 "$EZ" compare --states 10 --motions "$v" --max-error 0.02
 done
-for e in 0 -1 nan inf 1e-9 "0.01,abc" ""; do
+for e in 0 -1 nan inf 1e-9 "0.01,abc" "" 0x1p-7 "0.01,,0.02"; do
   run_case "compare-max-error-$e" 2 "$EZ" compare --states 10 --motions 10 --max-error "$e"
 done
 for v in -1 nan inf 0; do

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "decimal_list.h"
 #include "ezlift/compare/checker_comparison.h"
 #include "ezlift/compare/comparison_report.h"
 #include "ezlift/compare/plan_comparison.h"
@@ -21,22 +22,12 @@ namespace ezlift::cli {
 
 namespace {
 
-// "1e-2,1e-3" → {0.01, 0.001}; every item a finite number > 0.
+// "1e-2,1e-3" → {0.01, 0.001}; every item a decimal number, finite and > 0.
 std::vector<double> parseMaxErrors(const std::string& text) {
-  std::vector<double> out;
-  std::size_t a = 0;
-  while (true) {
-    const std::size_t b = text.find(',', a);
-    const std::string item = text.substr(a, b == std::string::npos ? std::string::npos : b - a);
-    char* end = nullptr;
-    const double v = item.empty() ? NAN : std::strtod(item.c_str(), &end);
-    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(v) || v <= 0.0) {
-      throw InputError("<argument>", "--max-error",
-                       "expected a comma-separated list of finite numbers > 0, got '" + text + "'");
-    }
-    out.push_back(v);
-    if (b == std::string::npos) break;
-    a = b + 1;
+  const std::string reason = "expected a comma-separated list of finite numbers > 0";
+  const std::vector<double> out = parseDecimalList(text, "--max-error", reason);
+  for (double v : out) {
+    if (!std::isfinite(v) || v <= 0.0) throw InputError("<argument>", "--max-error", reason + ", got '" + text + "'");
   }
   if (out.size() > 32) throw InputError("<argument>", "--max-error", "at most 32 values");
   return out;

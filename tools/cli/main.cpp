@@ -4,13 +4,13 @@
 #include <exception>
 #include <iostream>
 #include <limits>
-#include <regex>
 #include <string>
 
 #include <CLI/CLI.hpp>
 #include <ompl/util/Console.h>
 
 #include "commands.h"
+#include "decimal_list.h"
 #include "ezlift/io/input_error.h"
 #include "ezlift/geometry/termination_cleanup.h"
 #include "ezlift/meshes/triangle_mesh.h"
@@ -44,8 +44,7 @@ CLI::Validator unsignedUpTo(std::uint64_t max) { return unsignedBetween(0, max);
 /// A number in plain decimal notation (CLI11 also reads hex such as 0x10 for a double).
 const CLI::Validator kDecimal(
     [](std::string& text) -> std::string {
-      static const std::regex decimal(R"([-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?)");
-      return std::regex_match(text, decimal) ? std::string() : "must be a number in decimal notation, got '" + text + "'";
+      return ezlift::cli::isDecimal(text) ? std::string() : "must be a number in decimal notation, got '" + text + "'";
     },
     "");
 

@@ -3,9 +3,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <regex>
 
 #include "commands.h"
+#include "decimal_list.h"
 #include "ezlift/geometry/default_scenario.h"
 #include "ezlift/io/input_error.h"
 #include "ezlift/geometry/scenario_io.h"
@@ -14,22 +14,8 @@
 namespace ezlift::cli {
 namespace {
 
-/// "0.8,1,1.2" → {0.8, 1, 1.2}: decimal numbers only (no hex, no "inf"), named after `flag`.
 std::vector<double> parseLevels(const std::string& text, const std::string& flag) {
-  static const std::regex decimal(R"([-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?)");
-  std::vector<double> out;
-  std::size_t a = 0;
-  while (true) {
-    const std::size_t b = text.find(',', a);
-    const std::string item = text.substr(a, b == std::string::npos ? std::string::npos : b - a);
-    if (!std::regex_match(item, decimal)) {
-      throw InputError("<argument>", flag, "expected a comma-separated list of decimal numbers, got '" + text + "'");
-    }
-    out.push_back(std::strtod(item.c_str(), nullptr));
-    if (b == std::string::npos) break;
-    a = b + 1;
-  }
-  return out;
+  return parseDecimalList(text, flag, "expected a comma-separated list of decimal numbers");
 }
 
 }  // namespace
