@@ -75,6 +75,18 @@ endfunction()
 if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache" OR NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   set(CMAKE_DISABLE_PRECOMPILE_HEADERS ON)
 endif()
+#  - unity builds (EZLIFT_UNITY_BUILD, on by default) of the libraries, the CLI and the Python
+#    module: each target's sources are compiled in batches of 8 as one translation unit, so the
+#    heavy headers (Eigen, OMPL, nlohmann/json, pybind11) are parsed once per batch instead of once
+#    per file. Sources with their own compile options (ezlift_hot_numeric_sources) stay alone.
+#    Consequence for contributors: file-local names (anonymous namespaces, static functions) must
+#    not clash between the files of one target; a shared helper goes into an internal header.
+option(EZLIFT_UNITY_BUILD "Compile each library, the CLI and the Python module in unity batches" ON)
+function(ezlift_unity_build target)
+  if(EZLIFT_UNITY_BUILD)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+  endif()
+endfunction()
 option(EZLIFT_USE_LLD "Link with lld (-fuse-ld=lld) when the compiler accepts it" ON)
 if(EZLIFT_USE_LLD)
   include(CheckLinkerFlag)
@@ -103,6 +115,7 @@ function(ezlift_add_module name)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_compile_options(ezlift_${name} PRIVATE ${EZLIFT_WARNINGS} ${EZLIFT_FUZZ_COMPILE_OPTIONS})
+  ezlift_unity_build(ezlift_${name})
   install(TARGETS ezlift_${name} EXPORT ezliftTargets)
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} FILES_MATCHING PATTERN "*.h")
   # The installed headers are the public API: the API reference (docs/Doxyfile) covers them all.

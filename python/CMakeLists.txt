@@ -37,6 +37,7 @@ pybind11_add_module(ezlift_python MODULE NO_EXTRAS
   src/bind_plan.cpp src/bind_meshes.cpp src/bind_montecarlo.cpp src/bind_risk_sweep.cpp)
 target_link_libraries(ezlift_python PRIVATE ezlift::study ezlift::planner ezlift::meshes ezlift::geometry nlohmann_json::nlohmann_json)
 target_compile_options(ezlift_python PRIVATE ${EZLIFT_WARNINGS})
+ezlift_unity_build(ezlift_python)
 set_target_properties(ezlift_python PROPERTIES OUTPUT_NAME _ezlift
                       LIBRARY_OUTPUT_DIRECTORY ${EZLIFT_PYTHON_PACKAGE_DIR})
 

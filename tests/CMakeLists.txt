@@ -45,62 +45,75 @@ function(ezlift_add_test name)
     EZLIFT_TEST_BUDGET_SCALE=${EZLIFT_TEST_BUDGET_SCALE})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
   target_precompile_headers(${name} REUSE_FROM ezlift_test_pch)
+  ezlift_unity_build(${name})
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-# ---- geometry ----
-ezlift_add_test(test_angle geometry/test_angle.cpp LIBS ezlift::geometry)
-ezlift_add_test(test_engagement_zone geometry/test_engagement_zone.cpp LIBS ezlift::geometry)
-ezlift_add_test(test_path_risk geometry/test_path_risk.cpp LIBS ezlift::geometry)
-ezlift_add_test(test_analytic_checker geometry/test_analytic_checker.cpp LIBS ezlift::geometry)
-ezlift_add_test(test_dubins geometry/test_dubins.cpp LIBS ezlift::geometry)
-# White-box: the Dubins solver's fast trigonometry (geometry/src, not installed).
-ezlift_add_test(test_fast_trig geometry/test_fast_trig.cpp LIBS ezlift::geometry)
-target_include_directories(test_fast_trig PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src)
-ezlift_add_test(test_scenario_io geometry/test_scenario_io.cpp LIBS ezlift::geometry)
-ezlift_add_test(test_strict_json io/test_strict_json.cpp LIBS ezlift::geometry)
-ezlift_add_test(test_atomic_file io/test_atomic_file.cpp LIBS ezlift::geometry)
-ezlift_add_test(test_checker_kind geometry/test_checker_kind.cpp LIBS ezlift::geometry)
-ezlift_add_test(test_scenario_generator geometry/test_scenario_generator.cpp LIBS ezlift::geometry)
-ezlift_add_test(test_termination_cleanup geometry/test_termination_cleanup.cpp LIBS ezlift::geometry)
-ezlift_add_test(test_zone_models geometry/test_zone_models.cpp LIBS ezlift::geometry)
-# White-box: the analytic state check's per-model fast tests (geometry/src, not installed).
-ezlift_add_test(test_zone_state_index geometry/test_zone_state_index.cpp LIBS ezlift::geometry)
-target_include_directories(test_zone_state_index PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src)
-# (helpers add geometry tests above this line)
+# The test programs: one per module (fewer, bigger programs compile faster: with
+# EZLIFT_UNITY_BUILD their files are compiled in batches, so gtest, Eigen and OMPL are parsed once
+# per batch; docs/ci_time.md). Each file holds the tests of one class or concept, named after it;
+# ctest names are the GoogleTest names (Suite.Test), whatever program holds them. File-local
+# helpers must not clash between the files of one program (a shared helper goes into a header
+# here). Add a test file to its module's list.
+
+# ---- geometry and the I/O layer ----
+# White-box: the fast trigonometry and the analytic state check's index (geometry/src).
+ezlift_add_test(test_geometry
+  geometry/test_angle.cpp
+  geometry/test_engagement_zone.cpp
+  geometry/test_path_risk.cpp
+  geometry/test_analytic_checker.cpp
+  geometry/test_dubins.cpp
+  geometry/test_fast_trig.cpp
+  geometry/test_scenario_io.cpp
+  geometry/test_checker_kind.cpp
+  geometry/test_scenario_generator.cpp
+  geometry/test_termination_cleanup.cpp
+  geometry/test_zone_models.cpp
+  geometry/test_zone_state_index.cpp
+  io/test_strict_json.cpp
+  io/test_atomic_file.cpp
+  LIBS ezlift::geometry)
+target_include_directories(test_geometry PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src)
 
 # ---- meshes ----
-ezlift_add_test(test_mesh_io meshes/test_mesh_io.cpp LIBS ezlift::meshes assimp::assimp)
-ezlift_add_test(test_cardioid_mesher meshes/test_cardioid_mesher.cpp LIBS ezlift::meshes)
-ezlift_add_test(test_point_in_mesh meshes/test_point_in_mesh.cpp LIBS ezlift::meshes)
-ezlift_add_test(test_mesh_world meshes/test_mesh_world.cpp LIBS ezlift::meshes)
-# White-box: the mesh world's internal narrowphase and broadphase (meshes/src, not installed).
-ezlift_add_test(test_mesh_narrowphase meshes/test_mesh_narrowphase.cpp LIBS ezlift::meshes fcl)
-target_include_directories(test_mesh_narrowphase PRIVATE ${PROJECT_SOURCE_DIR}/meshes/src)
-# (helpers add mesh tests above this line)
+# White-box: the mesh world's narrowphase and broadphase (meshes/src).
+ezlift_add_test(test_meshes
+  meshes/test_mesh_io.cpp
+  meshes/test_cardioid_mesher.cpp
+  meshes/test_point_in_mesh.cpp
+  meshes/test_mesh_world.cpp
+  meshes/test_mesh_narrowphase.cpp
+  LIBS ezlift::meshes assimp::assimp fcl)
+target_include_directories(test_meshes PRIVATE ${PROJECT_SOURCE_DIR}/meshes/src)
 
 # ---- planner ----
-ezlift_add_test(test_planner_factory planner/test_planner_factory.cpp LIBS ezlift::planner)
-ezlift_add_test(test_planner_kind planner/test_planner_kind.cpp LIBS ezlift::planner)
-# White-box: the free-heading goal (planner/src, not installed).
-ezlift_add_test(test_free_heading_goal planner/test_free_heading_goal.cpp LIBS ezlift::planner)
-target_include_directories(test_free_heading_goal PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
-ezlift_add_test(test_path_postprocessing planner/test_path_postprocessing.cpp LIBS ezlift::planner)
-ezlift_add_test(test_hybrid_astar planner/test_hybrid_astar.cpp LIBS ezlift::planner ezlift::meshes)
+# White-box: the free-heading goal and the neighbour grid (planner/src).
+ezlift_add_test(test_planner
+  planner/test_planner_factory.cpp
+  planner/test_planner_kind.cpp
+  planner/test_free_heading_goal.cpp
+  planner/test_path_postprocessing.cpp
+  planner/test_hybrid_astar.cpp
+  planner/test_risk_level.cpp
+  planner/test_problem_setup.cpp
+  LIBS ezlift::planner ezlift::meshes)
+target_include_directories(test_planner PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
+# planPath end to end; its own program because asan_slow_unwind.cpp gives it ASan's slow
+# unwinder (the OMPL leak suppressions need full stacks; tools/sanitizers/lsan.supp).
 ezlift_add_test(test_plan planner/test_plan.cpp planner/asan_slow_unwind.cpp LIBS ezlift::planner ezlift::meshes)
-ezlift_add_test(test_risk_level planner/test_risk_level.cpp LIBS ezlift::planner)
-# Plans and queries from several threads on shared worlds (also run under ThreadSanitizer).
-# With ProblemSetup's tests (two setups on two threads; white-box: planner/src's neighbour grid).
-ezlift_add_test(test_concurrency planner/test_concurrency.cpp planner/test_problem_setup.cpp LIBS ezlift::planner ezlift::meshes)
+# Plans and queries from several threads on shared worlds; also built and run under
+# ThreadSanitizer (tools/run_tests.sh builds only the programs its TSan tests are in).
+ezlift_add_test(test_concurrency planner/test_concurrency.cpp LIBS ezlift::planner ezlift::meshes)
 target_include_directories(test_concurrency PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 
-# ---- compare ----
-ezlift_add_test(test_checker_comparison compare/test_checker_comparison.cpp LIBS ezlift::compare nlohmann_json::nlohmann_json)
-
-# ---- study ----
-ezlift_add_test(test_monte_carlo study/test_monte_carlo.cpp LIBS ezlift::study ezlift::planner ezlift::geometry)
-ezlift_add_test(test_child_process study/test_child_process.cpp LIBS ezlift::study)
-ezlift_add_test(test_plan_comparison study/test_plan_comparison.cpp LIBS ezlift::study ezlift::compare nlohmann_json::nlohmann_json)
+# ---- compare and study ----
+ezlift_add_test(test_study
+  compare/test_checker_comparison.cpp
+  study/test_monte_carlo.cpp
+  study/test_child_process.cpp
+  study/test_plan_comparison.cpp
+  LIBS ezlift::study ezlift::compare ezlift::planner ezlift::geometry nlohmann_json::nlohmann_json)
 
 # ---- command line ----
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:ezlift> ${CMAKE_CURRENT_SOURCE_DIR}/data)

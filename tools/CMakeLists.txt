@@ -33,6 +33,7 @@ target_compile_definitions(ezlift PRIVATE
 find_package(nlohmann_json REQUIRED)
 target_link_libraries(ezlift PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(ezlift PRIVATE ${EZLIFT_WARNINGS})
+ezlift_unity_build(ezlift)
 # Precompiled headers (build speed only; see the top-level CMakeLists.txt). Not CLI11: only
 # cli/main.cpp includes it.
 target_precompile_headers(ezlift PRIVATE

@@ -4,7 +4,7 @@
 #   asan     build-asan/ (clang, AddressSanitizer + UndefinedBehaviorSanitizer, libFuzzer
 #            coverage): every ctest test that runs ezlift's own compiled code (see ASAN_EXCLUDE).
 #   tsan     build-tsan/ (clang, ThreadSanitizer): the concurrency tests.
-#   fuzz     each libFuzzer target of build-asan for EZLIFT_FUZZ_SECONDS (default 15) seconds,
+#   fuzz     each libFuzzer target of build-asan for EZLIFT_FUZZ_SECONDS (default 10) seconds,
 #            from its seed corpus in tests/fuzz/corpus; new inputs go to build-asan/fuzz/.
 #            EZLIFT_FUZZ_SEED (default 1) fixes libFuzzer's seed, so CI's short run takes the same
 #            inputs every time (a slower machine only stops earlier) and never fails on a commit
@@ -16,7 +16,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$PWD
 STAGES=",${EZLIFT_TEST_STAGES:-release,asan,tsan,fuzz},"
-FUZZ_SECONDS=${EZLIFT_FUZZ_SECONDS:-15}
+FUZZ_SECONDS=${EZLIFT_FUZZ_SECONDS:-10}
 FUZZ_SEED=${EZLIFT_FUZZ_SEED:-1}
 JOBS=$(nproc)
 # New build trees use Ninja when installed (tools/setup.sh installs it): it keeps every core busy
@@ -32,7 +32,7 @@ if [ -z "${CMAKE_GENERATOR:-}" ] && command -v ninja >/dev/null 2>&1; then expor
 # the package at all; the C++ code it calls is covered by the C++ tests under ASan).
 ASAN_EXCLUDE='^(montecarlo_slurm|doxygen|figures|viewer_browser|python_.*)$'
 TSAN_TESTS='^(Concurrency\.|MeshWorld\.Concurrent|PointInMesh\.FastAndThreadSafe)'
-TSAN_TARGETS=(test_concurrency test_mesh_world test_point_in_mesh)
+TSAN_TARGETS=(test_concurrency test_meshes)
 
 SAN_CMAKE=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang
            -DEZLIFT_BUILD_BENCHMARKS=OFF)

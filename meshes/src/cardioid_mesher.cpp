@@ -1,5 +1,7 @@
 #include "ezlift/meshes/cardioid_mesher.h"
 
+#include "unit_roundoff.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -16,7 +18,6 @@ namespace {
 using geometry::kTwoPi;
 
 constexpr int kMinSteps = 8;                 // Δ ≤ π/4: the proof needs Δ < π/2
-constexpr double kUnitRoundoff = 0x1p-53;    // u of IEEE double
 
 struct ModelBounds {
   double r_max;  // M0 = sup ρ

@@ -1,5 +1,7 @@
 #include "ezlift/meshes/mesh_world.h"
 
+#include "unit_roundoff.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -58,8 +60,6 @@ struct Shape {
     return (p + t * d - cylinder_axis).squaredNorm() <= reach * reach;
   }
 };
-
-constexpr double kUnitRoundoff = 0x1p-53;
 
 // An obstacle: a shape placed by a planar translation (exact zero for external obstacles).
 struct Obstacle {

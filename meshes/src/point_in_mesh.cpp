@@ -1,5 +1,7 @@
 #include "ezlift/meshes/point_in_mesh.h"
 
+#include "unit_roundoff.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -28,12 +30,11 @@ namespace {
 
 __extension__ typedef unsigned __int128 U128;  // GCC/Clang 128-bit integer
 
-constexpr double kU = 0x1p-53;             // unit roundoff
 constexpr double kMaxCoordinate = 0x1p200;  // keeps every product below overflow
 // Filter bounds (see the comments at the use): relative parts well above the worst case 4u (2D)
 // and 8u (3D), absolute parts above the worst underflow error of the products involved.
-constexpr double kErr2 = 8.0 * kU;
-constexpr double kErr3 = 16.0 * kU;
+constexpr double kErr2 = 8.0 * kUnitRoundoff;
+constexpr double kErr3 = 16.0 * kUnitRoundoff;
 constexpr double kTiny2 = 0x1p-1060;
 constexpr double kTiny3 = 0x1p-800;
 constexpr double kCellsPerTriangle = 2.0;  // grid density
@@ -298,8 +299,8 @@ struct PointInMesh::Impl {
   // A rectangle containing every point whose cell is (cy, cz), generously inflated against the
   // rounding of cellY/cellZ.
   void cellRect(int cy, int cz, double& y0, double& y1, double& z0, double& z1) const {
-    const double gy = 1e-6 / sy + 16.0 * kU * (std::abs(ymin) + std::abs(ymax));
-    const double gz = 1e-6 / sz + 16.0 * kU * (std::abs(zmin) + std::abs(zmax));
+    const double gy = 1e-6 / sy + 16.0 * kUnitRoundoff * (std::abs(ymin) + std::abs(ymax));
+    const double gz = 1e-6 / sz + 16.0 * kUnitRoundoff * (std::abs(zmin) + std::abs(zmax));
     y0 = cy == 0 ? -HUGE_VAL : ymin + cy / sy - gy;
     y1 = cy == ny - 1 ? HUGE_VAL : ymin + (cy + 1) / sy + gy;
     z0 = cz == 0 ? -HUGE_VAL : zmin + cz / sz - gz;
@@ -364,7 +365,7 @@ void PointInMesh::Impl::buildClassificationGrid(const TriangleMesh& mesh) {
     int c0[3], c1[3];
     for (int a = 0; a < 3; ++a) {
       const double v0 = mesh.vertices[t[0]][a], v1 = mesh.vertices[t[1]][a], v2 = mesh.vertices[t[2]][a];
-      const double margin = 1e-9 * w[a] + 64.0 * kU * (std::abs(lo[a]) + w[a]);
+      const double margin = 1e-9 * w[a] + 64.0 * kUnitRoundoff * (std::abs(lo[a]) + w[a]);
       c0[a] = clampCell(std::min({v0, v1, v2}) - margin, a);
       c1[a] = clampCell(std::max({v0, v1, v2}) + margin, a);
     }

@@ -32,12 +32,6 @@ namespace {
 // Goal states drawn from a goal region that gives many (a free-heading goal).
 constexpr unsigned int kMaxGoalStates = 16;
 
-const RobustDubinsStateSpace& dubinsSpace(const ob::SpaceInformationPtr& si) {
-  const auto* space = dynamic_cast<const RobustDubinsStateSpace*>(si->getStateSpace().get());
-  if (space == nullptr) throw std::invalid_argument("DubinsHybridAStar needs a RobustDubinsStateSpace");
-  return *space;
-}
-
 void requirePositiveLength(double value, const char* name) {
   if (!(std::isfinite(value) && value > 0.0)) {
     throw std::invalid_argument(std::string(name) + " must be a finite length > 0");  // setParam reports false
@@ -111,7 +105,7 @@ void DubinsHybridAStar::setNearObstacleStates(unsigned int states) {
 
 void DubinsHybridAStar::setup() {
   ob::Planner::setup();
-  dubinsSpace(si_);
+  RobustDubinsStateSpace::of(si_, "DubinsHybridAStar");
 }
 
 void DubinsHybridAStar::freeNodes() {
@@ -237,7 +231,7 @@ void DubinsHybridAStar::push(ob::State* state, std::size_t parent, double g, con
 
 ob::PlannerStatus DubinsHybridAStar::solve(const ob::PlannerTerminationCondition& ptc) {
   checkValidity();
-  const RobustDubinsStateSpace& space = dubinsSpace(si_);
+  const RobustDubinsStateSpace& space = RobustDubinsStateSpace::of(si_, "DubinsHybridAStar");
   if (dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get()) == nullptr) {
     OMPL_ERROR("%s: unknown type of goal", getName().c_str());
     return ob::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;

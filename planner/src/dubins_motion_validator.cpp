@@ -6,20 +6,10 @@
 
 namespace ezlift::planner {
 
-namespace {
-
-const RobustDubinsStateSpace& dubinsSpace(const ompl::base::SpaceInformationPtr& si) {
-  const auto* space = dynamic_cast<const RobustDubinsStateSpace*>(si->getStateSpace().get());
-  if (space == nullptr) throw std::invalid_argument("DubinsMotionValidator needs a RobustDubinsStateSpace");
-  return *space;
-}
-
-}  // namespace
-
 DubinsMotionValidator::DubinsMotionValidator(const ompl::base::SpaceInformationPtr& si,
                                              const geometry::CollisionChecker& checker,
                                              std::shared_ptr<CheckCounters> counters)
-    : ompl::base::MotionValidator(si), space_(dubinsSpace(si)), checker_(checker), counters_(std::move(counters)) {}
+    : ompl::base::MotionValidator(si), space_(RobustDubinsStateSpace::of(si, "DubinsMotionValidator")), checker_(checker), counters_(std::move(counters)) {}
 
 bool DubinsMotionValidator::checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const {
   std::pair<ompl::base::State*, double> unused{nullptr, 0.0};

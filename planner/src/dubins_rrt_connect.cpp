@@ -36,12 +36,6 @@ constexpr unsigned int kInitialGoalRoots = 8;
 constexpr unsigned int kMaxGoalRoots = 64;
 constexpr std::uint64_t kGoalRootEvery = 16;
 
-const RobustDubinsStateSpace& dubinsSpace(const ob::SpaceInformationPtr& si) {
-  const auto* space = dynamic_cast<const RobustDubinsStateSpace*>(si->getStateSpace().get());
-  if (space == nullptr) throw std::invalid_argument("DubinsRRTConnect needs a RobustDubinsStateSpace");
-  return *space;
-}
-
 }  // namespace
 
 DubinsRRTConnect::DubinsRRTConnect(const ob::SpaceInformationPtr& si) : ob::Planner(si, "DubinsRRTConnect") {
@@ -93,7 +87,7 @@ void DubinsRRTConnect::setPrimitive(double probability) {
 
 void DubinsRRTConnect::setup() {
   ob::Planner::setup();
-  dubinsSpace(si_);
+  RobustDubinsStateSpace::of(si_, "DubinsRRTConnect");
   if (!sampler_) sampler_ = si_->allocStateSampler();
   if (scratch_ == nullptr) scratch_ = si_->allocState();
   const ob::SpaceInformation* si = si_.get();
@@ -161,7 +155,7 @@ void DubinsRRTConnect::addNode(bool start_tree, Motion* m) {
 }
 
 DubinsRRTConnect::Extension DubinsRRTConnect::extend(bool start_tree, const ob::State* target) {
-  const RobustDubinsStateSpace& space = dubinsSpace(si_);
+  const RobustDubinsStateSpace& space = RobustDubinsStateSpace::of(si_, "DubinsRRTConnect");
   Motion query;
   query.state = const_cast<ob::State*>(target);  // only read
   Tree& tree = start_tree ? start_tree_ : goal_tree_;
@@ -182,7 +176,7 @@ DubinsRRTConnect::Extension DubinsRRTConnect::extend(bool start_tree, const ob::
 }
 
 DubinsRRTConnect::Extension DubinsRRTConnect::extendPrimitive(bool start_tree) {
-  const RobustDubinsStateSpace& space = dubinsSpace(si_);
+  const RobustDubinsStateSpace& space = RobustDubinsStateSpace::of(si_, "DubinsRRTConnect");
   const std::vector<Motion*>& nodes = start_tree ? start_nodes_ : goal_nodes_;
   Motion* near = nodes[static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(nodes.size()) - 1))];
   // One maximum-rate turn or straight of a random length up to the range, flown forward from the

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
+
+#include <ompl/base/SpaceInformation.h>
 
 #include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/dubins.h"
@@ -30,6 +33,12 @@ void RobustDubinsStateSpace::fromLifted(const geometry::LiftedState& lifted, ob:
   // (a goal sample with heading π was skipped as "invalid bounds").
   const double yaw = geometry::wrapToPi(lifted.psi);
   s->setYaw(yaw >= geometry::kPi ? -geometry::kPi : yaw);
+}
+
+const RobustDubinsStateSpace& RobustDubinsStateSpace::of(const ob::SpaceInformationPtr& si, const char* user) {
+  const auto* space = dynamic_cast<const RobustDubinsStateSpace*>(si->getStateSpace().get());
+  if (space == nullptr) throw std::invalid_argument(std::string(user) + " needs a RobustDubinsStateSpace");
+  return *space;
 }
 
 geometry::DubinsPath RobustDubinsStateSpace::path(const ob::State* from, const ob::State* to) const {

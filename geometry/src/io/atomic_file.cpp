@@ -23,10 +23,7 @@ namespace {
 namespace fs = std::filesystem;
 using detail::errnoText;
 using detail::Fd;
-
-[[noreturn]] void fail(const std::string& path, const std::string& reason) {
-  throw InputError(path, "(file)", reason);
-}
+using detail::failFile;
 
 /// The directory a file `path` is created in ("." for a bare name).
 std::string directoryOf(const std::string& path) {
@@ -49,12 +46,12 @@ void syncDirectory(const std::string& dir) {
 void writeStream(const std::string& path, const std::string& text) {
   // O_NONBLOCK on open only: a FIFO without a reader fails (ENXIO) instead of blocking.
   const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NONBLOCK);
-  if (fd < 0) fail(path, "cannot open for writing: " + errnoText(errno));
+  if (fd < 0) failFile(path, "cannot open for writing: " + errnoText(errno));
   Fd guard(fd);
   const int flags = ::fcntl(fd, F_GETFL);
-  if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0) fail(path, "fcntl failed: " + errnoText(errno));
-  if (const int err = detail::writeAll(fd, text.data(), text.size())) fail(path, "write failed: " + errnoText(err));
-  if (guard.close() != 0) fail(path, "close failed: " + errnoText(errno));
+  if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0) failFile(path, "fcntl failed: " + errnoText(errno));
+  if (const int err = detail::writeAll(fd, text.data(), text.size())) failFile(path, "write failed: " + errnoText(err));
+  if (guard.close() != 0) failFile(path, "close failed: " + errnoText(errno));
 }
 
 /// fsync of a regular file by name. Returns 0 or the errno.
@@ -85,15 +82,15 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
                   std::to_string(counter.fetch_add(1))))
               .string();
     fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd < 0 && errno != EEXIST) fail(path, "cannot create a file in " + dir_text + ": " + errnoText(errno));
+    if (fd < 0 && errno != EEXIST) failFile(path, "cannot create a file in " + dir_text + ": " + errnoText(errno));
   }
-  if (fd < 0) fail(path, "cannot create a temporary file in " + dir_text);
+  if (fd < 0) failFile(path, "cannot create a temporary file in " + dir_text);
   Fd guard(fd);
   const geometry::TerminationCleanupPath cleanup(tmp);  // removed if a termination signal arrives now
   const auto abandon = [&](const std::string& what, int err) {
     if (guard.get() >= 0) guard.close();
     ::unlink(tmp.c_str());
-    fail(path, what + ": " + errnoText(err));
+    failFile(path, what + ": " + errnoText(err));
   };
   if (const int err = detail::writeAll(fd, text.data(), text.size())) abandon("write failed", err);
   if (::fsync(fd) != 0) abandon("fsync failed", errno);

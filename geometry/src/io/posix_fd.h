@@ -6,9 +6,16 @@
 #include <string>
 #include <system_error>
 
+#include "ezlift/io/input_error.h"
+
 namespace ezlift::io::detail {
 
 inline std::string errnoText(int err) { return std::error_code(err, std::generic_category()).message(); }
+
+/// Throws InputError(path, "(file)", reason): a file that cannot be read or written.
+[[noreturn]] inline void failFile(const std::string& path, const std::string& reason) {
+  throw InputError(path, "(file)", reason);
+}
 
 /// Closes the descriptor on destruction unless close() was called.
 class Fd {

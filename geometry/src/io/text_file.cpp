@@ -17,10 +17,7 @@ namespace {
 
 using detail::errnoText;
 using detail::Fd;
-
-[[noreturn]] void fail(const std::string& path, const std::string& reason) {
-  throw InputError(path, "(file)", reason);
-}
+using detail::failFile;
 
 }  // namespace
 
@@ -28,31 +25,31 @@ std::string readTextFile(const std::string& path, std::size_t max_bytes) {
   // O_NONBLOCK: opening a FIFO that has no writer would otherwise block forever. Reads are
   // blocking again afterwards; a FIFO without a writer then reads as empty (an error below).
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
-  if (fd < 0) fail(path, "cannot open for reading: " + errnoText(errno));
+  if (fd < 0) failFile(path, "cannot open for reading: " + errnoText(errno));
   Fd guard(fd);
   struct stat st {};
-  if (::fstat(fd, &st) != 0) fail(path, "cannot stat: " + errnoText(errno));
-  if (S_ISDIR(st.st_mode)) fail(path, "is a directory, not a file");
+  if (::fstat(fd, &st) != 0) failFile(path, "cannot stat: " + errnoText(errno));
+  if (S_ISDIR(st.st_mode)) failFile(path, "is a directory, not a file");
   if (!S_ISREG(st.st_mode) && !S_ISFIFO(st.st_mode) && !S_ISCHR(st.st_mode)) {
-    fail(path, "is not a regular file, pipe or character device");
+    failFile(path, "is not a regular file, pipe or character device");
   }
   const int flags = ::fcntl(fd, F_GETFL);
-  if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0) fail(path, "fcntl failed: " + errnoText(errno));
+  if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0) failFile(path, "fcntl failed: " + errnoText(errno));
   std::string text;
   std::vector<char> buf(1 << 16);
   for (;;) {
     const ssize_t n = ::read(fd, buf.data(), buf.size());
     if (n < 0) {
       if (errno == EINTR) continue;
-      fail(path, "read failed: " + errnoText(errno));
+      failFile(path, "read failed: " + errnoText(errno));
     }
     if (n == 0) break;
     if (text.size() + static_cast<std::size_t>(n) > max_bytes) {
-      fail(path, "file is larger than " + std::to_string(max_bytes) + " bytes");
+      failFile(path, "file is larger than " + std::to_string(max_bytes) + " bytes");
     }
     text.append(buf.data(), static_cast<std::size_t>(n));
   }
-  if (text.empty()) fail(path, "file is empty");
+  if (text.empty()) failFile(path, "file is empty");
   return text;
 }
 
@@ -91,26 +88,26 @@ OutputKind checkOutputFile(const std::string& path, const std::string& field) {
 
 void writeFileInPlace(const std::string& path, const std::string& source_file) {
   const int in = ::open(source_file.c_str(), O_RDONLY | O_CLOEXEC);
-  if (in < 0) fail(path, "cannot read " + source_file + ": " + errnoText(errno));
+  if (in < 0) failFile(path, "cannot read " + source_file + ": " + errnoText(errno));
   Fd in_guard(in);
   const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC | O_NONBLOCK);
-  if (fd < 0) fail(path, "cannot open for writing: " + errnoText(errno));
+  if (fd < 0) failFile(path, "cannot open for writing: " + errnoText(errno));
   Fd guard(fd);
   const int flags = ::fcntl(fd, F_GETFL);
-  if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0) fail(path, "fcntl failed: " + errnoText(errno));
+  if (flags < 0 || ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK) != 0) failFile(path, "fcntl failed: " + errnoText(errno));
   std::vector<char> buf(1 << 16);
   for (;;) {
     const ssize_t n = ::read(in, buf.data(), buf.size());
     if (n < 0) {
       if (errno == EINTR) continue;
-      fail(path, "read failed: " + errnoText(errno));
+      failFile(path, "read failed: " + errnoText(errno));
     }
     if (n == 0) break;
     if (const int err = detail::writeAll(fd, buf.data(), static_cast<std::size_t>(n))) {
-      fail(path, "write failed: " + errnoText(err));
+      failFile(path, "write failed: " + errnoText(err));
     }
   }
-  if (guard.close() != 0) fail(path, "close failed: " + errnoText(errno));
+  if (guard.close() != 0) failFile(path, "close failed: " + errnoText(errno));
 }
 
 namespace detail {

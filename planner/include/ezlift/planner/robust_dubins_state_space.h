@@ -41,6 +41,10 @@ class RobustDubinsStateSpace : public ompl::base::DubinsStateSpace {
   /// Writes a lifted state into an SE(2) state of this space, yaw wrapped to [−π, π): OMPL's
   /// SO(2) bounds (SO2StateSpace::satisfiesBounds refuses a yaw of exactly π).
   static void fromLifted(const geometry::LiftedState& lifted, ompl::base::State* state);
+
+  /// The state space of `si` as a RobustDubinsStateSpace; throws std::invalid_argument("USER
+  /// needs a RobustDubinsStateSpace") when it is another space.
+  static const RobustDubinsStateSpace& of(const ompl::base::SpaceInformationPtr& si, const char* user);
 };
 
 }  // namespace ezlift::planner
