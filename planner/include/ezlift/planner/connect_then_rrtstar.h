@@ -1,8 +1,7 @@
 #pragma once
 /// \file connect_then_rrtstar.h
-/// An anytime planner that finds its first path with ezlift's RRT-Connect and then optimises with
-/// informed RRT*: RRT-Connect's backward goal tree finds a path in milliseconds where RRT*,
-/// growing one forward tree toward a goal state heading out of the domain, can need seconds.
+/// The planner `connect-rrtstar`: a first path from ezlift's RRT-Connect and hybrid A*, then
+/// informed RRT* (why: docs/planners.md, docs/design_notes.md "connect_then_rrtstar.h").
 
 #include <cstdint>
 #include <memory>
@@ -19,30 +18,20 @@ namespace ezlift::planner {
 
 class SeededInformedRRTstar;
 
-/// `connect-rrtstar`: solve() first runs a DubinsRRTConnect and (with `hybrid_astar`, the
-/// default) a DubinsHybridAStar by turns, in slices of 64, 128, ... termination checks for
-/// RRT-Connect and 8 times as many for hybrid A*, until one of them finds a path (or the
-/// termination condition holds). Then the other search may finish, and `restarts` more
-/// RRT-Connect searches run from fresh trees (each of these allowed twice the termination checks
-/// spent so far, at least 256: paths in other homotopy classes). Then an OMPL informed RRT* runs
-/// on the same problem until the termination condition. Every path found is shortcut
-/// (shortcutPath), locally optimised (perturbWaypoints, then shortcut again) and seeds RRT*'s
-/// tree as a chain from the start, so RRT*'s informed sampling and pruning start at the best
-/// seed's cost. All solutions go to the problem definition, which keeps the cheapest; the
-/// intermediate-solution callback sees a strictly decreasing sequence of costs (the first path,
-/// then only what improves on the best so far). Every edge of every path is a forward Dubins
-/// motion checked in its flying direction (RRT-Connect's, hybrid A*'s and the shortcuts' by the
-/// motion validator, RRT*'s as usual; the seeds satisfy SeededInformedRRTstar::seed's
-/// precondition).
+/// `connect-rrtstar`: solve() runs a DubinsRRTConnect and (with `hybrid_astar`) a
+/// DubinsHybridAStar by turns in growing slices of termination checks until one finds a path,
+/// then `restarts` more RRT-Connect searches from fresh trees, then an OMPL informed RRT* on the
+/// same problem until the termination condition. Every path found is shortcut (shortcutPath),
+/// locally optimised (perturbWaypoints) and seeds RRT*'s tree. All solutions go to the problem
+/// definition, which keeps the cheapest; the intermediate-solution callback sees strictly
+/// decreasing costs. Every edge is a forward Dubins motion checked in its flying direction.
 ///
-/// Parameters: InformedRRTstar's under their OMPL names (`range`, `goal_bias`, ...; ezlift's
-/// RRT* defaults apply), `restarts`, `perturbation_rounds`, `hybrid_astar`, RRT-Connect's with
-/// the prefix `connect.` (`connect.range`, `connect.primitive`, ...) and hybrid A*'s with the
-/// prefix `astar.` (`astar.step`, `astar.cell`, ...). Budget: like RRT*'s, only through the
-/// termination condition, and the restarts' allowance is counted in termination checks, so an
-/// iteration-bounded run is deterministic and one run with budget B passes through the state of
-/// a run with budget b < B (the Monte Carlo tool reads every budget off one run). Not
-/// thread-safe (one solve at a time).
+/// Parameters: InformedRRTstar's OMPL names (ezlift's RRT* defaults apply), `restarts`,
+/// `perturbation_rounds`, `hybrid_astar`, RRT-Connect's with the prefix `connect.` and hybrid
+/// A*'s with the prefix `astar.`. The budget is the termination condition only, and every
+/// allowance is counted in termination checks: an iteration-bounded run is deterministic, and a
+/// run with budget B passes through the state of a run with budget b < B. Not thread-safe (one
+/// solve at a time).
 class ConnectThenRRTstar : public ompl::base::Planner {
  public:
   /// The state space must be a RobustDubinsStateSpace (checked at setup()).

@@ -1,10 +1,7 @@
 #pragma once
 /// \file dubins_hybrid_astar.h
-/// Hybrid A* (Dolgov, Thrun, Montemerlo, Diebel 2008) on the forward-only Dubins space: a
-/// best-first search over maximum-rate turns and straights with one continuous state per cell
-/// of an (x, y, ψ) grid, and exact Dubins "shots" to the goal. It finds a first path through
-/// the narrow passages of dense zone fields (corridors along the domain edge, gaps between
-/// zones) that random trees reach only by luck.
+/// Hybrid A* (Dolgov, Thrun, Montemerlo, Diebel 2008) on the forward-only Dubins space, the
+/// planner `hybrid-astar`. Why and how: docs/planners.md, "hybrid-astar".
 
 #include <cstdint>
 #include <memory>
@@ -19,26 +16,15 @@
 
 namespace ezlift::planner {
 
-/// Weighted hybrid A* on a RobustDubinsStateSpace:
-/// - a node is a continuous state; it is expanded by three motion primitives, a left turn, a
-///   straight and a right turn at the maximum rate, each of arc length `step`; a child is kept
-///   only when its motion passes the space information's motion validator (in its flying
-///   direction) and it is the cheapest state found so far in its grid cell (cell `cell` LU in x
-///   and y, 2π / `headings` in ψ);
-/// - nodes are expanded in order of g + weight · h, with g the arc length flown from the start
-///   and h the length of the shortest obstacle-free Dubins path to the nearest goal state (a
-///   lower bound of the remaining length; weight > 1 trades optimality for speed);
-/// - a *shot*, the exact Dubins motion from the node to a goal state, checked by the motion
-///   validator, is tried for every `shot_every`-th expanded node and for every node whose h is
-///   at most 3 · step; the first free shot ends the search. So the path ends exactly at a goal
-///   state; with a free-heading goal region, up to 16 goal states drawn from it are the targets.
-/// The path start … goal has every edge a forward Dubins motion checked in its own direction.
-/// The search draws no random numbers: for a given problem it is deterministic (with a
-/// free-heading goal region, given the headings the region samples). It is resolution complete
-/// only: when the open list empties, the search starts over with primitives 2/3 as long, up to
-/// `refinements` times (one state per cell can prune the one state that fits a narrow passage;
-/// another grid keeps another); when the finest grid is exhausted too, solve() returns ABORT.
-/// It stops at the first solution (not anytime); ConnectThenRRTstar refines its path. Not
+/// Weighted hybrid A* on a RobustDubinsStateSpace. Expands a node (a continuous state) by a
+/// left turn, a straight and a right turn at the maximum rate, each of arc length `step`; keeps a
+/// child when the motion validator accepts its motion (in its flying direction) and it is the
+/// cheapest state of its grid cell (`cell` LU in x and y, 2π / `headings` in ψ). Orders nodes by
+/// g + weight · h (g: LU flown, h: obstacle-free Dubins distance to the nearest goal state) and
+/// ends with the first free exact Dubins *shot* to a goal state, so every edge is a checked
+/// forward Dubins motion and the path ends exactly at a goal state. Deterministic (draws no
+/// random numbers). Resolution complete only: an exhausted grid is refined up to `refinements`
+/// times, then solve() returns ABORT. Stops at the first solution (not anytime). Not
 /// thread-safe (one solve at a time).
 class DubinsHybridAStar : public ompl::base::Planner {
  public:
@@ -129,11 +115,9 @@ class DubinsHybridAStar : public ompl::base::Planner {
 
   /// Takes the start and goal states (once) and opens a search at the start. False without them.
   bool beginSearch(const ompl::base::PlannerTerminationCondition& ptc);
-  /// Adds a node (owning `state`) as the best of its cell and opens it.
   /// A grid cell: position indices from the domain's low corner (in cells of `cell`, clamped to
-  /// ±2^62) and the heading bin. Exact, so no two cells share a key at any cell size or offset
-  /// (a 24-bit index from the origin merged every cell past 2^23 cells: at coordinates beyond
-  /// 1.26·10^5 LU, or a cell of 10^-10 LU, the search pruned nearly everything).
+  /// ±2^62) and the heading bin; exact, so no two cells share a key (why 64 bits:
+  /// docs/design_notes.md, "dubins_hybrid_astar.h").
   struct CellKey {
     std::int64_t ix = 0, iy = 0;
     std::uint32_t ih = 0;
@@ -154,6 +138,7 @@ class DubinsHybridAStar : public ompl::base::Planner {
   };
   /// Would a child of cost `g` be kept in cell `key` holding at most `capacity` states?
   bool admits(const CellKey& key, double g, unsigned int capacity) const;
+  /// Adds a node (owning `state`) as the best of its cell and opens it.
   void push(ompl::base::State* state, std::size_t parent, double g, const CellKey& key, unsigned int capacity);
   /// Starts the search over at refinement level `level` (keeps the expansion count).
   void restartAt(unsigned int level);

@@ -1,8 +1,7 @@
 #pragma once
 /// \file dubins_rrt_connect.h
-/// RRT-Connect for the forward-only Dubins space: the start tree grows forward, the goal tree
-/// grows *backward* (its edges end at its nodes), so a goal heading out of the domain (the
-/// paper's (1, 1, 0) at the domain's corner) does not trap the goal tree.
+/// RRT-Connect for the forward-only Dubins space whose goal tree grows *backward* (the planner
+/// `rrtconnect`). Why not OMPL's: docs/planners.md.
 
 #include <cstdint>
 #include <memory>
@@ -18,32 +17,16 @@
 
 namespace ezlift::planner {
 
-/// A bidirectional RRT (Kuffner & LaValle's RRT-Connect) on a RobustDubinsStateSpace:
-/// - start tree: nearest node n by d(n → sample); new state at arc length min(range, d) along
-///   the Dubins path n → sample; motion n → new checked.
-/// - goal tree (rooted at goal states drawn from the goal, several headings for a free-heading
-///   goal region): nearest node n by d(sample → n); new state on the Dubins path sample → n at
-///   arc length ≥ d − range from its start (the last `range` of that path); motion new → n
-///   checked in that, its flying, direction. Each goal-tree node stores its child toward the goal.
-/// - after a node is added to one tree, the other tree is extended greedily toward it (forward
-///   for the start tree, backward for the goal tree) until it reaches it or is blocked; reaching
-///   it is a connection, i.e. a checked forward motion from a start-tree node to a goal-tree node.
-/// Three additions for the narrow passages of dense zone fields (Monte Carlo N = 24: the first
-/// path's time had a heavy tail, up to 0.85 s, and one feasible scenario went unsolved):
-/// - `primitive` (default 0.3): the probability that an iteration grows a random node by one
-///   maximum-rate turn or straight instead of toward a sample, so trees follow corridors;
-/// - `backoffs` (default 1): a blocked extension is retried at half its length;
-/// - `restart_after` (default 1000 iterations, doubling): without a path, both trees start over
-///   from their roots, which cuts the tail of trees grown into dead ends.
-/// The solution start … goal has every edge a forward Dubins motion checked in its own direction
-/// by the space information's motion validator; it stops at the first solution (not anytime).
-/// Parameters (OMPL's RRTConnect names): `range` (LU, default 0.3), the longest edge added in one
-/// extension; `intermediate_states` (default 0): when 1, an extension also adds the ends of its
-/// Dubins path's pieces as tree nodes, each sub-edge checked on its own in its flying direction,
-/// and keeps the free prefix grown from the tree (so a blocked edge still extends the tree).
-/// Nearest neighbours: ExactDubinsNearestNeighbors (exact one-way nearest; the goal tree's
-/// distance function is swapped so its queries measure sample → node) on a planar grid over the
-/// state space's bounds, built at setup(). Not thread-safe (one solve at a time).
+/// A bidirectional RRT (Kuffner & LaValle's RRT-Connect) on a RobustDubinsStateSpace. The start
+/// tree grows forward (new state on the Dubins path nearest → sample); the goal tree, rooted at
+/// goal states drawn from the goal, grows backward (new state on the last `range` of the Dubins
+/// path sample → nearest); after each addition the other tree extends greedily toward the new
+/// node, and reaching it connects the trees. Every edge of the solution (start … goal) is a
+/// forward Dubins motion checked by the motion validator in its flying direction. Parameters:
+/// `range` (LU), `intermediate_states`, and for narrow passages `primitive`, `backoffs` and
+/// `restart_after` (see their setters; why: docs/design_notes.md, "dubins_rrt_connect.h").
+/// Nearest neighbours are exact one-way Dubins distances. Stops at the first solution (not
+/// anytime). Not thread-safe (one solve at a time).
 class DubinsRRTConnect : public ompl::base::Planner {
  public:
   /// The state space must be a RobustDubinsStateSpace (throws std::invalid_argument otherwise

@@ -1,10 +1,8 @@
 #pragma once
 /// \file ompl_seed.h
-/// OMPL's random seed. OMPL draws the seed of every random generator it creates (in planners,
-/// samplers) from one process-wide sequence, which takes a seed only before its first generator
-/// exists (ompl::RNG::setSeed; a later call prints an error and breaks determinism). So the seed
-/// is a property of the process, not of a ProblemSetup or a planner: OMPL 1.5 has no way to
-/// give a planner its own.
+/// OMPL's random seed, a property of the process: OMPL draws every generator's seed from one
+/// process-wide sequence that takes a seed only before its first generator exists (why:
+/// docs/design_notes.md, "ompl_seed.h").
 
 #include <cstdint>
 #include <optional>

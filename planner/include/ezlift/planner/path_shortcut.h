@@ -1,8 +1,7 @@
 #pragma once
 /// \file path_shortcut.h
-/// Greedy shortcutting of a geometric path on a directed (forward-only) space: a first path
-/// from RRT-Connect zigzags, and the informed samplers and pruning of RRT* work the better the
-/// tighter the first cost is.
+/// Greedy shortcutting of a geometric path on a directed (forward-only) space (why:
+/// docs/design_notes.md, "path_shortcut.h").
 
 #include <cstddef>
 

@@ -18,8 +18,8 @@
 
 namespace ezlift::planner {
 
-/// Largest iteration budget accepted (planning time grows faster than linearly in it: on the
-/// default scenario RRT* takes about 8 s for 2·10^4 iterations and 2 min for 10^5).
+/// Largest iteration budget accepted (time grows faster than linearly in it:
+/// docs/benchmarks.md, "Planning time against the iteration budget").
 inline constexpr std::uint64_t kMaxPlanIterations = 10000000;
 
 /// What planPath runs and for how long.
@@ -94,12 +94,9 @@ struct PlanResult {
 /// `checker` reports in collision, e.g. a mesh checker with a huge max_error).
 ///
 /// Thread-safety: each call builds its own ProblemSetup and planner and only reads `checker`, but
-/// seeds OMPL's process-wide sequence (seedOmplOnce; see PlanOptions::seed). It leaves OMPL's
-/// log level alone (the `ezlift` command line sets it to errors only). Concurrent calls on shared
-/// checkers give the same check answers as single-threaded ones (tests/planner/test_concurrency.cpp,
-/// also run under ThreadSanitizer), but the paths of random planners depend on the interleaving
-/// (OMPL hands out its generators' seeds in creation order); run parallel plans in separate
-/// processes for reproducible results.
+/// seeds OMPL's process-wide sequence (seedOmplOnce; see PlanOptions::seed), so concurrent
+/// random planners give interleaving-dependent paths (check answers are unaffected): run parallel
+/// plans in separate processes for reproducible results. Leaves OMPL's log level alone.
 PlanResult planPath(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
                     const PlanOptions& options = {});
 

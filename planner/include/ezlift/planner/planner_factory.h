@@ -17,9 +17,8 @@ namespace ezlift::planner {
 using PlannerParam = std::pair<std::string, std::string>;
 
 /// The planner names ezlift offers, in the order of the table plannerKinds() (planner_kind.h):
-/// asymptotically optimal ones, rrtconnect (fast first feasible path: ezlift's DubinsRRTConnect,
-/// whose goal tree grows backward, not OMPL's RRTConnect, whose goal tree grows forward out of
-/// the goal and is trapped by a goal heading out of the domain), connect-rrtstar, hybrid-astar.
+/// asymptotically optimal ones, rrtconnect (ezlift's DubinsRRTConnect, not OMPL's RRTConnect),
+/// connect-rrtstar, hybrid-astar.
 const std::vector<std::string>& plannerNames();
 
 /// PlannerKindInfo::anytime of the planner `name` (false for an unknown name).
@@ -36,8 +35,8 @@ bool needsPlanarCostHeuristic(const std::string& name);
 /// connect-rrtstar) build ezlift's exact Dubins nearest-neighbour structures at setup(), on a
 /// grid over that space's bounds: a planner depends on `si` alone. Throws ezlift::InputError
 /// (field "--planner" or "--param") for an unknown planner, an unknown parameter, a value OMPL
-/// rejects, or a setting that is unsound on the forward-only Dubins space (RRT*'s delay_collision_checking=0 reuses a neighbour → new validity result for
-/// the new → neighbour edge when rewiring).
+/// rejects, or a setting that is unsound on the forward-only Dubins space (RRT*'s
+/// delay_collision_checking=0: docs/planners.md).
 ompl::base::PlannerPtr makePlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si,
                                    const std::vector<PlannerParam>& params = {});
 

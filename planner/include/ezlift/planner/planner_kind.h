@@ -30,10 +30,8 @@ struct PlannerKindInfo {
   const char* name;         ///< "rrtstar", as written on the command line and in files
   const char* help;         ///< --help remark after the name ("the paper's"), or ""
   bool anytime;             ///< keeps improving its solution until the budget is spent
-  /// Needs planar-distance heuristics instead of Dubins lengths on this space: aitstar (its
-  /// reverse search reads the motion heuristic backwards and OMPL 1.5.2 then aborts on an
-  /// assertion) and sorrtstar (its ordered sampler loops, ignoring the budget, once no sample can
-  /// beat the best cost under the exact heuristic). planPath gives them the objective of
+  /// Needs planar-distance heuristics instead of Dubins lengths on this space (aitstar,
+  /// sorrtstar; why: docs/planners.md). planPath gives them the objective of
   /// planner/src/planar_heuristic_path_length.h; the others get the exact forward Dubins length.
   bool planar_cost_heuristic;
 };

@@ -1,9 +1,8 @@
 #pragma once
 /// \file planner_param_bounds.h
-/// The range ezlift accepts for every numeric planner parameter. OMPL declares parameters with
-/// *suggested* ranges only and accepts any value it can parse: a batch size of 10^9 makes BIT*
-/// allocate a whole batch before it next looks at its budget. makePlanner refuses a value outside
-/// these ranges, and a numeric parameter that has no entry here at all.
+/// The range ezlift accepts for every numeric planner parameter (OMPL only suggests ranges; why:
+/// docs/planners.md). makePlanner refuses a value outside these ranges, and a numeric parameter
+/// that has no entry here at all.
 
 #include <optional>
 #include <string>

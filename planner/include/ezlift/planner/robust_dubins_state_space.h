@@ -13,9 +13,9 @@ namespace ezlift::planner {
 /// Forward-only Dubins space (never isSymmetric: an aircraft is not flown backwards). States are
 /// OMPL SE(2) states (x, y LU; yaw = ψ rad). distance(a, b) is the length of the shortest
 /// forward Dubins path a → b (not symmetric, not a metric); interpolate(a, b, t) is the state
-/// at fraction t of that path; validSegmentCount counts by that arc length (OMPL 1.5.2 counts by
-/// the SE(2) distance). OMPL's own solver, which aborts on internal assertions for some pairs,
-/// is never called. Thread-safe like OMPL's spaces (const methods allocate nothing shared).
+/// at fraction t of that path; validSegmentCount counts by that arc length. OMPL's own Dubins
+/// solver is never called (why: docs/design_notes.md, "robust_dubins_state_space.h").
+/// Thread-safe like OMPL's spaces (const methods allocate nothing shared).
 class RobustDubinsStateSpace : public ompl::base::DubinsStateSpace {
  public:
   /// Throws std::invalid_argument unless turn_radius (LU) lies in [geometry::kMinDubinsTurnRadius,

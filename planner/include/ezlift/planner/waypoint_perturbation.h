@@ -1,8 +1,7 @@
 #pragma once
 /// \file waypoint_perturbation.h
-/// Local optimisation of a path's interior states by random perturbation: a shortcut path still
-/// bends at the states RRT-Connect happened to sample; moving them converges within the path's
-/// homotopy class in milliseconds, where RRT* needs many samples near the path.
+/// Local optimisation of a path's interior states by random perturbation (why:
+/// docs/design_notes.md, "waypoint_perturbation.h").
 
 #include <cstddef>
 
@@ -25,7 +24,7 @@ namespace ezlift::planner {
 /// space is a RobustDubinsStateSpace. Returns the number of accepted moves. Deterministic for a
 /// given state of `rng` (and, with `ptc`, for a given sequence of its answers).
 /// `ptc`, when given, is evaluated once before each pass: the passes end when it is true, so
-/// a planner's budget bounds them (1000 passes over 65 seed paths took 30 s of a 0.5 s budget).
+/// a planner's budget bounds them (why: docs/design_notes.md, "waypoint_perturbation.h").
 std::size_t perturbWaypoints(const ompl::base::SpaceInformation& si, const ompl::base::OptimizationObjective& objective,
                              ompl::geometric::PathGeometric& path, ompl::RNG& rng, unsigned int rounds, double step_xy,
                              double turn_radius, const ompl::base::PlannerTerminationCondition* ptc = nullptr);
