@@ -3,17 +3,9 @@
 /// Conservative triangle meshes of engagement-zone solids ("twisted cardioids") in the lifted
 /// space (x, y, ψ), with a proven bound on the outward deviation on every heading plane.
 ///
-/// Construction (derivation and proof in docs/mesh_error_bound.md). With N vertices per ring and
-/// Δ = 2π/N, ring i lies on the plane ψ_i = (i − 1)Δ (i = 0 … N + 2, so the rings span
-/// [−Δ, 2π + Δ]) and holds vertex j (j = 0 … N − 1) at body angle u_j = jΔ (u = λ − ψ), radius
-/// r_j = ρ(−u_j) + e and world angle λ = u_j + ψ_i. Vertex (i, j) and vertex (i + 1, j − 1) share
-/// their world angle, so each band quad lies in one world wedge; it is split along the diagonal
-/// (i, j)–(i + 1, j) of constant body angle. On any heading plane the slice is then a star-shaped
-/// polygon around the centre whose radius is, up to second-order terms bounded in the proof, the
-/// linear interpolation in body angle of the r_j. The offset e is the smallest value for which
-/// the proof shows every slice contains the analytic cross-section; N is the smallest ring size
-/// whose proven deviation is within the requested tolerance. The tube is closed by flat caps at
-/// ψ = −Δ and ψ = 2π + Δ (fans around the zone centre), outside the heading range [0, 2π].
+/// Construction: N-vertex rings on the heading planes ψ_i = (i − 1)·2π/N spanning [−Δ, 2π + Δ],
+/// vertices at ρ + e, closed by flat caps outside [0, 2π]; derivation and proof in
+/// docs/mesh_error_bound.md, "Notation and construction".
 
 #include "ezlift/geometry/engagement_zone.h"
 #include "ezlift/geometry/range_model.h"

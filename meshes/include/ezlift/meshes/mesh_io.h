@@ -2,25 +2,9 @@
 /// \file mesh_io.h
 /// Mesh import and export through assimp: obstacle meshes (and optionally a path) in the
 /// lifted frame (x LU, y LU, ψ rad), unscaled, one named mesh per obstacle where the format
-/// allows it.
-///
-/// Per-format behaviour of assimp 5.2 (checked by tests/meshes/test_mesh_io.cpp):
-///
-/// | format | export id  | meshes kept apart | names kept | lines | notes                           |
-/// |--------|------------|-------------------|------------|-------|---------------------------------|
-/// | .obj   | `objnomtl` | yes (`g NAME`)    | yes        | yes   | single file, no .mtl            |
-/// | .stl   | `stlb`     | no: one solid     | no         | no    | binary; all meshes merged       |
-/// | .ply   | `plyb`     | no: one mesh      | no         | no    | binary little-endian; merged    |
-/// | .gltf  | `gltf2`    | yes               | yes        | yes   | writes NAME.bin beside the file |
-/// | .glb   | `glb2`     | yes               | yes        | yes   | single binary file              |
-///
-/// Coordinates are stored as 32-bit floats by every format (assimp's ai_real is float), so a
-/// round trip is exact to float precision (relative error ≤ 2⁻²⁴).
-///
-/// STL and PLY merge all meshes (and the path tube, if any) into one: importing such a file
-/// yields a single obstacle with the total vertex and triangle counts (a union of disjoint closed
-/// solids is still a valid closed mesh). Don't feed an STL/PLY that carries a path back in as
-/// obstacles: the path tube is indistinguishable from the obstacles there.
+/// allows it. Coordinates are stored as 32-bit floats (round trip exact to relative 2⁻²⁴). STL
+/// and PLY merge all meshes (the path tube included) into one obstacle. Per-format table:
+/// docs/file_formats.md, "Mesh files".
 
 #include <optional>
 #include <string>
@@ -38,7 +22,7 @@ struct NamedMesh {
   TriangleMesh mesh;  ///< lifted frame, unscaled
 };
 
-/// Export file formats (see the table above).
+/// Export file formats (per-format behaviour: docs/file_formats.md, "Mesh files").
 enum class MeshFormat { Obj, StlBinary, Ply, Gltf2, Glb2 };
 
 /// Format from the file extension (.obj .stl .ply .gltf .glb, case-insensitive). Throws
@@ -66,15 +50,13 @@ struct PathGeometry {
 inline constexpr const char* kPathMeshName = "path";
 
 /// Writes all meshes, one named mesh (and node) per entry in order (an empty name becomes
-/// "ez_<index>"), plus optionally the path (named "path"); coordinates are the unscaled lifted
-/// frame. Files are first written into a fresh temporary directory beside `path` (same file
-/// system) and then renamed into place, side files (the .bin of a .gltf) first, so no
-/// half-written file is left on failure (or on a termination signal, see
-/// geometry/termination_cleanup.h) and an existing file is replaced atomically. An existing
-/// device or FIFO is written in place (never replaced), as by checkMeshOutput.
-/// Throws InputError(path, "--output", ...) for an unsupported extension, a missing or
-/// unwritable directory, a directory as path, or a write failure; MeshError for an invalid mesh
-/// (one failing validateClosedMesh, e.g. empty; coordinates beyond float range), an invalid path
+/// "ez_<index>"), plus optionally the path (named "path"), in the unscaled lifted frame. Atomic:
+/// files go to a fresh temporary directory beside `path` and are renamed into place (side files
+/// first), so nothing half-written is left on failure or on a termination signal
+/// (termination_cleanup.h); an existing device or FIFO is written in place, as by
+/// checkMeshOutput. Throws InputError(path, "--output", ...) for an unsupported extension, a
+/// missing or unwritable directory, a directory as path, or a write failure; MeshError for an
+/// invalid mesh (failing validateClosedMesh; coordinates beyond float range), an invalid path
 /// geometry, an obstacle named "path", or nothing to export. Nothing is written when it throws.
 void exportMeshes(const std::string& path, const std::vector<NamedMesh>& meshes,
                   const std::optional<PathGeometry>& path_geometry = std::nullopt);
@@ -89,27 +71,18 @@ TriangleMesh tubeAroundPolyline(const std::vector<Eigen::Vector3d>& points, doub
                                 int sides = 8);
 
 /// Imports every triangle mesh in a file (any format assimp reads) as obstacles, in scene order
-/// (one obstacle per node instance of a mesh; node transforms are applied). assimp
-/// post-processing: RemoveComponent (normals, tangents, colours, texture coordinates — so that
-/// vertices split only by per-face normals, as in STL, are joined again), JoinIdenticalVertices,
-/// Triangulate, SortByPType and ValidateDataStructure. Point and line meshes (e.g. an exported
-/// polyline path) are not obstacles and are skipped, and so are triangle meshes named "path".
-///
-/// Names: the mesh's name, else its node's name, else "mesh_<index>"; a second or later
-/// instance of the same mesh gets "#<k>" appended.
-///
-/// Orientation: a mesh that is closed and consistently oriented but inward-facing (negative
-/// volume) is accepted and flipped; anything else failing validateClosedMesh is rejected.
-///
-/// A pipe or character device (`<(cat m.obj)`) is read once, at most 1 GiB, into a private
-/// copy that is imported (by its extension if the name has one, else assimp sniffs the content).
+/// (one obstacle per node instance of a mesh; node transforms applied). Point and line meshes
+/// and triangle meshes named "path" are skipped. Names: the mesh's, else its node's, else
+/// "mesh_<index>"; a later instance of the same mesh gets "#<k>" appended. An inward-facing
+/// closed mesh is flipped; anything else failing validateClosedMesh is rejected. A pipe or
+/// character device is read once (at most 1 GiB). Details (assimp post-processing):
+/// docs/file_formats.md, "Mesh files".
 ///
 /// Errors: InputError(path, "<file>", reason) for a missing file, a directory, a socket or other
-/// special file, an unreadable file, an empty file, a parse failure (assimp's message on one line), or no
-/// triangle meshes; MeshError "PATH: mesh 'NAME': reason" for a mesh that is not a valid closed
-/// solid (not watertight, inconsistent orientation, degenerate triangle, ...).
-///
-/// exportMeshes, tubeAroundPolyline and importMeshes may run concurrently on different paths.
+/// special file, an unreadable or empty file, a parse failure (assimp's message on one line), or
+/// no triangle meshes; MeshError "PATH: mesh 'NAME': reason" for a mesh that is not a valid closed
+/// solid. Thread-safe: exportMeshes, tubeAroundPolyline and importMeshes may run concurrently on
+/// different paths.
 std::vector<NamedMesh> importMeshes(const std::string& path);
 
 }  // namespace ezlift::meshes

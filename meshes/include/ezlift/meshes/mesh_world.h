@@ -4,17 +4,10 @@
 /// hierarchy (BVHModel<OBB>), found through a broadphase over the obstacles' planar footprints,
 /// with point-in-solid and swept-piece queries.
 ///
-/// How a piece query works (all of it conservative, see checkPiece):
-/// - broadphase: a uniform grid over the obstacles' planar bounding boxes (every zone tube spans
-///   the whole heading period, so only the footprint separates obstacles); its cost does not
-///   grow with N;
-/// - cover: the piece as capsules — one along a straight piece, chords of a helix padded by their
-///   sagitta — split at the heading seam;
-/// - narrowphase: a traversal of FCL's BVH with a closed-form capsule–triangle distance at the
-///   leaves (FCL's own capsule–mesh collision misses surface crossings, docs/design_notes.md),
-///   plus one exact point-in-solid test (point_in_mesh.h) per
-///   connected run of capsules: a run that touches no triangle stays on the side of its first
-///   point.
+/// A piece query is conservative: a grid broadphase over the obstacles' planar footprints, the
+/// piece covered by capsules (helix chords padded by their sagitta), an exact capsule–triangle
+/// narrowphase on FCL's BVH, and one point-in-solid test per connected run of capsules. How and
+/// why: docs/design_notes.md, "mesh_world.h".
 
 #include <memory>
 #include <string>

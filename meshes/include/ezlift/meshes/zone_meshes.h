@@ -47,8 +47,8 @@ std::vector<NamedMesh> meshZones(const std::vector<geometry::EngagementZone>& zo
                                  const ZoneMeshOptions& options = {});
 
 /// Largest total zone-mesh size (triangles) that requireMeshableZones (every zone's copy, as
-/// exported) and requireMeshableWorld (one mesh per distinct shape) accept: about 12 GB of
-/// distinct meshes in a MeshWorld (docs/design_notes.md).
+/// exported) and requireMeshableWorld (one mesh per distinct shape) accept (why this value:
+/// docs/design_notes.md, "Zone-mesh triangle limit").
 inline constexpr std::size_t kMaxZoneMeshTriangles = 20000000;
 
 /// The total triangle count of meshZones(zones, options), from each distinct zone shape's ring
