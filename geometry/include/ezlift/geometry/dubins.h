@@ -5,20 +5,16 @@
 /// Units: positions and arc lengths in length units (LU), headings in radians (counter-clockwise
 /// from +x, taken modulo 2π on input), turn radius R in LU.
 ///
-/// Robustness contract: the solver never asserts or aborts. Non-finite input, R ≤ 0, a
-/// subnormal R (below kMinDubinsTurnRadius = DBL_MIN ≈ 2.2e-308, where the curvature 1/R
-/// overflows) or an R above kMaxDubinsTurnRadius ≈ 1.1e307 (where a full turn's length 2πR
-/// overflows) throws std::invalid_argument, as does a distance / R that overflows a double or a
-/// path that could leave the range of one (start coordinate plus path length overflowing: only
-/// when the coordinates plus distance plus 6πR are near DBL_MAX).
-/// Every other input
-/// returns a valid path whose integrated end state matches the target to about 1e-10·max(1, R)
-/// LU in position and about 1e-10 rad in heading (plus ~1e-15 relative to the coordinates' size;
-/// see geometry/src/dubins_construction.h for where tiny tolerances are used). The start heading of a returned path is
-/// wrapped to [0, 2π) so that huge unwrapped input headings do not swallow the turn angles.
+/// Robustness contract: the solver never asserts or aborts. It throws std::invalid_argument for
+/// non-finite input, an R outside [kMinDubinsTurnRadius, kMaxDubinsTurnRadius], a distance / R
+/// that overflows a double, or a path that could leave the range of one (only when the
+/// coordinates plus distance plus 6πR are near DBL_MAX). Every other input returns a valid path
+/// whose integrated end state matches the target to about 1e-10·max(1, R) LU in position and
+/// 1e-10 rad in heading (plus ~1e-15 relative to the coordinates' size). The start heading of a
+/// returned path is wrapped to [0, 2π). Why these limits: docs/design_notes.md, "dubins.h".
 ///
-/// Thread safety: all functions are pure (no shared or static mutable state) and may be called
-/// concurrently; a DubinsPath is a plain value.
+/// Thread safety: all functions are pure and may be called concurrently; a DubinsPath is a
+/// plain value.
 
 #include <array>
 #include <limits>

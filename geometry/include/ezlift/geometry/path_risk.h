@@ -8,13 +8,10 @@
 /// - engagement probability P = 1 − Π_{i: σ_i > 0} Φ((m_i − 1)/σ_i) when zone i's true range is
 ///   s_i·ρ_i with independent s_i ~ Normal(1, σ_i²) (σ_i = EngagementZone::rangeSigma()).
 ///
-/// Certification: m_i is bracketed by bisection on the scale s with the certified piece check
-/// (analytic_piece_check.h) applied to the zone scaled by s. A scale the check declares free is a
-/// proven lower bound (the check never misses a collision); every point where it reports a hit
-/// is evaluated exactly, and the smallest such d/ρ is an upper bound. The reported margin is the
-/// lower end, so it never over-estimates m_i; the bracket is closed to a relative width of
-/// `relative_tolerance` (or to what the check's `tolerance` allows near grazing contacts).
-/// P is computed from the lower ends, so it never under-estimates the true probability.
+/// Certification: each m_i is bracketed with the certified piece check (analytic_piece_check.h)
+/// on the zone scaled by s; the reported margin is the proven lower end, so it never
+/// over-estimates m_i, and P, computed from the lower ends, never under-estimates the true
+/// probability. How: docs/risk.md, "How m_i is computed (certified)".
 
 #include <optional>
 #include <vector>

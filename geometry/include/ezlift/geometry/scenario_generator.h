@@ -23,19 +23,14 @@
 /// otherwise r_max).
 ///
 /// ## Determinism
-/// The output depends only on the options: it is bit-for-bit identical across machines,
-/// compilers and standard libraries. The generator is SplitMix64 (Steele, Lea & Flood 2014),
-/// written out; a uniform double in [0, 1) is the top 53 bits of a 64-bit output times 2^-53;
-/// Gaussian pairs come from Marsaglia's polar form of the Box–Muller transform, with a logarithm
-/// implemented here from IEEE-754 basic operations and fma only (no `std::log`/`std::cos`, whose
-/// last bits differ between libms); every multiply-add is an explicit std::fma so that compiler
-/// FMA contraction cannot change results. Requires IEEE-754 doubles evaluated in double
-/// precision (FLT_EVAL_METHOD == 0; checked at compile time) and no -ffast-math.
-/// Caveat: the rejection test uses EngagementZone::contains (`std::hypot`, `std::atan2`,
-/// `std::cos`); a draw within rounding error of a start/goal zone boundary could be accepted on one
-/// platform and redrawn on another. This has probability ~1e-16 per draw.
-/// Draw order: zone by zone; a uniform zone consumes two uniforms (x then y) per attempt, a
-/// Gaussian zone one accepted polar pair (z_x, z_y) per attempt.
+/// The output depends only on the options: bit-for-bit identical across machines, compilers and
+/// standard libraries (SplitMix64 and an fma-only Box–Muller, no libm; how:
+/// docs/design_notes.md, "scenario_generator.h"). Requires IEEE-754 doubles evaluated in double
+/// precision (FLT_EVAL_METHOD == 0; checked at compile time) and no -ffast-math. Caveat: the
+/// rejection test uses libm (EngagementZone::contains), so a draw within rounding of a start or
+/// goal zone's boundary (probability ~1e-16) may be accepted on one platform and redrawn on
+/// another. Draw order: zone by zone; a uniform zone takes two uniforms (x then y) per attempt,
+/// a Gaussian zone one accepted polar pair (z_x, z_y).
 
 #include <cstdint>
 #include <memory>

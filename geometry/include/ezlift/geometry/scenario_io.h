@@ -2,51 +2,29 @@
 /// \file scenario_io.h
 /// Reading, validating and writing scenarios as JSON.
 ///
-/// ## Format
-/// \code{.json}
-/// {"domain":  {"x": [0, 1], "y": [0, 1]},
-///  "vehicle": {"speed": 1.0, "turn_radius": 0.1},
-///  "start": [0, 0, 0],
-///  "goal":  [1, 1, 0],
-///  "zones": [{"center": [0.3, 0.4], "r_max": 0.15, "r_min": 0.0, "model": "cardioid"},
-///            {"center": [0.6, 0.5], "model": "bez", "pursuer_range": 0.1, "speed_ratio": 0.5,
-///             "capture_radius": 0.02},
-///            {"center": [0.8, 0.2], "model": "table", "ranges": [0.0, 0.05, 0.1, 0.15]}]}
-/// \endcode
-/// Lengths in LU, speed in LU/TU, angles in rad (any finite value; not wrapped, kept as given).
+/// Format: docs/file_formats.md (an example: tests/data/example_mixed_models.json). Lengths in
+/// LU, speed in LU/TU, angles in rad (any finite value; kept as given, not wrapped).
 ///
-/// ## Validation (every failure is an ezlift::InputError "FILE: FIELD: REASON", one line)
-/// - The text must be one JSON value (RFC 8259: no comments, no NaN/Infinity literals, no
-///   trailing data). Syntax errors name the field "(json)" and give line, column and byte.
-///   A number too large for a double (e.g. 1e400) is an error naming the field it belongs to.
-/// - Duplicate keys are rejected in every object (detected while parsing), naming the key.
-/// - Unknown keys are rejected at every level. The top level is an object with exactly the keys
-///   domain, vehicle, start, goal, zones (all required; "zones" may be []). A zone object has
-///   "center" (required), "model" (optional string: "cardioid" (default), "bez" or "table") and
-///   the keys of its model only (a key of another model is an error naming that model):
-///   cardioid: "r_max" (required), "r_min" (optional, default 0) — CardioidRange;
-///   bez: "pursuer_range" R > 0 and "speed_ratio" μ ∈ (0, 1) (required), "capture_radius" r ≥ 0
-///   (optional, default 0), R(1 + μ) + r finite — BezRange;
-///   table: "ranges", 2 … kMaxTableRangeSamples numbers ≥ 0, not all 0, consecutive differences
-///   over π/(K − 1) finite — TableRange. See docs/zone_models.md.
-/// - Numbers must be JSON numbers (not strings, booleans or null) and finite; arrays must have
-///   exactly the stated length. The only null allowed is the goal heading goal[2], meaning a
-///   free terminal heading (Goal::heading = std::nullopt).
-/// - domain.x = [x_min, x_max] with x_min < x_max (likewise y), and the width, height and centre
-///   must be finite (positive, finite area).
-/// - The domain's width and height are at least kMinDomainExtent = 1e-6 LU.
-/// - vehicle.speed > 0 and vehicle.turn_radius > 0, with turn_radius at least
-///   minTurnRadiusFor(start, goal) (and within the Dubins solver's range, see dubins.h).
-/// - start and goal positions lie in the closed domain (the boundary is inside).
-/// - r_max > 0: **a zone with r_max = 0 is rejected** (it would be a degenerate zone threatening
-///   only its centre point, which the meshing and the certified checks are not designed for;
-///   leave such a zone out instead). 0 <= r_min <= r_max (r_min = r_max gives a circular zone).
-/// - At most kMaxScenarioZones zones.
+/// Validation (every failure is an ezlift::InputError "FILE: FIELD: REASON", one line):
+/// - strict JSON (io/strict_json.h): syntax errors name "(json)" with line, column and byte;
+///   duplicate keys, numbers beyond a double and trailing data are errors;
+/// - unknown keys are errors at every level. The top level has exactly domain, vehicle, start,
+///   goal, zones ("zones" may be []); a zone has "center", an optional "model" ("cardioid"
+///   (default), "bez", "table") and its model's keys only: cardioid "r_max" > 0, optional
+///   "r_min" in [0, r_max]; bez "pursuer_range" R > 0, "speed_ratio" μ ∈ (0, 1), optional
+///   "capture_radius" r ≥ 0, R(1 + μ) + r finite; table "ranges", 2 … kMaxTableRangeSamples
+///   numbers ≥ 0, not all 0, consecutive differences over π/(K − 1) finite
+///   (docs/zone_models.md);
+/// - numbers are finite JSON numbers, arrays have exactly their length; the only null allowed is
+///   goal[2], a free terminal heading (Goal::heading = std::nullopt);
+/// - domain.x = [x_min, x_max] with x_min < x_max (likewise y), finite width, height and centre,
+///   each extent ≥ kMinDomainExtent;
+/// - vehicle.speed > 0, vehicle.turn_radius ≥ minTurnRadiusFor(start, goal) and within the
+///   Dubins solver's range (dubins.h);
+/// - start and goal positions in the closed domain; at most kMaxScenarioZones zones.
 /// Not checked: zone centres may lie outside the domain, and the start or goal may lie inside a
-/// zone (an infeasible problem, reported by the planner, not a malformed file).
-///
-/// Field names are JSON-path-like: "domain.x", "vehicle.speed", "start", "goal[2]",
-/// "zones[3].r_max"; the whole document is "(root)"; file-level problems are "(file)".
+/// zone (an infeasible problem, reported by the planner). Field names are JSON-path-like
+/// ("domain.x", "goal[2]", "zones[3].r_max"; "(root)" for the document, "(file)" for the file).
 ///
 /// All functions are thread-safe (no shared state; concurrent saves must use different paths).
 
@@ -60,14 +38,12 @@ namespace ezlift::geometry {
 
 /// Maximum number of zones in a scenario (parser and generator).
 inline constexpr std::size_t kMaxScenarioZones = 100000;
-/// Smallest supported width and height of the domain (LU). OMPL refuses state spaces whose
-/// extent is near machine epsilon, and the verifier's absolute tolerances (1e-6 LU at start and
-/// goal, 1e-9 LU at the boundary) assume lengths far above them.
+/// Smallest supported width and height of the domain (LU; why: docs/design_notes.md,
+/// "scenario_io.h").
 inline constexpr double kMinDomainExtent = 1e-6;
 /// Smallest turn radius, relative to the scale of the start and goal positions (their largest
-/// coordinate or their distance), that can be planned and verified: positions carry rounding
-/// errors of about 1e-16 times that scale, and in units of R those become heading errors
-/// (docs/design_notes.md).
+/// coordinate or their distance), that can be planned and verified (why this value:
+/// docs/design_notes.md, "Smallest turn radius per scale").
 inline constexpr double kMinTurnRadiusPerScale = 1e-8;
 
 /// kMinTurnRadiusPerScale · max(|start.x|, |start.y|, |goal.x|, |goal.y|, |goal − start|) (LU).
