@@ -2,17 +2,12 @@
 /// \file child_process.h
 /// The one way ezlift::study runs a planning job in a child process, and collects what it wrote.
 ///
-/// Why a process per job: OMPL seeds its random generators once per process (see
-/// planner::PlanOptions::seed), so only a fresh process reproduces a run from its seed, and a
-/// planner that aborts (OMPL assertions) takes only its own process down. A job answers with one
-/// JSON line on its stdout (the Monte Carlo study's trial and filter records, monte_carlo_trial.h;
-/// the plan comparison's run records, plan_comparison.h); its exit status and stderr say why
-/// when it failed.
-///
-/// Two ways to start the child, one lifecycle: both fork through geometry::forkChildProcess, so
-/// the child dies with this process (PR_SET_PDEATHSIG, also after SIGKILL) and is terminated
-/// when this process gets SIGTERM/SIGINT/SIGHUP under geometry::installTerminationCleanup; both
-/// collect stdout and stderr through pipes and reap the child before returning. POSIX (Linux).
+/// A job answers with one JSON line on its stdout (monte_carlo_trial.h, plan_comparison.h); its
+/// exit status and stderr say why when it failed. Both ways of starting the child fork through
+/// geometry::forkChildProcess: the child dies with this process (PR_SET_PDEATHSIG, also after
+/// SIGKILL) and is terminated on SIGTERM/SIGINT/SIGHUP under geometry::installTerminationCleanup;
+/// stdout and stderr are collected through pipes and the child is reaped before returning.
+/// POSIX (Linux). Why a process per job: docs/design_notes.md, "child_process.h".
 
 #include <functional>
 #include <string>

@@ -5,18 +5,12 @@
 /// seeds of a study are derived from them. A protocol is stored as DIR/protocol.json; a run
 /// resumes or merges only results of an identical protocol.
 ///
-/// ## Derivation (identical on every machine)
-/// Scenario k (0-based) of size N is geometry::generateScenario with zones = N and seed
-/// scenarioSeed(S, N, k) (the paper's generator: half uniform, half Gaussian σ = 0.2 at the
-/// centre, r_max 0.15, R = 0.1, start (0, 0, 0), goal (1, 1, 0)). Every planner run on that
-/// scenario (the feasibility filter and every trial) uses the OMPL seed plannerSeed(...), the
-/// same for all planners and checkers: comparisons between configurations are paired.
-///
-/// ## Order and shards
-/// The study's scenarios are ordered by N as listed, then k. Shard i/n (0 <= i < n) owns the
-/// scenarios at positions p with p mod n == i, with all their trials (so each scenario's
-/// feasibility filter runs in exactly one shard). Trials are ordered scenario by scenario, then
-/// planner, then checker, as listed.
+/// Derivation (identical on every machine): scenario k (0-based) of size N is
+/// geometry::generateScenario with zones = N and seed scenarioSeed(S, N, k) (the paper's
+/// generator options); every run on it (filter and trials, all planners and checkers) uses the
+/// OMPL seed plannerSeed(...), so comparisons between configurations are paired. Order: by N as
+/// listed, then k; shard i/n owns the scenarios at positions p with p mod n == i, with all their
+/// trials; trials are ordered scenario, planner, checker, as listed (docs/montecarlo.md).
 ///
 /// Errors and threads: bad parameters throw ezlift::InputError naming the field (the CLI's flag
 /// for arguments, the JSON key for protocol.json); every function is pure and thread-safe.

@@ -3,26 +3,14 @@
 /// Running a Monte Carlo study into a directory, resumably, on K local processes, as one shard of
 /// n; merging shard directories.
 ///
-/// ## The directory
-/// - protocol.json: {"format": "ezlift-montecarlo/1", "protocol": {...}, "shard": "i/n"}
-///   (written atomically when the directory is first used; a later run or merge with another
-///   protocol or shard is refused with an InputError naming the first differing field).
-/// - filter.jsonl: one line per scenario whose feasibility was decided (the cache that lets a
-///   resumed run skip the reference run), see monte_carlo_trial.h.
-/// - trials.jsonl: one line per finished trial, appended and flushed as it ends.
-/// - lock: flock'ed while a run (or a merge into it) uses the directory, taken before anything
-///   is written there; a second run at the same time, of any protocol, is refused at once
-///   (InputError, naming the holder's pid) and leaves the directory as it was.
-/// Resuming (the same command again) checks every record against the protocol
-/// (monte_carlo_records.h), skips every trial already in trials.jsonl, drops a partial last line,
-/// and runs the rest: a killed run loses at most the trials in flight.
-///
-/// ## Processes
-/// Every filter run and trial runs through a WorkExecutor; childProcessExecutor runs each in a
-/// fresh process of the given program (the `ezlift` binary, `ezlift montecarlo worker DIR UNIT`)
-/// through runChildProcess (child_process.h), which makes results reproducible from their seeds
-/// and keeps a crashing planner from taking the study down; the unit's record is the last line
-/// of the child's stdout.
+/// The directory (docs/montecarlo.md, "Results that are never lost"): protocol.json (protocol
+/// and shard; a run or merge with another is refused naming the first differing field),
+/// filter.jsonl (feasibility verdicts), trials.jsonl (one line per finished trial, appended
+/// durably) and lock (flock'ed by the run or merge using the directory; a second one is refused
+/// at once). Resuming checks every record against the protocol (monte_carlo_records.h), skips
+/// the finished trials and drops a partial last line: a killed run loses at most the trials in
+/// flight. Units run through a WorkExecutor; childProcessExecutor runs each in a fresh process
+/// (`ezlift montecarlo worker DIR UNIT`, child_process.h) whose last stdout line is its record.
 ///
 /// Errors and threads: bad directories and records throw ezlift::InputError (file, field,
 /// reason); runStudy runs `jobs` worker threads itself and must not be called twice at once on

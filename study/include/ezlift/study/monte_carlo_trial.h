@@ -3,27 +3,11 @@
 /// One trial of a Monte Carlo study (one planner variant with one checker on one scenario), the
 /// feasibility reference run of a scenario, their records (one JSON line each) and how they run.
 ///
-/// ## Trial line (DIR/trials.jsonl)
-/// {"zones": N, "scenario": k, "scenario_seed": s, "seed": ompl_seed, "planner": "rrtstar",
-///  "checker": "analytic", "feasible": true, "planned": true,
-///  "budgets": {"0.1": {"solved": true, "length": 1.52}, "5": {"solved": true, "length": 1.49}},
-///  "first_solution_s": 0.004, "first_solution_iterations": 12, "checks": 12345,
-///  "verified": true, "rejected_paths": 0, "planning_s": 5.0, "runs": 1,
-///  "reference_length": 1.48, "message": "", "error": ""}
-/// `budgets` is keyed by each budget as written on the command line, in protocol order; its
-/// length (LU) is that of the best path found within the budget that passed the planner's
-/// forward re-check and the independent verifier (null when none). `feasible` is the scenario's
-/// filter verdict. Under Feasibility::kReference the trials of an infeasible scenario get one line
-/// each with planned = false and no solved budget; under kAnySolved every trial is planned and
-/// may solve a scenario the reference run did not. `verified`: the run's final path passed both checks (false when the planner
-/// returned none or a rejected one); `rejected_paths`: improving solutions that failed them
-/// (the paper-style baseline's unsound motion checks). `checks` counts state + motion + piece
-/// checks. `first_solution_s` is null when nothing was found. `error` is non-empty only when the
-/// trial's process failed (then no budget is solved).
-///
-/// ## Filter line (DIR/filter.jsonl)
-/// {"zones": N, "scenario": k, "scenario_seed": s, "seed": ompl_seed, "feasible": true,
-///  "length": 1.48, "planning_s": 10.0, "planner": "rrtstar", "budget": "10", "error": ""}
+/// A trial line (DIR/trials.jsonl) and a filter line (DIR/filter.jsonl) hold the fields of
+/// TrialRecord and FilterRecord under the same names; examples and the full meaning of each
+/// field: docs/montecarlo.md, "Record lines". `budgets` is keyed by each budget as written, in
+/// protocol order; a budget's length (LU) is that of the best path found within it that passed
+/// the forward re-check and the independent verifier (null when none).
 ///
 /// Errors and threads: the line parsers throw ezlift::InputError; runFilter and runTrial plan
 /// in this process (reproducible only as its first plan, see runTrial) and may be called from
@@ -46,7 +30,7 @@ struct BudgetOutcome {
   std::optional<double> length;  ///< LU, set iff solved
 };
 
-/// A trial line (see "Trial line" above for the meaning of each field).
+/// A trial line (field meanings: docs/montecarlo.md, "Record lines").
 struct TrialRecord {
   TrialKey key;                     ///< zones, scenario, planner, checker
   std::uint64_t scenario_seed = 0;  ///< generator seed

@@ -4,13 +4,11 @@
 /// checker (seeds first_seed … first_seed + K − 1) and verifies every path with the independent
 /// analytic verifier (geometry/path_verifier.h). Records: ezlift/compare/plan_comparison.h.
 ///
-/// Every run plans in a child process of its own (child_process.h, runForkedJob): OMPL takes its
-/// random seed once per process (plan.h), so only a fresh process reproduces a run from its
-/// seed. The checker (e.g. a mesh world) is built once by the caller and inherited by the
-/// children. A run whose child dies (OMPL aborts on internal assertions, dependencies.md) is
-/// recorded as failed with the signal, not fatal. With a time budget, runs with the same seed
-/// still differ by timing; with `iterations` they are reproducible. POSIX only; call from one
-/// thread (the children are forked, not exec'd).
+/// Every run plans in a forked child process of its own (child_process.h, runForkedJob; why:
+/// docs/design_notes.md, "child_process.h"), inheriting the checker the caller built once. A run
+/// whose child dies is recorded as failed with the signal, not fatal. With a time budget, runs
+/// with the same seed still differ by timing; with `iterations` they are reproducible. POSIX
+/// only; call from one thread (the children are forked, not exec'd).
 
 #include <optional>
 

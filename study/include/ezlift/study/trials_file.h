@@ -17,8 +17,8 @@
 
 namespace ezlift::study {
 
-/// Largest trials or study file read (256 MiB; a 300-scenario study of six N and four
-/// configurations is about 10 MB): a larger one is refused before it is read.
+/// Largest trials or study file read (256 MiB; sizes of real studies: docs/montecarlo.md): a
+/// larger one is refused before it is read.
 inline constexpr std::size_t kMaxTrialsFileBytes = std::size_t{256} << 20;
 
 /// The complete lines of a JSON-lines file (without newlines), each a valid JSON value.
