@@ -9,19 +9,11 @@
 /// motion piece is the minimum over the piece of the clearance of its states, each on its own
 /// heading plane (a helix changes plane as it climbs).
 ///
-/// Why this quantity. docs/mesh_error_bound.md proves that every point of a zone mesh's slice on a
-/// plane ψ has d − ρ(ψ − λ) ≤ error_bound ≤ max_error, and the point at the same body angle with
-/// radius ρ lies in C(ψ); so a state the mesh calls inside has clearance ≤ max_error. For a piece
-/// the mesh sweeps capsules (see mesh_world.h) whose points lie a little off the piece, and since
-/// C(ψ') is C(ψ) rotated by ψ' − ψ about the centre, a contact at lifted distance δ from the piece
-/// gives a clearance ≤ error_bound + δ·√(1 + r_max²); see meshPieceClearanceBound().
-///
-/// Accuracy. The distance to one cross-section is minimised numerically over the boundary curve
-/// λ ↦ c + ρ(ψ − λ)·(cos λ, sin λ) (96 samples plus golden-section refinement of the two best
-/// brackets, and the radial point on the line of sight), and a piece's minimum over 64 samples
-/// plus refinement of the three best brackets. Every value is the distance between an actual point
-/// of the query and an actual point of a cross-section, so the computed clearance is never below
-/// the true one: a computed clearance within a bound proves the true one is.
+/// It bounds what the mesh can cost: a state the mesh world calls inside has clearance ≤ the
+/// mesh's error_bound, a piece it reports hit at most meshPieceClearanceBound() (why:
+/// docs/design_notes.md, "analytic_clearance.h"). The computed clearance is the distance between
+/// actual points of the query and of a cross-section, so it is never below the true one: a
+/// computed clearance within a bound proves the true one is.
 
 #include <vector>
 

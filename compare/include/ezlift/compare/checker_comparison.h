@@ -4,13 +4,10 @@
 /// clearance of the mesh-only hits, the analytic-only hits (misses of the mesh) and the time per
 /// query of each checker. The engine behind `ezlift compare`.
 ///
-/// Timing: each query of each checker is timed on its own with std::chrono::steady_clock (one
-/// now() before and one after the call), analytic and mesh alternating query by query so that
-/// machine noise hits both alike. The figures include the cost of one now() call (reported
-/// separately as timer_overhead_ns, the median of back-to-back now() pairs); nothing is
-/// subtracted. A second pass then times each checker over the whole batch with two clock reads
-/// in all (`batch_mean`: total / count, free of the per-query clock cost, with warm caches).
-/// Single-threaded.
+/// Timing: each query of each checker is timed on its own (std::chrono::steady_clock, analytic
+/// and mesh alternating), the cost of one now() call included (timer_overhead_ns reports it;
+/// nothing is subtracted); `batch_mean` comes from a second pass over the whole batch. Method:
+/// docs/compare.md. Single-threaded.
 
 #include <cstddef>
 #include <cstdint>

@@ -36,7 +36,7 @@ struct ComparisonReport {
 };
 
 /// The report as JSON (2-space indented, trailing newline). Schema (lengths LU, angles rad, times
-/// as named): see the README section "ezlift compare". Non-finite numbers become null.
+/// as named): docs/compare.md. Non-finite numbers become null.
 /// `exit_code` is recorded as the report's "exit_code": the process exit code the caller returns
 /// for it (the command line's vocabulary, not the library's).
 std::string reportToJson(const ComparisonReport& report, int exit_code);
