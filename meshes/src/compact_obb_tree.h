@@ -4,9 +4,9 @@
 /// mesh world's capsule queries.
 ///
 /// FCL stores a node as 136 bytes (three ints and an OBB of doubles: axes, centre, extents),
-/// so testing one node touches three cache lines; at N = 1000 zones the trees hold ~11 million
-/// nodes (≈ 1.5 GB), and a leaf's triangle is three more scattered reads (its index triple and
-/// three vertices). A swept-segment query there is bound by those memory reads. This copy keeps
+/// so testing one node touches three cache lines, and a leaf's triangle is three more scattered
+/// reads (its index triple and three vertices); with many zones a swept-segment query is bound
+/// by those memory reads (sizes: docs/design_notes.md, "compact_obb_tree.h"). This copy keeps
 /// FCL's boxes and child order (the two children of a node are adjacent) with each node in one
 /// 64-byte cache line: the OBB in single precision, its extents grown so that the
 /// single-precision box contains the double-precision one, which keeps every rejection sound.

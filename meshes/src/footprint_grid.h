@@ -4,9 +4,9 @@
 /// planar (x, y) bounding boxes answering "which boxes overlap this box?".
 ///
 /// Every zone tube spans the whole heading period, so only the planar footprint separates
-/// obstacles. FCL's DynamicAABBTree over those footprints cost about 1200 instructions per
-/// query at 24 heavily overlapping zones and grew with N (tree depth, cache misses); this grid
-/// answers a point query with one cell's list, independent of N at a fixed zone density.
+/// obstacles. FCL's DynamicAABBTree over those footprints grew with N (tree depth, cache
+/// misses); this grid answers a point query with one cell's list, independent of N at a fixed
+/// zone density (measured: docs/design_notes.md, "Mesh world broadphase").
 
 #include <cstdint>
 #include <vector>

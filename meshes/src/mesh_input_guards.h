@@ -1,7 +1,7 @@
 #pragma once
 // Private to ezlift::meshes: checks of a mesh file's header before assimp reads it. assimp sizes
 // its arrays by the counts a header declares before it reads the data, so a 100-byte file
-// declaring 10^9 vertices made it allocate gigabytes (found by fuzzing); each check throws
+// declaring 10^9 vertices makes it allocate gigabytes (docs/design_notes.md); each check throws
 // InputError(path, "<file>", reason) for a count that cannot fit in the file.
 
 #include <cstdint>

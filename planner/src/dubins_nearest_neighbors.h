@@ -44,7 +44,7 @@ inline std::optional<NearestNeighborGrid> neighborGridFor(const ompl::base::Spac
 /// r-neighbour queries under the two-way distance min(d(e → q), d(q → e)): RRT* takes both its
 /// candidate parents (e → q) and its rewiring targets (q → e) from one neighbour set, and with
 /// the one-way distance a node that is only reachable *from* the new one (such as a goal at the
-/// domain's corner) was never rewired. OMPL's versions sort the whole set with a comparator that recomputes two
+/// domain's corner) is never rewired. OMPL's versions sort the whole set with a comparator that recomputes two
 /// distances per comparison (O(n log k) Dubins solves per query); here each candidate's distance
 /// is computed once, and candidates are visited ring by ring on a planar grid, stopping once the
 /// ring's Euclidean distance — a lower bound of the Dubins length — exceeds the k-th (or r)

@@ -25,7 +25,7 @@ namespace ezlift::planner {
 /// - SORRT*'s OrderedInfSampler draws batches until one sample's heuristic solution cost is
 ///   below the current best cost, without looking at the termination condition: once the best
 ///   cost reaches the Dubins lower bound (an obstacle-free problem), no sample can beat it and
-///   it spun for 30 s in a 300-iteration run. With these heuristics every sample of the planar
+///   it spins past any budget (docs/planners.md). With these heuristics every sample of the planar
 ///   informed ellipse beats it.
 class PlanarHeuristicPathLength : public ompl::base::PathLengthOptimizationObjective {
  public:
