@@ -2,25 +2,13 @@
 /// \file scenario_generator.h
 /// Random scenarios following the Monte Carlo protocol of Wolek et al. (2024), Section 4.
 ///
-/// ## Protocol
-/// Of the N zones, ceil(N/2) are placed uniformly at random in the domain and floor(N/2) are
-/// drawn from an isotropic 2-D Gaussian centred at the domain centre with standard deviation
-/// gaussian_sigma · width (LU; the paper's 1/5 on the unit square), redrawn until the centre lies
-/// in the (closed) domain. The zones vector holds the uniform zones first, then the Gaussian
-/// ones. Every zone is a cardioid with the given r_max, r_min, or, when `range` is set, uses that
-/// range model (e.g. a BezRange; placement and rejection are the same). The domain, vehicle, start and
-/// goal are copied from the options (defaults: the paper's unit square, v = 1, R = 0.1,
-/// start (0, 0, 0), goal (1, 1, 0)).
-///
-/// With reject_start_goal_inside, a zone placement whose solid threatens the start or the goal
-/// is redrawn (from the same distribution):
-/// - start, and goal with a fixed heading: EngagementZone::contains(state);
-/// - goal with a free heading (std::nullopt): the zone is rejected when the goal *position* is
-///   threatened for *some* arrival heading, i.e. its distance to the centre is <= maxRange()
-///   (r_max): the planner may arrive with any heading, so the conservative disc must be clear.
-/// Each zone gets at most kMaxPlacementAttempts draws; when they are exhausted an InputError
-/// names the option to change (gaussian_sigma when Gaussian draws keep leaving the domain,
-/// otherwise r_max).
+/// Protocol: of the N zones, ceil(N/2) are uniform in the domain and floor(N/2) Gaussian
+/// (isotropic, at the domain centre, σ = gaussian_sigma · width LU, redrawn until inside the
+/// closed domain); uniform zones first. Each zone is a cardioid (r_max, r_min) or uses `range`.
+/// Domain, vehicle, start and goal are copied from the options (defaults: the paper's). With
+/// reject_start_goal_inside a placement threatening the start or the goal is redrawn (for a
+/// free goal heading: one whose conservative disc covers the goal position), at most
+/// kMaxPlacementAttempts draws per zone. Details: docs/design_notes.md, "scenario_generator.h".
 ///
 /// ## Determinism
 /// The output depends only on the options: bit-for-bit identical across machines, compilers and

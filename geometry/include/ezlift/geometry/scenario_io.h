@@ -5,26 +5,14 @@
 /// Format: docs/file_formats.md (an example: tests/data/example_mixed_models.json). Lengths in
 /// LU, speed in LU/TU, angles in rad (any finite value; kept as given, not wrapped).
 ///
-/// Validation (every failure is an ezlift::InputError "FILE: FIELD: REASON", one line):
-/// - strict JSON (io/strict_json.h): syntax errors name "(json)" with line, column and byte;
-///   duplicate keys, numbers beyond a double and trailing data are errors;
-/// - unknown keys are errors at every level. The top level has exactly domain, vehicle, start,
-///   goal, zones ("zones" may be []); a zone has "center", an optional "model" ("cardioid"
-///   (default), "bez", "table") and its model's keys only: cardioid "r_max" > 0, optional
-///   "r_min" in [0, r_max]; bez "pursuer_range" R > 0, "speed_ratio" μ ∈ (0, 1), optional
-///   "capture_radius" r ≥ 0, R(1 + μ) + r finite; table "ranges", 2 … kMaxTableRangeSamples
-///   numbers ≥ 0, not all 0, consecutive differences over π/(K − 1) finite
-///   (docs/zone_models.md);
-/// - numbers are finite JSON numbers, arrays have exactly their length; the only null allowed is
-///   goal[2], a free terminal heading (Goal::heading = std::nullopt);
-/// - domain.x = [x_min, x_max] with x_min < x_max (likewise y), finite width, height and centre,
-///   each extent ≥ kMinDomainExtent;
-/// - vehicle.speed > 0, vehicle.turn_radius ≥ minTurnRadiusFor(start, goal) and within the
-///   Dubins solver's range (dubins.h);
-/// - start and goal positions in the closed domain; at most kMaxScenarioZones zones.
-/// Not checked: zone centres may lie outside the domain, and the start or goal may lie inside a
-/// zone (an infeasible problem, reported by the planner). Field names are JSON-path-like
-/// ("domain.x", "goal[2]", "zones[3].r_max"; "(root)" for the document, "(file)" for the file).
+/// Validation: strict JSON (io/strict_json.h), no unknown keys at any level, each zone with its
+/// model's keys only, finite numbers, exact array lengths (the only null: goal[2], a free
+/// heading), a domain with x_min < x_max and y_min < y_max of extent ≥ kMinDomainExtent, speed
+/// and turn radius > 0 with turn_radius ≥ minTurnRadiusFor(start, goal), start and goal in the
+/// closed domain, at most kMaxScenarioZones zones. Every failure is an ezlift::InputError "FILE:
+/// FIELD: REASON" with a JSON-path-like field ("zones[3].r_max"). The full list:
+/// docs/file_formats.md, "Scenario validation". Not checked: zone centres outside the domain, and
+/// a start or goal inside a zone (an infeasible problem, reported by the planner).
 ///
 /// All functions are thread-safe (no shared state; concurrent saves must use different paths).
 

@@ -2,19 +2,12 @@
 /// \file path_io.h
 /// The path file: a plan's control sequence and its provenance, as JSON.
 ///
-/// {"status": "solved", "length": 1.62, "start": [0,0,0], "goal": [1,1,0], "turn_radius": 0.1,
-///  "segments": [{"turn": "L", "length": 0.05}, ...], "waypoints": [[x, y, psi], ...],
-///  "planner": "rrtstar", "checker": "mesh", "seed": 1, "time_budget_s": 1.0,
-///  "first_solution_s": 0.02, "cost_history": [[t, length], ...],
-///  "collision_checks": {"states": 1234, "motions": 567},
-///  "risk": {"margin": 1.31, "zone_margins": [1.31, 2.5, null], "engagement_probability": 0.01},
-///  "range_scale": 1.2, "max_risk": 0.05}
-/// `risk` (solved paths: the certified margins of path_risk.h against the nominal zones, null for
-/// +∞; the probability only when some zone has range_sigma > 0); `range_scale` and `max_risk`
-/// only when the plan used them (risk_level.h).
-/// Angles in rad, lengths in LU, times in s. `segments` alone reproduce the path from `start`;
+/// The fields are PathRecord's (example and meaning: docs/file_formats.md, "Path file"). Angles
+/// in rad, lengths in LU, times in s. `segments` alone reproduce the path from `start`;
 /// `waypoints` are the states at the segment junctions (start and end included), for reading.
-/// The goal's heading is null for a free terminal heading. All functions are thread-safe.
+/// The goal's heading is null for a free terminal heading; `risk` (solved paths) holds the
+/// certified margins of path_risk.h against the nominal zones (null for +∞). All functions are
+/// thread-safe.
 
 #include <cstdint>
 #include <optional>

@@ -10,28 +10,17 @@
 
 namespace ezlift::planner {
 
-/// Verifies `record` against `scenario`: verifyPath on its start, turn radius and segments
-/// (dynamics, start, goal, domain, zones), and every stated field, each problem starting with
-/// the field's name:
-/// - `status` must be "solved";
-/// - `length` must equal the sum of the segments (within options.position_tolerance, and a
-///   relative 1e-12 for long paths);
-/// - `waypoints` must hold one state per junction (start and end included), each the
-///   re-integrated state within options.position_tolerance (position) and
-///   options.heading_tolerance (heading, modulo 2π);
-/// - `goal` must be the scenario's goal: the position within options.position_tolerance, the
-///   heading null exactly when the scenario's is, else within options.heading_tolerance;
-/// - `turn_radius`: not below the vehicle's (verifyPath; a larger radius is a gentler, feasible
-///   turn rate);
-/// - `time_budget_s` and `iterations` not both, `time_budget_s` in (0, 1e6], `iterations` in
-///   [1, 1e7] (the limits of `plan`), `seed` a 32-bit integer (as `plan --seed`);
-/// - `first_solution_s` ≥ 0 and, for a time-bounded run, not after its last cost sample;
-/// - `cost_history`: times ≥ 0 and non-decreasing, lengths ≥ 0, the last length the path's
-///   (planPath ends the history with the returned path; earlier costs are the planner's own
-///   measure and may differ from the re-integrated path);
-/// - `checker`, when stated: "analytic" or "mesh".
-/// Problems are counted and listed as in VerificationReport (the first options.max_problems).
-/// Thread-safe.
+/// Verifies `record` against `scenario`: verifyPath on its start, turn radius and segments, and
+/// every stated field against them, each problem starting with the field's name: `status`
+/// "solved"; `length` the segments' sum (within options.position_tolerance, relative 1e-12 for
+/// long paths); `waypoints` one re-integrated state per junction (options.position_tolerance,
+/// options.heading_tolerance modulo 2π); `goal` the scenario's (heading null exactly when the
+/// scenario's is); `turn_radius` not below the vehicle's; `time_budget_s` in (0, 1e6] or
+/// `iterations` in [1, 1e7], not both; `seed` 32 bits; `first_solution_s` ≥ 0 and not after the
+/// last cost sample of a time-bounded run; `cost_history` times ≥ 0 non-decreasing, lengths
+/// ≥ 0, the last one the path's; `checker` "analytic" or "mesh". Problems are counted and listed
+/// as in VerificationReport (the first options.max_problems). Thread-safe. Why each rule:
+/// docs/design_notes.md, "path_record_check.h".
 geometry::VerificationReport verifyPathRecord(const PathRecord& record, const geometry::Scenario& scenario,
                                               const geometry::VerificationOptions& options = {});
 

@@ -6,22 +6,12 @@
 /// protocol, records of another seed). Every check names the file, the line and the field:
 /// InputError("DIR/trials.jsonl: line 7", "budgets.0.5.length", reason).
 ///
-/// ## What a valid directory holds
-/// - filter.jsonl: at most one line per scenario; each scenario is one of the protocol's (N
-///   listed, 0 <= k < scenarios) and of the directory's shard; `scenario_seed` and `seed` are
-///   the ones the protocol derives (scenarioSeed, plannerSeed); `planner` and `budget` are the
-///   protocol's reference planner and budget; a feasible verdict has a finite length >= 0, an
-///   infeasible one null; `planning_s` finite >= 0.
-/// - trials.jsonl: at most one line per trial (N/k/planner/checker); scenario, seeds as above;
-///   planner and checker among the protocol's; `budgets` holds exactly the protocol's budget
-///   keys as written, each solved with a finite length >= 0 or unsolved with null; `planned`
-///   equals `feasible`; an infeasible trial or one whose process failed (`error`) solves
-///   nothing; `first_solution_s`, `reference_length` null or finite >= 0, `planning_s` finite
-///   >= 0, `rejected_paths` and `runs` >= 0; the trial's scenario has a filter line and the
-///   trial's `feasible` is that line's verdict (a study records the verdict before any trial of
-///   the scenario).
-/// The torn last line of a killed run is not a record (trials_file.h): it is ignored here, as
-/// on resume, where it is cut off and redone.
+/// A valid directory holds at most one filter line per scenario and one trial line per trial,
+/// each of a scenario of the protocol and the directory's shard, with the seeds, planners,
+/// checkers and budget keys the protocol derives, values in range, and every trial's `feasible`
+/// equal to its scenario's filter verdict (the full list: docs/montecarlo.md, "Every record is
+/// checked against the protocol"). The torn last line of a killed run is not a record
+/// (trials_file.h): it is ignored here, as on resume, where it is cut off and redone.
 ///
 /// Threads: pure functions, safe from any number of threads.
 
