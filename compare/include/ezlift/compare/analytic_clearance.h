@@ -9,8 +9,8 @@
 /// motion piece is the minimum over the piece of the clearance of its states, each on its own
 /// heading plane (a helix changes plane as it climbs).
 ///
-/// It bounds what the mesh can cost: a state the mesh world calls inside has clearance ≤ the
-/// mesh's error_bound, a piece it reports hit at most meshPieceClearanceBound() (why:
+/// What it bounds: a state the mesh world calls inside has clearance ≤ the mesh's error_bound,
+/// and a piece it reports hit at most meshPieceClearanceBound() (why:
 /// docs/design_notes.md, "analytic_clearance.h"). The computed clearance is the distance between
 /// actual points of the query and of a cross-section, so it is never below the true one: a
 /// computed clearance within a bound proves the true one is.
