@@ -66,19 +66,16 @@ struct DubinsPath {
 /// Shortest forward Dubins path from `from` to `to` with turn radius `turn_radius` (LU), the
 /// minimum over all six words. Coincident states give a zero-length path. Ties are broken in
 /// the enum order of DubinsWord (so flying straight ahead is LSL with zero-length turns).
-/// The result is bitwise one of allDubinsPaths(from, to, turn_radius), its shortest (lengths
-/// compared in units of R), but only the words that can be shortest are built and only the
-/// winner's end state is checked; no heap allocation.
+/// The result is bitwise the shortest of allDubinsPaths(from, to, turn_radius) (lengths compared
+/// in units of R). No heap allocation.
 /// \throws std::invalid_argument if a state is not finite, turn_radius is outside
 ///         [kMinDubinsTurnRadius, kMaxDubinsTurnRadius], the distance divided by turn_radius
 ///         overflows, or the path could leave the range of a double.
 DubinsPath shortestDubinsPath(const LiftedState& from, const LiftedState& to, double turn_radius);
 
 /// Length (LU) of the shortest forward Dubins path, for hot paths such as a planner's distance
-/// function: equals shortestDubinsPath(from, to, turn_radius).length() exactly (bitwise: the
-/// same solver picks the same candidate), but does not build the DubinsPath. It still checks
-/// the winner's end state (the check could change the answer), so it costs nearly as much as
-/// shortestDubinsPath. No heap allocation.
+/// function: equals shortestDubinsPath(from, to, turn_radius).length() bitwise, without building
+/// the DubinsPath. No heap allocation.
 /// \throws std::invalid_argument as shortestDubinsPath.
 double shortestDubinsDistance(const LiftedState& from, const LiftedState& to, double turn_radius);
 

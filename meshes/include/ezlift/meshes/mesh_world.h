@@ -1,13 +1,9 @@
 #pragma once
 /// \file mesh_world.h
 /// The mesh collision world: every obstacle as a triangle mesh in an FCL bounding-volume
-/// hierarchy (BVHModel<OBB>), found through a broadphase over the obstacles' planar footprints,
-/// with point-in-solid and swept-piece queries.
-///
-/// A piece query is conservative: a grid broadphase over the obstacles' planar footprints, the
-/// piece covered by capsules (helix chords padded by their sagitta), an exact capsule–triangle
-/// narrowphase on FCL's BVH, and one point-in-solid test per connected run of capsules. How and
-/// why: docs/design_notes.md, "mesh_world.h".
+/// hierarchy (BVHModel<OBB>) behind a grid broadphase over the planar footprints, with
+/// point-in-solid and conservative swept-piece queries (how and why: docs/design_notes.md,
+/// "mesh_world.h").
 
 #include <memory>
 #include <string>
@@ -39,16 +35,15 @@ struct MeshWorldOptions {
 };
 
 /// How far (lifted frame, x and y in LU, ψ in rad) any point of the capsule cover that the mesh
-/// world sweeps along a motion piece may lie from the piece itself, for these options: a capsule
-/// radius (at most helix_chord_error·(1 + 10⁻⁹) + 10⁻¹² LU, or min_capsule_radius) plus a
-/// chord's distance from its helix (at most 1.05 sagitta, since no chord turns more than
-/// 0.5 rad). The bound is 2.05·helix_chord_error + min_capsule_radius + 10⁻¹²; it is what the
-/// mesh world adds on top of max_error along a piece (compare's clearance bound uses it).
-/// Precondition: options as MeshWorld accepts them. Pure, thread-safe.
+/// world sweeps along a motion piece may lie from the piece itself, for these options:
+/// 2.05·helix_chord_error + min_capsule_radius + 10⁻¹² (derivation: docs/design_notes.md,
+/// "mesh_world.h"). It is what the mesh world adds on top of max_error along a piece (compare's
+/// clearance bound uses it). Precondition: options as MeshWorld accepts them. Pure, thread-safe.
 double capsuleCoverDeviation(const MeshWorldOptions& options);
 
-/// Query-time statistics are not kept: all queries are const and safe to call concurrently from
-/// several threads on a shared world (each call uses its own FCL request/result objects).
+/// The mesh collision checker. Thread-safety: all queries are const and safe to call
+/// concurrently on a shared world (each uses its own FCL request/result objects; no query-time
+/// statistics are kept).
 ///
 /// Frames: the lifted frame (x LU, y LU, ψ rad). Zone meshes cover ψ beyond [0, 2π] on both
 /// sides; queries are wrapped into [0, 2π) (pieces are split at the seam ψ = 0 ≡ 2π), so a
