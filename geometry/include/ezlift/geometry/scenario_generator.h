@@ -2,40 +2,23 @@
 /// \file scenario_generator.h
 /// Random scenarios following the Monte Carlo protocol of Wolek et al. (2024), Section 4.
 ///
-/// ## Protocol
-/// Of the N zones, ceil(N/2) are placed uniformly at random in the domain and floor(N/2) are
-/// drawn from an isotropic 2-D Gaussian centred at the domain centre with standard deviation
-/// gaussian_sigma · width (LU; the paper's 1/5 on the unit square), redrawn until the centre lies
-/// in the (closed) domain. The zones vector holds the uniform zones first, then the Gaussian
-/// ones. Every zone is a cardioid with the given r_max, r_min, or, when `range` is set, uses that
-/// range model (e.g. a BezRange; placement and rejection are the same). The domain, vehicle, start and
-/// goal are copied from the options (defaults: the paper's unit square, v = 1, R = 0.1,
-/// start (0, 0, 0), goal (1, 1, 0)).
-///
-/// With reject_start_goal_inside, a zone placement whose solid threatens the start or the goal
-/// is redrawn (from the same distribution):
-/// - start, and goal with a fixed heading: EngagementZone::contains(state);
-/// - goal with a free heading (std::nullopt): the zone is rejected when the goal *position* is
-///   threatened for *some* arrival heading, i.e. its distance to the centre is <= maxRange()
-///   (r_max): the planner may arrive with any heading, so the conservative disc must be clear.
-/// Each zone gets at most kMaxPlacementAttempts draws; when they are exhausted an InputError
-/// names the option to change (gaussian_sigma when Gaussian draws keep leaving the domain,
-/// otherwise r_max).
+/// Protocol: of the N zones, ceil(N/2) are uniform in the domain and floor(N/2) Gaussian
+/// (isotropic, at the domain centre, σ = gaussian_sigma · width LU, redrawn until inside the
+/// closed domain); uniform zones first. Each zone is a cardioid (r_max, r_min) or uses `range`.
+/// Domain, vehicle, start and goal are copied from the options (defaults: the paper's). With
+/// reject_start_goal_inside a placement threatening the start or the goal is redrawn (for a
+/// free goal heading: one whose conservative disc covers the goal position), at most
+/// kMaxPlacementAttempts draws per zone. Details: docs/design_notes.md, "scenario_generator.h".
 ///
 /// ## Determinism
-/// The output depends only on the options: it is bit-for-bit identical across machines,
-/// compilers and standard libraries. The generator is SplitMix64 (Steele, Lea & Flood 2014),
-/// written out; a uniform double in [0, 1) is the top 53 bits of a 64-bit output times 2^-53;
-/// Gaussian pairs come from Marsaglia's polar form of the Box–Muller transform, with a logarithm
-/// implemented here from IEEE-754 basic operations and fma only (no `std::log`/`std::cos`, whose
-/// last bits differ between libms); every multiply-add is an explicit std::fma so that compiler
-/// FMA contraction cannot change results. Requires IEEE-754 doubles evaluated in double
-/// precision (FLT_EVAL_METHOD == 0; checked at compile time) and no -ffast-math.
-/// Caveat: the rejection test uses EngagementZone::contains (`std::hypot`, `std::atan2`,
-/// `std::cos`); a draw within rounding error of a start/goal zone boundary could be accepted on one
-/// platform and redrawn on another. This has probability ~1e-16 per draw.
-/// Draw order: zone by zone; a uniform zone consumes two uniforms (x then y) per attempt, a
-/// Gaussian zone one accepted polar pair (z_x, z_y) per attempt.
+/// The output depends only on the options: bit-for-bit identical across machines, compilers and
+/// standard libraries (SplitMix64 and an fma-only Box–Muller, no libm; how:
+/// docs/design_notes.md, "scenario_generator.h"). Requires IEEE-754 doubles evaluated in double
+/// precision (FLT_EVAL_METHOD == 0; checked at compile time) and no -ffast-math. Caveat: the
+/// rejection test uses libm (EngagementZone::contains), so a draw within rounding of a start or
+/// goal zone's boundary (probability ~1e-16) may be accepted on one platform and redrawn on
+/// another. Draw order: zone by zone; a uniform zone takes two uniforms (x then y) per attempt,
+/// a Gaussian zone one accepted polar pair (z_x, z_y).
 
 #include <cstdint>
 #include <memory>
