@@ -87,7 +87,11 @@ ezlift_add_test(test_free_heading_goal planner/test_free_heading_goal.cpp LIBS e
 target_include_directories(test_free_heading_goal PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 ezlift_add_test(test_path_postprocessing planner/test_path_postprocessing.cpp LIBS ezlift::planner)
 ezlift_add_test(test_hybrid_astar planner/test_hybrid_astar.cpp LIBS ezlift::planner ezlift::meshes)
-ezlift_add_test(test_plan planner/test_plan.cpp planner/asan_slow_unwind.cpp LIBS ezlift::planner ezlift::meshes)
+# One program (one link) for planPath and what its tests share (planner/plan_test_support.h):
+# the planners, path files, and the geometry the planned paths go through.
+ezlift_add_test(test_plan planner/test_plan.cpp planner/test_rrt_connect.cpp planner/test_connect_then_rrtstar.cpp
+  planner/test_path_io.cpp planner/test_path_record_check.cpp geometry/test_path_verifier.cpp
+  geometry/test_control_path.cpp planner/asan_slow_unwind.cpp LIBS ezlift::planner ezlift::meshes)
 ezlift_add_test(test_risk_level planner/test_risk_level.cpp LIBS ezlift::planner)
 # Plans and queries from several threads on shared worlds (also run under ThreadSanitizer).
 # With ProblemSetup's tests (two setups on two threads; white-box: planner/src's neighbour grid).
