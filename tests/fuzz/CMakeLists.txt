@@ -28,6 +28,8 @@ foreach(t ${EZLIFT_FUZZ_TARGETS})
   add_test(NAME fuzz_corpus_${t} COMMAND fuzz_${t} ${replay_args})
   set_tests_properties(fuzz_corpus_${t} PROPERTIES TIMEOUT 300 LABELS fuzz)
 endforeach()
+# The record builders the study tests share (tests/study/study_records.h).
+target_include_directories(fuzz_trial_records PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 # SORRT*'s sampler leaks inside OMPL (tools/sanitizers/lsan.supp): matching that suppression
 # needs full malloc stacks, which this target asks for itself (as test_plan does).
 target_sources(fuzz_planner_params PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../planner/asan_slow_unwind.cpp)

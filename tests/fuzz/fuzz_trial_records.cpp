@@ -22,6 +22,7 @@
 #include "ezlift/study/monte_carlo_summary.h"
 #include "ezlift/study/trials_file.h"
 #include "fuzz_check.h"
+#include "study/study_records.h"
 
 using namespace ezlift;
 using namespace ezlift::planner;
@@ -48,16 +49,7 @@ const MonteCarloProtocol& fixedProtocol() {
 std::string feasibleFilters() {
   std::string out;
   for (const auto& s : studyScenarios(fixedProtocol())) {
-    FilterRecord f;
-    f.zones = s.zones;
-    f.scenario = s.index;
-    f.scenario_seed = s.scenario_seed;
-    f.seed = s.planner_seed;
-    f.feasible = true;
-    f.length = 1.5;
-    f.planner = fixedProtocol().filter_planner;
-    f.budget = fixedProtocol().filter_budget.key;
-    out += filterToJsonLine(f) + "\n";
+    out += filterToJsonLine(study_test::filterRecord(fixedProtocol(), s.zones, s.index, true, 1.5)) + "\n";
   }
   return out;
 }

@@ -19,10 +19,12 @@
 #include "ezlift/study/monte_carlo_study.h"
 #include "ezlift/study/monte_carlo_summary.h"
 #include "ezlift/study/trials_file.h"
+#include "study/study_records.h"
 
 using namespace ezlift;
 using namespace ezlift::planner;
 using namespace ezlift::study;
+using ezlift::study_test::filterRecord;
 
 namespace {
 
@@ -418,17 +420,7 @@ TEST(MonteCarloStudy, FailedUnitsAreRecordedOrRetriedNeverGuessed) {
   o.executor = [&](const WorkUnit& u) -> std::string {
     if (u.kind == WorkUnit::Kind::kFilter && u.scenario == 0) throw std::runtime_error("killed by signal 6");
     if (u.kind == WorkUnit::Kind::kFilter) {  // a valid verdict (checked against the protocol)
-      const ScenarioRef s = scenarioRef(p, u.zones, u.scenario);
-      FilterRecord f;
-      f.zones = u.zones;
-      f.scenario = u.scenario;
-      f.scenario_seed = s.scenario_seed;
-      f.seed = s.planner_seed;
-      f.feasible = true;
-      f.length = 1.5;
-      f.planner = p.filter_planner;
-      f.budget = p.filter_budget.key;
-      return filterToJsonLine(f);
+      return filterToJsonLine(filterRecord(p, u.zones, u.scenario, true, 1.5));
     }
     return "not json";
   };
@@ -459,18 +451,7 @@ TEST(MonteCarloStudy, FailedUnitsAreRecordedOrRetriedNeverGuessed) {
 namespace {
 
 FilterRecord validFilter(const MonteCarloProtocol& p, int zones, int k, bool feasible) {
-  const ScenarioRef s = scenarioRef(p, zones, k);
-  FilterRecord f;
-  f.zones = zones;
-  f.scenario = k;
-  f.scenario_seed = s.scenario_seed;
-  f.seed = s.planner_seed;
-  f.feasible = feasible;
-  if (feasible) f.length = 1.48;
-  f.planning_s = 0.01;
-  f.planner = p.filter_planner;
-  f.budget = p.filter_budget.key;
-  return f;
+  return filterRecord(p, zones, k, feasible, feasible ? std::optional<double>(1.48) : std::nullopt, 0.01);
 }
 
 TrialRecord validTrial(const MonteCarloProtocol& p, int zones, int k, const std::string& planner, bool feasible) {
@@ -755,16 +736,7 @@ TEST(MonteCarloStudy, AnySolvedFeasibilityKeepsScenariosTheReferenceRunMissed) {
     o.dir = dir;
     o.executor = [&](const WorkUnit& u) -> std::string {
       if (u.kind != WorkUnit::Kind::kFilter) return real(u);
-      const ScenarioRef s = scenarioRef(p, u.zones, u.scenario);  // the reference run "misses" it
-      FilterRecord f;
-      f.zones = u.zones;
-      f.scenario = u.scenario;
-      f.scenario_seed = s.scenario_seed;
-      f.seed = s.planner_seed;
-      f.planner = p.filter_planner;
-      f.budget = p.filter_budget.key;
-      f.feasible = false;
-      return filterToJsonLine(f);
+      return filterToJsonLine(filterRecord(p, u.zones, u.scenario, false));  // the reference run "misses" it
     };
     runStudy(p, o);
     const StudyRecords records = readStudyRecords(dir);  // every record re-checked on reading
