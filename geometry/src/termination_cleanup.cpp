@@ -217,23 +217,6 @@ pid_t forkChildProcess() {
   return pid;
 }
 
-pid_t startChildProcess(const std::vector<std::string>& argv) {
-  if (argv.empty()) {
-    errno = EINVAL;
-    return -1;
-  }
-  // Everything the child needs is prepared before fork (only async-signal-safe calls after it).
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  const pid_t pid = forkChildProcess();
-  if (pid == 0) {
-    ::execvp(args[0], args.data());
-    ::_exit(127);
-  }
-  return pid;
-}
-
 int waitChildProcess(pid_t pid) {
   int status = 0;
   pid_t r;

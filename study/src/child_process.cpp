@@ -51,6 +51,21 @@ void writeAll(int fd, const char* data, std::size_t size) {
   }
 }
 
+// The exit status or the signal of a wait status.
+void setStatus(ChildResult& result, int status) {
+  if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
+}
+
+// Child side: the exec of runChildProcess (returns only when it fails).
+void execChild(char* const* args, bool search_path) {
+  if (search_path) {
+    ::execvp(args[0], args);
+  } else {
+    ::execv(args[0], args);
+  }
+}
+
 // Parent side: reads the child's stdout and stderr to their ends, then reaps it. A failed poll
 // or read leaves the output incomplete: the child is killed, reaped, and the error thrown.
 ChildResult collect(pid_t pid, ChildPipes& pipes) {
@@ -90,8 +105,22 @@ ChildResult collect(pid_t pid, ChildPipes& pipes) {
   const int status = geometry::waitChildProcess(pid);
   if (status < 0) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
   if (!io_error.empty()) throw std::runtime_error(io_error);
-  if (WIFEXITED(status)) result.exit_code = WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) result.signal = WTERMSIG(status);
+  setStatus(result, status);
+  return result;
+}
+
+// runChildProcess without pipes: the child keeps this process's stdin, stdout and stderr.
+ChildResult runWithOwnStdio(char* const* args, bool search_path) {
+  const pid_t pid = geometry::forkChildProcess();
+  if (pid < 0) throw std::runtime_error(std::string("fork: ") + std::strerror(errno));
+  if (pid == 0) {
+    execChild(args, search_path);
+    ::_exit(127);
+  }
+  const int status = geometry::waitChildProcess(pid);
+  if (status < 0) throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+  ChildResult result;
+  setStatus(result, status);
   return result;
 }
 
@@ -114,12 +143,13 @@ std::string currentExecutable() {
   return buf;
 }
 
-ChildResult runChildProcess(const std::vector<std::string>& argv) {
+ChildResult runChildProcess(const std::vector<std::string>& argv, const ChildProcessOptions& options) {
   if (argv.empty()) throw std::invalid_argument("runChildProcess: empty argv");
   // Everything the child needs is prepared before fork (only async-signal-safe calls after it).
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  if (!options.capture_output) return runWithOwnStdio(args.data(), options.search_path);
   ChildPipes pipes;
   const pid_t pid = geometry::forkChildProcess();
   if (pid < 0) {
@@ -132,7 +162,7 @@ ChildResult runChildProcess(const std::vector<std::string>& argv) {
     if (devnull >= 0) ::dup2(devnull, 0);
     ::dup2(pipes.out[1], 1);
     ::dup2(pipes.err[1], 2);
-    ::execv(args[0], args.data());
+    execChild(args.data(), options.search_path);
     // Say why on the child's stderr (the parent reports its last line): async-signal-safe calls only.
     const int e = errno;
     char msg[64] = "exec failed: errno ";

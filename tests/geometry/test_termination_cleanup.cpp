@@ -67,7 +67,11 @@ TEST(TerminationCleanup, SignalStopsChildrenAndKillNineTakesThemAlong) {
     ASSERT_GE(pid, 0);
     if (pid == 0) {
       installTerminationCleanup();
-      const pid_t child = startChildProcess({"sleep", "60"});
+      const pid_t child = forkChildProcess();
+      if (child == 0) {
+        ::execlp("sleep", "sleep", "60", static_cast<char*>(nullptr));
+        ::_exit(127);
+      }
       if (child < 0) ::_exit(3);
       std::ofstream(pidfile) << child;
       ::pause();

@@ -4,7 +4,6 @@
 // prepares the files the script reads (scenario, path, zone meshes) in a private temporary
 // directory, and runs the script without a shell.
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,6 +14,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -36,6 +36,7 @@
 #include "ezlift/meshes/mesh_io.h"
 #include "ezlift/meshes/zone_meshes.h"
 #include "ezlift/planner/path_io.h"
+#include "ezlift/study/child_process.h"
 
 namespace ezlift::cli {
 
@@ -230,27 +231,28 @@ int runFigureScript(const std::vector<std::string>& args) {
   std::vector<std::string> argv_s{pythonInterpreter(), "-B", script.string()};
   argv_s.insert(argv_s.end(), args.begin(), args.end());
   // A child that dies with ezlift (PR_SET_PDEATHSIG) and is terminated, with the temporary
-  // files removed, when ezlift gets SIGTERM/SIGINT/SIGHUP (geometry/termination_cleanup.h).
-  const pid_t pid = geometry::startChildProcess(argv_s);
-  if (pid < 0) {
-    std::cerr << "ezlift: internal error: cannot start " << argv_s[0] << ": " << std::strerror(errno) << "\n";
+  // files removed, when ezlift gets SIGTERM/SIGINT/SIGHUP (study/child_process.h); the script
+  // writes to ezlift's own stdout and stderr.
+  study::ChildProcessOptions launch;
+  launch.search_path = true;  // "python3" from PATH
+  launch.capture_output = false;
+  study::ChildResult result;
+  try {
+    result = study::runChildProcess(argv_s, launch);
+  } catch (const std::exception& e) {  // fork or waitpid failed
+    std::cerr << "ezlift: internal error: cannot run " << argv_s[0] << ": " << e.what() << "\n";
     return kExitInternal;
   }
-  const int status = geometry::waitChildProcess(pid);
-  if (status < 0) {
-    std::cerr << "ezlift: internal error: waiting for the figure tools: " << std::strerror(errno) << "\n";
-    return kExitInternal;
-  }
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
+  if (result.exit_code == 127) {
     std::cerr << "ezlift: figures: cannot run " << argv_s[0]
               << ": install the Debian packages python3 and python3-matplotlib (tools/setup.sh)\n";
     return kExitMissingDependency;
   }
-  if (!WIFEXITED(status)) {
-    std::cerr << "ezlift: internal error: the figure tools were killed by signal " << WTERMSIG(status) << "\n";
+  if (result.signal != 0) {
+    std::cerr << "ezlift: internal error: the figure tools were killed by signal " << result.signal << "\n";
     return kExitInternal;
   }
-  const int code = WEXITSTATUS(status);
+  const int code = result.exit_code;
   if (code == kExitOk || code == kExitBadInput || code == kExitMissingDependency) return code;
   if (code > 128) {  // the script's exit on SIGTERM/SIGHUP (sent by someone else than ezlift)
     std::cerr << "ezlift: internal error: the figure tools were stopped by signal " << code - 128 << "\n";

@@ -3,8 +3,8 @@
 /// What a termination signal must undo: a small registry of temporary files and directories
 /// and of child processes (forkChildProcess), emptied by a signal handler. A command killed with SIGTERM, SIGINT or
 /// SIGHUP (e.g. by `timeout`) then leaves no temporary file or directory behind and no child
-/// running. (SIGKILL cannot be caught: children started with startChildProcess() die with their
-/// parent through PR_SET_PDEATHSIG instead.)
+/// running. (SIGKILL cannot be caught: children of forkChildProcess() die with their parent
+/// through PR_SET_PDEATHSIG instead.) Programs are run through study/child_process.h.
 ///
 /// Registration is thread-safe and async-signal-safe to read: a fixed table of
 /// kMaxTerminationCleanupEntries slots, claimed atomically. When the table is full a
@@ -14,7 +14,6 @@
 
 #include <cstddef>
 #include <string>
-#include <vector>
 
 namespace ezlift::geometry {
 
@@ -59,10 +58,6 @@ void resetTerminationCleanupInChild();
 /// registered, to be terminated on a termination signal, until waitChildProcess() reaps it.
 /// Returns as fork(): the pid in the parent, 0 in the child, -1 with errno set on failure.
 pid_t forkChildProcess();
-
-/// forkChildProcess() + execvp(argv[0], argv) (exit status 127 when exec fails). Returns the
-/// pid, or -1 with errno set.
-pid_t startChildProcess(const std::vector<std::string>& argv);
 
 /// waitpid() for a child of forkChildProcess() (retrying on EINTR), then unregisters it.
 /// Returns the wait status; -1 with errno set on failure.

@@ -1,6 +1,7 @@
 #pragma once
 /// \file child_process.h
-/// The one way ezlift::study runs a planning job in a child process, and collects what it wrote.
+/// The one way ezlift runs a planning job or another program in a child process, and collects
+/// what it wrote (the study's jobs; also the figures' Python tools, which keep ezlift's stdio).
 ///
 /// Why a process per job: OMPL seeds its random generators once per process (see
 /// planner::PlanOptions::seed), so only a fresh process reproduces a run from its seed, and a
@@ -32,12 +33,23 @@ struct ChildResult {
   std::string describe() const;
 };
 
-/// Runs argv[0] (a path) with the arguments argv[1..] in a new process (fork + exec), stdin from
-/// /dev/null, and waits for it. Thread-safe: several threads may run children at once (the Monte
-/// Carlo study's workers exec the `ezlift` binary this way). Throws std::runtime_error when the
-/// process cannot be started or its output cannot be read; a program that cannot be executed
-/// gives exit status 127 with the reason on its stderr.
-ChildResult runChildProcess(const std::vector<std::string>& argv);
+/// How runChildProcess starts the program and what the child's standard streams are.
+struct ChildProcessOptions {
+  /// False: argv[0] is a path (execv). True: an argv[0] without '/' is looked up on PATH (execvp).
+  bool search_path = false;
+  /// True: stdin from /dev/null, stdout and stderr collected into the ChildResult. False: the
+  /// child shares this process's stdin, stdout and stderr (its output reaches them as it is
+  /// written; ChildResult::out and ::err stay empty).
+  bool capture_output = true;
+};
+
+/// Runs argv[0] with the arguments argv[1..] in a new process (fork + exec) and waits for it.
+/// Thread-safe: several threads may run children at once (the Monte Carlo study's workers exec
+/// the `ezlift` binary this way). Throws std::invalid_argument for an empty argv and
+/// std::runtime_error when the process cannot be started, waited for, or its output cannot be
+/// read. A program that cannot be executed gives exit status 127, with the reason on its
+/// captured stderr when capture_output (nothing written otherwise).
+ChildResult runChildProcess(const std::vector<std::string>& argv, const ChildProcessOptions& options = {});
 
 /// Runs `job` in a forked copy of this process (no exec: the copy inherits every object, e.g. a
 /// mesh world built once by the caller) and waits for it. What `job` returns becomes the child's
