@@ -102,7 +102,10 @@ target_include_directories(test_concurrency PRIVATE ${PROJECT_SOURCE_DIR}/planne
 ezlift_add_test(test_checker_comparison compare/test_checker_comparison.cpp LIBS ezlift::compare nlohmann_json::nlohmann_json)
 
 # ---- study ----
-ezlift_add_test(test_monte_carlo study/test_monte_carlo.cpp LIBS ezlift::study ezlift::planner ezlift::geometry)
+# One program (one link) for the study and its parts (study/monte_carlo_test_support.h).
+ezlift_add_test(test_monte_carlo study/test_monte_carlo.cpp study/test_monte_carlo_protocol.cpp study/test_monte_carlo_trial.cpp
+  study/test_monte_carlo_records.cpp study/test_monte_carlo_summary.cpp study/test_trials_file.cpp
+  LIBS ezlift::study ezlift::planner ezlift::geometry)
 ezlift_add_test(test_child_process study/test_child_process.cpp LIBS ezlift::study)
 ezlift_add_test(test_plan_comparison study/test_plan_comparison.cpp LIBS ezlift::study ezlift::compare nlohmann_json::nlohmann_json)
 

@@ -1,0 +1,134 @@
+// The Monte Carlo protocol (study/monte_carlo_protocol.h): budgets, validation, JSON, shards.
+// Part of the test_monte_carlo program (tests/CMakeLists.txt).
+#include <set>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "ezlift/io/input_error.h"
+#include "ezlift/study/monte_carlo_protocol.h"
+#include "ezlift/study/monte_carlo_trial.h"
+#include "study/monte_carlo_test_support.h"
+
+using namespace ezlift;
+using namespace ezlift::planner;
+using namespace ezlift::study;
+using namespace ezlift::study_test;
+
+TEST(MonteCarloProtocol, BudgetsKeepTheirTextAndRejectBadValues) {
+  const auto b = parseBudgets("0.1,0.25,1,5", BudgetUnit::kSeconds);
+  ASSERT_EQ(b.size(), 4u);
+  EXPECT_EQ(b[1].key, "0.25");
+  EXPECT_DOUBLE_EQ(b[1].value, 0.25);
+  EXPECT_THROW(parseBudgets("", BudgetUnit::kSeconds), InputError);
+  EXPECT_THROW(parseBudgets("0.1,,1", BudgetUnit::kSeconds), InputError);
+  EXPECT_THROW(parseBudgets("0.1,-1", BudgetUnit::kSeconds), InputError);
+  EXPECT_THROW(parseBudgets("1,1.0", BudgetUnit::kSeconds), InputError);   // same value twice
+  EXPECT_THROW(parseBudgets("nan", BudgetUnit::kSeconds), InputError);
+  EXPECT_THROW(parseBudgets("1s", BudgetUnit::kSeconds), InputError);
+  EXPECT_THROW(parseBudgets("10.5", BudgetUnit::kIterations), InputError);  // iterations are whole
+  EXPECT_NO_THROW(parseBudgets("100,200", BudgetUnit::kIterations));
+}
+
+TEST(MonteCarloProtocol, ValidationNamesTheField) {
+  MonteCarloProtocol p = smallProtocol();
+  EXPECT_NO_THROW(validateProtocol(p));
+  p.planners = {"rrtstar", "warp-drive"};
+  try {
+    validateProtocol(p);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "--planners");
+  }
+  p = smallProtocol();
+  p.planners = {"rrtstar+fast"};
+  EXPECT_THROW(validateProtocol(p), InputError);
+  p = smallProtocol();
+  p.checkers = {"mesh", "mesh"};
+  EXPECT_THROW(validateProtocol(p), InputError);
+  p = smallProtocol();
+  p.zones = {4, 4};
+  EXPECT_THROW(validateProtocol(p), InputError);
+  // The mesh checker's largest world must be meshable (meshes::kMaxZoneMeshTriangles), refused
+  // up front instead of failing in every mesh trial.
+  p = smallProtocol();
+  p.checkers = {"analytic", "mesh"};
+  p.zones = {4, 10000};
+  try {
+    validateProtocol(p);
+    FAIL() << "10^4 meshed zones accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "--zones");
+  }
+  p.checkers = {"analytic"};
+  EXPECT_NO_THROW(validateProtocol(p));
+  EXPECT_EQ(parsePlannerVariant("rrtstar+discrete").validation, MotionValidation::kDiscrete);
+  EXPECT_EQ(parsePlannerVariant("rrtstar+discrete").name, "rrtstar");
+  EXPECT_FALSE(budgetsFromOneRun("prmstar"));
+  EXPECT_TRUE(budgetsFromOneRun("rrtstar"));
+}
+
+TEST(MonteCarloProtocol, JsonRoundTripAndDifference) {
+  const MonteCarloProtocol p = smallProtocol();
+  const MonteCarloProtocol q = protocolFromJson(protocolToJson(p), "x.json");
+  EXPECT_EQ(protocolDifference(p, q), "");
+  MonteCarloProtocol r = p;
+  r.scenarios = 4;
+  EXPECT_EQ(protocolDifference(p, r), "scenarios");
+  EXPECT_THROW(protocolFromJson("{\"zones\": [4]}", "x.json"), InputError);
+  EXPECT_THROW(protocolFromJson("not json", "x.json"), InputError);
+  std::string bad = protocolToJson(p);
+  bad.replace(bad.find("\"rrtstar\""), 9, "\"bogus\"");
+  EXPECT_THROW(protocolFromJson(bad, "x.json"), InputError);
+  // A cardioid protocol writes no model keys (older studies' files unchanged); a BEZ one does,
+  // reads back equal, and differs from the cardioid one.
+  EXPECT_EQ(protocolToJson(p).find("zone_model"), std::string::npos);
+  MonteCarloProtocol b = p;
+  b.zone_model = "bez";
+  b.capture_radius = 0.02;
+  const std::string bj = protocolToJson(b);
+  EXPECT_NE(bj.find("\"zone_model\":\"bez\""), std::string::npos) << bj;
+  const MonteCarloProtocol bq = protocolFromJson(bj, "x.json");
+  EXPECT_EQ(bq.zone_model, "bez");
+  EXPECT_EQ(bq.capture_radius, 0.02);
+  EXPECT_EQ(bq.speed_ratio, 0.5);
+  EXPECT_EQ(protocolDifference(p, b), "capture_radius");  // either way round: a study cannot mix models
+  EXPECT_EQ(protocolDifference(b, p), "capture_radius");
+  const geometry::Scenario sc = makeScenario(bq, scenarioRef(bq, 4, 0));
+  ASSERT_EQ(sc.zones.size(), 4u);
+  EXPECT_EQ(sc.zones[0].range().name(), "bez");
+  std::string badb = bj;
+  badb.replace(badb.find("0.5"), 3, "1.5");  // speed_ratio outside (0, 1)
+  EXPECT_THROW(protocolFromJson(badb, "x.json"), InputError);
+  std::string nomodel = bj;
+  nomodel.replace(nomodel.find("\"zone_model\":\"bez\""), 18, "\"zone_modex\":\"bez\"");
+  EXPECT_THROW(protocolFromJson(nomodel, "x.json"), InputError);
+}
+
+TEST(MonteCarloProtocol, ShardsPartitionTheScenariosDeterministically) {
+  const MonteCarloProtocol p = smallProtocol();
+  const auto all = studyScenarios(p);
+  ASSERT_EQ(all.size(), 6u);
+  std::set<std::string> seen;
+  for (int i = 0; i < 4; ++i) {
+    for (const auto& s : studyScenarios(p, {i, 4})) EXPECT_TRUE(seen.insert(filterKeyString(s.zones, s.index)).second);
+  }
+  EXPECT_EQ(seen.size(), all.size());
+  EXPECT_EQ(parseShard("2/5").index, 2);
+  EXPECT_EQ(parseShard("2/5").count, 5);
+  for (const char* bad : {"5/5", "-1/3", "1/0", "1", "a/b", "1/2/3", "/2", "1/"}) EXPECT_THROW(parseShard(bad), InputError) << bad;
+  // Seeds are pinned: scenario k of size N is the same on every machine.
+  EXPECT_EQ(scenarioSeed(1, 4, 0), scenarioSeed(1, 4, 0));
+  EXPECT_NE(scenarioSeed(1, 4, 0), scenarioSeed(1, 4, 1));
+  EXPECT_NE(scenarioSeed(1, 4, 0), scenarioSeed(2, 4, 0));
+  EXPECT_EQ(scenarioSeed(1, 4, 0), 6777408662354021374ull);
+  EXPECT_GE(plannerSeed(0), 1u);
+  const geometry::Scenario a = makeScenario(all[3]), b = makeScenario(scenarioRef(p, all[3].zones, all[3].index));
+  ASSERT_EQ(a.zones.size(), 8u);
+  for (std::size_t i = 0; i < a.zones.size(); ++i) EXPECT_EQ(a.zones[i].center(), b.zones[i].center());
+  // Trials: scenario by scenario, then planner, then checker.
+  const auto trials = studyTrials(p, all);
+  ASSERT_EQ(trials.size(), 12u);
+  EXPECT_EQ(trialKeyString(trials[1]), "4/0/rrtstar+discrete/analytic");
+}
