@@ -106,6 +106,9 @@ ezlift_add_test(test_checker_comparison compare/test_checker_comparison.cpp LIBS
 ezlift_add_test(test_monte_carlo study/test_monte_carlo.cpp study/test_monte_carlo_protocol.cpp study/test_monte_carlo_trial.cpp
   study/test_monte_carlo_records.cpp study/test_monte_carlo_summary.cpp study/test_trials_file.cpp
   LIBS ezlift::study ezlift::planner ezlift::geometry)
+# test_plan and test_monte_carlo, one file per concept, compile as one unit each (a unity build,
+# build time only; docs/ci_time.md). Their files' anonymous-namespace helpers must differ in name.
+set_target_properties(test_plan test_monte_carlo PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 ezlift_add_test(test_child_process study/test_child_process.cpp LIBS ezlift::study)
 ezlift_add_test(test_plan_comparison study/test_plan_comparison.cpp LIBS ezlift::study ezlift::compare nlohmann_json::nlohmann_json)
 
