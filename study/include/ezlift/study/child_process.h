@@ -13,7 +13,8 @@
 /// Two ways to start the child, one lifecycle: both fork through geometry::forkChildProcess, so
 /// the child dies with this process (PR_SET_PDEATHSIG, also after SIGKILL) and is terminated
 /// when this process gets SIGTERM/SIGINT/SIGHUP under geometry::installTerminationCleanup; both
-/// collect stdout and stderr through pipes and reap the child before returning. POSIX (Linux).
+/// collect stdout and stderr through pipes (unless ChildProcessOptions::capture_output is false)
+/// and reap the child before returning. POSIX (Linux).
 
 #include <functional>
 #include <string>
