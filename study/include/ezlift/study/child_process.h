@@ -40,7 +40,7 @@ struct ChildProcessOptions {
   bool search_path = false;
   /// True: stdin from /dev/null, stdout and stderr collected into the ChildResult. False: the
   /// child shares this process's stdin, stdout and stderr (its output reaches them as it is
-  /// written; ChildResult::out and ::err stay empty).
+  /// written; the ChildResult's out and err stay empty).
   bool capture_output = true;
 };
 
