@@ -70,7 +70,7 @@ target_include_directories(test_zone_state_index PRIVATE ${PROJECT_SOURCE_DIR}/g
 # (helpers add geometry tests above this line)
 
 # ---- meshes ----
-ezlift_add_test(test_mesh_io meshes/test_mesh_io.cpp LIBS ezlift::meshes assimp::assimp)
+ezlift_add_test(test_mesh_io meshes/test_mesh_io.cpp meshes/test_polyline_tube.cpp LIBS ezlift::meshes assimp::assimp)
 ezlift_add_test(test_cardioid_mesher meshes/test_cardioid_mesher.cpp LIBS ezlift::meshes)
 ezlift_add_test(test_point_in_mesh meshes/test_point_in_mesh.cpp LIBS ezlift::meshes)
 ezlift_add_test(test_mesh_world meshes/test_mesh_world.cpp LIBS ezlift::meshes)

@@ -1,5 +1,6 @@
 // Mesh import/export through the real assimp library: round trips for every export format,
-// per-format behaviour (multi-mesh, names), paths, and bad input.
+// per-format behaviour (multi-mesh, names), paths, and bad input. (The tube mesher:
+// test_polyline_tube.cpp, in the same program.)
 #include "ezlift/meshes/mesh_io.h"
 
 #include <sys/stat.h>
@@ -27,6 +28,7 @@
 
 #include "ezlift/io/input_error.h"
 #include "ezlift/meshes/triangle_mesh.h"
+#include "meshes/mesh_test_shapes.h"
 
 namespace fs = std::filesystem;
 using Eigen::Vector3d;
@@ -42,6 +44,7 @@ using ezlift::meshes::signedVolume;
 using ezlift::meshes::TriangleMesh;
 using ezlift::meshes::tubeAroundPolyline;
 using ezlift::meshes::validateClosedMesh;
+using ezlift::mesh_test::helix;
 
 namespace {
 
@@ -75,16 +78,6 @@ TriangleMesh octahedron(const Vector3d& c, double r) {
   m.triangles = {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4},
                  {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}};
   return m;
-}
-
-/// A helical polyline in the lifted frame: a left turn of radius 2 LU (ψ = arc / radius).
-std::vector<Vector3d> helix(const Vector3d& centre, int n) {
-  std::vector<Vector3d> p;
-  for (int i = 0; i < n; ++i) {
-    const double psi = 0.1 + 1.7 * i / (n - 1);
-    p.push_back(centre + Vector3d(2.0 * std::sin(psi), -2.0 * std::cos(psi), psi));
-  }
-  return p;
 }
 
 /// Four disjoint closed meshes with coordinates that are not exactly representable as floats.
@@ -647,56 +640,6 @@ TEST_F(MeshIoTest, PathAsTube) {
   // A path alone is a valid export.
   exportMeshes(file("only_path.glb"), {}, PathGeometry{pts, 0.0});
   EXPECT_EQ(rawMeshes(file("only_path.glb")).count("path"), 1u);
-}
-
-// ---- tube ----------------------------------------------------------------------------------
-
-double distanceToPolyline(const std::vector<Vector3d>& p, const Vector3d& q) {
-  double best = INFINITY;
-  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
-    const Vector3d d = p[i + 1] - p[i];
-    const double t = std::clamp((q - p[i]).dot(d) / d.squaredNorm(), 0.0, 1.0);
-    best = std::min(best, (p[i] + t * d - q).norm());
-  }
-  return best;
-}
-
-TEST(Tube, StraightTubeIsAPrism) {
-  const std::vector<Vector3d> pts = {Vector3d(0, 0, 0), Vector3d(0, 0, 1), Vector3d(0, 0, 3)};
-  const TriangleMesh t = tubeAroundPolyline(pts, 0.5, 64);
-  EXPECT_NO_THROW(validateClosedMesh(t, "tube"));
-  EXPECT_EQ(t.vertices.size(), 3u * 64 + 2);
-  EXPECT_EQ(t.triangles.size(), 2u * 64 * 2 + 2 * 64);
-  // Regular 64-gon prism: area (n/2) r² sin(2π/n) times length.
-  EXPECT_NEAR(signedVolume(t), 32 * 0.25 * std::sin(2 * kPi / 64) * 3.0, 1e-12);
-  for (std::size_t i = 0; i < 3 * 64; ++i) EXPECT_NEAR(distanceToPolyline(pts, t.vertices[i]), 0.5, 1e-12);
-}
-
-TEST(Tube, BentTubeKeepsItsRadius) {
-  const std::vector<Vector3d> pts = helix(Vector3d(0, 0, 0), 30);
-  const double r = 0.05;
-  const TriangleMesh t = tubeAroundPolyline(pts, r, 12);
-  EXPECT_NO_THROW(validateClosedMesh(t, "tube"));
-  EXPECT_GT(signedVolume(t), 0.0);
-  for (std::size_t i = 0; i < pts.size() * 12; ++i) {
-    const double d = distanceToPolyline(pts, t.vertices[i]);
-    EXPECT_GT(d, r * (1 - 1e-9));
-    EXPECT_LT(d, r * 1.01);  // miter joints: the section keeps the radius
-  }
-  // A right-angle corner, a doubling back and duplicate points still give a closed mesh.
-  EXPECT_NO_THROW(validateClosedMesh(
-      tubeAroundPolyline({Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(1, 0, 0), Vector3d(1, 1, 0),
-                          Vector3d(1, 1, 1), Vector3d(1, 1, -1)}, 0.1),
-      "corners"));
-}
-
-TEST(Tube, RejectsBadInput) {
-  const std::vector<Vector3d> two = {Vector3d(0, 0, 0), Vector3d(1, 0, 0)};
-  EXPECT_THROW(tubeAroundPolyline(two, 0.0), MeshError);
-  EXPECT_THROW(tubeAroundPolyline(two, NAN), MeshError);
-  EXPECT_THROW(tubeAroundPolyline(two, 0.1, 2), MeshError);
-  EXPECT_THROW(tubeAroundPolyline({Vector3d(1, 1, 1), Vector3d(1, 1, 1)}, 0.1), MeshError);
-  EXPECT_THROW(tubeAroundPolyline({Vector3d(0, 0, 0), Vector3d(NAN, 0, 0)}, 0.1), MeshError);
 }
 
 }  // namespace
