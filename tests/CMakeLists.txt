@@ -70,7 +70,7 @@ target_include_directories(test_zone_state_index PRIVATE ${PROJECT_SOURCE_DIR}/g
 # (helpers add geometry tests above this line)
 
 # ---- meshes ----
-ezlift_add_test(test_mesh_io meshes/test_mesh_io.cpp LIBS ezlift::meshes assimp::assimp)
+ezlift_add_test(test_mesh_io meshes/test_mesh_io.cpp meshes/test_polyline_tube.cpp LIBS ezlift::meshes assimp::assimp)
 ezlift_add_test(test_cardioid_mesher meshes/test_cardioid_mesher.cpp LIBS ezlift::meshes)
 ezlift_add_test(test_point_in_mesh meshes/test_point_in_mesh.cpp LIBS ezlift::meshes)
 ezlift_add_test(test_mesh_world meshes/test_mesh_world.cpp LIBS ezlift::meshes)
@@ -87,7 +87,11 @@ ezlift_add_test(test_free_heading_goal planner/test_free_heading_goal.cpp LIBS e
 target_include_directories(test_free_heading_goal PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 ezlift_add_test(test_path_postprocessing planner/test_path_postprocessing.cpp LIBS ezlift::planner)
 ezlift_add_test(test_hybrid_astar planner/test_hybrid_astar.cpp LIBS ezlift::planner ezlift::meshes)
-ezlift_add_test(test_plan planner/test_plan.cpp planner/asan_slow_unwind.cpp LIBS ezlift::planner ezlift::meshes)
+# One program (one link) for planPath and what its tests share (planner/plan_test_support.h):
+# the planners, path files, and the geometry the planned paths go through.
+ezlift_add_test(test_plan planner/test_plan.cpp planner/test_rrt_connect.cpp planner/test_connect_then_rrtstar.cpp
+  planner/test_path_io.cpp planner/test_path_record_check.cpp geometry/test_path_verifier.cpp
+  geometry/test_control_path.cpp planner/asan_slow_unwind.cpp LIBS ezlift::planner ezlift::meshes)
 ezlift_add_test(test_risk_level planner/test_risk_level.cpp LIBS ezlift::planner)
 # Plans and queries from several threads on shared worlds (also run under ThreadSanitizer).
 # With ProblemSetup's tests (two setups on two threads; white-box: planner/src's neighbour grid).
@@ -98,7 +102,13 @@ target_include_directories(test_concurrency PRIVATE ${PROJECT_SOURCE_DIR}/planne
 ezlift_add_test(test_checker_comparison compare/test_checker_comparison.cpp LIBS ezlift::compare nlohmann_json::nlohmann_json)
 
 # ---- study ----
-ezlift_add_test(test_monte_carlo study/test_monte_carlo.cpp LIBS ezlift::study ezlift::planner ezlift::geometry)
+# One program (one link) for the study and its parts (study/monte_carlo_test_support.h).
+ezlift_add_test(test_monte_carlo study/test_monte_carlo.cpp study/test_monte_carlo_protocol.cpp study/test_monte_carlo_trial.cpp
+  study/test_monte_carlo_records.cpp study/test_monte_carlo_summary.cpp study/test_trials_file.cpp
+  LIBS ezlift::study ezlift::planner ezlift::geometry)
+# test_plan and test_monte_carlo, one file per concept, compile as one unit each (a unity build,
+# build time only; docs/ci_time.md). Their files' anonymous-namespace helpers must differ in name.
+set_target_properties(test_plan test_monte_carlo PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 ezlift_add_test(test_child_process study/test_child_process.cpp LIBS ezlift::study)
 ezlift_add_test(test_plan_comparison study/test_plan_comparison.cpp LIBS ezlift::study ezlift::compare nlohmann_json::nlohmann_json)
 
