@@ -82,9 +82,15 @@ endif()
 #    Consequence for contributors: file-local names (anonymous namespaces, static functions) must
 #    not clash between the files of one target; a shared helper goes into an internal header.
 option(EZLIFT_UNITY_BUILD "Compile each library, the CLI and the Python module in unity batches" ON)
+# ezlift_unity_build(TARGET [BATCH_SIZE]): BATCH_SIZE files per unity source (default 8; fewer
+# for very heavy files, so that both cores stay busy).
 function(ezlift_unity_build target)
+  set(batch 8)
+  if(ARGC GREATER 1)
+    set(batch ${ARGV1})
+  endif()
   if(EZLIFT_UNITY_BUILD)
-    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${batch})
   endif()
 endfunction()
 option(EZLIFT_USE_LLD "Link with lld (-fuse-ld=lld) when the compiler accepts it" ON)

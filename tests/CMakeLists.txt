@@ -80,6 +80,7 @@ target_include_directories(test_geometry PRIVATE ${PROJECT_SOURCE_DIR}/geometry/
 # White-box: the mesh world's narrowphase and broadphase (meshes/src).
 ezlift_add_test(test_meshes
   meshes/test_mesh_io.cpp
+  meshes/test_polyline_tube.cpp
   meshes/test_cardioid_mesher.cpp
   meshes/test_point_in_mesh.cpp
   meshes/test_mesh_world.cpp
@@ -101,7 +102,16 @@ ezlift_add_test(test_planner
 target_include_directories(test_planner PRIVATE ${PROJECT_SOURCE_DIR}/planner/src)
 # planPath end to end; its own program because asan_slow_unwind.cpp gives it ASan's slow
 # unwinder (the OMPL leak suppressions need full stacks; tools/sanitizers/lsan.supp).
-ezlift_add_test(test_plan planner/test_plan.cpp planner/asan_slow_unwind.cpp LIBS ezlift::planner ezlift::meshes)
+ezlift_add_test(test_plan
+  planner/test_plan.cpp
+  planner/test_rrt_connect.cpp
+  planner/test_connect_then_rrtstar.cpp
+  planner/test_path_io.cpp
+  planner/test_path_record_check.cpp
+  geometry/test_path_verifier.cpp
+  geometry/test_control_path.cpp
+  planner/asan_slow_unwind.cpp
+  LIBS ezlift::planner ezlift::meshes)
 # Plans and queries from several threads on shared worlds; also built and run under
 # ThreadSanitizer (tools/run_tests.sh builds only the programs its TSan tests are in).
 ezlift_add_test(test_concurrency planner/test_concurrency.cpp LIBS ezlift::planner ezlift::meshes)
@@ -111,6 +121,11 @@ target_include_directories(test_concurrency PRIVATE ${PROJECT_SOURCE_DIR}/planne
 ezlift_add_test(test_study
   compare/test_checker_comparison.cpp
   study/test_monte_carlo.cpp
+  study/test_monte_carlo_protocol.cpp
+  study/test_monte_carlo_trial.cpp
+  study/test_monte_carlo_records.cpp
+  study/test_monte_carlo_summary.cpp
+  study/test_trials_file.cpp
   study/test_child_process.cpp
   study/test_plan_comparison.cpp
   LIBS ezlift::study ezlift::compare ezlift::planner ezlift::geometry nlohmann_json::nlohmann_json)
