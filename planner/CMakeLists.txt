@@ -19,6 +19,7 @@ ezlift_add_module(planner
   src/problem_setup.cpp
   src/ompl_seed.cpp
   src/plan.cpp
+  src/plan_option_names.cpp
   src/risk_level.cpp
   src/path_io.cpp
   src/path_record_check.cpp

@@ -23,6 +23,7 @@
 #include "ezlift/geometry/path_verifier.h"
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/planner/plan.h"
+#include "ezlift/planner/plan_option_names.h"
 #include "ezlift/planner/problem_setup.h"
 
 using namespace ezlift;
@@ -166,6 +167,49 @@ TEST(ProblemSetup, PlanPathErrorsNameLibraryParameters) {
   opt.iterations.reset();
   opt.time_budget_s = -1.0;
   EXPECT_EQ(field(opt), "PlanOptions::time_budget_s");
+}
+
+// planPathWithOptionNames: a mapped field takes the caller's name (same file and reason); an
+// unmapped one, and the scenario's errors, pass through unchanged.
+TEST(ProblemSetup, PlanPathWithOptionNamesRenamesMappedFieldsOnly) {
+  const Scenario s = defaultScenario();
+  const AnalyticChecker checker(s.zones, s.domain);
+  const planner::PlanOptionNames names = {{"PlanOptions::planner", "--planner"}, {"PlanOptions::params", "params"}};
+  const auto error = [&](const Scenario& scenario, const planner::PlanOptions& opt) {
+    try {
+      planner::planPathWithOptionNames(scenario, checker, opt, names);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(none)");
+  };
+  const auto library = [&](const Scenario& scenario, const planner::PlanOptions& opt) {
+    try {
+      planner::planPath(scenario, checker, opt);
+    } catch (const InputError& e) {
+      return e;
+    }
+    return InputError("", "", "");
+  };
+  planner::PlanOptions opt;
+  opt.iterations = 10;
+  opt.planner = "no-such-planner";
+  const InputError planner_error = library(s, opt);
+  EXPECT_EQ(error(s, opt), planner_error.file() + ": --planner: " + planner_error.reason());
+  opt.planner = "rrtstar";
+  opt.params = {{"no_such_param", "1"}};
+  const InputError param_error = library(s, opt);
+  EXPECT_EQ(error(s, opt), param_error.file() + ": params: " + param_error.reason());
+  opt.params.clear();
+  opt.iterations = 0;
+  EXPECT_EQ(error(s, opt), std::string(library(s, opt).what()));  // not in the map
+  EXPECT_NE(error(s, opt).find("PlanOptions::iterations"), std::string::npos);
+  opt.iterations = 10;
+  Scenario inside = s;
+  inside.start.x = inside.zones.at(0).center().x();
+  inside.start.y = inside.zones.at(0).center().y();
+  EXPECT_EQ(error(inside, opt), std::string(library(inside, opt).what()));
+  EXPECT_NE(error(inside, opt), "(none)");
 }
 
 // The planners' exact neighbour structures take the grid of the setup's own domain (a planner
