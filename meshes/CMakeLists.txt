@@ -12,6 +12,7 @@ ezlift_add_module(meshes
   src/compact_obb_tree.cpp
   src/footprint_grid.cpp
   src/zone_meshes.cpp
+  src/checker_factory.cpp
 )
 target_link_libraries(ezlift_meshes PUBLIC ezlift::geometry PRIVATE fcl assimp::assimp Threads::Threads)
 # Precompiled headers (build speed only; see the top-level CMakeLists.txt).

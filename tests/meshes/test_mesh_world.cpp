@@ -11,6 +11,7 @@
 #include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/cardioid_range.h"
+#include "ezlift/meshes/checker_factory.h"
 #include "ezlift/meshes/mesh_world.h"
 #include "ezlift/io/input_error.h"
 #include "ezlift/meshes/zone_meshes.h"
@@ -266,4 +267,34 @@ TEST(MeshWorld, SizeGuardCountsDistinctShapes) {
   EXPECT_THROW(ezlift::meshes::requireMeshableZones(zones, opt, "s.json"), ezlift::InputError);
   zones.push_back(EngagementZone::cardioid({0.0, 1.0}, 0.15, 0.01));  // a second shape
   EXPECT_EQ(ezlift::meshes::groupZoneShapes(zones).back(), 1u);
+}
+
+// The checker factory: each kind by name, and the world's memory guard before any meshing (the
+// error names the caller's file and the field "zones").
+TEST(CheckerFactory, BuildsEachKindAndGuardsTheWorld) {
+  const Domain domain;
+  const std::vector<EngagementZone> zones = {EngagementZone::cardioid({0.5, 0.5}, 0.15)};
+  const auto analytic = ezlift::meshes::makeChecker(CheckerKind::kAnalytic, zones, domain, MeshWorldOptions{1e-2}, "s.json");
+  EXPECT_EQ(analytic->name(), "analytic");
+  EXPECT_NE(dynamic_cast<const AnalyticChecker*>(analytic.get()), nullptr);
+  const auto mesh = ezlift::meshes::makeChecker(CheckerKind::kMesh, zones, domain, MeshWorldOptions{1e-2}, "s.json");
+  EXPECT_EQ(mesh->name(), "mesh");
+  const auto* world = dynamic_cast<const MeshWorld*>(mesh.get());
+  ASSERT_NE(world, nullptr);
+  EXPECT_EQ(world->options().max_error, 1e-2);
+  EXPECT_FALSE(mesh->checkState({0.5, 0.5, 0.0}).free);
+  EXPECT_TRUE(mesh->checkState({0.05, 0.05, 0.0}).free);
+
+  std::vector<EngagementZone> distinct;  // 4000 shapes: far beyond kMaxZoneMeshTriangles at 1e-3
+  for (int i = 0; i < 4000; ++i) distinct.push_back(EngagementZone::cardioid({0.5, 0.5}, 0.1 + 1e-5 * i));
+  try {
+    (void)ezlift::meshes::makeChecker(CheckerKind::kMesh, distinct, domain, MeshWorldOptions{1e-3}, "s.json");
+    ADD_FAILURE() << "no InputError";
+  } catch (const ezlift::InputError& e) {
+    EXPECT_EQ(e.file(), "s.json");
+    EXPECT_EQ(e.field(), "zones");
+    EXPECT_NE(e.reason().find("distinct shapes"), std::string::npos) << e.what();
+  }
+  // The analytic checker needs no meshing, so no guard.
+  EXPECT_NO_THROW(ezlift::meshes::makeChecker(CheckerKind::kAnalytic, distinct, domain, MeshWorldOptions{1e-3}, "s.json"));
 }
