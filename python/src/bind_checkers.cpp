@@ -10,8 +10,8 @@
 #include "ezlift/geometry/checker_kind.h"
 #include "ezlift/geometry/dubins.h"
 #include "ezlift/geometry/scenario_io.h"
+#include "ezlift/meshes/checker_factory.h"
 #include "ezlift/meshes/mesh_world.h"
-#include "ezlift/meshes/zone_meshes.h"
 
 namespace ezlift::python {
 
@@ -30,10 +30,11 @@ struct Analytic final : Checker {
 
 struct Mesh final : Checker {
   Mesh(geometry::Scenario s, double max_error)
-      : Checker(std::move(s)), world(scenario.zones, scenario.domain, meshes::MeshWorldOptions{max_error}) {}
-  const geometry::CollisionChecker& checker() const override { return world; }
-  int containing(const LiftedState& st) const override { return world.obstacleContaining(st); }
-  meshes::MeshWorld world;
+      : Checker(std::move(s)),
+        world(meshes::makeMeshWorld(scenario.zones, scenario.domain, meshes::MeshWorldOptions{max_error}, "<scenario>")) {}
+  const geometry::CollisionChecker& checker() const override { return *world; }
+  int containing(const LiftedState& st) const override { return world->obstacleContaining(st); }
+  std::unique_ptr<meshes::MeshWorld> world;  // never null
 };
 
 double turnRadiusArg(const Checker& c, const py::object& r) {
@@ -199,18 +200,17 @@ max_error LU of its solid) in FCL BVHs. Building it meshes every zone (the GIL i
                throw InputError("<argument>", "max_error", "must be a finite number > 0");
              }
              geometry::validateScenario(s, "<scenario>");
-             meshes::requireMeshableZones(s.zones, {max_error}, "<scenario>");
              py::gil_scoped_release release;
              return std::make_unique<Mesh>(s, max_error);
            }),
            py::arg("scenario"), py::arg("max_error") = 1e-3)
-      .def_property_readonly("max_error", [](const Mesh& c) { return c.world.options().max_error; }, "LU")
-      .def_property_readonly("triangle_count", [](const Mesh& c) { return c.world.triangleCount(); }, "Triangles over all zone meshes.")
-      .def_property_readonly("build_seconds", [](const Mesh& c) { return c.world.buildSeconds(); }, "s spent meshing and building BVHs.")
-      .def_property_readonly("obstacle_count", [](const Mesh& c) { return c.world.obstacleCount(); }, "Number of meshes (one per zone).")
+      .def_property_readonly("max_error", [](const Mesh& c) { return c.world->options().max_error; }, "LU")
+      .def_property_readonly("triangle_count", [](const Mesh& c) { return c.world->triangleCount(); }, "Triangles over all zone meshes.")
+      .def_property_readonly("build_seconds", [](const Mesh& c) { return c.world->buildSeconds(); }, "s spent meshing and building BVHs.")
+      .def_property_readonly("obstacle_count", [](const Mesh& c) { return c.world->obstacleCount(); }, "Number of meshes (one per zone).")
       .def("mesh", [](const Mesh& c, std::size_t i) {
-            if (i >= c.world.obstacleCount()) throw py::index_error("obstacle index out of range");
-            const auto& mesh = c.world.obstacleMesh(i);
+            if (i >= c.world->obstacleCount()) throw py::index_error("obstacle index out of range");
+            const auto& mesh = c.world->obstacleMesh(i);
             py::array_t<double> v({static_cast<py::ssize_t>(mesh.vertices.size()), py::ssize_t{3}});
             py::array_t<std::int32_t> f({static_cast<py::ssize_t>(mesh.triangles.size()), py::ssize_t{3}});
             auto rv = v.mutable_unchecked<2>();
@@ -221,7 +221,7 @@ max_error LU of its solid) in FCL BVHs. Building it meshes every zone (the GIL i
             for (std::size_t k = 0; k < mesh.triangles.size(); ++k) {
               for (int j = 0; j < 3; ++j) rf(k, j) = mesh.triangles[k][j];
             }
-            return py::make_tuple(c.world.obstacleName(i), v, f);
+            return py::make_tuple(c.world->obstacleName(i), v, f);
           }, py::arg("index"), "(name, vertices (n, 3) float64, faces (m, 3) int32) of obstacle `index` as queried.");
 }
 

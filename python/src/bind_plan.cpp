@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -10,17 +9,16 @@
 #include <pybind11/stl.h>
 
 #include "bindings.h"
-#include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/checker_kind.h"
 #include "ezlift/geometry/path_risk.h"
 #include "ezlift/geometry/path_verifier.h"
 #include "ezlift/geometry/scenario_io.h"
-#include "ezlift/meshes/mesh_world.h"
-#include "ezlift/meshes/zone_meshes.h"
+#include "ezlift/meshes/checker_factory.h"
 #include "ezlift/planner/path_io.h"
 #include "ezlift/planner/ompl_seed.h"
 #include "ezlift/planner/path_record_check.h"
 #include "ezlift/planner/plan.h"
+#include "ezlift/planner/plan_option_names.h"
 #include "ezlift/planner/planner_factory.h"
 #include "ezlift/planner/risk_level.h"
 
@@ -79,20 +77,10 @@ py::dict riskDict(const geometry::PathRisk& r) {
 }
 
 // planPath's errors name PlanOptions' fields; plan()'s name its arguments.
-planner::PlanResult planWithArgumentNames(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
-                                          const planner::PlanOptions& options) {
-  const std::map<std::string, std::string> arguments = {{"PlanOptions::planner", "planner"},
-                                                        {"PlanOptions::params", "params"},
-                                                        {"PlanOptions::time_budget_s", "time"},
-                                                        {"PlanOptions::iterations", "iterations"}};
-  try {
-    return planner::planPath(scenario, checker, options);
-  } catch (const InputError& e) {
-    const auto argument = arguments.find(e.field());
-    if (argument == arguments.end()) throw;
-    throw InputError(e.file(), argument->second, e.reason());
-  }
-}
+const planner::PlanOptionNames kPlanArguments = {{"PlanOptions::planner", "planner"},
+                                                 {"PlanOptions::params", "params"},
+                                                 {"PlanOptions::time_budget_s", "time"},
+                                                 {"PlanOptions::iterations", "iterations"}};
 
 std::unique_ptr<Plan> runPlan(const geometry::Scenario& nominal, const std::string& planner_name,
                               const py::object& checker, std::optional<double> time, std::optional<long long> iterations,
@@ -143,7 +131,6 @@ std::unique_ptr<Plan> runPlan(const geometry::Scenario& nominal, const std::stri
     }
     kind = row->kind;
     if (!std::isfinite(max_error) || max_error <= 0.0) throw InputError("<argument>", "max_error", "must be a finite number > 0");
-    if (kind == geometry::CheckerKind::kMesh) meshes::requireMeshableZones(scenario.zones, {max_error}, "<scenario>");
   } else if (py::isinstance<Checker>(checker)) {
     given = checker.cast<const Checker*>();
     if (scaled) {
@@ -155,6 +142,13 @@ std::unique_ptr<Plan> runPlan(const geometry::Scenario& nominal, const std::stri
     }
   } else {
     throw InputError("<argument>", "checker", "must be " + checker_names + " or an ezlift.CollisionChecker");
+  }
+  // A checker by name (the scaled zones when range_scale or max_risk is given): its input errors
+  // come before the seed warning below.
+  std::unique_ptr<geometry::CollisionChecker> built;
+  if (!given) {
+    py::gil_scoped_release release;
+    built = meshes::makeChecker(kind, scenario.zones, scenario.domain, meshes::MeshWorldOptions{max_error}, "<scenario>");
   }
   // OMPL seeds its generators once per process (ompl_seed.h): the first plan's seed.
   const std::optional<std::uint32_t> first_seed = planner::omplSeed();
@@ -169,15 +163,7 @@ std::unique_ptr<Plan> runPlan(const geometry::Scenario& nominal, const std::stri
   out->speed = scenario.vehicle.speed;
   {
     py::gil_scoped_release release;
-    if (given) {
-      out->result = planWithArgumentNames(scenario, given->checker(), opt);
-    } else if (kind == geometry::CheckerKind::kMesh) {
-      const meshes::MeshWorld world(scenario.zones, scenario.domain, meshes::MeshWorldOptions{max_error});
-      out->result = planWithArgumentNames(scenario, world, opt);
-    } else {
-      const geometry::AnalyticChecker analytic(scenario.zones, scenario.domain);
-      out->result = planWithArgumentNames(scenario, analytic, opt);
-    }
+    out->result = planner::planPathWithOptionNames(scenario, given ? given->checker() : *built, opt, kPlanArguments);
     out->record = planner::makeRiskLevelRecord(out->result, nominal, opt, level);
   }
   return out;

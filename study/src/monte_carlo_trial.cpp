@@ -8,9 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "ezlift/geometry/analytic_checker.h"
+#include "ezlift/geometry/checker_kind.h"
 #include "ezlift/io/input_error.h"
 #include "ezlift/io/strict_json.h"
-#include "ezlift/meshes/mesh_world.h"
+#include "ezlift/meshes/checker_factory.h"
 
 namespace ezlift::study {
 
@@ -78,11 +79,6 @@ class LineReader {
   std::string source_;
   Json j_;
 };
-
-std::unique_ptr<geometry::CollisionChecker> makeChecker(const std::string& name, const geometry::Scenario& s, double max_error) {
-  if (name == "mesh") return std::make_unique<meshes::MeshWorld>(s.zones, s.domain, meshes::MeshWorldOptions{max_error});
-  return std::make_unique<geometry::AnalyticChecker>(s.zones, s.domain);
-}
 
 }  // namespace
 
@@ -275,7 +271,9 @@ FilterRecord runFilter(const MonteCarloProtocol& protocol, const ScenarioRef& re
 TrialRecord runTrial(const MonteCarloProtocol& protocol, const TrialKey& key, const std::vector<std::size_t>& budget_indices) {
   const ScenarioRef ref = scenarioRef(protocol, key.zones, key.scenario);
   const geometry::Scenario scenario = makeScenario(protocol, ref);
-  const std::unique_ptr<geometry::CollisionChecker> checker = makeChecker(key.checker, scenario, protocol.max_error);
+  const std::unique_ptr<geometry::CollisionChecker> checker =
+      meshes::makeChecker(geometry::parseCheckerKind(key.checker, "<trial>", "checker"), scenario.zones, scenario.domain,
+                          meshes::MeshWorldOptions{protocol.max_error}, "<scenario " + filterKeyString(ref.zones, ref.index) + ">");
   std::vector<Budget> budgets;
   if (budget_indices.empty()) {
     budgets = protocol.budgets;

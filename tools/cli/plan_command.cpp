@@ -2,23 +2,23 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <memory>
 
 #include "commands.h"
-#include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/checker_kind.h"
 #include "ezlift/geometry/default_scenario.h"
 #include "ezlift/io/input_error.h"
 #include "ezlift/geometry/path_risk.h"
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/io/text_file.h"
+#include "ezlift/meshes/checker_factory.h"
 #include "ezlift/meshes/mesh_io.h"
 #include "ezlift/meshes/mesh_world.h"
 #include "ezlift/meshes/zone_meshes.h"
 #include "ezlift/planner/path_io.h"
 #include "ezlift/planner/path_record_check.h"
 #include "ezlift/planner/plan.h"
+#include "ezlift/planner/plan_option_names.h"
 #include "ezlift/planner/risk_level.h"
 
 namespace ezlift::cli {
@@ -40,20 +40,10 @@ std::vector<planner::PlannerParam> parseParams(const std::vector<std::string>& r
 }
 
 // planPath's errors name PlanOptions' fields; the command line's name its flags.
-planner::PlanResult planWithFlagNames(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
-                                      const planner::PlanOptions& options) {
-  const std::map<std::string, std::string> kFlags = {{"PlanOptions::planner", "--planner"},
-                                                            {"PlanOptions::params", "--param"},
-                                                            {"PlanOptions::time_budget_s", "--time"},
-                                                            {"PlanOptions::iterations", "--iterations"}};
-  try {
-    return planner::planPath(scenario, checker, options);
-  } catch (const InputError& e) {
-    const auto flag = kFlags.find(e.field());
-    if (flag == kFlags.end()) throw;
-    throw InputError(e.file(), flag->second, e.reason());
-  }
-}
+const planner::PlanOptionNames kPlanFlags = {{"PlanOptions::planner", "--planner"},
+                                             {"PlanOptions::params", "--param"},
+                                             {"PlanOptions::time_budget_s", "--time"},
+                                             {"PlanOptions::iterations", "--iterations"}};
 
 std::string formatMargin(double m) { return std::isfinite(m) ? std::to_string(m) : std::string("inf"); }
 
@@ -112,18 +102,14 @@ int runPlan(const PlanCommandOptions& o) {
   opt.seed = o.seed;
   opt.motion_validation = o.baseline ? planner::MotionValidation::kDiscrete : planner::MotionValidation::kPieces;
 
-  std::unique_ptr<geometry::CollisionChecker> checker;
-  std::unique_ptr<meshes::MeshWorld> world;
-  // The world holds one mesh per distinct zone shape; an export writes one per zone.
-  if (checker_kind == geometry::CheckerKind::kMesh) meshes::requireMeshableWorld(planning.zones, {o.max_error}, source);
+  // An export writes one mesh per zone (checked before the checker is built); the world holds one
+  // per distinct zone shape (makeChecker's guard).
   if (o.mesh_output) meshes::requireMeshableZones(scenario.zones, {o.max_error}, source);
-  if (checker_kind == geometry::CheckerKind::kMesh) {
-    world = std::make_unique<meshes::MeshWorld>(planning.zones, planning.domain, meshes::MeshWorldOptions{o.max_error});
-  } else {
-    checker = std::make_unique<geometry::AnalyticChecker>(planning.zones, planning.domain);
-  }
-  const geometry::CollisionChecker& used = world ? static_cast<const geometry::CollisionChecker&>(*world) : *checker;
-  planner::PlanResult result = planWithFlagNames(planning, used, opt);
+  const std::unique_ptr<geometry::CollisionChecker> checker =
+      meshes::makeChecker(checker_kind, planning.zones, planning.domain, meshes::MeshWorldOptions{o.max_error}, source);
+  const auto* world = dynamic_cast<const meshes::MeshWorld*>(checker.get());  // null unless kMesh
+  const geometry::CollisionChecker& used = *checker;
+  planner::PlanResult result = planner::planPathWithOptionNames(planning, used, opt, kPlanFlags);
 
   const planner::PathRecord record = planner::makeRiskLevelRecord(result, scenario, opt, level);
   if (o.output) {
