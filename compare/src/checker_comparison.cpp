@@ -11,7 +11,7 @@
 #include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/io/input_error.h"
 #include "ezlift/meshes/cardioid_mesher.h"
-#include "ezlift/meshes/zone_meshes.h"
+#include "ezlift/meshes/checker_factory.h"
 
 namespace ezlift::compare {
 
@@ -178,42 +178,6 @@ double timerOverheadNs() {
   return summarizeTimes(std::move(d)).median;
 }
 
-void detail::shrinkAboutAxis(meshes::TriangleMesh& mesh, const Eigen::Vector2d& center, double factor) {
-  if (!(std::isfinite(factor) && factor > 0.0)) {
-    throw std::invalid_argument("shrinkAboutAxis: factor must be finite and > 0");
-  }
-  for (auto& v : mesh.vertices) {
-    v.x() = center.x() + factor * (v.x() - center.x());
-    v.y() = center.y() + factor * (v.y() - center.y());
-  }
-}
-
-std::unique_ptr<meshes::MeshWorld> buildMeshWorld(const std::vector<geometry::EngagementZone>& zones,
-                                                  const geometry::Domain& domain,
-                                                  const meshes::MeshWorldOptions& options, double shrink_factor,
-                                                  double* build_s) {
-  // Shared meshes unless shrunk (a shrunk world holds one mesh per zone).
-  if (shrink_factor == 1.0) {
-    meshes::requireMeshableWorld(zones, meshes::ZoneMeshOptions{options.max_error}, "<scenario>");
-  } else {
-    meshes::requireMeshableZones(zones, meshes::ZoneMeshOptions{options.max_error}, "<scenario>");
-  }
-  const auto t0 = Clock::now();
-  std::unique_ptr<meshes::MeshWorld> world;
-  if (shrink_factor == 1.0) {
-    world = std::make_unique<meshes::MeshWorld>(zones, domain, options);
-  } else {
-    world = std::make_unique<meshes::MeshWorld>(std::vector<geometry::EngagementZone>{}, domain, options);
-    for (std::size_t i = 0; i < zones.size(); ++i) {
-      meshes::ZoneMesh zm = meshes::meshZone(zones[i], meshes::ZoneMeshOptions{options.max_error});
-      detail::shrinkAboutAxis(zm.mesh, zones[i].center(), shrink_factor);
-      world->addObstacle(meshes::zoneMeshName(i), zm.mesh);
-    }
-  }
-  if (build_s) *build_s = std::chrono::duration<double>(Clock::now() - t0).count();
-  return world;
-}
-
 void validateCompareOptions(const CompareOptions& o) {
   if (o.max_errors.empty()) throw InputError("<argument>", "--max-error", "needs at least one value");
   for (double e : o.max_errors) {
@@ -231,12 +195,19 @@ void validateCompareOptions(const CompareOptions& o) {
   if (!(o.seam_fraction >= 0.0 && o.seam_fraction <= 1.0)) {
     throw InputError("<argument>", "--seam-fraction", "must be in [0, 1]");
   }
-  if (!(std::isfinite(o.test_shrink_factor) && o.test_shrink_factor > 0.0 && o.test_shrink_factor <= 10.0)) {
-    throw InputError("<argument>", "--test-shrink-mesh", "must be in (0, 10]");
-  }
 }
 
 std::vector<ComparisonEntry> compareCheckers(const geometry::Scenario& scenario, const CompareOptions& options,
+                                             void (*progress)(const std::string&)) {
+  const MeshWorldBuilder conservative = [](const std::vector<geometry::EngagementZone>& zones,
+                                           const geometry::Domain& domain, const meshes::MeshWorldOptions& o) {
+    return meshes::makeMeshWorld(zones, domain, o, "<scenario>");
+  };
+  return compareCheckers(scenario, options, conservative, progress);
+}
+
+std::vector<ComparisonEntry> compareCheckers(const geometry::Scenario& scenario, const CompareOptions& options,
+                                             const MeshWorldBuilder& build_mesh_world,
                                              void (*progress)(const std::string&)) {
   validateCompareOptions(options);
   const auto say = [progress](const std::string& line) {
@@ -260,7 +231,6 @@ std::vector<ComparisonEntry> compareCheckers(const geometry::Scenario& scenario,
     world_options.max_error = max_error;
     entry.mesh.max_error = max_error;
     entry.mesh.helix_chord_error = world_options.helix_chord_error;
-    entry.mesh.shrink_factor = options.test_shrink_factor;
     // The proven bounds (meshing again is cheap next to the BVHs; not part of build_s).
     try {
       for (const auto& z : scenario.zones) {
@@ -270,8 +240,10 @@ std::vector<ComparisonEntry> compareCheckers(const geometry::Scenario& scenario,
     } catch (const std::invalid_argument& e) {
       throw InputError("<argument>", "--max-error", e.what());
     }
-    const std::unique_ptr<meshes::MeshWorld> world = buildMeshWorld(
-        scenario.zones, scenario.domain, world_options, options.test_shrink_factor, &entry.mesh.build_s);
+    const auto t0 = Clock::now();
+    const std::unique_ptr<meshes::MeshWorld> world = build_mesh_world(scenario.zones, scenario.domain, world_options);
+    entry.mesh.build_s = std::chrono::duration<double>(Clock::now() - t0).count();
+    if (!world) throw std::invalid_argument("compareCheckers: the mesh world builder returned no world");
     entry.mesh.triangles = world->triangleCount();
     {
       std::ostringstream msg;

@@ -143,7 +143,6 @@ std::string reportToJson(const ComparisonReport& r, int exit_code) {
                  {"triangles", e.mesh.triangles},
                  {"build_s", number(e.mesh.build_s)},
                  {"helix_chord_error", number(e.mesh.helix_chord_error)}};
-    if (e.mesh.shrink_factor != 1.0) mesh["test_shrink_factor"] = number(e.mesh.shrink_factor);
     entries.push_back({{"mesh", std::move(mesh)}, {"states", statsJson(e.states, false)},
                        {"motions", statsJson(e.motions, true)}});
   }
@@ -225,10 +224,9 @@ std::string reportToText(const ComparisonReport& r, int exit_code) {
                 "clearances within bound");
   o << line;
   for (const auto& e : r.entries) {
-    std::snprintf(line, sizeof line, "%-9.0e %10zu %11.3e %9.3f %s%s\n", e.mesh.max_error, e.mesh.triangles,
+    std::snprintf(line, sizeof line, "%-9.0e %10zu %11.3e %9.3f %s\n", e.mesh.max_error, e.mesh.triangles,
                   e.mesh.error_bound, e.mesh.build_s,
-                  e.states.clearance_within_bound() && e.motions.clearance_within_bound() ? "yes" : "NO",
-                  e.mesh.shrink_factor != 1.0 ? "   (TEST HOOK: mesh shrunk, not conservative)" : "");
+                  e.states.clearance_within_bound() && e.motions.clearance_within_bound() ? "yes" : "NO");
     o << line;
   }
   for (const auto& e : r.entries) {

@@ -147,7 +147,9 @@ PY
 check plan-boxed 3 "$EZ" plan --scenario "$TMP/boxed.json" --time 0.2 --output "$TMP/boxed_path.json"
 grep -q '"no_solution"' "$TMP/boxed_path.json" && pass=$((pass + 1)) || { echo "FAIL boxed path file"; fail=$((fail + 1)); }
 
-# compare: exit 0 with the real meshes, 4 with the test-only shrunk ones, 2 for bad input
+# compare: exit 0 with the real meshes, 2 for bad input (exit 4, a mesh that misses collisions, cannot
+# be reached with ezlift's conservative meshes: tests/compare/test_checker_comparison.cpp injects a
+# shrunk mesh world into the library's compare and checks the verdict, the listing and the report)
 check compare-ok 0 "$EZ" compare --states 1500 --motions 200 --max-error 1e-2,3e-3 --output "$TMP/cmp.json" -q
 python3 - "$TMP/cmp.json" <<'PY' && pass=$((pass + 1)) || { echo "FAIL compare JSON fields"; fail=$((fail + 1)); }
 import json, sys
@@ -167,10 +169,6 @@ assert d["entries"][0]["states"]["confusion"]["mesh_only"] > d["entries"][1]["st
 assert d["exit_code"] == 0
 PY
 grep -q "both_free" "$TMP/out" && pass=$((pass + 1)) || { echo "FAIL compare table on stdout"; fail=$((fail + 1)); }
-check compare-shrunk 4 "$EZ" compare --states 500 --motions 100 --max-error 1e-2 --test-shrink-mesh 0.8 --output "$TMP/cmp4.json" -q
-grep -q "ANALYTIC-ONLY" "$TMP/out" && pass=$((pass + 1)) || { echo "FAIL compare-shrunk lists no cases"; fail=$((fail + 1)); }
-python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); e=d["entries"][0]["states"]; assert e["confusion"]["analytic_only"]>0 and {"x","y","psi"} <= set(e["analytic_only_cases"][0]) and d["exit_code"]==4' "$TMP/cmp4.json" \
-  && pass=$((pass + 1)) || { echo "FAIL compare-shrunk JSON"; fail=$((fail + 1)); }
 check compare-plan 0 "$EZ" compare --states 100 --motions 20 --max-error 1e-2 --plan --iterations 800 --runs 1 --output "$TMP/cmpp.json" -q
 python3 -c 'import json,sys; p=json.load(open(sys.argv[1]))["plan"]; assert [c["checker"] for c in p["checkers"]]==["analytic","mesh"] and all(c["verification_failures"]==0 for c in p["checkers"])' "$TMP/cmpp.json" \
   && pass=$((pass + 1)) || { echo "FAIL compare --plan JSON"; fail=$((fail + 1)); }
@@ -180,7 +178,7 @@ check compare-negative-error 2 "$EZ" compare --max-error -1e-3
 check compare-tiny-error 2 "$EZ" compare --states 10 --motions 10 --max-error 1e-9 --output "$TMP/cmpbad.json"
 check compare-negative-states 2 "$EZ" compare --states -5
 check compare-bad-length 2 "$EZ" compare --max-length 0
-check compare-bad-shrink 2 "$EZ" compare --test-shrink-mesh 0
+check compare-no-test-hook 2 "$EZ" compare --states 10 --motions 10 --test-shrink-mesh 0.8
 check compare-bad-runs 2 "$EZ" compare --plan --runs 0
 check compare-bad-planner 2 "$EZ" compare --states 10 --motions 10 --max-error 1e-2 --plan --planner nosuch --time 0.05 --output "$TMP/cmpbad.json"
 check compare-missing-scenario 2 "$EZ" compare --scenario "$TMP/nope.json"

@@ -1,5 +1,6 @@
 // ezlift compare's engine: sampling, clearances, the confusion matrix on a fixed scenario, the
 // trade-off against max_error, the non-conservative test hook, the report (plan-level runs: tests/study/test_plan_comparison.cpp).
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -17,6 +18,7 @@
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/geometry/table_range.h"
 #include "ezlift/io/input_error.h"
+#include "shrunk_mesh_world.h"
 
 using namespace ezlift;
 using namespace ezlift::compare;
@@ -174,22 +176,31 @@ TEST(CheckerComparison, MeshOnlyHitsShrinkWithMaxError) {
   EXPECT_LT(coarse.mesh.triangles, fine.mesh.triangles);
 }
 
-TEST(CheckerComparison, ShrunkMeshHookMakesAnalyticOnlyHitsAndExitFour) {
+TEST(CheckerComparison, InjectedShrunkMeshWorldMakesAnalyticOnlyHitsAndExitFour) {
   CompareOptions o;
   o.max_errors = {1e-2};
   o.states = 1500;
   o.motions = 300;
-  o.test_shrink_factor = 0.8;
   ComparisonReport report;
   report.scenario = "<default>";
   report.options = o;
   const geometry::Scenario scenario = geometry::defaultScenario();
-  report.entries = compareCheckers(scenario, o);
+  report.entries = compareCheckers(scenario, o, test::shrunkMeshWorlds(0.8));
   const ComparisonEntry& e = report.entries.at(0);
   EXPECT_GT(e.states.confusion.analytic_only, 0u);
   EXPECT_GT(e.motions.confusion.analytic_only, 0u);
   EXPECT_EQ(e.states.analytic_only_cases.size(), e.states.confusion.analytic_only);
-  EXPECT_EQ(e.mesh.shrink_factor, 0.8);
+  // The world compared is the injected one (each zone's own mesh); the bound it is held to stays
+  // that of the conservative meshes at the max-error.
+  std::size_t triangles = 0;
+  double error_bound = 0.0;
+  for (const auto& z : scenario.zones) {
+    const meshes::ZoneMesh zm = meshes::meshZone(z, meshes::ZoneMeshOptions{1e-2});
+    triangles += zm.mesh.triangles.size();
+    error_bound = std::max(error_bound, zm.error_bound);
+  }
+  EXPECT_EQ(e.mesh.triangles, triangles);
+  EXPECT_EQ(e.mesh.error_bound, error_bound);
   // Each listed case is a real analytic hit at the listed coordinates.
   const geometry::AnalyticChecker analytic(scenario.zones, scenario.domain);
   for (const auto& c : e.states.analytic_only_cases) {
@@ -202,7 +213,7 @@ TEST(CheckerComparison, ShrunkMeshHookMakesAnalyticOnlyHitsAndExitFour) {
 
   // The listing is capped, the count is not.
   o.max_listed_cases = 3;
-  const auto capped = compareCheckers(scenario, o);
+  const auto capped = compareCheckers(scenario, o, test::shrunkMeshWorlds(0.8));
   EXPECT_EQ(capped[0].states.analytic_only_cases.size(), 3u);
   EXPECT_EQ(capped[0].states.confusion.analytic_only, e.states.confusion.analytic_only);
 }
@@ -254,7 +265,6 @@ TEST(CheckerComparison, BadOptionsAreInputErrors) {
   EXPECT_THROW(compareCheckers(s, bad([](CompareOptions& o) { o.max_errors = {1e-9}; })), InputError);  // mesher cap
   EXPECT_THROW(compareCheckers(s, bad([](CompareOptions& o) { o.max_motion_length = 0.0; })), InputError);
   EXPECT_THROW(compareCheckers(s, bad([](CompareOptions& o) { o.states = 1000000000; })), InputError);
-  EXPECT_THROW(compareCheckers(s, bad([](CompareOptions& o) { o.test_shrink_factor = 0.0; })), InputError);
   EXPECT_THROW(compareCheckers(s, bad([](CompareOptions& o) { o.seam_fraction = 2.0; })), InputError);
 }
 

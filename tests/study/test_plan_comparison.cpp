@@ -12,7 +12,9 @@
 #include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/default_scenario.h"
 #include "ezlift/io/input_error.h"
+#include "ezlift/meshes/checker_factory.h"
 #include "ezlift/study/plan_comparison.h"
+#include "compare/shrunk_mesh_world.h"
 
 using namespace ezlift;
 using namespace ezlift::compare;
@@ -77,7 +79,7 @@ TEST(PlanComparison, SameSeedSameRunAndEveryPathVerified) {
   EXPECT_EQ(first.verification_failures, 0);
   EXPECT_GT(first.solved, 0);
 
-  const auto world = buildMeshWorld(scenario.zones, scenario.domain, meshes::MeshWorldOptions{1e-2}, 1.0);
+  const auto world = meshes::makeMeshWorld(scenario.zones, scenario.domain, meshes::MeshWorldOptions{1e-2}, "<scenario>");
   const PlanRunsSummary mesh = study::planRuns(scenario, *world, o, 1e-2);
   EXPECT_EQ(mesh.checker, "mesh");
   EXPECT_EQ(mesh.verification_failures, 0);
@@ -94,7 +96,7 @@ TEST(PlanComparison, ShrunkMeshPathsFailVerificationAndTheReportExitsFour) {
   PlanCompareOptions o;
   o.iterations = 3000;
   o.runs = 1;
-  const auto world = buildMeshWorld(scenario.zones, scenario.domain, meshes::MeshWorldOptions{1e-2}, 0.6);
+  const auto world = test::shrunkMeshWorld(scenario.zones, scenario.domain, meshes::MeshWorldOptions{1e-2}, 0.6);
   PlanSection section;
   section.options = o;
   section.checkers.push_back(study::planRuns(scenario, *world, o, 1e-2));

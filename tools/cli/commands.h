@@ -85,7 +85,6 @@ struct CompareCommandOptions {
   double time_s = 1.0;
   std::optional<std::uint64_t> iterations;
   int runs = 3;
-  double test_shrink_mesh = 1.0;        ///< hidden test-only hook (1 = real meshes)
   bool quiet = false;
 };
 int runCompare(const CompareCommandOptions& options);

@@ -15,6 +15,7 @@
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/io/atomic_file.h"
 #include "ezlift/io/text_file.h"
+#include "ezlift/meshes/checker_factory.h"
 #include "ezlift/planner/plan.h"
 #include "ezlift/study/plan_comparison.h"
 
@@ -48,7 +49,6 @@ int runCompare(const CompareCommandOptions& o) {
   options.seed = o.seed;
   options.max_motion_length = o.max_length;
   options.seam_fraction = o.seam_fraction;
-  options.test_shrink_factor = o.test_shrink_mesh;
   compare::validateCompareOptions(options);
   compare::PlanCompareOptions plan_options;
   plan_options.planner = o.planner;
@@ -84,8 +84,7 @@ int runCompare(const CompareCommandOptions& o) {
     for (double max_error : options.max_errors) {
       meshes::MeshWorldOptions world_options;
       world_options.max_error = max_error;
-      const auto world =
-          compare::buildMeshWorld(scenario.zones, scenario.domain, world_options, options.test_shrink_factor);
+      const auto world = meshes::makeMeshWorld(scenario.zones, scenario.domain, world_options, report.scenario);
       section.checkers.push_back(study::planRuns(scenario, *world, plan_options, max_error));
       std::ostringstream msg;
       msg << "planned with the mesh checker at max_error " << max_error;

@@ -142,8 +142,6 @@ int main(int argc, char** argv) {
       ->check(unsignedBetween(1, kMaxIterations))
       ->excludes(cmp_time);
   cmp_cmd->add_option("--runs", cmp.runs, "Planning runs per checker (default 3)");
-  // Test-only: shrink every zone mesh about its axis, making it NON-conservative (hidden).
-  cmp_cmd->add_option("--test-shrink-mesh", cmp.test_shrink_mesh)->group("");
   addCommon(*cmp_cmd, cmp.quiet);
 
   cli::MonteCarloOptions mc;

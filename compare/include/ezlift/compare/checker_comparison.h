@@ -14,6 +14,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -103,24 +104,11 @@ QueryStats compareMotions(const geometry::CollisionChecker& analytic, const geom
 /// Median wall-clock cost (ns) of one steady_clock::now() call, measured back to back.
 double timerOverheadNs();
 
-namespace detail {
-/// TEST-ONLY HOOK. Scales every vertex of `mesh` about the vertical axis through `center` by
-/// `factor` in x and y (ψ unchanged). With factor < 1 a conservative zone mesh becomes a
-/// deliberately NON-conservative one, which is how the tests make analytic-only hits appear.
-/// Precondition: factor finite and > 0 (the mesh stays closed and outward-oriented).
-void shrinkAboutAxis(meshes::TriangleMesh& mesh, const Eigen::Vector2d& center, double factor);
-}  // namespace detail
-
-/// A mesh world of the zones at `options`. With shrink_factor = 1 it is the ordinary
-/// MeshWorld(zones, domain, options). Otherwise (TEST-ONLY) each zone's conservative mesh is
-/// shrunk with shrinkAboutAxis and added as an external obstacle (index i = zone i) to a world
-/// built without zones; external obstacles are treated as 2π-periodic, so queries still see the
-/// (shrunk) tube across the seam. `build_s` receives the wall-clock seconds of the whole
-/// construction (meshing, BVHs, broadphase and the world's FCL self-test).
-std::unique_ptr<meshes::MeshWorld> buildMeshWorld(const std::vector<geometry::EngagementZone>& zones,
-                                                  const geometry::Domain& domain,
-                                                  const meshes::MeshWorldOptions& options, double shrink_factor,
-                                                  double* build_s = nullptr);
+/// Builds the mesh world compared at one max-error over the scenario's zones and domain;
+/// `options.max_error` is that max-error. May throw (InputError naming its own file and field).
+using MeshWorldBuilder = std::function<std::unique_ptr<meshes::MeshWorld>(
+    const std::vector<geometry::EngagementZone>& zones, const geometry::Domain& domain,
+    const meshes::MeshWorldOptions& options)>;
 
 /// Facts about one mesh world of a sweep.
 struct MeshSummary {
@@ -129,7 +117,6 @@ struct MeshSummary {
   std::size_t triangles = 0;       ///< over all zones
   double build_s = 0.0;            ///< s of wall-clock time to build the world
   double helix_chord_error = 0.0;  ///< LU, MeshWorldOptions
-  double shrink_factor = 1.0;      ///< 1 unless the test-only hook was used
 };
 
 /// One point of the accuracy/speed trade-off curve.
@@ -150,23 +137,32 @@ struct CompareOptions {
   double max_motion_length = kDefaultMaxMotionLength;
   double seam_fraction = 0.125;  ///< see MotionSamplingOptions::seam_fraction
   std::size_t max_listed_cases = 1000;  ///< analytic-only cases kept per batch
-  /// TEST-ONLY (see buildMeshWorld): 1 = the real, conservative meshes.
-  double test_shrink_factor = 1.0;
 };
 
 /// Throws ezlift::InputError("<argument>", "--FLAG", reason) for invalid options: no max-error,
 /// a max-error not finite or ≤ 0, more than 10^8 states or motions, a max length not finite or
-/// not in (0, 1e6], a seam fraction outside [0, 1], a shrink factor outside (0, 10]. (A max-error
-/// finer than the mesher can reach for the scenario's zones is reported by compareCheckers.)
+/// not in (0, 1e6], a seam fraction outside [0, 1]. (A max-error finer than the mesher can reach
+/// for the scenario's zones is reported by compareCheckers.)
 void validateCompareOptions(const CompareOptions& options);
 
 /// Samples the queries once (the same for every max-error) and compares the analytic checker
-/// with a mesh world per max-error. Clearances of mesh-only hits are checked against the mesh's
-/// proven error_bound (states; ≤ max_error) and meshPieceClearanceBound(error_bound, ...)
-/// (motions). `progress`, when set, receives one line per
-/// finished step. Throws InputError for bad options (a max-error the mesher refuses is reported
-/// on field "--max-error").
+/// with a mesh world per max-error: the conservative one, meshes::makeMeshWorld(zones, domain,
+/// options, "<scenario>") (checker_factory.h). Clearances of mesh-only hits are checked against
+/// the mesh's proven error_bound (states; ≤ max_error) and meshPieceClearanceBound(error_bound,
+/// ...) (motions). `progress`, when set, receives one line per finished step. Throws InputError
+/// for bad options (a max-error the mesher refuses is reported on field "--max-error") and for a
+/// scenario too large to mesh (field "zones").
 std::vector<ComparisonEntry> compareCheckers(const geometry::Scenario& scenario, const CompareOptions& options,
+                                             void (*progress)(const std::string&) = nullptr);
+
+/// The same against the worlds `build_mesh_world` returns (called once per max-error, its
+/// wall-clock time reported as build_s) instead of the conservative ones: how a caller compares
+/// meshes of its own, e.g. the tests' deliberately non-conservative ones that make analytic-only
+/// hits appear. error_bound and the clearance bounds stay those of the conservative zone meshes
+/// at each max-error (what the compared world is held to). Precondition: the builder returns a
+/// world (std::invalid_argument for nullptr); its exceptions propagate.
+std::vector<ComparisonEntry> compareCheckers(const geometry::Scenario& scenario, const CompareOptions& options,
+                                             const MeshWorldBuilder& build_mesh_world,
                                              void (*progress)(const std::string&) = nullptr);
 
 }  // namespace ezlift::compare
