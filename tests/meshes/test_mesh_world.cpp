@@ -285,10 +285,11 @@ TEST(CheckerFactory, BuildsEachKindAndGuardsTheWorld) {
   EXPECT_FALSE(mesh->checkState({0.5, 0.5, 0.0}).free);
   EXPECT_TRUE(mesh->checkState({0.05, 0.05, 0.0}).free);
 
-  std::vector<EngagementZone> distinct;  // 4000 shapes: far beyond kMaxZoneMeshTriangles at 1e-3
+  std::vector<EngagementZone> distinct;  // 4000 shapes: far beyond kMaxZoneMeshTriangles at 1e-4
   for (int i = 0; i < 4000; ++i) distinct.push_back(EngagementZone::cardioid({0.5, 0.5}, 0.1 + 1e-5 * i));
+  ASSERT_GT(ezlift::meshes::estimateMeshWorldTriangles(distinct, {1e-4}), 2 * ezlift::meshes::kMaxZoneMeshTriangles);
   try {
-    (void)ezlift::meshes::makeChecker(CheckerKind::kMesh, distinct, domain, MeshWorldOptions{1e-3}, "s.json");
+    (void)ezlift::meshes::makeChecker(CheckerKind::kMesh, distinct, domain, MeshWorldOptions{1e-4}, "s.json");
     ADD_FAILURE() << "no InputError";
   } catch (const ezlift::InputError& e) {
     EXPECT_EQ(e.file(), "s.json");
@@ -296,5 +297,5 @@ TEST(CheckerFactory, BuildsEachKindAndGuardsTheWorld) {
     EXPECT_NE(e.reason().find("distinct shapes"), std::string::npos) << e.what();
   }
   // The analytic checker needs no meshing, so no guard.
-  EXPECT_NO_THROW(ezlift::meshes::makeChecker(CheckerKind::kAnalytic, distinct, domain, MeshWorldOptions{1e-3}, "s.json"));
+  EXPECT_NO_THROW(ezlift::meshes::makeChecker(CheckerKind::kAnalytic, distinct, domain, MeshWorldOptions{1e-4}, "s.json"));
 }
