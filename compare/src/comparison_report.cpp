@@ -159,6 +159,7 @@ std::string reportToJson(const ComparisonReport& r, int exit_code) {
             {"plan", r.plan ? planJson(*r.plan) : json(nullptr)},
             {"analytic_only_total", r.analyticOnlyTotal()},
             {"exit_code", exit_code}};
+  if (r.meshes) j["meshes"] = *r.meshes;
   return j.dump(2) + "\n";
 }
 
@@ -166,6 +167,7 @@ std::string reportToText(const ComparisonReport& r, int exit_code) {
   std::ostringstream o;
   o << "ezlift compare: scenario " << r.scenario << ", seed " << r.options.seed << ", " << r.options.states
     << " states, " << r.options.motions << " motions (length <= " << r.options.max_motion_length << " LU)\n";
+  if (r.meshes) o << "meshes: " << *r.meshes << " (given; max_error only sets the bounds they are held to)\n";
   o << "timing: each query timed alone with steady_clock (includes ~" << fmt("%.0f", r.timer_overhead_ns)
     << " ns timer overhead), single thread\n\n";
   char line[512];

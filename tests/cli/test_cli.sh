@@ -147,9 +147,8 @@ PY
 check plan-boxed 3 "$EZ" plan --scenario "$TMP/boxed.json" --time 0.2 --output "$TMP/boxed_path.json"
 grep -q '"no_solution"' "$TMP/boxed_path.json" && pass=$((pass + 1)) || { echo "FAIL boxed path file"; fail=$((fail + 1)); }
 
-# compare: exit 0 with the real meshes, 2 for bad input (exit 4, a mesh that misses collisions, cannot
-# be reached with ezlift's conservative meshes: tests/compare/test_checker_comparison.cpp injects a
-# shrunk mesh world into the library's compare and checks the verdict, the listing and the report)
+# compare: exit 0 with the real meshes, 4 when the meshes compared miss collisions (--meshes: a
+# file's zone meshes, here those of smaller zones), 2 for bad input
 check compare-ok 0 "$EZ" compare --states 1500 --motions 200 --max-error 1e-2,3e-3 --output "$TMP/cmp.json" -q
 python3 - "$TMP/cmp.json" <<'PY' && pass=$((pass + 1)) || { echo "FAIL compare JSON fields"; fail=$((fail + 1)); }
 import json, sys
@@ -169,6 +168,23 @@ assert d["entries"][0]["states"]["confusion"]["mesh_only"] > d["entries"][1]["st
 assert d["exit_code"] == 0
 PY
 grep -q "both_free" "$TMP/out" && pass=$((pass + 1)) || { echo "FAIL compare table on stdout"; fail=$((fail + 1)); }
+python3 - "$TMP/small.json" "$TMP/large.json" <<'PY'
+import json, sys
+for path, r in ((sys.argv[1], 0.15), (sys.argv[2], 0.18)):
+    zones = [{"center": c, "r_max": r, "r_min": 0.02} for c in ([0.3, 0.35], [0.7, 0.65])]
+    json.dump({"domain": {"x": [0, 1], "y": [0, 1]}, "vehicle": {"speed": 1.0, "turn_radius": 0.1},
+               "start": [0.02, 0.02, 0], "goal": [0.98, 0.98, 0], "zones": zones}, open(path, "w"))
+PY
+check mesh-small 0 "$EZ" mesh --scenario "$TMP/small.json" --output "$TMP/small.obj" --max-error 1e-2
+check compare-given-meshes 0 "$EZ" compare --scenario "$TMP/small.json" --meshes "$TMP/small.obj" --states 500 --motions 100 --max-error 1e-2 -q
+check compare-smaller-meshes 4 "$EZ" compare --scenario "$TMP/large.json" --meshes "$TMP/small.obj" --states 500 --motions 100 --max-error 1e-2 --output "$TMP/cmp4.json" -q
+grep -q "ANALYTIC-ONLY" "$TMP/out" && pass=$((pass + 1)) || { echo "FAIL compare-smaller-meshes lists no cases"; fail=$((fail + 1)); }
+python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); e=d["entries"][0]["states"]; assert e["confusion"]["analytic_only"]>0 and {"x","y","psi"} <= set(e["analytic_only_cases"][0]) and d["exit_code"]==4 and d["meshes"].endswith("small.obj")' "$TMP/cmp4.json" \
+  && pass=$((pass + 1)) || { echo "FAIL compare-smaller-meshes JSON"; fail=$((fail + 1)); }
+check compare-meshes-count 2 "$EZ" compare --meshes "$TMP/small.obj" --states 10 --motions 10 --max-error 1e-2
+expect_in_err compare-meshes-count "no mesh 'ez_2' for zone 2"
+check compare-meshes-missing 2 "$EZ" compare --scenario "$TMP/small.json" --meshes "$TMP/nope.obj" --states 10 --motions 10
+check compare-meshes-as-output 2 "$EZ" compare --scenario "$TMP/small.json" --meshes "$TMP/small.obj" --output "$TMP/small.obj"
 check compare-plan 0 "$EZ" compare --states 100 --motions 20 --max-error 1e-2 --plan --iterations 800 --runs 1 --output "$TMP/cmpp.json" -q
 python3 -c 'import json,sys; p=json.load(open(sys.argv[1]))["plan"]; assert [c["checker"] for c in p["checkers"]]==["analytic","mesh"] and all(c["verification_failures"]==0 for c in p["checkers"])' "$TMP/cmpp.json" \
   && pass=$((pass + 1)) || { echo "FAIL compare --plan JSON"; fail=$((fail + 1)); }

@@ -18,6 +18,7 @@
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/geometry/table_range.h"
 #include "ezlift/io/input_error.h"
+#include "ezlift/meshes/zone_meshes.h"
 #include "shrunk_mesh_world.h"
 
 using namespace ezlift;
@@ -218,6 +219,35 @@ TEST(CheckerComparison, InjectedShrunkMeshWorldMakesAnalyticOnlyHitsAndExitFour)
   EXPECT_EQ(capped[0].states.confusion.analytic_only, e.states.confusion.analytic_only);
 }
 
+// Meshes of the caller's (givenMeshWorlds, `compare --meshes`): ez_<i> for zone i, as given; a
+// zone without its mesh is the file's input error.
+TEST(CheckerComparison, GivenMeshesAreComparedAsGiven) {
+  const geometry::Scenario scenario = geometry::defaultScenario();
+  CompareOptions o;
+  o.max_errors = {1e-2};
+  o.states = 500;
+  o.motions = 100;
+  std::vector<meshes::NamedMesh> given = meshes::meshZones(scenario.zones, meshes::ZoneMeshOptions{1e-2});
+  std::size_t triangles = 0;
+  for (const auto& m : given) triangles += m.mesh.triangles.size();
+  ComparisonReport report;
+  report.options = o;
+  report.meshes = "zones.obj";
+  report.entries = compareCheckers(scenario, o, givenMeshWorlds(given, "zones.obj"));
+  EXPECT_EQ(report.entries.at(0).mesh.triangles, triangles);
+  EXPECT_TRUE(report.meshMissedNothing());
+  EXPECT_EQ(nlohmann::json::parse(reportToJson(report, 0)).at("meshes").get<std::string>(), "zones.obj");
+
+  given.pop_back();
+  try {
+    compareCheckers(scenario, o, givenMeshWorlds(given, "zones.obj"));
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "zones.obj");
+    EXPECT_EQ(e.field(), "<file>");
+  }
+}
+
 TEST(ComparisonReport, JsonHasTheDocumentedFields) {
   ComparisonReport report;
   report.scenario = "<default>";
@@ -248,6 +278,7 @@ TEST(ComparisonReport, JsonHasTheDocumentedFields) {
   EXPECT_EQ(j.at("entries")[0].at("mesh").at("max_error").get<double>(), 1e-2);
   EXPECT_EQ(j.at("exit_code").get<int>(), 0);
   EXPECT_TRUE(j.at("plan").is_null());
+  EXPECT_FALSE(j.contains("meshes"));  // only when the meshes are given
 }
 
 TEST(CheckerComparison, BadOptionsAreInputErrors) {

@@ -79,6 +79,7 @@ struct CompareCommandOptions {
   std::string max_error = "1e-3";       ///< comma-separated list (LU)
   double max_length = 0.3;              ///< LU, longest sampled motion piece
   double seam_fraction = 0.125;
+  std::optional<std::string> meshes;    ///< zone meshes to compare instead of ezlift's
   std::optional<std::string> output;    ///< report JSON
   bool plan = false;
   std::string planner = "rrtstar";

@@ -2,6 +2,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "commands.h"
@@ -16,6 +17,7 @@
 #include "ezlift/io/atomic_file.h"
 #include "ezlift/io/text_file.h"
 #include "ezlift/meshes/checker_factory.h"
+#include "ezlift/meshes/mesh_io.h"
 #include "ezlift/planner/plan.h"
 #include "ezlift/study/plan_comparison.h"
 
@@ -63,7 +65,10 @@ int runCompare(const CompareCommandOptions& o) {
   // Fails early (before minutes of work) when the report could not be written.
   if (o.output) {
     (void)io::checkOutputFile(*o.output, "--output");
-    if (o.scenario) requireOutputsAreNotInputs({{"--output", *o.output}}, {{"--scenario", *o.scenario}});
+    std::vector<NamedOutput> inputs;
+    if (o.scenario) inputs.push_back({"--scenario", *o.scenario});
+    if (o.meshes) inputs.push_back({"--meshes", *o.meshes});
+    requireOutputsAreNotInputs({{"--output", *o.output}}, inputs);
   }
   g_quiet = o.quiet;
 
@@ -73,7 +78,14 @@ int runCompare(const CompareCommandOptions& o) {
   if (o.plan) planner::requireFreeEndpoints(scenario, report.scenario);
   report.options = options;
   report.timer_overhead_ns = compare::timerOverheadNs();
-  report.entries = compare::compareCheckers(scenario, options, &progress);
+  // The meshes compared: ezlift's conservative ones, or (--meshes) the file's, mesh i for zone i.
+  std::optional<compare::MeshWorldBuilder> given;
+  if (o.meshes) {
+    given = compare::givenMeshWorlds(meshes::importMeshes(*o.meshes), *o.meshes);
+    report.meshes = *o.meshes;
+  }
+  report.entries = given ? compare::compareCheckers(scenario, options, *given, &progress)
+                         : compare::compareCheckers(scenario, options, &progress);
 
   if (o.plan) {
     compare::PlanSection section;
@@ -84,7 +96,8 @@ int runCompare(const CompareCommandOptions& o) {
     for (double max_error : options.max_errors) {
       meshes::MeshWorldOptions world_options;
       world_options.max_error = max_error;
-      const auto world = meshes::makeMeshWorld(scenario.zones, scenario.domain, world_options, report.scenario);
+      const auto world = given ? (*given)(scenario.zones, scenario.domain, world_options)
+                               : meshes::makeMeshWorld(scenario.zones, scenario.domain, world_options, report.scenario);
       section.checkers.push_back(study::planRuns(scenario, *world, plan_options, max_error));
       std::ostringstream msg;
       msg << "planned with the mesh checker at max_error " << max_error;

@@ -134,6 +134,7 @@ int main(int argc, char** argv) {
   cmp_cmd->add_option("--max-error", cmp.max_error, "Mesh tolerance(s) in LU, comma-separated for a sweep, e.g. 1e-2,1e-3,1e-4 (default 1e-3)");
   cmp_cmd->add_option("--max-length", cmp.max_length, "Longest sampled motion piece in LU (default 0.3)");
   cmp_cmd->add_option("--seam-fraction", cmp.seam_fraction, "Fraction of motions drawn across the heading seam on purpose (default 0.125)");
+  cmp_cmd->add_option("--meshes", cmp.meshes, "Compare the zone meshes in this file (one per zone, in zone order, e.g. written by ezlift mesh) instead of ezlift's");
   cmp_cmd->add_option("-o,--output", cmp.output, "Write the report JSON here");
   cmp_cmd->add_flag("--plan", cmp.plan, "Also plan with each checker (same seeds) and verify every path");
   cmp_cmd->add_option("--planner", cmp.planner, "Planner for --plan (default rrtstar)");

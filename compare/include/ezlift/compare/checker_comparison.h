@@ -26,6 +26,7 @@
 #include "ezlift/geometry/engagement_zone.h"
 #include "ezlift/geometry/motion_piece.h"
 #include "ezlift/geometry/scenario.h"
+#include "ezlift/meshes/mesh_io.h"
 #include "ezlift/meshes/mesh_world.h"
 
 namespace ezlift::compare {
@@ -109,6 +110,15 @@ double timerOverheadNs();
 using MeshWorldBuilder = std::function<std::unique_ptr<meshes::MeshWorld>(
     const std::vector<geometry::EngagementZone>& zones, const geometry::Domain& domain,
     const meshes::MeshWorldOptions& options)>;
+
+/// A MeshWorldBuilder of zone meshes given by the caller instead of ezlift's: the mesh named
+/// meshes::zoneMeshName(i) ("ez_<i>") stands for zone i, as `ezlift mesh` names them (e.g.
+/// meshes::importMeshes of its file). Each call builds a world over the domain holding them in
+/// zone order as external obstacles (2π-periodic, as MeshWorld treats them); the options'
+/// max_error only sets the bound they are held to. The call throws InputError(source, "<file>",
+/// ...) for a mesh that is no zone's, a zone's mesh given twice or missing, and MeshError for a
+/// mesh MeshWorld::addObstacle rejects.
+MeshWorldBuilder givenMeshWorlds(std::vector<meshes::NamedMesh> zone_meshes, std::string source);
 
 /// Facts about one mesh world of a sweep.
 struct MeshSummary {

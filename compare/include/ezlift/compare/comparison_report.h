@@ -21,6 +21,8 @@ struct PlanSection {
 /// Everything `ezlift compare` reports.
 struct ComparisonReport {
   std::string scenario;  ///< file name, or "<default>"
+  /// The file of the meshes compared when they are not ezlift's (givenMeshWorlds); none: ezlift's.
+  std::optional<std::string> meshes;
   CompareOptions options;  ///< the query-level options
   double timer_overhead_ns = 0.0;  ///< see checker_comparison.h
   std::vector<ComparisonEntry> entries;  ///< one per max-error, in CompareOptions order
