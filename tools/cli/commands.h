@@ -79,13 +79,13 @@ struct CompareCommandOptions {
   std::string max_error = "1e-3";       ///< comma-separated list (LU)
   double max_length = 0.3;              ///< LU, longest sampled motion piece
   double seam_fraction = 0.125;
+  std::optional<std::string> meshes;    ///< zone meshes to compare instead of ezlift's
   std::optional<std::string> output;    ///< report JSON
   bool plan = false;
   std::string planner = "rrtstar";
   double time_s = 1.0;
   std::optional<std::uint64_t> iterations;
   int runs = 3;
-  double test_shrink_mesh = 1.0;        ///< hidden test-only hook (1 = real meshes)
   bool quiet = false;
 };
 int runCompare(const CompareCommandOptions& options);
