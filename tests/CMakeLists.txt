@@ -65,7 +65,8 @@ ezlift_add_test(test_scenario_generator geometry/test_scenario_generator.cpp LIB
 ezlift_add_test(test_termination_cleanup geometry/test_termination_cleanup.cpp LIBS ezlift::geometry)
 ezlift_add_test(test_zone_models geometry/test_zone_models.cpp LIBS ezlift::geometry)
 # White-box: the analytic state check's per-model fast tests (geometry/src, not installed).
-ezlift_add_test(test_zone_state_index geometry/test_zone_state_index.cpp LIBS ezlift::geometry)
+# (+ the shared planar grid's oracle tests, test_planar_grid.cpp: no test program of its own)
+ezlift_add_test(test_zone_state_index geometry/test_zone_state_index.cpp geometry/test_planar_grid.cpp LIBS ezlift::geometry)
 target_include_directories(test_zone_state_index PRIVATE ${PROJECT_SOURCE_DIR}/geometry/src)
 # (helpers add geometry tests above this line)
 
