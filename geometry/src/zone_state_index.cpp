@@ -118,52 +118,27 @@ ZoneStateIndex::ZoneStateIndex(std::vector<EngagementZone> zones) : zones_(std::
     buckets_[3 * static_cast<std::size_t>(j) + 1] = std::cos(beta);
     buckets_[3 * static_cast<std::size_t>(j) + 2] = std::sin(beta);
   }
-  x_lo_ = y_lo_ = std::numeric_limits<double>::infinity();
-  x_hi_ = y_hi_ = -std::numeric_limits<double>::infinity();
+  PlanarBox all{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                -std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
   double max_r = 0.0;
   for (int i = 0; i < n; ++i) {
     const Entry& e = by_zone_[static_cast<std::size_t>(i)];
     const double r = box_r[static_cast<std::size_t>(i)];
     max_r = std::max(max_r, r);
-    x_lo_ = std::min(x_lo_, e.cx - r);
-    x_hi_ = std::max(x_hi_, e.cx + r);
-    y_lo_ = std::min(y_lo_, e.cy - r);
-    y_hi_ = std::max(y_hi_, e.cy + r);
+    all = {std::min(all.x0, e.cx - r), std::min(all.y0, e.cy - r), std::max(all.x1, e.cx + r), std::max(all.y1, e.cy + r)};
   }
-  const double extent = std::max(x_hi_ - x_lo_, y_hi_ - y_lo_);
-  const double cell = std::max({max_r, extent / kMaxGridCellsPerAxis, 1e-12});
-  if (std::isfinite(extent) && std::isfinite(cell)) {
-    inv_cell_ = 1.0 / cell;
-    nx_ = std::clamp(static_cast<int>(std::ceil((x_hi_ - x_lo_) / cell)), 1, kMaxGridCellsPerAxis);
-    ny_ = std::clamp(static_cast<int>(std::ceil((y_hi_ - y_lo_) / cell)), 1, kMaxGridCellsPerAxis);
-  } else {
-    inv_cell_ = 0.0;  // one cell (every index computation below yields 0)
-    nx_ = ny_ = 1;
-  }
-  // The query's cell of a coordinate v ≥ lo; monotone in v, so a box maps onto a cell range that
-  // holds every query point of the box.
-  const auto cellOf = [this](double v, double lo, int cells) {
-    const double f = (v - lo) * inv_cell_;
-    return f < cells ? static_cast<int>(f) : cells - 1;
-  };
-  const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
-  std::vector<std::uint32_t> count(cells + 1, 0);
-  const auto forCells = [&](int i, auto&& f) {
+  const double extent = std::max(all.x1 - all.x0, all.y1 - all.y0);
+  // (A non-finite extent or cell gives one cell.)
+  grid_ = PlanarGridLayout::square(all, std::max({max_r, extent / kMaxGridCellsPerAxis, 1e-12}), kMaxGridCellsPerAxis);
+  // The box of every entry (already covering the inflated disc after rounding: box_r) onto its
+  // cell range: the layout's cells are monotone, so every query point of the box finds it.
+  PlanarCellLists<Entry>::Builder cells(grid_);
+  for (int i = 0; i < n; ++i) {
     const Entry& e = by_zone_[static_cast<std::size_t>(i)];
     const double r = box_r[static_cast<std::size_t>(i)];
-    const int x0 = cellOf(e.cx - r, x_lo_, nx_), x1 = cellOf(e.cx + r, x_lo_, nx_);
-    const int y0 = cellOf(e.cy - r, y_lo_, ny_), y1 = cellOf(e.cy + r, y_lo_, ny_);
-    for (int cy = y0; cy <= y1; ++cy) {
-      for (int cx = x0; cx <= x1; ++cx) f(static_cast<std::size_t>(cy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(cx));
-    }
-  };
-  for (int i = 0; i < n; ++i) forCells(i, [&](std::size_t c) { ++count[c + 1]; });
-  for (std::size_t c = 0; c < cells; ++c) count[c + 1] += count[c];
-  cell_start_ = count;
-  entries_.resize(count[cells]);
-  for (int i = 0; i < n; ++i) {
-    forCells(i, [&](std::size_t c) { entries_[count[c]++] = by_zone_[static_cast<std::size_t>(i)]; });
+    cells.add(grid_, grid_.cellsOf({e.cx - r, e.cy - r, e.cx + r, e.cy + r}), e);
   }
+  cells_ = std::move(cells).finish();
 }
 
 std::int32_t ZoneStateIndex::tableIndex(const TableRange& model, std::map<const TableRange*, std::int32_t>& known) {
@@ -238,8 +213,8 @@ int ZoneStateIndex::fastTest(int zone, double dx, double dy, double c, double s)
 }
 
 int ZoneStateIndex::firstContainingSlow(const LiftedState& state, std::size_t cell) const {
-  for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
-    const Entry& e = entries_[k];
+  for (const Entry* it = cells_.begin(cell); it != cells_.end(cell); ++it) {
+    const Entry& e = *it;
     const double dx = state.x - e.cx, dy = state.y - e.cy;
     if (dx * dx + dy * dy > e.r2) continue;
     if (zones_[static_cast<std::size_t>(e.zone)].contains(state)) return e.zone;
@@ -249,16 +224,14 @@ int ZoneStateIndex::firstContainingSlow(const LiftedState& state, std::size_t ce
 
 int ZoneStateIndex::firstContaining(const LiftedState& state) const {
   const double x = state.x, y = state.y;
-  if (!(x >= x_lo_ && x <= x_hi_ && y >= y_lo_ && y <= y_hi_)) return -1;  // in no box (or NaN)
-  const double fx = (x - x_lo_) * inv_cell_, fy = (y - y_lo_) * inv_cell_;
-  const int ix = fx < nx_ ? static_cast<int>(fx) : nx_ - 1;
-  const int iy = fy < ny_ ? static_cast<int>(fy) : ny_ - 1;
-  const std::size_t cell = static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(ix);
+  const PlanarBox& all = grid_.bounds();
+  if (!(x >= all.x0 && x <= all.x1 && y >= all.y0 && y <= all.y1)) return -1;  // in no box (or NaN)
+  const std::size_t cell = grid_.cellOfInBounds(x, y);
   if (!(std::abs(state.psi) < detail::kFastTrigMaxArg)) return firstContainingSlow(state, cell);
   // The disc test of every entry first, as a bit mask (no branch per entry: which entries pass
   // is unpredictable), then the fast tests of the passing ones in zone order.
-  const Entry* chunk = entries_.data() + cell_start_[cell];
-  const Entry* const end = entries_.data() + cell_start_[cell + 1];
+  const Entry* chunk = cells_.begin(cell);
+  const Entry* const end = cells_.end(cell);
   // cos ψ and sin ψ before the grid's loads: their latency overlaps the disc tests.
   double sin_psi, cos_psi;
   detail::sinCos(state.psi, sin_psi, cos_psi);

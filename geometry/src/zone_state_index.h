@@ -22,6 +22,7 @@
 
 #include "ezlift/geometry/engagement_zone.h"
 #include "ezlift/geometry/lifted_state.h"
+#include "ezlift/geometry/planar_grid.h"
 #include "ezlift/geometry/table_range.h"
 
 namespace ezlift::geometry {
@@ -71,13 +72,10 @@ class ZoneStateIndex {
   std::vector<Entry> by_zone_;  // one Entry per zone (fastTest)
   std::vector<Table> tables_;
   std::vector<double> buckets_;  // the table test's angle buckets: β_j, cos β_j, sin β_j
-  // Uniform grid: cell (ix, iy) lists entries_[cell_start_[c] … cell_start_[c + 1]) in
-  // increasing zone order, c = iy·nx + ix.
-  std::vector<Entry> entries_;
-  std::vector<std::uint32_t> cell_start_;
-  double x_lo_ = 0, x_hi_ = -1, y_lo_ = 0, y_hi_ = -1;  // union of the inflated disc boxes
-  double inv_cell_ = 1;
-  int nx_ = 0, ny_ = 0;
+  // Square cells (side: the largest inflated disc box's half-width) over the union of the
+  // inflated disc boxes; each cell lists its entries in increasing zone order.
+  PlanarGridLayout grid_;
+  PlanarCellLists<Entry> cells_;
 };
 
 }  // namespace ezlift::geometry
