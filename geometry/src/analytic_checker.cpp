@@ -19,61 +19,45 @@ AnalyticChecker::AnalyticChecker(std::vector<EngagementZone> zones, Domain domai
     : zones_(std::move(zones)), domain_(domain), options_(options) {
   state_index_ = std::make_shared<const ZoneStateIndex>(zones_);
   if (zones_.empty()) return;
-  double x0 = zones_[0].center().x(), x1 = x0, y0 = zones_[0].center().y(), y1 = y0;
+  std::vector<PlanarBox> boxes;
+  boxes.reserve(zones_.size());
   double max_r = 0.0;
   for (const auto& z : zones_) {
-    const double r = z.maxRange();
-    max_r = std::max(max_r, r);
-    x0 = std::min(x0, z.center().x() - r);
-    x1 = std::max(x1, z.center().x() + r);
-    y0 = std::min(y0, z.center().y() - r);
-    y1 = std::max(y1, z.center().y() + r);
+    max_r = std::max(max_r, z.maxRange());
+    boxes.push_back(PlanarGridLayout::discBox(z.center().x(), z.center().y(), z.maxRange()));
   }
-  const double extent = std::max({x1 - x0, y1 - y0, 1e-12});
-  cell_ = std::max({max_r, extent / kMaxGridCellsPerAxis, 1e-12});
-  grid_x0_ = x0;
-  grid_y0_ = y0;
-  grid_nx_ = std::clamp(static_cast<int>(std::ceil((x1 - x0) / cell_)), 1, kMaxGridCellsPerAxis);
-  grid_ny_ = std::clamp(static_cast<int>(std::ceil((y1 - y0) / cell_)), 1, kMaxGridCellsPerAxis);
-  cells_.assign(static_cast<std::size_t>(grid_nx_) * grid_ny_, {});
-  const auto cellOf = [this](double v, double origin, int n) {
-    return std::clamp(static_cast<int>(std::floor((v - origin) / cell_)), 0, n - 1);
-  };
+  PlanarBox all = boxes[0];
+  for (const PlanarBox& b : boxes) {
+    all = {std::min(all.x0, b.x0), std::min(all.y0, b.y0), std::max(all.x1, b.x1), std::max(all.y1, b.y1)};
+  }
+  const double extent = std::max({all.x1 - all.x0, all.y1 - all.y0, 1e-12});
+  grid_ = PlanarGridLayout::square(all, std::max({max_r, extent / kMaxGridCellsPerAxis, 1e-12}), kMaxGridCellsPerAxis);
+  PlanarCellLists<int>::Builder cells(grid_);
+  zone_cells_.reserve(zones_.size());
   for (int i = 0; i < static_cast<int>(zones_.size()); ++i) {
-    const auto& z = zones_[i];
-    const double r = z.maxRange();
-    const int cx0 = cellOf(z.center().x() - r, grid_x0_, grid_nx_);
-    const int cx1 = cellOf(z.center().x() + r, grid_x0_, grid_nx_);
-    const int cy0 = cellOf(z.center().y() - r, grid_y0_, grid_ny_);
-    const int cy1 = cellOf(z.center().y() + r, grid_y0_, grid_ny_);
-    for (int cy = cy0; cy <= cy1; ++cy) {
-      for (int cx = cx0; cx <= cx1; ++cx) cells_[static_cast<std::size_t>(cy) * grid_nx_ + cx].push_back(i);
-    }
+    zone_cells_.push_back(grid_.cellsOf(boxes[static_cast<std::size_t>(i)]));
+    cells.add(grid_, zone_cells_.back(), i);
   }
+  cells_ = std::move(cells).finish();
 }
 
 template <typename Visitor>
 void AnalyticChecker::forCandidates(double x_min, double x_max, double y_min, double y_max,
                                     Visitor&& visit) const {
   if (zones_.empty()) return;
-  if (x_max < grid_x0_ || y_max < grid_y0_ || x_min > grid_x0_ + grid_nx_ * cell_ ||
-      y_min > grid_y0_ + grid_ny_ * cell_) {
-    return;
-  }
-  const auto cellOf = [this](double v, double origin, int n) {
-    return std::clamp(static_cast<int>(std::floor((v - origin) / cell_)), 0, n - 1);
-  };
-  const int qx0 = cellOf(x_min, grid_x0_, grid_nx_), qx1 = cellOf(x_max, grid_x0_, grid_nx_);
-  const int qy0 = cellOf(y_min, grid_y0_, grid_ny_), qy1 = cellOf(y_max, grid_y0_, grid_ny_);
-  for (int cy = qy0; cy <= qy1; ++cy) {
-    for (int cx = qx0; cx <= qx1; ++cx) {
-      for (int i : cells_[static_cast<std::size_t>(cy) * grid_nx_ + cx]) {
-        // Visit each zone once: only in the first query cell that its box overlaps.
-        const auto& z = zones_[i];
-        const double r = z.maxRange();
-        const int zx0 = std::max(cellOf(z.center().x() - r, grid_x0_, grid_nx_), qx0);
-        const int zy0 = std::max(cellOf(z.center().y() - r, grid_y0_, grid_ny_), qy0);
-        if (zx0 == cx && zy0 == cy) visit(i);
+  // Widened far beyond the rounding of the piece's computed box.
+  const double slack = 0x1p-40 * (std::abs(x_min) + std::abs(x_max) + std::abs(y_min) + std::abs(y_max));
+  const PlanarBox q{x_min - slack, y_min - slack, x_max + slack, y_max + slack};
+  const PlanarBox& all = grid_.bounds();
+  if (q.x1 < all.x0 || q.y1 < all.y0 || q.x0 > all.x1 || q.y0 > all.y1) return;
+  const PlanarCellRange r = grid_.cellsOf(q);
+  for (int cy = r.iy0; cy <= r.iy1; ++cy) {
+    for (int cx = r.ix0; cx <= r.ix1; ++cx) {
+      const std::size_t c = grid_.cellIndex(cx, cy);
+      for (const int* it = cells_.begin(c); it != cells_.end(c); ++it) {
+        // Visit each zone once: only in the first query cell that its cells share.
+        const PlanarCellRange& z = zone_cells_[static_cast<std::size_t>(*it)];
+        if (std::max(z.ix0, r.ix0) == cx && std::max(z.iy0, r.iy0) == cy) visit(*it);
       }
     }
   }

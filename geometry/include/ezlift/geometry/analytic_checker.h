@@ -14,6 +14,7 @@
 #include "ezlift/geometry/engagement_zone.h"
 #include "ezlift/geometry/lifted_state.h"
 #include "ezlift/geometry/motion_piece.h"
+#include "ezlift/geometry/planar_grid.h"
 
 namespace ezlift::geometry {
 
@@ -61,10 +62,11 @@ class AnalyticChecker final : public CollisionChecker {
   std::vector<EngagementZone> zones_;
   Domain domain_;
   AnalyticCheckOptions options_;
-  // Uniform grid of zone indices over the zones' disc bounding boxes.
-  double grid_x0_ = 0.0, grid_y0_ = 0.0, cell_ = 1.0;
-  int grid_nx_ = 0, grid_ny_ = 0;
-  std::vector<std::vector<int>> cells_;
+  // The pieces' grid: zone indices over the zones' disc boxes (rounded outwards), and each
+  // zone's cell range (a zone is visited only in the first query cell it shares).
+  PlanarGridLayout grid_;
+  PlanarCellLists<int> cells_;
+  std::vector<PlanarCellRange> zone_cells_;
   // The state queries' own grid and per-model tests (shared: immutable).
   std::shared_ptr<const ZoneStateIndex> state_index_;
 };
