@@ -18,38 +18,14 @@ FootprintGrid::FootprintGrid(std::vector<PlanarBox> boxes) : boxes_(std::move(bo
   // as many boxes as overlap a point. At most 1024 cells per axis.
   std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
   const double w = widths[widths.size() / 2];
-  const double wx = x1 - x0, wy = y1 - y0;
-  nx_ = (w > 0.0 && wx > 0.0) ? static_cast<int>(std::clamp(std::ceil(wx / w), 1.0, 1024.0)) : 1;
-  ny_ = (w > 0.0 && wy > 0.0) ? static_cast<int>(std::clamp(std::ceil(wy / w), 1.0, 1024.0)) : 1;
-  ox_ = x0, oy_ = y0;
-  sx_ = wx > 0.0 ? nx_ / wx : 1.0;
-  sy_ = wy > 0.0 ? ny_ / wy : 1.0;
-  const std::size_t cells = static_cast<std::size_t>(nx_) * ny_;
-  std::vector<std::uint32_t> count(cells + 1, 0);
-  const auto each_cell = [&](const PlanarBox& b, auto&& f) {
-    for (int j = cellY(b.y0); j <= cellY(b.y1); ++j) {
-      for (int i = cellX(b.x0); i <= cellX(b.x1); ++i) f(static_cast<std::size_t>(j) * nx_ + i);
-    }
-  };
-  for (const PlanarBox& b : boxes_) each_cell(b, [&](std::size_t c) { ++count[c + 1]; });
-  start_.assign(cells + 1, 0);
-  for (std::size_t c = 0; c < cells; ++c) start_[c + 1] = start_[c] + count[c + 1];
-  items_.resize(start_[cells]);
-  std::vector<std::uint32_t> fill(start_.begin(), start_.end() - 1);
+  grid_ = geometry::PlanarGridLayout::fitted({x0, y0, x1, y1}, w, 1024);
+  // Boxes beyond the union cannot exist; a query box reaching beyond it lands in the border
+  // cells (the layout clamps), and the exact overlap test of query() decides.
+  geometry::PlanarCellLists<std::uint32_t>::Builder cells(grid_);
   for (std::uint32_t i = 0; i < boxes_.size(); ++i) {  // in index order: every list is sorted
-    each_cell(boxes_[i], [&](std::size_t c) { items_[fill[c]++] = i; });
+    cells.add(grid_, grid_.cellsOf(boxes_[i]), i);
   }
-}
-
-// Cells of a coordinate, clamped into the grid: a box reaching beyond the union of the boxes
-// lands in the border cells, and the exact overlap test at the end decides.
-int FootprintGrid::cellX(double x) const {
-  const double t = (x - ox_) * sx_;
-  return t > 0.0 ? std::min(static_cast<int>(std::min(t, 1e9)), nx_ - 1) : 0;
-}
-int FootprintGrid::cellY(double y) const {
-  const double t = (y - oy_) * sy_;
-  return t > 0.0 ? std::min(static_cast<int>(std::min(t, 1e9)), ny_ - 1) : 0;
+  cells_ = std::move(cells).finish();
 }
 
 std::vector<std::uint32_t>& FootprintGrid::scratch() {

@@ -11,15 +11,12 @@
 #include <cstdint>
 #include <vector>
 
+#include "ezlift/geometry/planar_grid.h"
+
 namespace ezlift::meshes::detail {
 
 /// An axis-aligned planar box [x0, x1] × [y0, y1] (LU), closed.
-struct PlanarBox {
-  double x0, y0, x1, y1;
-  bool overlaps(double qx0, double qy0, double qx1, double qy1) const {
-    return qx0 <= x1 && qx1 >= x0 && qy0 <= y1 && qy1 >= y0;
-  }
-};
+using geometry::PlanarBox;
 
 /// Immutable after construction; query() is const and thread-safe.
 class FootprintGrid {
@@ -34,41 +31,33 @@ class FootprintGrid {
   template <typename Visit>
   void query(double qx0, double qy0, double qx1, double qy1, Visit&& visit) const {
     if (boxes_.empty() || !(qx0 <= qx1 && qy0 <= qy1)) return;
-    const int i0 = cellX(qx0), i1 = cellX(qx1), j0 = cellY(qy0), j1 = cellY(qy1);
-    if (i0 == i1 && j0 == j1) {  // the common case: one cell, its list is already in order
-      const std::size_t c = static_cast<std::size_t>(j0) * nx_ + i0;
-      for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
-        const std::uint32_t i = items_[k];
-        if (boxes_[i].overlaps(qx0, qy0, qx1, qy1) && !visit(static_cast<int>(i))) return;
+    const PlanarBox q{qx0, qy0, qx1, qy1};
+    const geometry::PlanarCellRange r = grid_.cellsOf(q);
+    if (r.single()) {  // the common case: one cell, its list is already in order
+      const std::size_t c = grid_.cellIndex(r.ix0, r.iy0);
+      for (const std::uint32_t* it = cells_.begin(c); it != cells_.end(c); ++it) {
+        if (boxes_[*it].overlaps(q) && !visit(static_cast<int>(*it))) return;
       }
       return;
     }
     std::vector<std::uint32_t>& found = scratch();
     found.clear();
-    for (int j = j0; j <= j1; ++j) {
-      for (int i = i0; i <= i1; ++i) {
-        const std::size_t c = static_cast<std::size_t>(j) * nx_ + i;
-        found.insert(found.end(), items_.begin() + start_[c], items_.begin() + start_[c + 1]);
-      }
-    }
+    grid_.forEachCell(r, [&](std::size_t c) { found.insert(found.end(), cells_.begin(c), cells_.end(c)); });
     sortUnique(found);
     for (const std::uint32_t i : found) {
-      if (boxes_[i].overlaps(qx0, qy0, qx1, qy1) && !visit(static_cast<int>(i))) return;
+      if (boxes_[i].overlaps(q) && !visit(static_cast<int>(i))) return;
     }
   }
 
   std::size_t size() const { return boxes_.size(); }
 
  private:
-  int cellX(double x) const;
-  int cellY(double y) const;
   static std::vector<std::uint32_t>& scratch();
   static void sortUnique(std::vector<std::uint32_t>& v);
 
   std::vector<PlanarBox> boxes_;
-  double ox_ = 0, oy_ = 0, sx_ = 1, sy_ = 1;  // origin (LU) and cells per LU
-  int nx_ = 1, ny_ = 1;
-  std::vector<std::uint32_t> start_, items_;  // CSR: cell c holds items_[start_[c] .. start_[c+1])
+  geometry::PlanarGridLayout grid_;  // over the union of the boxes (clamped: see planar_grid.h)
+  geometry::PlanarCellLists<std::uint32_t> cells_;  // box indices, increasing in every cell
 };
 
 }  // namespace ezlift::meshes::detail

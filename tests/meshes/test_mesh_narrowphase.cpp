@@ -200,7 +200,7 @@ TEST(MeshBroadphase, FootprintGridEqualsBruteForce) {
     const double wx = (i % 2) ? 0.0 : ((i % 10 == 0) ? 3.0 * w(rng) : tiny(rng)), wy = (i % 2) ? 0.0 : w(rng);
     std::vector<int> expected, got;
     for (int k = 0; k < static_cast<int>(boxes.size()); ++k) {
-      if (boxes[k].overlaps(x, y, x + wx, y + wy)) expected.push_back(k);
+      if (boxes[k].overlaps({x, y, x + wx, y + wy})) expected.push_back(k);
     }
     grid.query(x, y, x + wx, y + wy, [&](int k) {
       got.push_back(k);
