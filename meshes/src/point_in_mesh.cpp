@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "ezlift/geometry/planar_grid.h"
+
 // Point-in-solid by ray parity along +x.
 //
 // Exactness. The query point p is perturbed symbolically to p' = p + (0, ε, ε²) (0 < ε ≪ 1), so
@@ -256,16 +258,17 @@ inline int edgeSide(double Py, double Pz, double Qy, double Qz, double py, doubl
 struct PointInMesh::Impl {
   std::vector<CellTri> tris;                 // triangles with a non-zero projected area
   std::vector<std::array<double, 3>> xs;     // their vertices' x, for orient3d
-  std::vector<std::uint32_t> cell_start;     // CSR over cells, size ny·nz + 1
-  std::vector<std::uint32_t> cell_tris;      // indices into tris, cell by cell
   double xmin = 0, xmax = 0, ymin = 0, ymax = 0, zmin = 0, zmax = 0;
-  int ny = 1, nz = 1;
-  double sy = 0, sz = 0;  // cells per unit
+  // The ray test's grid over the (y, ψ) box (the shared planar grid with x := y, y := ψ):
+  // indices into tris, cell by cell.
+  geometry::PlanarGridLayout yz;
+  geometry::PlanarCellLists<std::uint32_t> cell_tris;
 
   // Classification grid over the 3D box: cells whose (slightly grown) box meets no triangle's
   // bounding box lie wholly on one side of the closed surface, so one exact test at a cell of
   // each connected run of such cells classifies all of them; only cells near the surface
   // (kBoundary) fall back to the ray test. Answers are exactly those of the ray test.
+  // (Three-dimensional, so not the shared planar grid.)
   enum Class : std::uint8_t { kBoundary = 0, kOutside = 1, kInside = 2 };
   std::vector<std::uint8_t> klass;  // gx·gy·gz cells, x fastest
   int grid_nx = 0, grid_ny = 0, grid_nz = 0;
@@ -283,27 +286,17 @@ struct PointInMesh::Impl {
   bool rayParity(double px, double py, double pz) const;
   void buildClassificationGrid(const TriangleMesh& mesh);
 
-  // Monotone non-decreasing in its argument, so a point inside a triangle's projected bounding
-  // box always falls in one of the cells that box was registered in.
-  int cellY(double y) const {
-    const double t = (y - ymin) * sy;
-    const int k = t > 0.0 ? static_cast<int>(t) : 0;
-    return k < ny ? k : ny - 1;
-  }
-  int cellZ(double z) const {
-    const double t = (z - zmin) * sz;
-    const int k = t > 0.0 ? static_cast<int>(t) : 0;
-    return k < nz ? k : nz - 1;
-  }
   // A rectangle containing every point whose cell is (cy, cz), generously inflated against the
-  // rounding of cellY/cellZ.
+  // rounding of the layout's cell map (monotone: a point inside a triangle's projected bounding
+  // box always falls in one of the cells that box was registered in).
   void cellRect(int cy, int cz, double& y0, double& y1, double& z0, double& z1) const {
-    const double gy = 1e-6 / sy + 16.0 * kU * (std::abs(ymin) + std::abs(ymax));
-    const double gz = 1e-6 / sz + 16.0 * kU * (std::abs(zmin) + std::abs(zmax));
-    y0 = cy == 0 ? -HUGE_VAL : ymin + cy / sy - gy;
-    y1 = cy == ny - 1 ? HUGE_VAL : ymin + (cy + 1) / sy + gy;
-    z0 = cz == 0 ? -HUGE_VAL : zmin + cz / sz - gz;
-    z1 = cz == nz - 1 ? HUGE_VAL : zmin + (cz + 1) / sz + gz;
+    const double wy = yz.cellWidth(), wz = yz.cellHeight();
+    const double gy = 1e-6 * wy + 16.0 * kU * (std::abs(ymin) + std::abs(ymax));
+    const double gz = 1e-6 * wz + 16.0 * kU * (std::abs(zmin) + std::abs(zmax));
+    y0 = cy == 0 ? -HUGE_VAL : ymin + cy * wy - gy;
+    y1 = cy == yz.nx() - 1 ? HUGE_VAL : ymin + (cy + 1) * wy + gy;
+    z0 = cz == 0 ? -HUGE_VAL : zmin + cz * wz - gz;
+    z1 = cz == yz.ny() - 1 ? HUGE_VAL : zmin + (cz + 1) * wz + gz;
   }
 };
 
@@ -464,27 +457,26 @@ PointInMesh::PointInMesh(const TriangleMesh& mesh, const std::string& name) : im
   const double wy = m.ymax - m.ymin;
   const double wz = m.zmax - m.zmin;
   const std::size_t nt = tris.size();
+  int ny = 1, nz = 1;
   if (nt > 0 && wy > 0.0 && wz > 0.0) {
     const double ay = std::max(sum_wy / nt, wy * 1e-6);
     const double az = std::max(sum_wz / nt, wz * 1e-6);
     const double target = kCellsPerTriangle * static_cast<double>(nt);
     const double f = std::sqrt(target * ay * az / (wy * wz));
-    m.ny = static_cast<int>(std::clamp(std::round(wy / ay * f), 1.0, 2048.0));
-    m.nz = static_cast<int>(std::clamp(std::round(wz / az * f), 1.0, 2048.0));
-    m.sy = m.ny / wy;
-    m.sz = m.nz / wz;
+    ny = static_cast<int>(std::clamp(std::round(wy / ay * f), 1.0, 2048.0));
+    nz = static_cast<int>(std::clamp(std::round(wz / az * f), 1.0, 2048.0));
   }
+  m.yz = geometry::PlanarGridLayout::withCounts({m.ymin, m.zmin, m.ymax, m.zmax}, ny, nz);
   // Register each triangle in the cells its projection may touch: the cells of its bounding box
-  // (cellY/cellZ of its extreme coordinates) minus those an edge line separates from it.
-  const std::size_t cells = static_cast<std::size_t>(m.ny) * static_cast<std::size_t>(m.nz);
-  std::vector<std::uint32_t> count(cells, 0);
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> entries;  // (cell, triangle)
+  // (the cells of its extreme coordinates) minus those an edge line separates from it.
+  geometry::PlanarCellLists<std::uint32_t>::Builder cell_tris(m.yz);
   for (std::size_t i = 0; i < nt; ++i) {
     const CellTri& h = tris[i];
     const double ylo = std::min({h.y[0], h.y[1], h.y[2]}), yhi = std::max({h.y[0], h.y[1], h.y[2]});
     const double zlo = std::min({h.z[0], h.z[1], h.z[2]}), zhi = std::max({h.z[0], h.z[1], h.z[2]});
-    const int cy0 = m.cellY(ylo), cy1 = m.cellY(yhi), cz0 = m.cellZ(zlo), cz1 = m.cellZ(zhi);
-    const bool single = cy0 == cy1 && cz0 == cz1;
+    const geometry::PlanarCellRange r = m.yz.cellsOf({ylo, zlo, yhi, zhi});
+    const int cy0 = r.ix0, cy1 = r.ix1, cz0 = r.iy0, cz1 = r.iy1;
+    const bool single = r.single();
     for (int cz = cz0; cz <= cz1; ++cz) {
       for (int cy = cy0; cy <= cy1; ++cy) {
         if (!single) {
@@ -494,17 +486,11 @@ PointInMesh::PointInMesh(const TriangleMesh& mesh, const std::string& name) : im
             continue;
           }
         }
-        const auto cell = static_cast<std::uint32_t>(static_cast<std::size_t>(cz) * m.ny + cy);
-        entries.emplace_back(cell, static_cast<std::uint32_t>(i));
-        ++count[cell];
+        cell_tris.add(m.yz.cellIndex(cy, cz), static_cast<std::uint32_t>(i));
       }
     }
   }
-  m.cell_start.assign(cells + 1, 0);
-  for (std::size_t c = 0; c < cells; ++c) m.cell_start[c + 1] = m.cell_start[c] + count[c];
-  m.cell_tris.resize(entries.size());
-  std::vector<std::uint32_t> fill(m.cell_start.begin(), m.cell_start.end() - 1);
-  for (const auto& [cell, tri] : entries) m.cell_tris[fill[cell]++] = tri;
+  m.cell_tris = std::move(cell_tris).finish();
 
   m.buildClassificationGrid(mesh);
 }
@@ -531,9 +517,9 @@ bool PointInMesh::contains(const Eigen::Vector3d& p) const {
 bool PointInMesh::Impl::rayParity(double px, double py, double pz) const {
   const Impl& m = *this;
   const Eigen::Vector3d p(px, py, pz);
-  const std::size_t cell = static_cast<std::size_t>(m.cellZ(pz)) * m.ny + m.cellY(py);
-  const std::uint32_t* it = m.cell_tris.data() + m.cell_start[cell];
-  const std::uint32_t* const end = m.cell_tris.data() + m.cell_start[cell + 1];
+  const std::size_t cell = m.yz.cellOf(py, pz);
+  const std::uint32_t* it = m.cell_tris.begin(cell);
+  const std::uint32_t* const end = m.cell_tris.end(cell);
   bool inside = false;
   for (; it != end; ++it) {
     const CellTri& h = m.tris[*it];
