@@ -15,6 +15,7 @@
 #include <ompl/datastructures/NearestNeighborsSqrtApprox.h>
 
 #include "ezlift/geometry/angle.h"
+#include "ezlift/geometry/planar_grid.h"
 #include "ezlift/planner/robust_dubins_state_space.h"
 
 namespace ezlift::planner {
@@ -62,13 +63,13 @@ class DubinsNearestNeighborsImpl : public ompl::NearestNeighborsSqrtApprox<T> {
   using Base = ompl::NearestNeighborsSqrtApprox<T>;
 
  public:
-  explicit DubinsNearestNeighborsImpl(const NearestNeighborGrid& grid) : grid_(grid) {
-    nx_ = std::clamp(static_cast<int>(std::ceil((grid_.x_max - grid_.x_min) / grid_.cell)), 1, 512);
-    ny_ = std::clamp(static_cast<int>(std::ceil((grid_.y_max - grid_.y_min) / grid_.cell)), 1, 512);
-    cell_x_ = (grid_.x_max - grid_.x_min) / nx_;
-    cell_y_ = (grid_.y_max - grid_.y_min) / ny_;
-    cells_.resize(static_cast<std::size_t>(nx_) * ny_);
-  }
+  // The layout is the shared planar grid's (fitted cells of about grid.cell, at most 512 per
+  // axis, clamped); the storage is not its CSR lists: elements come and go during planning, so
+  // each cell keeps a vector.
+  explicit DubinsNearestNeighborsImpl(const NearestNeighborGrid& grid)
+      : grid_(grid),
+        layout_(geometry::PlanarGridLayout::fitted({grid.x_min, grid.y_min, grid.x_max, grid.y_max}, grid.cell, 512)),
+        cells_(layout_.cellCount()) {}
 
   void clear() override {
     Base::clear();
@@ -138,11 +139,9 @@ class DubinsNearestNeighborsImpl : public ompl::NearestNeighborsSqrtApprox<T> {
   static const ompl::base::SE2StateSpace::StateType& se2(const T& t) {
     return *t->state->template as<ompl::base::SE2StateSpace::StateType>();
   }
-  int cx(double x) const { return std::clamp(static_cast<int>(std::floor((x - grid_.x_min) / cell_x_)), 0, nx_ - 1); }
-  int cy(double y) const { return std::clamp(static_cast<int>(std::floor((y - grid_.y_min) / cell_y_)), 0, ny_ - 1); }
   std::size_t cellIndex(const T& t) const {
     const auto& s = se2(t);
-    return static_cast<std::size_t>(cy(s.getY())) * nx_ + cx(s.getX());
+    return layout_.cellOf(s.getX(), s.getY());
   }
 
   // Visits elements ring by ring (Chebyshev rings of cells) around the query's cell. Every
@@ -151,19 +150,22 @@ class DubinsNearestNeighborsImpl : public ompl::NearestNeighborsSqrtApprox<T> {
   template <typename Bound, typename Visit>
   void search(const T& query, bool two_way, Bound&& bound, Visit&& visit) const {
     const auto& q = se2(query);
-    const int qx = cx(q.getX()), qy = cy(q.getY());
-    const int max_ring = std::max({qx, nx_ - 1 - qx, qy, ny_ - 1 - qy});
-    const double cell_min = std::min(cell_x_, cell_y_);
+    const int nx = layout_.nx(), ny = layout_.ny();
+    const int qx = layout_.cellX(q.getX()), qy = layout_.cellY(q.getY());
+    const int max_ring = std::max({qx, nx - 1 - qx, qy, ny - 1 - qy});
+    // (+∞ on an axis of one cell, where no ring reaches; less 10⁻¹² relative for the rounding of
+    // the cell map.)
+    const double cell_min = std::min(layout_.cellWidth(), layout_.cellHeight()) * (1.0 - 1e-12);
     for (int r = 0; r <= max_ring; ++r) {
       const double lower = r <= 1 ? 0.0 : (r - 1) * cell_min;
       if (lower > bound()) break;
       for (int y = qy - r; y <= qy + r; ++y) {
-        if (y < 0 || y >= ny_) continue;
+        if (y < 0 || y >= ny) continue;
         const bool full_row = (y == qy - r || y == qy + r);
         const int step = (full_row || r == 0) ? 1 : 2 * r;
         for (int x = qx - r; x <= qx + r; x += step) {
-          if (x < 0 || x >= nx_) continue;
-          for (const T& e : cells_[static_cast<std::size_t>(y) * nx_ + x]) {
+          if (x < 0 || x >= nx) continue;
+          for (const T& e : cells_[layout_.cellIndex(x, y)]) {
             const auto& es = se2(e);
             const double dpsi = std::abs(std::remainder(q.getYaw() - es.getYaw(), geometry::kTwoPi));
             const double lb = std::max(std::hypot(es.getX() - q.getX(), es.getY() - q.getY()), grid_.turn_radius * dpsi);
@@ -179,8 +181,7 @@ class DubinsNearestNeighborsImpl : public ompl::NearestNeighborsSqrtApprox<T> {
   }
 
   NearestNeighborGrid grid_;
-  int nx_ = 1, ny_ = 1;
-  double cell_x_ = 1.0, cell_y_ = 1.0;
+  geometry::PlanarGridLayout layout_;
   std::vector<std::vector<T>> cells_;
   mutable std::vector<std::pair<double, T>> scratch_;  // candidates of one query
 };
