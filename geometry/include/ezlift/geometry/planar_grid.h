@@ -115,8 +115,9 @@ class PlanarGridLayout {
   PlanarCellRange cellsOf(const PlanarBox& b) const { return {cellX(b.x0), cellY(b.y0), cellX(b.x1), cellY(b.y1)}; }
   /// The cells of the closed disc of centre (cx, cy) and radius r ≥ 0: cellsOf(discBox(…)).
   PlanarCellRange cellsOfDisc(double cx, double cy, double r) const { return cellsOf(discBox(cx, cy, r)); }
-  /// The box [cx − r, cx + r] × [cy − r, cy + r] rounded outwards: one ulp beyond the rounded
-  /// c ± r, so it holds the exact disc whatever the rounding of c ± r.
+  /// The box [cx − r, cx + r] × [cy − r, cy + r], one ulp beyond the rounded c ± r. (Rounding
+  /// to nearest is monotone, so the rounded c ± r already bound every double coordinate of the
+  /// exact disc; the extra ulp is margin for a caller whose own distance test rounds.)
   static PlanarBox discBox(double cx, double cy, double r) {
     constexpr double kInf = std::numeric_limits<double>::infinity();
     return {std::nextafter(cx - r, -kInf), std::nextafter(cy - r, -kInf), std::nextafter(cx + r, kInf),
