@@ -31,16 +31,26 @@ namespace ezlift::geometry {
 
 /// A closed axis-aligned box [x0, x1] × [y0, y1].
 struct PlanarBox {
-  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  double x0 = 0;  ///< lower x
+  double y0 = 0;  ///< lower y
+  double x1 = 0;  ///< upper x
+  double y1 = 0;  ///< upper y
+  /// True if the closed boxes share a point (false if either has a NaN).
   bool overlaps(const PlanarBox& o) const { return o.x0 <= x1 && o.x1 >= x0 && o.y0 <= y1 && o.y1 >= y0; }
 };
 
 /// An inclusive range of cells: columns ix0 … ix1, rows iy0 … iy1 (ix0 ≤ ix1, iy0 ≤ iy1).
 struct PlanarCellRange {
-  int ix0 = 0, iy0 = 0, ix1 = 0, iy1 = 0;
+  int ix0 = 0;  ///< first column
+  int iy0 = 0;  ///< first row
+  int ix1 = 0;  ///< last column
+  int iy1 = 0;  ///< last row
+  /// True if the range is one cell.
   bool single() const { return ix0 == ix1 && iy0 == iy1; }
 };
 
+/// The cell layout of a uniform planar grid: origin, cell width and height, nx × ny cells, every
+/// coordinate clamped into them (see the file's description).
 class PlanarGridLayout {
  public:
   /// One cell holding the whole plane.
@@ -84,13 +94,17 @@ class PlanarGridLayout {
     return g;
   }
 
+  /// Number of columns (≥ 1).
   int nx() const { return nx_; }
+  /// Number of rows (≥ 1).
   int ny() const { return ny_; }
+  /// nx · ny.
   std::size_t cellCount() const { return static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_); }
   /// The box the layout was made from (the union of its cells for withCounts and fitted).
   const PlanarBox& bounds() const { return bounds_; }
-  /// Cell width and height (+∞ on an axis with one cell).
+  /// Cell width (+∞ with one column).
   double cellWidth() const { return sx_ > 0.0 ? 1.0 / sx_ : std::numeric_limits<double>::infinity(); }
+  /// Cell height (+∞ with one row).
   double cellHeight() const { return sy_ > 0.0 ? 1.0 / sy_ : std::numeric_limits<double>::infinity(); }
 
   /// Column of x in [0, nx − 1], clamped (NaN: 0); monotone non-decreasing in x.
@@ -165,11 +179,13 @@ class PlanarGridLayout {
 template <typename T>
 class PlanarCellLists {
  public:
-  PlanarCellLists() : start_(2, 0) {}  // one empty cell
+  /// One empty cell.
+  PlanarCellLists() : start_(2, 0) {}
 
   /// Collects (cell, payload) pairs, then sorts them by cell (stably) into the lists.
   class Builder {
    public:
+    /// Empty lists for the cells of `layout`.
     explicit Builder(const PlanarGridLayout& layout) : cells_(layout.cellCount()), count_(cells_ + 1, 0) {}
     /// Adds `item` to cell `cell` (precondition: cell < the layout's cellCount()).
     void add(std::size_t cell, const T& item) {
@@ -180,6 +196,7 @@ class PlanarCellLists {
     void add(const PlanarGridLayout& layout, const PlanarCellRange& r, const T& item) {
       layout.forEachCell(r, [&](std::size_t c) { add(c, item); });
     }
+    /// The lists (each cell's items in the order added); the builder is spent.
     PlanarCellLists finish() && {
       if (pairs_.size() > std::numeric_limits<std::uint32_t>::max()) {
         throw std::length_error("PlanarCellLists: more than 2^32 - 1 items");
@@ -199,11 +216,15 @@ class PlanarCellLists {
     std::vector<std::pair<std::uint32_t, T>> pairs_;
   };
 
+  /// Number of cells (that of the builder's layout; 1 for a default-constructed one).
   std::size_t cellCount() const { return start_.size() - 1; }
-  /// The list of cell c (precondition c < cellCount()).
+  /// First item of cell c (precondition c < cellCount()).
   const T* begin(std::size_t c) const { return items_.data() + start_[c]; }
+  /// One past the last item of cell c (precondition c < cellCount()).
   const T* end(std::size_t c) const { return items_.data() + start_[c + 1]; }
+  /// Position of cell c's first item in items() (precondition c ≤ cellCount()).
   std::uint32_t offset(std::size_t c) const { return start_[c]; }
+  /// Every cell's items, cell after cell.
   const std::vector<T>& items() const { return items_; }
 
  private:
