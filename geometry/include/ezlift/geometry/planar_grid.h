@@ -63,8 +63,8 @@ class PlanarGridLayout {
     if (nx < 1 || ny < 1) throw std::invalid_argument("PlanarGridLayout: cell counts must be >= 1");
     PlanarGridLayout g;
     g.bounds_ = bounds;
-    g.setAxis(bounds.x0, bounds.x1 - bounds.x0, nx, g.ox_, g.sx_, g.nx_);
-    g.setAxis(bounds.y0, bounds.y1 - bounds.y0, ny, g.oy_, g.sy_, g.ny_);
+    setAxis(bounds.x0, bounds.x1 - bounds.x0, nx, g.sx_, g.nx_);
+    setAxis(bounds.y0, bounds.y1 - bounds.y0, ny, g.sy_, g.ny_);
     return g;
   }
 
@@ -83,8 +83,6 @@ class PlanarGridLayout {
   static PlanarGridLayout square(const PlanarBox& bounds, double cell, int max_cells_per_axis) {
     PlanarGridLayout g;
     g.bounds_ = bounds;
-    g.ox_ = bounds.x0;
-    g.oy_ = bounds.y0;
     const double wx = bounds.x1 - bounds.x0, wy = bounds.y1 - bounds.y0;
     if (!(cell > 0.0 && std::isfinite(cell) && std::isfinite(wx) && std::isfinite(wy))) return g;
     g.nx_ = countFor(wx, cell, max_cells_per_axis);
@@ -108,9 +106,9 @@ class PlanarGridLayout {
   double cellHeight() const { return sy_ > 0.0 ? 1.0 / sy_ : std::numeric_limits<double>::infinity(); }
 
   /// Column of x in [0, nx − 1], clamped (NaN: 0); monotone non-decreasing in x.
-  int cellX(double x) const { return index((x - ox_) * sx_, nx_); }
+  int cellX(double x) const { return index((x - bounds_.x0) * sx_, nx_); }
   /// Row of y in [0, ny − 1], clamped (NaN: 0); monotone non-decreasing in y.
-  int cellY(double y) const { return index((y - oy_) * sy_, ny_); }
+  int cellY(double y) const { return index((y - bounds_.y0) * sy_, ny_); }
   /// Index of cell (ix, iy), row-major: iy·nx + ix. Precondition: 0 ≤ ix < nx, 0 ≤ iy < ny.
   std::size_t cellIndex(int ix, int iy) const {
     return static_cast<std::size_t>(iy) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(ix);
@@ -121,7 +119,7 @@ class PlanarGridLayout {
   /// clamp (for hot paths that test bounds() first). Precondition: x ≥ bounds().x0,
   /// y ≥ bounds().y0 (so neither is NaN).
   std::size_t cellOfInBounds(double x, double y) const {
-    return cellIndex(indexAbove((x - ox_) * sx_, nx_), indexAbove((y - oy_) * sy_, ny_));
+    return cellIndex(indexAbove((x - bounds_.x0) * sx_, nx_), indexAbove((y - bounds_.y0) * sy_, ny_));
   }
 
   /// The cells of the closed box b's corners: they hold the cell of every point of b (NaN
@@ -156,8 +154,7 @@ class PlanarGridLayout {
     const double n = std::ceil(w / cell);  // +∞ or NaN when w/cell overflows or w is ∞
     return n < max_cells ? std::max(1, static_cast<int>(n)) : max_cells;
   }
-  static void setAxis(double lo, double w, int n, double& origin, double& scale, int& count) {
-    origin = lo;
+  static void setAxis(double lo, double w, int n, double& scale, int& count) {
     if (n > 1 && w > 0.0 && std::isfinite(w) && std::isfinite(lo)) {
       count = n;
       scale = n / w;
@@ -167,8 +164,7 @@ class PlanarGridLayout {
     }
   }
 
-  PlanarBox bounds_{};
-  double ox_ = 0, oy_ = 0;  // origin
+  PlanarBox bounds_{};  // (x0, y0) is the origin (the same loads as a caller's bounds test)
   double sx_ = 0, sy_ = 0;  // cells per unit (0: one cell on that axis)
   int nx_ = 1, ny_ = 1;
 };
