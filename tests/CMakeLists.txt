@@ -71,6 +71,7 @@ ezlift_add_test(test_geometry
   geometry/test_termination_cleanup.cpp
   geometry/test_zone_models.cpp
   geometry/test_zone_state_index.cpp
+  geometry/test_planar_grid.cpp
   io/test_strict_json.cpp
   io/test_atomic_file.cpp
   LIBS ezlift::geometry)
