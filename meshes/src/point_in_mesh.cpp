@@ -291,22 +291,13 @@ struct PointInMesh::Impl {
   // rounding of the layout's cell map (monotone: a point inside a triangle's projected bounding
   // box always falls in one of the cells that box was registered in).
   void cellRect(int cy, int cz, double& y0, double& y1, double& z0, double& z1) const {
-<<<<<<< HEAD
-    const double gy = 1e-6 / sy + 16.0 * kUnitRoundoff * (std::abs(ymin) + std::abs(ymax));
-    const double gz = 1e-6 / sz + 16.0 * kUnitRoundoff * (std::abs(zmin) + std::abs(zmax));
-    y0 = cy == 0 ? -HUGE_VAL : ymin + cy / sy - gy;
-    y1 = cy == ny - 1 ? HUGE_VAL : ymin + (cy + 1) / sy + gy;
-    z0 = cz == 0 ? -HUGE_VAL : zmin + cz / sz - gz;
-    z1 = cz == nz - 1 ? HUGE_VAL : zmin + (cz + 1) / sz + gz;
-=======
     const double wy = yz.cellWidth(), wz = yz.cellHeight();
-    const double gy = 1e-6 * wy + 16.0 * kU * (std::abs(ymin) + std::abs(ymax));
-    const double gz = 1e-6 * wz + 16.0 * kU * (std::abs(zmin) + std::abs(zmax));
+    const double gy = 1e-6 * wy + 16.0 * kUnitRoundoff * (std::abs(ymin) + std::abs(ymax));
+    const double gz = 1e-6 * wz + 16.0 * kUnitRoundoff * (std::abs(zmin) + std::abs(zmax));
     y0 = cy == 0 ? -HUGE_VAL : ymin + cy * wy - gy;
     y1 = cy == yz.nx() - 1 ? HUGE_VAL : ymin + (cy + 1) * wy + gy;
     z0 = cz == 0 ? -HUGE_VAL : zmin + cz * wz - gz;
     z1 = cz == yz.ny() - 1 ? HUGE_VAL : zmin + (cz + 1) * wz + gz;
->>>>>>> main
   }
 };
 
