@@ -91,6 +91,11 @@ function(ezlift_unity_build target)
   endif()
   if(EZLIFT_UNITY_BUILD)
     set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${batch})
+    # g++ takes a batched .cpp for a header and then warns about its classes with members from
+    # its own anonymous namespace (-Wsubobject-linkage): true of a header, not of a source file.
+    if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+      target_compile_options(${target} PRIVATE -Wno-subobject-linkage)
+    endif()
   endif()
 endfunction()
 option(EZLIFT_USE_LLD "Link with lld (-fuse-ld=lld) when the compiler accepts it" ON)
