@@ -98,7 +98,7 @@ TEST(MeshNarrowphase, SegmentTriangleDistanceMatchesOracle) {
       default:
         break;
     }
-    const double exact = std::sqrt(detail::segmentTriangleDistanceSquared(p, q, a, b, c));
+    const double exact = std::sqrt(meshes::detail::segmentTriangleDistanceSquared(p, q, a, b, c));
     const double oracle = oracleSegmentTriangle(p, q, a, b, c);
     if (oracle < 1e-12) ++pierced;
     ASSERT_NEAR(exact, oracle, 1e-9) << "case " << i;
@@ -112,15 +112,15 @@ TEST(MeshNarrowphase, CapsuleQueryOverBvhEqualsBruteForce) {
   const TriangleMesh mesh = meshZone(zone, ZoneMeshOptions{1e-2}).mesh;
   const auto bvh = bvhOf(mesh);
   // The compact copy at every leaf size gives the same answers as FCL's tree.
-  const detail::CompactObbTree one(*bvh, 1), four(*bvh), sixteen(*bvh, 16);
+  const meshes::detail::CompactObbTree one(*bvh, 1), four(*bvh), sixteen(*bvh, 16);
   EXPECT_EQ(one.size(), static_cast<std::size_t>(bvh->getNumBVs()));  // FCL's nodes, one for one
   EXPECT_LT(sixteen.size(), four.size());
   EXPECT_LT(four.size(), one.size());
   for (const auto* tree : {&one, &four, &sixteen}) {
     EXPECT_EQ(tree->triangles(), mesh.triangles.size());
   }
-  EXPECT_THROW(detail::CompactObbTree(*bvh, 0), std::invalid_argument);
-  EXPECT_THROW(detail::CompactObbTree(*bvh, 17), std::invalid_argument);
+  EXPECT_THROW(meshes::detail::CompactObbTree(*bvh, 0), std::invalid_argument);
+  EXPECT_THROW(meshes::detail::CompactObbTree(*bvh, 17), std::invalid_argument);
   std::mt19937_64 rng(5);
   std::uniform_real_distribution<double> ux(0.2, 0.6), uy(0.4, 0.8), uz(-0.1, 6.4), ul(-0.05, 0.05), ur(0.0, 3e-3);
   int touching = 0, clear = 0;
@@ -130,10 +130,10 @@ TEST(MeshNarrowphase, CapsuleQueryOverBvhEqualsBruteForce) {
     const double r = (i % 3 == 0) ? 1e-6 : ur(rng);
     double brute = HUGE_VAL;
     for (const auto& t : mesh.triangles) {
-      brute = std::min(brute, std::sqrt(detail::segmentTriangleDistanceSquared(
+      brute = std::min(brute, std::sqrt(meshes::detail::segmentTriangleDistanceSquared(
                                   p, q, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]])));
     }
-    const bool hit = detail::capsuleTouchesMesh(*bvh, p, q, r);
+    const bool hit = meshes::detail::capsuleTouchesMesh(*bvh, p, q, r);
     for (const auto* tree : {&one, &four, &sixteen}) {
       ASSERT_EQ(tree->capsuleTouches(p, q, r), hit) << "case " << i << ", " << tree->size() << " nodes";
     }
@@ -157,7 +157,7 @@ TEST(MeshNarrowphase, CompactTreeEqualsBruteForceAtTheThreshold) {
     const auto zone = geometry::EngagementZone::cardioid(centre, 0.15);
     const TriangleMesh mesh = meshZone(zone, ZoneMeshOptions{1e-2}).mesh;
     const auto bvh = bvhOf(mesh);
-    const detail::CompactObbTree tree(*bvh);  // the mesh world's leaf size
+    const meshes::detail::CompactObbTree tree(*bvh);  // the mesh world's leaf size
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> u(-0.2, 0.2), uz(-0.1, 6.4), ul(-0.05, 0.05);
     int in_reach = 0, out_of_reach = 0;
@@ -166,17 +166,17 @@ TEST(MeshNarrowphase, CompactTreeEqualsBruteForceAtTheThreshold) {
       const Vector3d q = p + Vector3d(ul(rng), ul(rng), 4.0 * ul(rng));
       double brute = HUGE_VAL;
       for (const auto& t : mesh.triangles) {
-        brute = std::min(brute, std::sqrt(detail::segmentTriangleDistanceSquared(
+        brute = std::min(brute, std::sqrt(meshes::detail::segmentTriangleDistanceSquared(
                                     p, q, mesh.vertices[t[0]], mesh.vertices[t[1]], mesh.vertices[t[2]])));
       }
       if (brute == 0.0) continue;  // pierces: any radius hits
       // Past the allowance: radius + 1e-9 just reaches (or just misses) the nearest triangle.
-      const double reach = brute - detail::kCapsuleAllowance;
+      const double reach = brute - meshes::detail::kCapsuleAllowance;
       if (reach <= 0.0) continue;
       const double r_in = reach * (1 + 1e-9), r_out = reach * (1 - 1e-9);
-      ASSERT_TRUE(detail::capsuleTouchesMesh(*bvh, p, q, r_in)) << "FCL's tree: case " << i;
+      ASSERT_TRUE(meshes::detail::capsuleTouchesMesh(*bvh, p, q, r_in)) << "FCL's tree: case " << i;
       ASSERT_TRUE(tree.capsuleTouches(p, q, r_in)) << "pruned a triangle in reach, case " << i;
-      ASSERT_EQ(tree.capsuleTouches(p, q, r_out), detail::capsuleTouchesMesh(*bvh, p, q, r_out)) << "case " << i;
+      ASSERT_EQ(tree.capsuleTouches(p, q, r_out), meshes::detail::capsuleTouchesMesh(*bvh, p, q, r_out)) << "case " << i;
       ASSERT_FALSE(tree.capsuleTouches(p, q, 0.5 * reach)) << "case " << i;
       ++in_reach;
       if (!tree.capsuleTouches(p, q, r_out)) ++out_of_reach;
@@ -189,12 +189,12 @@ TEST(MeshNarrowphase, CompactTreeEqualsBruteForceAtTheThreshold) {
 TEST(MeshBroadphase, FootprintGridEqualsBruteForce) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1.0, 7.0), w(0.0, 0.6), tiny(0.0, 1e-3);
-  std::vector<detail::PlanarBox> boxes;
+  std::vector<meshes::detail::PlanarBox> boxes;
   for (int i = 0; i < 500; ++i) {
     const double x = u(rng), y = u(rng), wx = (i % 50 == 0) ? 5.0 : w(rng), wy = (i % 7 == 0) ? 0.0 : w(rng);
     boxes.push_back({x, y, x + wx, y + wy});
   }
-  const detail::FootprintGrid grid(boxes);
+  const meshes::detail::FootprintGrid grid(boxes);
   for (int i = 0; i < 20000; ++i) {
     const double x = u(rng) - 1.0, y = u(rng) - 1.0;
     const double wx = (i % 2) ? 0.0 : ((i % 10 == 0) ? 3.0 * w(rng) : tiny(rng)), wy = (i % 2) ? 0.0 : w(rng);

@@ -69,8 +69,8 @@ PlanResult planAStar(const Scenario& s, const CollisionChecker& checker, std::ve
 }
 
 // The OMPL problem on ezlift's space, built by hand, for the planner's own API.
-struct Problem {
-  explicit Problem(const Scenario& s) : checker(s.zones, s.domain) {
+struct HybridProblem {
+  explicit HybridProblem(const Scenario& s) : checker(s.zones, s.domain) {
     auto space = std::make_shared<RobustDubinsStateSpace>(s.vehicle.turn_radius);
     ob::RealVectorBounds bounds(2);
     bounds.setLow(0, s.domain.x_min);
@@ -174,7 +174,7 @@ TEST(HybridAStar, BoxedInStartExhaustsTheGrid) {
   EXPECT_FALSE(r.solved);
   EXPECT_FALSE(r.message.empty());
   // Through the planner's API: the open list empties long before the iteration bound.
-  const Problem problem(s);
+  const HybridProblem problem(s);
   const auto planner = problem.planner();
   planner->setRefinements(1);
   EXPECT_EQ(planner->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::ABORT);
@@ -188,14 +188,14 @@ TEST(HybridAStar, DeterministicAndResumesAcrossCalls) {
   const std::vector<std::pair<Scenario, double>> cases{{leftEdgeCorridorScenario(), 0.02},
                                                        {generated(20, 7476548434308481137ull), 0.03}};
   for (const auto& [s, step] : cases) {
-    const Problem problem(s);
+    const HybridProblem problem(s);
     const auto once = problem.planner(step);
     ASSERT_EQ(once->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
     const std::vector<LiftedState> expected = states(*once->lastSolutionPath());
     const std::uint64_t expanded = once->expandedNodes();
     ASSERT_GT(expanded, 10u);
     // The same search cut into slices of 7 termination checks gives the same path.
-    const Problem again(s);
+    const HybridProblem again(s);
     const auto sliced = again.planner(step);
     ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
     int calls = 0;
