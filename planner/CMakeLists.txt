@@ -19,6 +19,8 @@ ezlift_add_module(planner
   src/problem_setup.cpp
   src/ompl_seed.cpp
   src/plan.cpp
+  src/locally_seeded_sampler.cpp
+  src/run_concurrently.cpp
   src/risk_level.cpp
   src/path_io.cpp
   src/path_record_check.cpp

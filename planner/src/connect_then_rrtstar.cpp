@@ -77,6 +77,8 @@ void ConnectThenRRTstar::setup() {
   optimiser_->setup();
 }
 
+void ConnectThenRRTstar::allocateRandomGenerators() { optimiser_->allocateSampler(); }
+
 void ConnectThenRRTstar::clear() {
   ob::Planner::clear();
   connect_->clear();

@@ -5,20 +5,27 @@
 #include <cstdint>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <mutex>
+#include <thread>
 
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/dubins.h"
 #include "ezlift/io/input_error.h"
+#include "ezlift/planner/connect_then_rrtstar.h"
 #include "ezlift/planner/ompl_seed.h"
+#include "ezlift/planner/planner_kind.h"
 #include "ezlift/planner/problem_setup.h"
 #include "ezlift/planner/robust_dubins_state_space.h"
 #include "free_heading_goal.h"
+#include "locally_seeded_sampler.h"
+#include "run_concurrently.h"
 
 namespace ezlift::planner {
 
@@ -122,6 +129,33 @@ void requireValidBudget(const PlanOptions& options) {
   }
 }
 
+// The planners that run as a portfolio (PlanOptions::threads).
+bool runsOnThreads(const PlannerKindInfo& kind) {
+  return kind.kind == PlannerKind::kConnectRrtStar || kind.kind == PlannerKind::kRrtConnect;
+}
+
+// PlanOptions::threads checked and resolved (0: the hardware threads for a portfolio planner,
+// else 1). An unknown planner gets 1: makePlanner names the error.
+unsigned int planThreads(const PlanOptions& options) {
+  if (options.threads > kMaxPlanThreads) {
+    throw InputError("<argument>", "PlanOptions::threads",
+                     "must be between 0 and " + std::to_string(kMaxPlanThreads) + " (0: all hardware threads)");
+  }
+  const PlannerKindInfo* kind = findPlannerKind(options.planner);
+  if (kind == nullptr) return 1;
+  if (options.threads == 0) return runsOnThreads(*kind) ? std::clamp(std::thread::hardware_concurrency(), 1u, kMaxPlanThreads) : 1;
+  if (options.threads > 1 && !runsOnThreads(*kind)) {
+    throw InputError("<argument>", "PlanOptions::threads",
+                     "only connect-rrtstar and rrtconnect run on several threads; '" + options.planner + "' takes 1");
+  }
+  return options.threads;
+}
+
+std::string noGoalHeadingMessage(const geometry::CollisionChecker& checker) {
+  return "no valid goal heading among " + std::to_string(kFreeHeadingGoalScan) + " evenly spaced ones (the " +
+         checker.name() + " checker blocks the others)";
+}
+
 // makePlanner's errors name the command line's flags (planner_factory.h); planPath's name
 // PlanOptions' fields.
 ob::PlannerPtr makeOptionsPlanner(ProblemSetup& setup, const PlanOptions& options) {
@@ -138,7 +172,9 @@ ob::PlannerPtr makeOptionsPlanner(ProblemSetup& setup, const PlanOptions& option
 // and every solution the planner reports (time, cost, iteration; with keep_intermediate_paths
 // the path). Solutions may be reported from two threads (PRM*).
 struct RunRecorder {
-  RunRecorder(const geometry::Scenario& s, const PlanOptions& o, PlanResult& r) : scenario(s), options(o), result(r) {}
+  RunRecorder(const geometry::Scenario& s, const PlanOptions& o, PlanResult& r,
+              std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now())
+      : scenario(s), options(o), result(r), t0(start) {}
 
   void recordSolution(const std::vector<const ob::State*>& states, const ob::Cost cost) {
     std::lock_guard<std::mutex> lock(mutex);
@@ -160,7 +196,7 @@ struct RunRecorder {
   const geometry::Scenario& scenario;
   const PlanOptions& options;
   PlanResult& result;
-  const std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  const std::chrono::steady_clock::time_point t0;
   std::atomic<std::uint64_t> iteration_count{0};
   std::atomic<bool> found{false};
   std::mutex mutex;
@@ -209,11 +245,148 @@ void acceptSolution(const ob::ProblemDefinition& pdef, const geometry::Scenario&
   }
 }
 
+
+// One planner of a portfolio (PlanOptions::threads > 1) with everything it records.
+struct PortfolioMember {
+  std::unique_ptr<ProblemSetup> setup;
+  ob::PlannerPtr planner;
+  PlanResult part;  // what its recorder records: first solution, cost history, paths
+  std::unique_ptr<RunRecorder> run;
+  ob::PlannerStatus status = ob::PlannerStatus::UNKNOWN;
+};
+
+// The length of the path acceptSolution would make of a problem definition's solution.
+double solutionLength(const ob::ProblemDefinition& pdef, const geometry::Scenario& scenario) {
+  std::vector<LiftedState> states;
+  for (const ob::State* s : pdef.getSolutionPath()->as<og::PathGeometric>()->getStates()) {
+    states.push_back(RobustDubinsStateSpace::toLifted(s));
+  }
+  return plannedPathThrough(states, scenario).controls.length();
+}
+
+// The members' cost histories (and paths) merged by time, each sample kept when it improves on
+// every earlier one: the portfolio's anytime curve.
+void mergeHistories(const std::vector<PortfolioMember>& members, PlanResult& result) {
+  struct Sample {
+    const CostSample* cost;
+    const PlannedPath* path;
+    std::size_t member;
+  };
+  std::vector<Sample> all;
+  for (std::size_t m = 0; m < members.size(); ++m) {
+    const PlanResult& part = members[m].part;
+    for (std::size_t i = 0; i < part.cost_history.size(); ++i) {
+      all.push_back({&part.cost_history[i], i < part.intermediate_paths.size() ? &part.intermediate_paths[i] : nullptr, m});
+    }
+  }
+  std::stable_sort(all.begin(), all.end(), [](const Sample& a, const Sample& b) {
+    return a.cost->time_s < b.cost->time_s || (a.cost->time_s == b.cost->time_s && a.member < b.member);
+  });
+  double best = std::numeric_limits<double>::infinity();
+  for (const Sample& s : all) {
+    if (!(s.cost->length < best)) continue;
+    best = s.cost->length;
+    result.cost_history.push_back(*s.cost);
+    if (s.path) result.intermediate_paths.push_back(*s.path);
+  }
+}
+
+// planPath with threads > 1 (plan.h, PlanOptions::threads): K members, each its own setup and
+// planner, made and prepared here in member order (OMPL's seed sequence is drawn in that order),
+// solved at once, and the cheapest path that passes acceptSolution returned (ties: lowest member).
+PlanResult planPortfolio(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
+                         const PlanOptions& options, unsigned int threads) {
+  std::vector<PortfolioMember> members(threads);
+  members[0].setup = std::make_unique<ProblemSetup>(scenario, checker, options.motion_validation);  // validates
+  seedOmplOnce(options.seed);
+  PlanResult result;
+  result.planner = options.planner;
+  result.checker = checker.name();
+  if (!members[0].setup->goalHasValidState()) {
+    result.message = noGoalHeadingMessage(checker);
+    return result;
+  }
+  const bool connect_rrtstar = parsePlannerKind(options.planner).kind == PlannerKind::kConnectRrtStar;
+  const auto t0 = std::chrono::steady_clock::now();  // the planning time starts here, as in planPath
+  std::atomic<bool> stop{false};       // a member threw: the others end
+  std::atomic<bool> any_found{false};  // stop_at_first_solution under a time budget
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    PortfolioMember& m = members[i];
+    if (i > 0) m.setup = std::make_unique<ProblemSetup>(scenario, checker, options.motion_validation);
+    // The seeds of the samplers a member makes while it runs (RRT-Connect's restarts), drawn here.
+    useLocallySeededSamplers(*m.setup->stateSpace(),
+                             static_cast<std::uint32_t>(ompl::RNG().uniformInt(0, std::numeric_limits<int>::max())));
+    m.run = std::make_unique<RunRecorder>(scenario, options, m.part, t0);
+    RunRecorder* run = m.run.get();
+    m.setup->problemDefinition()->setIntermediateSolutionCallback(
+        [run, &any_found](const ob::Planner*, const std::vector<const ob::State*>& states, const ob::Cost cost) {
+          run->recordSolution(states, cost);
+          any_found = true;
+        });
+    PlanOptions member = options;
+    // Odd members look for the first path with RRT-Connect alone (the faster search on most
+    // scenarios); hybrid A* draws no random numbers, so its copies would repeat member 0's.
+    if (connect_rrtstar && i % 2 == 1) member.params.emplace_back("hybrid_astar", "0");
+    m.planner = makeOptionsPlanner(*m.setup, member);
+    m.planner->setup();
+    if (auto* c = dynamic_cast<ConnectThenRRTstar*>(m.planner.get())) c->allocateRandomGenerators();
+  }
+  std::vector<ob::PlannerTerminationCondition> budgets;
+  const ob::PlannerTerminationCondition stopped([&stop] { return stop.load(); });
+  for (PortfolioMember& m : members) {
+    // With iterations, every member's budget depends on itself alone (reproducible); with a time
+    // budget, the first path of any member ends all under stop_at_first_solution.
+    const std::atomic<bool>& found = options.iterations ? m.run->found : any_found;
+    budgets.push_back(ob::plannerOrTerminationCondition(budgetCondition(options, m.run->iteration_count, found), stopped));
+  }
+  runConcurrently(members.size(), [&](std::size_t i) { members[i].status = members[i].planner->solve(budgets[i]); }, stop);
+  result.planning_s = seconds(t0);
+
+  std::vector<std::pair<double, std::size_t>> candidates;  // (length, member)
+  for (std::size_t i = 0; i < members.size(); ++i) {
+    const PortfolioMember& m = members[i];
+    const std::uint64_t count = m.run->iteration_count.load();
+    result.iterations = std::max(result.iterations, std::min<std::uint64_t>(count, options.iterations.value_or(UINT64_MAX)));
+    result.state_checks += m.setup->counters().states.load();
+    result.motion_checks += m.setup->counters().motions.load();
+    result.piece_checks += m.setup->counters().pieces.load();
+    if (m.part.first_solution_s && (!result.first_solution_s || *m.part.first_solution_s < *result.first_solution_s)) {
+      result.first_solution_s = m.part.first_solution_s;
+    }
+    if (m.status == ob::PlannerStatus::EXACT_SOLUTION && m.setup->problemDefinition()->hasExactSolution()) {
+      candidates.emplace_back(solutionLength(*m.setup->problemDefinition(), scenario), i);
+    }
+  }
+  mergeHistories(members, result);
+  if (candidates.empty()) {
+    result.message = "no exact solution within the budget";
+    return result;
+  }
+  std::sort(candidates.begin(), candidates.end());
+  // The cheapest path that passes the final re-check and the verifier; if none does, the
+  // cheapest candidate's rejection (as planPath's).
+  std::optional<PlanResult> rejected;
+  for (const auto& [length, i] : candidates) {
+    PlanResult attempt = result;
+    // Samples cheaper than this path came from members whose paths were rejected.
+    while (!attempt.cost_history.empty() && attempt.cost_history.back().length < length - 1e-9) {
+      attempt.cost_history.pop_back();
+      if (attempt.intermediate_paths.size() > attempt.cost_history.size()) attempt.intermediate_paths.pop_back();
+    }
+    acceptSolution(*members[i].setup->problemDefinition(), scenario, checker, attempt);
+    if (attempt.solved) return attempt;
+    if (!rejected) rejected = std::move(attempt);
+  }
+  return std::move(*rejected);
+}
+
 }  // namespace
 
 PlanResult planPath(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
                     const PlanOptions& options) {
   requireValidBudget(options);
+  const unsigned int threads = planThreads(options);
+  if (threads > 1) return planPortfolio(scenario, checker, options, threads);
   ProblemSetup setup(scenario, checker, options.motion_validation);  // validates the scenario
   // After validation, before the first OMPL random generator (building the setup makes none).
   seedOmplOnce(options.seed);
@@ -223,8 +396,7 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
   result.checker = checker.name();
   if (!setup.goalHasValidState()) {
     // Some heading is free (requireFreeEndpoints), but too narrow a band for the scan.
-    result.message = "no valid goal heading among " + std::to_string(kFreeHeadingGoalScan) +
-                     " evenly spaced ones (the " + checker.name() + " checker blocks the others)";
+    result.message = noGoalHeadingMessage(checker);
     return result;
   }
 

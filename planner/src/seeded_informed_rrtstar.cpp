@@ -12,9 +12,7 @@ bool SeededInformedRRTstar::seed(const std::vector<const ob::State*>& states) {
   if (states.size() < 2) return false;
   double distance = 0.0;
   if (!pdef_->getGoal()->isSatisfied(states.back(), &distance)) return false;
-  // RRT*'s solve() adds the problem's start states to the tree on entry; with a condition that
-  // has already terminated, it does only that (no iteration, no solution added).
-  if (startMotions_.empty()) InformedRRTstar::solve(ob::plannerAlwaysTerminatingCondition());
+  allocateSampler();  // the start motions
   Motion* parent = nullptr;
   for (Motion* start : startMotions_) {
     if (si_->equalStates(start->state, states.front())) parent = start;
@@ -38,6 +36,13 @@ bool SeededInformedRRTstar::seed(const std::vector<const ob::State*>& states) {
     if (useTreePruning_) pruneTree(bestCost_);
   }
   return true;
+}
+
+void SeededInformedRRTstar::allocateSampler() {
+  // RRT*'s solve() adds the problem's start states to the tree and allocates its sampler on
+  // entry; with a condition that has already terminated, it does only that (no iteration, no
+  // solution added).
+  if (startMotions_.empty()) InformedRRTstar::solve(ob::plannerAlwaysTerminatingCondition());
 }
 
 }  // namespace ezlift::planner

@@ -29,6 +29,11 @@ class SeededInformedRRTstar : public ompl::geometric::InformedRRTstar {
   /// problem, the path has fewer than two states, or the last state does not satisfy the goal.
   bool seed(const std::vector<const ompl::base::State*>& states);
 
+  /// Adds the problem's start states to the tree and creates the sampler now, as seed() and
+  /// solve() would on first use (their random generator takes its seed from OMPL's process-wide
+  /// sequence when it is made). Nothing else changes; a no-op once done. setup() has run.
+  void allocateSampler();
+
   /// Replaces the neighbour structure with DubinsNearestNeighbors on `grid`, as OMPL's
   /// setNearestNeighbors() does (clears the planner, then runs setup()).
   void setDubinsNeighbors(const NearestNeighborGrid& grid) {

@@ -79,6 +79,13 @@ class ConnectThenRRTstar : public ompl::base::Planner {
   void setHybridAStar(bool use) { hybrid_astar_ = use; }
   /// See setHybridAStar.
   bool getHybridAStar() const { return hybrid_astar_; }
+  /// Creates now the random generator solve() would otherwise create when its first path is
+  /// found (informed RRT*'s sampler, whose seed comes from OMPL's process-wide sequence; see
+  /// ompl_seed.h), so that planners made and prepared on one thread in a fixed order take their
+  /// seeds in that order wherever they then run (planPath with PlanOptions::threads > 1).
+  /// RRT-Connect's samplers after its restarts come from the state space's sampler allocator.
+  /// Changes which seeds the generators get, nothing else. Precondition: setup() has run.
+  void allocateRandomGenerators();
   /// The planners' graphs.
   void getPlannerData(ompl::base::PlannerData& data) const override;
   /// The problem definition, also given to the three planners.

@@ -22,6 +22,9 @@ namespace ezlift::planner {
 /// default scenario RRT* takes about 8 s for 2·10^4 iterations and 2 min for 10^5).
 inline constexpr std::uint64_t kMaxPlanIterations = 10000000;
 
+/// Largest PlanOptions::threads accepted.
+inline constexpr unsigned int kMaxPlanThreads = 256;
+
 /// What planPath runs and for how long.
 struct PlanOptions {
   /// One of plannerNames() (see planner_factory.h). The default is the strongest configuration
@@ -46,6 +49,19 @@ struct PlanOptions {
   /// End the run at the first solution the planner reports (a feasibility check: the budget
   /// is then an upper bound, not spent in full by anytime planners).
   bool stop_at_first_solution = false;
+  /// Independent searches run at once (a portfolio, docs/planners.md): 1 (the default) plans on
+  /// the calling thread exactly as without this option; K in [2, kMaxPlanThreads] runs K
+  /// planners on K threads, each on its own ProblemSetup (sharing `checker`) with its own random
+  /// numbers and the whole budget (time, or `iterations` each), and returns the cheapest path
+  /// that passes the final re-check and verifier (ties: the lowest member). Member 0 is the
+  /// planner as configured; odd members of connect-rrtstar run without hybrid A* (RRT-Connect
+  /// alone for the first path). Only connect-rrtstar and rrtconnect take K > 1; 0 means all
+  /// hardware threads (std::thread::hardware_concurrency) for those two and 1 for the others.
+  /// With `iterations`, the path of the first plan of a process is reproducible from (seed, K);
+  /// with a time budget and K > 1 it is not. With stop_at_first_solution and a time budget,
+  /// the first path any member finds ends every member; with `iterations`, each member stops at
+  /// its own first path.
+  unsigned int threads = 1;
 };
 
 /// One point of the anytime cost history.
@@ -70,11 +86,13 @@ struct PlanResult {
   std::optional<double> first_solution_s;  ///< s until the planner's first solution, if any
   std::vector<CostSample> cost_history;    ///< every improvement reported by the planner
   std::vector<PlannedPath> intermediate_paths;  ///< with keep_intermediate_paths
-  std::uint64_t state_checks = 0;   ///< state validity queries
+  std::uint64_t state_checks = 0;   ///< state validity queries (all threads' together)
   std::uint64_t motion_checks = 0;  ///< motion checks (edges)
   std::uint64_t piece_checks = 0;   ///< piece queries inside motion checks
   double planning_s = 0.0;       ///< wall-clock time spent in the planner
-  std::uint64_t iterations = 0;  ///< evaluations of the termination condition during the run
+  /// Evaluations of the termination condition during the run (with PlanOptions::threads > 1: the
+  /// most any one member made; each member is bounded by `iterations` on its own).
+  std::uint64_t iterations = 0;
   geometry::VerificationReport verification;  ///< of the returned path (when one was found)
   std::string planner;  ///< PlanOptions::planner
   std::string checker;  ///< CollisionChecker::name() of the checker used
@@ -89,7 +107,8 @@ struct PlanResult {
 /// own direction and passes the independent verifier (verifyPath) or the result is not solved.
 /// Throws InputError for bad options, file "<argument>", the field named after PlanOptions
 /// ("PlanOptions::planner", "PlanOptions::params", "PlanOptions::time_budget_s": finite and > 0,
-/// "PlanOptions::iterations": in [1, kMaxPlanIterations]), and as the ProblemSetup constructor
+/// "PlanOptions::iterations": in [1, kMaxPlanIterations], "PlanOptions::threads": at most
+/// kMaxPlanThreads, and above 1 only for connect-rrtstar and rrtconnect), and as the ProblemSetup constructor
 /// for the scenario (validateScenario, endpoints inside a zone, a start or fixed-heading goal that
 /// `checker` reports in collision, e.g. a mesh checker with a huge max_error).
 ///
@@ -99,7 +118,10 @@ struct PlanResult {
 /// checkers give the same check answers as single-threaded ones (tests/planner/test_concurrency.cpp,
 /// also run under ThreadSanitizer), but the paths of random planners depend on the interleaving
 /// (OMPL hands out its generators' seeds in creation order); run parallel plans in separate
-/// processes for reproducible results.
+/// processes for reproducible results. With PlanOptions::threads = K > 1 the call starts K − 1
+/// threads and joins them before it returns (also when it throws: a member's exception stops the
+/// others and is rethrown); the K planners, their samplers and random generators are made on the
+/// calling thread in member order, so OMPL's sequence is drawn from in a fixed order.
 PlanResult planPath(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
                     const PlanOptions& options = {});
 
