@@ -51,6 +51,8 @@ const CLI::Validator kDecimal(
 /// planner::kMaxPlanIterations (plan.h, not included here: it pulls in OMPL), checked when
 /// parsing so that compare refuses it before its query work.
 constexpr std::uint64_t kMaxIterations = 10000000;
+/// planner::kMaxPlanThreads (plan.h), for the same reason.
+constexpr std::uint64_t kMaxThreads = 256;
 
 /// Numeric options: CLI11 2.1 reads an empty value as 0.
 const CLI::Validator kNonEmpty(
@@ -103,6 +105,10 @@ int main(int argc, char** argv) {
       ->check(unsignedBetween(1, kMaxIterations))
       ->excludes(plan_time);
   plan_cmd->add_option("--seed", plan.seed, "Random seed (default 1)")->check(unsignedUpTo(std::numeric_limits<std::uint32_t>::max()));
+  plan_cmd->add_option("--threads", plan.threads,
+                       "Independent searches at once, for connect-rrtstar and rrtconnect (default 1; 0: all hardware "
+                       "threads; reproducible with --iterations for a fixed count)")
+      ->check(unsignedUpTo(kMaxThreads));
   plan_cmd->add_option("--param", plan.params, "Planner parameter name=value, named as in OMPL (repeatable)");
   plan_cmd->add_option("--max-error", plan.max_error, "Mesh tolerance in LU for --checker mesh (default 1e-3)")->check(kNonEmpty);
   plan_cmd->add_option("-o,--output", plan.output, "Write the path JSON here");

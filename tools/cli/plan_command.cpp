@@ -45,7 +45,8 @@ planner::PlanResult planWithFlagNames(const geometry::Scenario& scenario, const 
   const std::map<std::string, std::string> kFlags = {{"PlanOptions::planner", "--planner"},
                                                             {"PlanOptions::params", "--param"},
                                                             {"PlanOptions::time_budget_s", "--time"},
-                                                            {"PlanOptions::iterations", "--iterations"}};
+                                                            {"PlanOptions::iterations", "--iterations"},
+                                                            {"PlanOptions::threads", "--threads"}};
   try {
     return planner::planPath(scenario, checker, options);
   } catch (const InputError& e) {
@@ -110,6 +111,7 @@ int runPlan(const PlanCommandOptions& o) {
   opt.time_budget_s = o.time_s;
   opt.iterations = o.iterations;
   opt.seed = o.seed;
+  opt.threads = o.threads;
   opt.motion_validation = o.baseline ? planner::MotionValidation::kDiscrete : planner::MotionValidation::kPieces;
 
   std::unique_ptr<geometry::CollisionChecker> checker;
