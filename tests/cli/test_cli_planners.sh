@@ -109,5 +109,37 @@ regression hybrid-offset-domain 20 "0" --scenario "$T/offset.json" --planner hyb
     --planner connect-rrtstar --time 0.1 --states 50 --motions 50 --max-error 0.02 --output "$T/cmp.json" -q
 ) 2>"$T/err" || bad "compare --plan with a free goal heading: exit $?: $(head -c 300 "$T/err")"
 
+# --threads (PlanOptions::threads): 1 is the plan without the flag; 2 with --iterations gives the
+# same path twice (one process each); 2 under a time budget a verified path; bad counts exit 2
+# with one line. The compared part of a path file: its length, checks and everything from
+# "segments" on (the cost history and first_solution_s hold wall-clock times).
+deterministic() { grep -E '^ "length"|"motions"|"states"' "$1"; sed -n '/"segments"/,$p' "$1"; }
+threads_run() {  # threads_run OUT ARGS...: plan within 20 s, exit 0
+  local out=$1 code
+  shift
+  timeout -s KILL $((20 * SCALE)) "$E" plan "$@" --seed 4 -q --output "$out" 2>"$T/err"
+  code=$?
+  [ "$code" -eq 0 ] || bad "plan $*: exit $code: $(head -c 300 "$T/err")"
+}
+threads_run "$T/t0.json" --iterations 400
+threads_run "$T/t1.json" --iterations 400 --threads 1
+[ "$(deterministic "$T/t0.json")" = "$(deterministic "$T/t1.json")" ] || bad "--threads 1 changed the path"
+threads_run "$T/t2a.json" --iterations 400 --threads 2
+threads_run "$T/t2b.json" --iterations 400 --threads 2
+[ -n "$(deterministic "$T/t2a.json")" ] && [ "$(deterministic "$T/t2a.json")" = "$(deterministic "$T/t2b.json")" ] ||
+  bad "--threads 2 --iterations 400 gave two different paths"
+"$E" verify --path "$T/t2a.json" -q || bad "--threads 2 --iterations: the path does not verify"
+threads_run "$T/t2t.json" --time 0.3 --threads 2 --scenario "$DATA/example_free_goal_heading.json"
+"$E" verify --scenario "$DATA/example_free_goal_heading.json" --path "$T/t2t.json" -q ||
+  bad "--threads 2 --time: the path does not verify"
+threads_run "$T/t2r.json" --iterations 300 --threads 2 --planner rrtconnect
+for a in "-1" "1000000000" "1.5" "two" "257" "2 --planner rrtstar" "3 --planner hybrid-astar"; do
+  # shellcheck disable=SC2086
+  timeout -s KILL $((10 * SCALE)) "$E" plan --iterations 50 --threads $a -q >/dev/null 2>"$T/err"
+  code=$?
+  [ "$code" -eq 2 ] || bad "--threads $a: exit $code, expected 2"
+  [ "$(wc -l <"$T/err")" -eq 1 ] && grep -q -- "--threads" "$T/err" || bad "--threads $a: not one line naming --threads: $(head -c 300 "$T/err")"
+done
+
 echo "planners: $runs runs of $count planners"
 exit "$fail"

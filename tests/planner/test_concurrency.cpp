@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
@@ -23,8 +24,10 @@
 #include "ezlift/geometry/default_scenario.h"
 #include "ezlift/geometry/dubins.h"
 #include "ezlift/geometry/path_verifier.h"
+#include "ezlift/io/input_error.h"
 #include "ezlift/meshes/mesh_world.h"
 #include "ezlift/planner/plan.h"
+#include "run_concurrently.h"
 
 using namespace ezlift;
 using namespace ezlift::geometry;
@@ -190,4 +193,90 @@ TEST(Concurrency, ConcurrentPlansRespectTheObstacleFreeLowerBound) {
     EXPECT_NEAR(end.y, scenario.goal.position.y(), 1e-6);
     EXPECT_NEAR(angleDifference(end.psi, *scenario.goal.heading), 0.0, 1e-6);
   }
+}
+
+// PlanOptions::threads: a portfolio of connect-rrtstar searches on two threads sharing one
+// checker, under an iteration budget and under a time budget: a verified path, every piece free
+// for the analytic checker, every member within its budget; with iterations, every member's
+// count is at most the budget.
+TEST(Concurrency, PortfolioOfTwoThreadsReturnsAVerifiedPath) {
+  const Scenario scenario = defaultScenario();
+  const AnalyticChecker analytic(scenario.zones, scenario.domain);
+  planner::PlanOptions opt;
+  opt.threads = 2;
+  opt.iterations = 300;
+  opt.seed = 11;
+  opt.keep_intermediate_paths = true;
+  const planner::PlanResult by_iterations = planner::planPath(scenario, analytic, opt);
+  opt.iterations.reset();
+  opt.time_budget_s = 0.15;
+  const planner::PlanResult by_time = planner::planPath(scenario, analytic, opt);
+  for (const planner::PlanResult* r : {&by_iterations, &by_time}) {
+    ASSERT_TRUE(r->solved) << r->message;
+    EXPECT_TRUE(r->verification.valid);
+    EXPECT_TRUE(verifyPath(r->path, scenario).valid);
+    for (const auto& p : r->path.pieces()) EXPECT_TRUE(analytic.checkPiece(p).free);
+    ASSERT_FALSE(r->cost_history.empty());
+    // One path per sample, but for a last sample planPath adds for the final (shortened) length.
+    EXPECT_LE(r->intermediate_paths.size(), r->cost_history.size());
+    EXPECT_GE(r->intermediate_paths.size() + 1, r->cost_history.size());
+    for (std::size_t i = 1; i < r->cost_history.size(); ++i) {
+      EXPECT_LT(r->cost_history[i].length, r->cost_history[i - 1].length);
+      EXPECT_GE(r->cost_history[i].time_s, r->cost_history[i - 1].time_s);
+    }
+    EXPECT_NEAR(r->cost_history.back().length, r->length, 1e-9);
+  }
+  EXPECT_LE(by_iterations.iterations, 300u);
+  EXPECT_LT(by_time.planning_s, 0.15 + 1.0);  // both threads stopped at the budget (slack for CI load)
+}
+
+// A worker's exception stops the others (which poll `stop`) and reaches the caller after every
+// thread is joined; the lowest-numbered task's exception wins.
+TEST(Concurrency, RunConcurrentlyPropagatesAWorkersException) {
+  std::atomic<bool> stop{false};
+  std::vector<int> finished(4, 0);
+  const auto task = [&](std::size_t i) {
+    if (i == 2) throw std::runtime_error("task 2");
+    if (i == 3) throw std::logic_error("task 3");
+    while (!stop.load()) std::this_thread::yield();
+    finished[i] = 1;
+  };
+  try {
+    planner::runConcurrently(4, task, stop);
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_STREQ(e.what(), "task 2");
+  }
+  EXPECT_TRUE(stop.load());
+  EXPECT_EQ(finished, (std::vector<int>{1, 1, 0, 0}));
+}
+
+// Bad thread counts are refused naming PlanOptions::threads; 0 runs the others single-threaded.
+TEST(Concurrency, ThreadCountsOutsideTheirRangeAreRefused) {
+  const Scenario scenario = defaultScenario();
+  const AnalyticChecker analytic(scenario.zones, scenario.domain);
+  planner::PlanOptions opt;
+  opt.iterations = 50;
+  opt.threads = planner::kMaxPlanThreads + 1;
+  const auto field = [&](const planner::PlanOptions& o) {
+    try {
+      (void)planner::planPath(scenario, analytic, o);
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_EQ(field(opt), "PlanOptions::threads");
+  opt.threads = 1000000000;
+  EXPECT_EQ(field(opt), "PlanOptions::threads");
+  opt.threads = 2;
+  opt.planner = "rrtstar";
+  EXPECT_EQ(field(opt), "PlanOptions::threads");
+  opt.planner = "hybrid-astar";
+  EXPECT_EQ(field(opt), "PlanOptions::threads");
+  opt.threads = 0;  // all hardware threads: one for a planner that runs on one
+  EXPECT_EQ(field(opt), "(accepted)");
+  opt.planner = "rrtconnect";
+  opt.threads = 2;
+  EXPECT_EQ(field(opt), "(accepted)");
 }
