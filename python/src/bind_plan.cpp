@@ -84,7 +84,8 @@ planner::PlanResult planWithArgumentNames(const geometry::Scenario& scenario, co
   const std::map<std::string, std::string> arguments = {{"PlanOptions::planner", "planner"},
                                                         {"PlanOptions::params", "params"},
                                                         {"PlanOptions::time_budget_s", "time"},
-                                                        {"PlanOptions::iterations", "iterations"}};
+                                                        {"PlanOptions::iterations", "iterations"},
+                                                        {"PlanOptions::threads", "threads"}};
   try {
     return planner::planPath(scenario, checker, options);
   } catch (const InputError& e) {
@@ -97,7 +98,8 @@ planner::PlanResult planWithArgumentNames(const geometry::Scenario& scenario, co
 std::unique_ptr<Plan> runPlan(const geometry::Scenario& nominal, const std::string& planner_name,
                               const py::object& checker, std::optional<double> time, std::optional<long long> iterations,
                               long long seed, const py::object& params, double max_error, bool baseline,
-                              bool stop_at_first_solution, double range_scale, std::optional<double> max_risk) {
+                              bool stop_at_first_solution, double range_scale, std::optional<double> max_risk,
+                              long long threads) {
   planner::PlanOptions opt;
   opt.planner = planner_name;
   opt.params = paramsArg(params);
@@ -121,6 +123,10 @@ std::unique_ptr<Plan> runPlan(const geometry::Scenario& nominal, const std::stri
   opt.seed = static_cast<std::uint32_t>(seed);
   opt.motion_validation = baseline ? planner::MotionValidation::kDiscrete : planner::MotionValidation::kPieces;
   opt.stop_at_first_solution = stop_at_first_solution;
+  if (threads < 0 || threads > static_cast<long long>(planner::kMaxPlanThreads)) {
+    throw InputError("<argument>", "threads", "must be in [0, " + std::to_string(planner::kMaxPlanThreads) + "] (0: all hardware threads)");
+  }
+  opt.threads = static_cast<unsigned int>(threads);
 
   geometry::validateScenario(nominal, "<scenario>");
   planner::requireFreeEndpoints(nominal, "<scenario>");
@@ -250,14 +256,17 @@ path file `ezlift plan --output` writes.)doc")
         py::arg("checker") = geometry::checkerKindName(geometry::kDefaultCheckerKind),
         py::arg("time") = py::none(), py::arg("iterations") = py::none(), py::arg("seed") = 1,
         py::arg("params") = py::none(), py::arg("max_error") = 1e-3, py::arg("baseline") = false,
-        py::arg("stop_at_first_solution") = false, py::arg("range_scale") = 1.0, py::arg("max_risk") = py::none(), R"doc(
+        py::arg("stop_at_first_solution") = false, py::arg("range_scale") = 1.0, py::arg("max_risk") = py::none(),
+        py::arg("threads") = 1, R"doc(
 Plans a minimum-time path from the scenario's start to exactly its goal, as `ezlift plan` does.
 
 planner: one of ezlift.planner_names(); checker: 'analytic', 'mesh' (built with max_error) or a
 checker object built for this scenario; time (s, default 1) or iterations (deterministic for a
 seed); params: OMPL parameters {name: value}; baseline: OMPL's discrete motion validator (the
 paper's, not sound); range_scale: plan with every zone range scaled by it; max_risk: plan for an
-engagement probability <= max_risk (needs zones with range_sigma; docs/risk.md). The GIL is released while planning. OMPL seeds once per process: only the
+engagement probability <= max_risk (needs zones with range_sigma; docs/risk.md); threads:
+independent searches at once for connect-rrtstar and rrtconnect (default 1; 0: all hardware
+threads; docs/planners.md says what is then reproducible). The GIL is released while planning. OMPL seeds once per process: only the
 first plan of a process follows its seed (a RuntimeWarning says so for a later, different seed).
 Raises ezlift.InputError for bad options or scenarios, endpoints inside zones.)doc");
   m.def("planner_names", &planner::plannerNames, "The planner names plan() accepts.");
