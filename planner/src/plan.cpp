@@ -331,13 +331,13 @@ PlanResult planPortfolio(const geometry::Scenario& scenario, const geometry::Col
     m.planner->setup();
     if (auto* c = dynamic_cast<ConnectThenRRTstar*>(m.planner.get())) c->allocateRandomGenerators();
   }
-  std::vector<ob::PlannerTerminationCondition> budgets;
-  const ob::PlannerTerminationCondition stopped([&stop] { return stop.load(); });
+  std::vector<ob::PlannerTerminationCondition> budgets;  // one each: a condition's state is not shared
   for (PortfolioMember& m : members) {
     // With iterations, every member's budget depends on itself alone (reproducible); with a time
     // budget, the first path of any member ends all under stop_at_first_solution.
     const std::atomic<bool>& found = options.iterations ? m.run->found : any_found;
-    budgets.push_back(ob::plannerOrTerminationCondition(budgetCondition(options, m.run->iteration_count, found), stopped));
+    budgets.push_back(ob::plannerOrTerminationCondition(budgetCondition(options, m.run->iteration_count, found),
+                                                        ob::PlannerTerminationCondition([&stop] { return stop.load(); })));
   }
   runConcurrently(members.size(), [&](std::size_t i) { members[i].status = members[i].planner->solve(budgets[i]); }, stop);
   result.planning_s = seconds(t0);

@@ -49,18 +49,15 @@ struct PlanOptions {
   /// End the run at the first solution the planner reports (a feasibility check: the budget
   /// is then an upper bound, not spent in full by anytime planners).
   bool stop_at_first_solution = false;
-  /// Independent searches run at once (a portfolio, docs/planners.md): 1 (the default) plans on
-  /// the calling thread exactly as without this option; K in [2, kMaxPlanThreads] runs K
-  /// planners on K threads, each on its own ProblemSetup (sharing `checker`) with its own random
-  /// numbers and the whole budget (time, or `iterations` each), and returns the cheapest path
-  /// that passes the final re-check and verifier (ties: the lowest member). Member 0 is the
-  /// planner as configured; odd members of connect-rrtstar run without hybrid A* (RRT-Connect
-  /// alone for the first path). Only connect-rrtstar and rrtconnect take K > 1; 0 means all
-  /// hardware threads (std::thread::hardware_concurrency) for those two and 1 for the others.
-  /// With `iterations`, the path of the first plan of a process is reproducible from (seed, K);
-  /// with a time budget and K > 1 it is not. With stop_at_first_solution and a time budget,
-  /// the first path any member finds ends every member; with `iterations`, each member stops at
-  /// its own first path.
+  /// Independent searches at once (docs/planners.md, "Threads"): 1 (the default) plans on the
+  /// calling thread exactly as without this field; K in [2, kMaxPlanThreads] runs K members of
+  /// connect-rrtstar or rrtconnect on K threads, each with its own ProblemSetup (sharing
+  /// `checker`), random numbers and the whole budget (time, or `iterations` each), and returns
+  /// the cheapest path that passes the final re-check and verifier (ties: the lowest member);
+  /// the other planners refuse K > 1. 0: all hardware threads for those two, 1 for the others.
+  /// With `iterations`, the first plan of a process is reproducible from (seed, K); with a time
+  /// budget and K > 1 it is not. stop_at_first_solution: under a time budget the first path of
+  /// any member ends all; under `iterations` each member stops at its own.
   unsigned int threads = 1;
 };
 
