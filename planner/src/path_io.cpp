@@ -85,6 +85,7 @@ PathRecord makePathRecord(const PlanResult& result, const geometry::Scenario& sc
   r.motion_checks = result.motion_checks;
   if (level.range_scale != 1.0) r.range_scale = level.range_scale;
   r.max_risk = level.max_risk;
+  if (result.threads != 1) r.threads = result.threads;
   if (result.solved) {
     geometry::MarginOptions mo;
     mo.probe_scales = planningScales(scenario, level);
@@ -146,6 +147,7 @@ std::string pathRecordToJson(const PathRecord& r) {
   }
   if (r.range_scale) j["range_scale"] = *r.range_scale;
   if (r.max_risk) j["max_risk"] = *r.max_risk;
+  if (r.threads) j["threads"] = *r.threads;
   return j.dump(1) + "\n";
 }
 
@@ -156,7 +158,7 @@ PathRecord parsePathRecord(const std::string& text, const std::string& source) {
   const Json j = io::parseStrictJson(text, source);
   rd.onlyKeys(j, "", {"status", "length", "start", "goal", "turn_radius", "segments", "waypoints", "planner", "checker",
                       "seed", "time_budget_s", "iterations", "first_solution_s", "cost_history", "collision_checks",
-                      "risk", "range_scale", "max_risk"});
+                      "risk", "range_scale", "max_risk", "threads"});
   for (const char* key : {"status", "start", "turn_radius", "segments"}) {
     if (!j.contains(key)) rd.fail(key, "missing");
   }
@@ -196,6 +198,12 @@ PathRecord parsePathRecord(const std::string& text, const std::string& source) {
   if (j.contains("seed")) r.seed = rd.count(j["seed"], "seed");
   if (j.contains("time_budget_s")) r.time_budget_s = rd.number(j["time_budget_s"], "time_budget_s");
   if (j.contains("iterations")) r.iterations = rd.count(j["iterations"], "iterations");
+  if (j.contains("threads")) {
+    r.threads = rd.count(j["threads"], "threads");
+    if (*r.threads < 2 || *r.threads > kMaxPlanThreads) {
+      rd.fail("threads", "must be in [2, " + std::to_string(kMaxPlanThreads) + "] (a one-search plan states none)");
+    }
+  }
   if (j.contains("first_solution_s") && !j["first_solution_s"].is_null()) {
     r.first_solution_s = rd.number(j["first_solution_s"], "first_solution_s");
   }

@@ -245,7 +245,6 @@ void acceptSolution(const ob::ProblemDefinition& pdef, const geometry::Scenario&
   }
 }
 
-
 // One planner of a portfolio (PlanOptions::threads > 1) with everything it records.
 struct PortfolioMember {
   std::unique_ptr<ProblemSetup> setup;
@@ -302,6 +301,7 @@ PlanResult planPortfolio(const geometry::Scenario& scenario, const geometry::Col
   PlanResult result;
   result.planner = options.planner;
   result.checker = checker.name();
+  result.threads = threads;
   if (!members[0].setup->goalHasValidState()) {
     result.message = noGoalHeadingMessage(checker);
     return result;

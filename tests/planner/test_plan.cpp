@@ -219,6 +219,17 @@ TEST(PathIo, RoundTripAndStrictness) {
   EXPECT_THROW(parsePathRecord("{\"status\":\"solved\",\"start\":[0,0,0],\"turn_radius\":0.1,\"segments\":[{\"turn\":\"X\",\"length\":1}]}", "mem"), InputError);
   EXPECT_THROW(parsePathRecord("{\"status\":\"solved\",\"start\":[0,0,0],\"turn_radius\":0.1,\"segments\":[],\"bogus\":1}", "mem"), InputError);
   EXPECT_THROW(parsePathRecord("not json", "mem"), InputError);
+  // "threads" only for a plan of several searches (PlanResult::threads), read back as written.
+  EXPECT_FALSE(rec.threads.has_value());
+  EXPECT_EQ(pathRecordToJson(rec).find("threads"), std::string::npos);
+  PathRecord several = rec;
+  several.threads = 2;
+  EXPECT_EQ(parsePathRecord(pathRecordToJson(several), "mem").threads, std::optional<std::uint64_t>(2));
+  for (const char* bad : {"1", "257", "-2", "2.5"}) {
+    EXPECT_THROW(parsePathRecord(std::string("{\"status\":\"solved\",\"start\":[0,0,0],\"turn_radius\":0.1,\"segments\":[],"
+                                             "\"threads\":") + bad + "}", "mem"),
+                 InputError) << bad;
+  }
   // A duplicate key is refused (nlohmann alone would keep the last value silently).
   try {
     parsePathRecord("{\"status\":\"solved\",\"start\":[0,0,0],\"turn_radius\":0.1,\"turn_radius\":0.2,\"segments\":[]}",

@@ -8,10 +8,11 @@
 ///  "first_solution_s": 0.02, "cost_history": [[t, length], ...],
 ///  "collision_checks": {"states": 1234, "motions": 567},
 ///  "risk": {"margin": 1.31, "zone_margins": [1.31, 2.5, null], "engagement_probability": 0.01},
-///  "range_scale": 1.2, "max_risk": 0.05}
+///  "range_scale": 1.2, "max_risk": 0.05, "threads": 2}
 /// `risk` (solved paths: the certified margins of path_risk.h against the nominal zones, null for
 /// +∞; the probability only when some zone has range_sigma > 0); `range_scale` and `max_risk`
-/// only when the plan used them (risk_level.h).
+/// only when the plan used them (risk_level.h); `threads` only when the plan ran more than one
+/// search (PlanResult::threads, in [2, kMaxPlanThreads]).
 /// Angles in rad, lengths in LU, times in s. `segments` alone reproduce the path from `start`;
 /// `waypoints` are the states at the segment junctions (start and end included), for reading.
 /// The goal's heading is null for a free terminal heading. All functions are thread-safe.
@@ -48,6 +49,7 @@ struct PathRecord {
   std::optional<geometry::PathRisk> risk;
   std::optional<double> range_scale;  ///< RiskLevel::range_scale, when not 1
   std::optional<double> max_risk;     ///< RiskLevel::max_risk, when set
+  std::optional<std::uint64_t> threads;  ///< PlanResult::threads, when not 1
   // What the file states besides the segments (parsePathRecord keeps them so that they can be
   // checked against the segments, see path_record_check.h; pathRecordToJson recomputes them).
   bool goal_stated = false;                           ///< the file has "goal"

@@ -93,6 +93,7 @@ struct PlanResult {
   geometry::VerificationReport verification;  ///< of the returned path (when one was found)
   std::string planner;  ///< PlanOptions::planner
   std::string checker;  ///< CollisionChecker::name() of the checker used
+  unsigned int threads = 1;  ///< the searches that ran (PlanOptions::threads, 0 resolved)
   /// Why the result is not solved (empty when solved).
   std::string message;
 };
