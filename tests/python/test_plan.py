@@ -63,6 +63,18 @@ def test_same_path_file_as_the_cli(tmp_path, ezlift_binary, checker):
     assert ezlift.verify(ezlift.default_scenario(), tmp_path / "py.json").valid
 
 
+def test_threads_same_path_file_as_the_cli(tmp_path, ezlift_binary):
+    """threads=2 with iterations: the path (not the wall-clock fields) of `ezlift plan --threads 2`."""
+    assert run_python_plan(tmp_path / "py.json", {"iterations": 400, "seed": 6, "threads": 2}) == 0
+    subprocess.run([ezlift_binary, "plan", "--iterations", "400", "--seed", "6", "--threads", "2",
+                    "--output", str(tmp_path / "cli.json"), "--quiet"], check=True)
+    py, cli = (json.loads((tmp_path / f).read_text()) for f in ("py.json", "cli.json"))
+    assert py["segments"] == cli["segments"] and py["length"] == cli["length"]
+    assert py["collision_checks"] == cli["collision_checks"]
+    assert py["threads"] == cli["threads"] == 2
+    assert ezlift.verify(ezlift.default_scenario(), tmp_path / "py.json").valid
+
+
 def test_plan_result():
     s = ezlift.default_scenario()
     r = ezlift.plan(s, planner="rrtstar", iterations=1500, seed=5)
@@ -147,6 +159,14 @@ def test_plan_errors():
         ezlift.plan(s, seed=-1, time=0.1)
     with pytest.raises(ezlift.InputError, match="checker"):
         ezlift.plan(s, checker="exact", time=0.1)
+    for bad in (-1, 257, 10**9):
+        with pytest.raises(ezlift.InputError, match="threads: must be in") as e:
+            ezlift.plan(s, threads=bad, iterations=10)
+        assert e.value.field == "threads"
+    with pytest.raises(ezlift.InputError, match="threads: only connect-rrtstar and rrtconnect"):
+        ezlift.plan(s, planner="rrtstar", threads=2, iterations=10)
+    with pytest.raises(TypeError):
+        ezlift.plan(s, threads=1.5, iterations=10)
     with pytest.raises(ezlift.InputError, match="no_such_param"):
         ezlift.plan(s, params={"no_such_param": 1}, time=0.1)
     inside = ezlift.default_scenario()
