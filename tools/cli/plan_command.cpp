@@ -43,7 +43,8 @@ std::vector<planner::PlannerParam> parseParams(const std::vector<std::string>& r
 const planner::PlanOptionNames kPlanFlags = {{"PlanOptions::planner", "--planner"},
                                              {"PlanOptions::params", "--param"},
                                              {"PlanOptions::time_budget_s", "--time"},
-                                             {"PlanOptions::iterations", "--iterations"}};
+                                             {"PlanOptions::iterations", "--iterations"},
+                                             {"PlanOptions::threads", "--threads"}};
 
 std::string formatMargin(double m) { return std::isfinite(m) ? std::to_string(m) : std::string("inf"); }
 
@@ -100,6 +101,7 @@ int runPlan(const PlanCommandOptions& o) {
   opt.time_budget_s = o.time_s;
   opt.iterations = o.iterations;
   opt.seed = o.seed;
+  opt.threads = o.threads;
   opt.motion_validation = o.baseline ? planner::MotionValidation::kDiscrete : planner::MotionValidation::kPieces;
 
   // An export writes one mesh per zone (checked before the checker is built); the world holds one
