@@ -2,8 +2,9 @@
 /// \file path_io.h
 /// The path file: a plan's control sequence and its provenance, as JSON.
 ///
-/// The fields are PathRecord's (example and meaning: docs/file_formats.md, "Path file"). Angles
-/// in rad, lengths in LU, times in s. `segments` alone reproduce the path from `start`;
+/// The fields are PathRecord's (example and meaning: docs/file_formats.md, "Path file"); `threads`
+/// only when the plan ran more than one search (PlanResult::threads, in [2, kMaxPlanThreads]).
+/// Angles in rad, lengths in LU, times in s. `segments` alone reproduce the path from `start`;
 /// `waypoints` are the states at the segment junctions (start and end included), for reading.
 /// The goal's heading is null for a free terminal heading; `risk` (solved paths) holds the
 /// certified margins of path_risk.h against the nominal zones (null for +∞). All functions are
@@ -41,6 +42,7 @@ struct PathRecord {
   std::optional<geometry::PathRisk> risk;
   std::optional<double> range_scale;  ///< RiskLevel::range_scale, when not 1
   std::optional<double> max_risk;     ///< RiskLevel::max_risk, when set
+  std::optional<std::uint64_t> threads;  ///< PlanResult::threads, when not 1
   // What the file states besides the segments (parsePathRecord keeps them so that they can be
   // checked against the segments, see path_record_check.h; pathRecordToJson recomputes them).
   bool goal_stated = false;                           ///< the file has "goal"

@@ -22,6 +22,9 @@ namespace ezlift::planner {
 /// docs/benchmarks.md, "Planning time against the iteration budget").
 inline constexpr std::uint64_t kMaxPlanIterations = 10000000;
 
+/// Largest PlanOptions::threads accepted.
+inline constexpr unsigned int kMaxPlanThreads = 256;
+
 /// What planPath runs and for how long.
 struct PlanOptions {
   /// One of plannerNames() (see planner_factory.h). The default is the strongest configuration
@@ -46,6 +49,16 @@ struct PlanOptions {
   /// End the run at the first solution the planner reports (a feasibility check: the budget
   /// is then an upper bound, not spent in full by anytime planners).
   bool stop_at_first_solution = false;
+  /// Independent searches at once (docs/planners.md, "Threads"): 1 (the default) plans on the
+  /// calling thread exactly as without this field; K in [2, kMaxPlanThreads] runs K members of
+  /// connect-rrtstar or rrtconnect on K threads, each with its own ProblemSetup (sharing
+  /// `checker`), random numbers and the whole budget (time, or `iterations` each), and returns
+  /// the cheapest path that passes the final re-check and verifier (ties: the lowest member);
+  /// the other planners refuse K > 1. 0: all hardware threads for those two, 1 for the others.
+  /// With `iterations`, the first plan of a process is reproducible from (seed, K); with a time
+  /// budget and K > 1 it is not. stop_at_first_solution: under a time budget the first path of
+  /// any member ends all; under `iterations` each member stops at its own.
+  unsigned int threads = 1;
 };
 
 /// One point of the anytime cost history.
@@ -70,14 +83,17 @@ struct PlanResult {
   std::optional<double> first_solution_s;  ///< s until the planner's first solution, if any
   std::vector<CostSample> cost_history;    ///< every improvement reported by the planner
   std::vector<PlannedPath> intermediate_paths;  ///< with keep_intermediate_paths
-  std::uint64_t state_checks = 0;   ///< state validity queries
+  std::uint64_t state_checks = 0;   ///< state validity queries (all threads' together)
   std::uint64_t motion_checks = 0;  ///< motion checks (edges)
   std::uint64_t piece_checks = 0;   ///< piece queries inside motion checks
   double planning_s = 0.0;       ///< wall-clock time spent in the planner
-  std::uint64_t iterations = 0;  ///< evaluations of the termination condition during the run
+  /// Evaluations of the termination condition during the run (with PlanOptions::threads > 1: the
+  /// most any one member made; each member is bounded by `iterations` on its own).
+  std::uint64_t iterations = 0;
   geometry::VerificationReport verification;  ///< of the returned path (when one was found)
   std::string planner;  ///< PlanOptions::planner
   std::string checker;  ///< CollisionChecker::name() of the checker used
+  unsigned int threads = 1;  ///< the searches that ran (PlanOptions::threads, 0 resolved)
   /// Why the result is not solved (empty when solved).
   std::string message;
 };
@@ -89,14 +105,19 @@ struct PlanResult {
 /// own direction and passes the independent verifier (verifyPath) or the result is not solved.
 /// Throws InputError for bad options, file "<argument>", the field named after PlanOptions
 /// ("PlanOptions::planner", "PlanOptions::params", "PlanOptions::time_budget_s": finite and > 0,
-/// "PlanOptions::iterations": in [1, kMaxPlanIterations]), and as the ProblemSetup constructor
+/// "PlanOptions::iterations": in [1, kMaxPlanIterations], "PlanOptions::threads": at most
+/// kMaxPlanThreads, and above 1 only for connect-rrtstar and rrtconnect), and as the ProblemSetup constructor
 /// for the scenario (validateScenario, endpoints inside a zone, a start or fixed-heading goal that
 /// `checker` reports in collision, e.g. a mesh checker with a huge max_error).
 ///
 /// Thread-safety: each call builds its own ProblemSetup and planner and only reads `checker`, but
 /// seeds OMPL's process-wide sequence (seedOmplOnce; see PlanOptions::seed), so concurrent
 /// random planners give interleaving-dependent paths (check answers are unaffected): run parallel
-/// plans in separate processes for reproducible results. Leaves OMPL's log level alone.
+/// plans in separate processes for reproducible results. Leaves OMPL's log level alone. With
+/// PlanOptions::threads = K > 1 the call starts K − 1 threads and joins them before it returns
+/// (also when it throws: a member's exception stops the others and is rethrown); the K planners,
+/// their samplers and random generators are made on the calling thread in member order, so
+/// OMPL's sequence is drawn from in a fixed order.
 PlanResult planPath(const geometry::Scenario& scenario, const geometry::CollisionChecker& checker,
                     const PlanOptions& options = {});
 
