@@ -1,6 +1,7 @@
 // Mesh import/export through the real assimp library: round trips for every export format,
 // per-format behaviour (multi-mesh, names), paths, and bad input. (The tube mesher:
 // test_polyline_tube.cpp, in the same program.)
+#include "ezlift/geometry/angle.h"
 #include "ezlift/meshes/mesh_io.h"
 
 #include <sys/stat.h>
@@ -46,9 +47,9 @@ using ezlift::meshes::tubeAroundPolyline;
 using ezlift::meshes::validateClosedMesh;
 using ezlift::mesh_test::helix;
 
-namespace {
+using ezlift::geometry::kPi;
 
-constexpr double kPi = 3.14159265358979323846;
+namespace {
 
 // ---- test meshes (closed, outward) -----------------------------------------------------------
 
