@@ -19,6 +19,8 @@ ezlift_add_module(planner
   src/problem_setup.cpp
   src/ompl_seed.cpp
   src/plan.cpp
+  src/plan_portfolio.cpp
+  src/plan_steps.cpp
   src/plan_option_names.cpp
   src/locally_seeded_sampler.cpp
   src/run_concurrently.cpp

@@ -57,7 +57,9 @@ void expectExactlyAtGoal(const PlanResult& r, const Scenario& s) {
   const LiftedState e = r.path.end();
   EXPECT_NEAR(e.x, s.goal.position.x(), 1e-9);
   EXPECT_NEAR(e.y, s.goal.position.y(), 1e-9);
-  if (s.goal.heading) EXPECT_NEAR(std::abs(angleDifference(e.psi, *s.goal.heading)), 0.0, 1e-9);
+  if (s.goal.heading) {
+    EXPECT_NEAR(std::abs(angleDifference(e.psi, *s.goal.heading)), 0.0, 1e-9);
+  }
 }
 
 PlanResult planAStar(const Scenario& s, const CollisionChecker& checker, std::vector<PlannerParam> params = {}) {

@@ -58,7 +58,9 @@ TEST(PlannerParams, EveryNumericParameterOfEveryPlannerHasARange) {
       // Its current (default) value lies in it.
       EXPECT_TRUE(accepted(name, key, param->getValue())) << name << " " << key << "=" << param->getValue();
       // The ends: lo accepted unless open, hi accepted; beyond both refused.
-      if (!bound->lo_open) EXPECT_TRUE(accepted(name, key, text(bound->lo))) << name << " " << key;
+      if (!bound->lo_open) {
+        EXPECT_TRUE(accepted(name, key, text(bound->lo))) << name << " " << key;
+      }
       EXPECT_FALSE(accepted(name, key, text(bound->lo - (bound->lo == 0.0 ? 1.0 : std::abs(bound->lo))))) << key;
       if (bound->hi < DBL_MAX) {
         EXPECT_TRUE(accepted(name, key, text(bound->hi))) << name << " " << key;

@@ -131,9 +131,9 @@ class PlanarGridLayout {
   /// to nearest is monotone, so the rounded c ± r already bound every double coordinate of the
   /// exact disc; the extra ulp is margin for a caller whose own distance test rounds.)
   static PlanarBox discBox(double cx, double cy, double r) {
-    constexpr double kInf = std::numeric_limits<double>::infinity();
-    return {std::nextafter(cx - r, -kInf), std::nextafter(cy - r, -kInf), std::nextafter(cx + r, kInf),
-            std::nextafter(cy + r, kInf)};
+    const double outward = std::numeric_limits<double>::infinity();
+    return {std::nextafter(cx - r, -outward), std::nextafter(cy - r, -outward), std::nextafter(cx + r, outward),
+            std::nextafter(cy + r, outward)};
   }
 
   /// Calls f(cell index) for every cell of r, row by row, each row in increasing ix.
