@@ -13,7 +13,8 @@
 namespace ezlift::planner {
 
 /// The field planPath's errors name ("PlanOptions::planner", "PlanOptions::params",
-/// "PlanOptions::time_budget_s", "PlanOptions::iterations", see plan.h) → the caller's name for
+/// "PlanOptions::time_budget_s", "PlanOptions::iterations", "PlanOptions::threads", see plan.h)
+/// → the caller's name for
 /// it (e.g. "--time", or "time").
 using PlanOptionNames = std::map<std::string, std::string>;
 
