@@ -14,8 +14,7 @@ namespace ezlift::planner {
 
 /// The field planPath's errors name ("PlanOptions::planner", "PlanOptions::params",
 /// "PlanOptions::time_budget_s", "PlanOptions::iterations", "PlanOptions::threads", see plan.h)
-/// → the caller's name for
-/// it (e.g. "--time", or "time").
+/// → the caller's name for it (e.g. "--time", or "time").
 using PlanOptionNames = std::map<std::string, std::string>;
 
 /// planPath(scenario, checker, options). An InputError whose field is a key of `names` is
