@@ -7,5 +7,7 @@ add_executable(bench_dubins bench_dubins.cpp)
 target_link_libraries(bench_dubins PRIVATE ezlift::geometry benchmark::benchmark)
 add_executable(bench_risk bench_risk.cpp)
 target_link_libraries(bench_risk PRIVATE ezlift::planner ezlift::geometry benchmark::benchmark)
+add_executable(bench_planning_scale bench_planning_scale.cpp)
+target_link_libraries(bench_planning_scale PRIVATE ezlift::meshes ezlift::planner ezlift::geometry)
 # (benchmarks added here)
 # The planner benchmark on the paper's distribution is `ezlift montecarlo` (docs/montecarlo.md).
