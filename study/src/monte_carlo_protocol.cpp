@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <set>
 #include <sstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -108,6 +109,31 @@ std::vector<Budget> parseBudgets(const std::string& text, BudgetUnit unit, const
   return out;
 }
 
+std::vector<unsigned int> parseThreadCounts(const std::string& text, const std::string& field) {
+  const std::string range = "an integer in [0, " + std::to_string(planner::kMaxPlanThreads) + "] (0: all hardware threads)";
+  if (text.empty()) throw InputError("<argument>", field, "expected a comma-separated list of thread counts, each " + range);
+  std::vector<unsigned int> out;
+  for (const auto& item : splitList(text)) {
+    const bool digits = !item.empty() && item.size() <= 4 && item.find_first_not_of("0123456789") == std::string::npos;
+    if (!digits || std::stoul(item) > planner::kMaxPlanThreads) {
+      throw InputError("<argument>", field, "'" + item + "' is not " + range);
+    }
+    unsigned int k = static_cast<unsigned int>(std::stoul(item));
+    if (k == 0) k = std::clamp(std::thread::hardware_concurrency(), 1u, planner::kMaxPlanThreads);
+    if (std::find(out.begin(), out.end(), k) != out.end()) {
+      throw InputError("<argument>", field, "thread count " + std::to_string(k) + " is listed twice (0 resolves to " +
+                                                std::to_string(std::clamp(std::thread::hardware_concurrency(), 1u, planner::kMaxPlanThreads)) + " here)");
+    }
+    out.push_back(k);
+  }
+  return out;
+}
+
+bool runsOnThreads(const std::string& variant) {
+  const std::string name = parsePlannerVariant(variant).name;
+  return name == "connect-rrtstar" || name == "rrtconnect";  // planner::planPath's portfolio planners
+}
+
 void validateProtocol(const MonteCarloProtocol& p) {
   const auto fail = [](const std::string& field, const std::string& reason) { throw InputError("<argument>", field, reason); };
   if (p.zones.empty()) fail("--zones", "expected at least one zone count");
@@ -142,6 +168,23 @@ void validateProtocol(const MonteCarloProtocol& p) {
     if (!seen.insert(c).second) fail("--checkers", "checker '" + c + "' is listed twice");
   }
   if (!std::isfinite(p.max_error) || p.max_error <= 0.0) fail("--max-error", "must be a finite number > 0");
+  if (p.threads.empty()) fail("--threads", "expected at least one thread count");
+  for (std::size_t i = 0; i < p.threads.size(); ++i) {
+    const unsigned int k = p.threads[i];
+    if (k < 1 || k > planner::kMaxPlanThreads) {
+      fail("--threads", "thread count " + std::to_string(k) + " is outside [1, " + std::to_string(planner::kMaxPlanThreads) + "]");
+    }
+    if (std::find(p.threads.begin(), p.threads.begin() + static_cast<std::ptrdiff_t>(i), k) != p.threads.begin() + static_cast<std::ptrdiff_t>(i)) {
+      fail("--threads", "thread count " + std::to_string(k) + " is listed twice");
+    }
+    if (k > 1) {
+      for (const auto& pl : p.planners) {
+        if (!runsOnThreads(pl)) {
+          fail("--threads", "thread count " + std::to_string(k) + " runs only connect-rrtstar and rrtconnect, but --planners has '" + pl + "'");
+        }
+      }
+    }
+  }
   if (p.zone_model != "cardioid" && p.zone_model != "bez") {
     fail("--model", "unknown zone model \"" + p.zone_model + "\" (supported: cardioid, bez)");
   }
@@ -191,6 +234,7 @@ std::string protocolToJson(const MonteCarloProtocol& p) {
   j["max_error"] = p.max_error;
   // Absent: the reference run decides (older studies' files unchanged).
   if (p.feasibility == Feasibility::kAnySolved) j["feasibility"] = "any_solved";
+  if (p.threads != std::vector<unsigned int>{1}) j["threads"] = p.threads;  // absent: [1] (older files unchanged)
   if (p.zone_model != "cardioid") {  // absent: the cardioid (older studies' files unchanged)
     j["zone_model"] = p.zone_model;
     j["pursuer_range"] = p.pursuer_range;
@@ -209,7 +253,7 @@ MonteCarloProtocol protocolFromJson(const std::string& text, const std::string& 
   static const std::set<std::string> model_keys = {"zone_model", "pursuer_range", "speed_ratio", "capture_radius"};
   for (const auto& [k, v] : j.items()) {
     (void)v;
-    if (!keys.count(k) && !model_keys.count(k) && k != "feasibility") fail(io::childKey("", k), "unknown key");
+    if (!keys.count(k) && !model_keys.count(k) && k != "feasibility" && k != "threads") fail(io::childKey("", k), "unknown key");
   }
   if (j.contains("zone_model")) {
     for (const auto& k : model_keys) {
@@ -254,6 +298,17 @@ MonteCarloProtocol protocolFromJson(const std::string& text, const std::string& 
     if (j.contains("feasibility")) {
       if (j.at("feasibility") != "any_solved") fail("feasibility", "must be \"any_solved\" (absent: the reference run decides)");
       p.feasibility = Feasibility::kAnySolved;
+    }
+    if (j.contains("threads")) {  // absent: [1] (files written before the key existed)
+      if (!j.at("threads").is_array()) fail("threads", "expected an array of integers");
+      p.threads.clear();
+      for (std::size_t i = 0; i < j.at("threads").size(); ++i) {
+        const std::string field = "threads[" + std::to_string(i) + "]";
+        const int k = integer(j.at("threads")[i], field);
+        if (k < 1) fail(field, "must be >= 1 (resolved thread count)");
+        p.threads.push_back(static_cast<unsigned int>(k));
+      }
+      if (p.threads == std::vector<unsigned int>{1}) fail("threads", "[1] is written by leaving the key out");
     }
     if (!j.at("max_error").is_number()) fail("max_error", "expected a number");
     p.max_error = j.at("max_error").get<double>();
@@ -362,14 +417,17 @@ geometry::Scenario makeScenario(const ScenarioRef& ref) {
 }
 
 std::string trialKeyString(const TrialKey& k) {
-  return std::to_string(k.zones) + "/" + std::to_string(k.scenario) + "/" + k.planner + "/" + k.checker;
+  return std::to_string(k.zones) + "/" + std::to_string(k.scenario) + "/" + k.planner + "/" + k.checker +
+         (k.threads == 1 ? "" : "/t" + std::to_string(k.threads));
 }
 
 std::vector<TrialKey> studyTrials(const MonteCarloProtocol& p, const std::vector<ScenarioRef>& scenarios) {
   std::vector<TrialKey> out;
   for (const auto& s : scenarios) {
     for (const auto& pl : p.planners) {
-      for (const auto& c : p.checkers) out.push_back({s.zones, s.index, pl, c});
+      for (const auto& c : p.checkers) {
+        for (unsigned int k : p.threads) out.push_back({s.zones, s.index, pl, c, k});
+      }
     }
   }
   return out;

@@ -77,6 +77,11 @@ void checkTrialRecord(const MonteCarloProtocol& p, const Shard& shard, const Tri
   if (std::find(p.checkers.begin(), p.checkers.end(), r.key.checker) == p.checkers.end()) {
     fail("checker", "'" + r.key.checker + "' is not one of the protocol's checkers (" + list(p.checkers) + ")");
   }
+  if (std::find(p.threads.begin(), p.threads.end(), r.key.threads) == p.threads.end()) {
+    std::string counts;
+    for (unsigned int k : p.threads) counts += (counts.empty() ? "" : ", ") + std::to_string(k);
+    fail("threads", std::to_string(r.key.threads) + " is not one of the protocol's thread counts (" + counts + ")");
+  }
   const bool any_solved = p.feasibility == Feasibility::kAnySolved;
   if (any_solved && !r.planned) fail("planned", "must be true (feasibility any_solved plans every trial)");
   if (!any_solved && r.planned != r.feasible) fail("planned", "must equal feasible (only feasible scenarios are planned)");

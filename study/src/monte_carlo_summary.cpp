@@ -63,6 +63,10 @@ bool countsAsFeasible(const std::set<std::string>& feasible, const TrialRecord& 
 
 }  // namespace
 
+std::string configurationLabel(const std::string& planner, unsigned int threads) {
+  return threads == 1 ? planner : planner + ":t" + std::to_string(threads);
+}
+
 double studentT975(std::size_t dof) {
   static const double table[] = {12.7062, 4.3027, 3.1824, 2.7764, 2.5706, 2.4469, 2.3646, 2.3060, 2.2622, 2.2281,
                                  2.2010,  2.1788, 2.1604, 2.1448, 2.1314, 2.1199, 2.1098, 2.1009, 2.0930, 2.0860,
@@ -84,7 +88,7 @@ StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vecto
   const std::size_t total = protocol.zones.size() * static_cast<std::size_t>(protocol.scenarios);
   const auto index = static_cast<std::size_t>(shard.index), count = static_cast<std::size_t>(shard.count);
   const std::size_t in_shard = index < total ? (total - index + count - 1) / count : 0;
-  s.trials_expected = in_shard * protocol.planners.size() * protocol.checkers.size();
+  s.trials_expected = in_shard * protocol.planners.size() * protocol.checkers.size() * protocol.threads.size();
   const std::set<std::string> feasible = feasibleScenarios(trials);
   for (int n : protocol.zones) {
     ZoneCountSummary z;
@@ -101,18 +105,23 @@ StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vecto
   for (int n : protocol.zones) {
     for (const auto& planner : protocol.planners) {
       for (const auto& checker : protocol.checkers) {
+       for (unsigned int threads : protocol.threads) {
         for (const auto& b : budgets) {
           SummaryRow row;
           row.zones = n;
           row.planner = planner;
           row.checker = checker;
+          row.threads = threads;
           row.budget = b;
           std::vector<double> lengths;
           double first_sum = 0.0;
           std::size_t firsts = 0;
           double checks = 0.0, planning_s = 0.0, spent_s = 0.0;
           for (const auto& t : trials) {
-            if (t.key.zones != n || t.key.planner != planner || t.key.checker != checker || !countsAsFeasible(feasible, t)) continue;
+            if (t.key.zones != n || t.key.planner != planner || t.key.checker != checker || t.key.threads != threads ||
+                !countsAsFeasible(feasible, t)) {
+              continue;
+            }
             ++row.feasible;
             if (!t.error.empty()) ++row.failed;
             const BudgetOutcome* o = outcomeFor(t, b.key);
@@ -145,6 +154,7 @@ StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vecto
           if (row.feasible > 0) row.mean_time_spent_s = spent_s / static_cast<double>(row.feasible);
           s.rows.push_back(row);
         }
+       }
       }
     }
   }
@@ -186,7 +196,7 @@ std::string summaryTable(const StudySummary& s) {
         length = fixed(*r.mean_length, 4);
         length += r.ci95_half_width ? " +- " + fixed(*r.ci95_half_width, 4) : " (n=1)";
       }
-      o << std::left << std::setw(22) << r.planner << std::setw(10) << r.checker << std::setw(9) << r.budget.key
+      o << std::left << std::setw(22) << configurationLabel(r.planner, r.threads) << std::setw(10) << r.checker << std::setw(9) << r.budget.key
         << std::setw(18) << success << std::setw(26) << length << std::setw(12)
         << (r.mean_first_solution_s ? fixed(*r.mean_first_solution_s, 3) + " s" : "-") << std::setw(11)
         << (r.mean_time_spent_s ? fixed(*r.mean_time_spent_s, 3) + " s" : "-") << std::setw(11)
@@ -211,7 +221,7 @@ std::string summaryCsv(const StudySummary& s) {
       lo = *r.mean_length - *r.ci95_half_width;
       hi = *r.mean_length + *r.ci95_half_width;
     }
-    o << r.zones << "," << r.planner << "," << r.checker << "," << r.budget.key << ","
+    o << r.zones << "," << configurationLabel(r.planner, r.threads) << "," << r.checker << "," << r.budget.key << ","
       << (s.protocol.unit == BudgetUnit::kSeconds ? "s" : "iterations") << "," << r.feasible << "," << r.solved << ","
       << r.failed << "," << csvNumber(r.success_rate) << "," << csvNumber(r.mean_length) << "," << csvNumber(r.sd_length)
       << "," << csvNumber(lo) << "," << csvNumber(hi) << "," << csvNumber(r.mean_first_solution_s) << ","
@@ -233,15 +243,18 @@ std::vector<std::pair<std::string, std::string>> omplBenchmarkLogs(const StudySu
       double total_time = 0.0;
       for (const auto& planner : p.planners) {
         for (const auto& checker : p.checkers) {
+         for (unsigned int threads : p.threads) {
           std::vector<const TrialRecord*> runs;
           for (const auto& t : trials) {
-            if (t.key.zones == n && t.key.planner == planner && t.key.checker == checker && countsAsFeasible(feasible, t)) {
+            if (t.key.zones == n && t.key.planner == planner && t.key.checker == checker && t.key.threads == threads &&
+                countsAsFeasible(feasible, t)) {
               runs.push_back(&t);
             }
           }
           runs_max = std::max(runs_max, runs.size());
-          std::string name = planner + "_" + checker;
+          std::string name = configurationLabel(planner, threads) + "_" + checker;
           std::replace(name.begin(), name.end(), '+', '_');
+          std::replace(name.begin(), name.end(), ':', '_');
           planners << name << "\n0 common properties\n6 properties for each run\n"
                    << "time REAL\nsolved BOOLEAN\nbest cost REAL\nfirst solution time REAL\nscenario INTEGER\nchecks INTEGER\n"
                    << runs.size() << " runs\n";
@@ -254,6 +267,7 @@ std::vector<std::pair<std::string, std::string>> omplBenchmarkLogs(const StudySu
                      << "; " << logNumber(t->first_solution_s) << "; " << t->key.scenario << "; " << t->checks << "; \n";
           }
           planners << ".\n";
+         }
         }
       }
       std::ostringstream log;
@@ -270,7 +284,7 @@ std::vector<std::pair<std::string, std::string>> omplBenchmarkLogs(const StudySu
           << runs_max << " runs per planner\n"
           << total_time << " seconds spent to collect the data\n"
           << "0 enum types\n"
-          << p.planners.size() * p.checkers.size() << " planners\n"
+          << p.planners.size() * p.checkers.size() * p.threads.size() << " planners\n"
           << planners.str();
       out.emplace_back("N" + std::to_string(n) + "_budget" + b.key + ".log", log.str());
     }

@@ -92,6 +92,7 @@ std::string trialToJsonLine(const TrialRecord& r) {
   j["seed"] = r.seed;
   j["planner"] = r.key.planner;
   j["checker"] = r.key.checker;
+  if (r.key.threads != 1) j["threads"] = r.key.threads;  // absent: 1 (older records unchanged)
   j["feasible"] = r.feasible;
   j["planned"] = r.planned;
   Json b = Json::object();
@@ -117,6 +118,13 @@ TrialRecord trialFromJsonLine(const std::string& line, const std::string& source
   r.key.scenario = rd.integer("scenario");
   r.key.planner = rd.text("planner");
   r.key.checker = rd.text("checker");
+  if (rd.root().contains("threads")) {  // absent: 1 (records written before the field existed)
+    const int k = rd.integer("threads");
+    if (k < 2 || k > static_cast<int>(planner::kMaxPlanThreads)) {
+      rd.fail("threads", "must be in [2, " + std::to_string(planner::kMaxPlanThreads) + "] (1 is written by leaving it out)");
+    }
+    r.key.threads = static_cast<unsigned int>(k);
+  }
   r.scenario_seed = rd.count("scenario_seed");
   r.seed = rd.seed("seed");
   r.feasible = rd.flag("feasible");
@@ -227,9 +235,10 @@ std::vector<BudgetOutcome> bestAcceptedByBudget(const planner::PlanResult& resul
 }
 
 planner::PlanOptions studyPlanOptions(const MonteCarloProtocol& protocol, const PlannerVariant& variant, double budget,
-                             std::uint32_t seed) {
+                             std::uint32_t seed, unsigned int threads) {
   planner::PlanOptions o;
   o.planner = variant.name;
+  o.threads = threads;
   o.motion_validation = variant.validation;
   o.seed = seed;
   o.keep_intermediate_paths = true;
@@ -288,7 +297,7 @@ TrialRecord runTrial(const MonteCarloProtocol& protocol, const TrialKey& key, co
   r.scenario_seed = ref.scenario_seed;
   r.seed = ref.planner_seed;
   r.runs = 1;
-  const planner::PlanResult p = planner::planPath(scenario, *checker, studyPlanOptions(protocol, parsePlannerVariant(key.planner), run_budget, ref.planner_seed));
+  const planner::PlanResult p = planner::planPath(scenario, *checker, studyPlanOptions(protocol, parsePlannerVariant(key.planner), run_budget, ref.planner_seed, key.threads));
   const std::vector<BudgetOutcome> outcomes =
       bestAcceptedByBudget(p, scenario, *checker, budgets, protocol.unit, run_budget, &r.rejected_paths);
   for (std::size_t i = 0; i < budgets.size(); ++i) r.budgets.emplace_back(budgets[i].key, outcomes[i]);

@@ -76,7 +76,7 @@ void StudyScheduler::runTrialUnits(const TrialKey& t, const FilterRecord& refere
   std::vector<TrialRecord> results;
   std::string error;
   for (const auto& indices : runs) {
-    WorkUnit u{WorkUnit::Kind::kTrial, t.zones, t.scenario, t.planner, t.checker, indices};
+    WorkUnit u{WorkUnit::Kind::kTrial, t.zones, t.scenario, t.planner, t.checker, indices, t.threads};
     try {
       const std::string source = "trial output of '" + workUnitToString(u) + "'";
       results.push_back(trialFromJsonLine(options_.executor(u), source));
@@ -137,25 +137,40 @@ void StudyScheduler::runFilterUnit(const ScenarioRef& s) {
 void StudyScheduler::work() {
   for (;;) {
     std::unique_lock<std::mutex> lk(mutex_);
-    changed_.wait(lk, [&] { return stop_ || !ready_.empty() || !filter_queue_.empty() || filters_in_flight_ == 0; });
+    // A unit starts when its cores are free (a trial with K threads takes min(K, jobs)); with
+    // nothing left to start and no filter in flight (which could release trials) this worker ends.
+    const auto trial_fits = [&] { return !ready_.empty() && cores_used_ + cores(ready_.front()) <= jobs_; };
+    const auto filter_fits = [&] { return !filter_queue_.empty() && cores_used_ + 1 <= jobs_; };
+    const auto all_started = [&] { return ready_.empty() && filter_queue_.empty() && filters_in_flight_ == 0; };
+    changed_.wait(lk, [&] { return stop_ || trial_fits() || filter_fits() || all_started(); });
     if (stop_) return;
-    if (!ready_.empty()) {
+    if (trial_fits()) {
       const TrialKey t = ready_.front();
       ready_.pop_front();
       const FilterRecord reference = filters_.at(filterKeyString(t.zones, t.scenario));  // ready: decided
+      cores_used_ += cores(t);
       lk.unlock();
       runTrialUnits(t, reference);
+      lk.lock();
+      cores_used_ -= cores(t);
+      lk.unlock();
+      changed_.notify_all();
       continue;
     }
-    if (!filter_queue_.empty()) {
+    if (filter_fits()) {
       const ScenarioRef s = filter_queue_.front();
       filter_queue_.pop_front();
       ++filters_in_flight_;
+      ++cores_used_;
       lk.unlock();
       runFilterUnit(s);
+      lk.lock();
+      --cores_used_;
+      lk.unlock();
+      changed_.notify_all();
       continue;
     }
-    return;  // nothing ready, no filter pending or in flight
+    if (all_started()) return;  // nothing ready, no filter pending or in flight
   }
 }
 
@@ -170,6 +185,7 @@ void StudyScheduler::run(int jobs) {
       changed_.notify_all();
     }
   };
+  jobs_ = static_cast<unsigned int>(std::max(jobs, 1));
   std::vector<std::thread> pool;
   for (int i = 0; i < jobs; ++i) pool.emplace_back(worker);
   for (auto& th : pool) th.join();

@@ -8,6 +8,7 @@
 // it. A failed trial is recorded with its error. A failure to record (e.g. a full disk) stops
 // every worker and is rethrown by run() after the units in flight end: never lost silently.
 
+#include <algorithm>
 #include <atomic>
 #include <condition_variable>
 #include <cstddef>
@@ -43,6 +44,8 @@ class StudyScheduler {
   void schedule(const std::vector<ScenarioRef>& scenarios);
 
   /// Runs everything on `jobs` threads; returns when all is done (or rethrows a recording error).
+  /// `jobs` is also a budget of cores: a trial with K threads takes min(K, jobs) of them, a
+  /// filter run 1, and a unit starts only when its cores are free (FIFO for trials).
   void run(int jobs);
 
   /// The verdict of a scenario, if known.
@@ -62,6 +65,8 @@ class StudyScheduler {
   /// Runs a trial's units (one per budget unless the planner reports every budget from one run).
   void runTrialUnits(const TrialKey& trial, const FilterRecord& reference);
   void runFilterUnit(const ScenarioRef& scenario);
+  /// The cores a trial takes: min(threads, jobs_).
+  unsigned int cores(const TrialKey& trial) const { return std::min(trial.threads, jobs_); }
 
   const MonteCarloProtocol& protocol_;
   const StudyOptions& options_;
@@ -76,6 +81,8 @@ class StudyScheduler {
   std::deque<TrialKey> ready_;
   std::deque<ScenarioRef> filter_queue_;
   int filters_in_flight_ = 0;
+  unsigned int jobs_ = 1;        // run()'s jobs: the cores the units may take at once
+  unsigned int cores_used_ = 0;  // by the units running now
   std::exception_ptr first_error_;
   bool stop_ = false;
 

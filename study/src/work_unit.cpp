@@ -33,7 +33,7 @@ std::string lastLine(const std::string& text) {
 std::string workUnitToString(const WorkUnit& u) {
   if (u.kind == WorkUnit::Kind::kFilter) return "filter " + std::to_string(u.zones) + " " + std::to_string(u.scenario);
   return "trial " + std::to_string(u.zones) + " " + std::to_string(u.scenario) + " " + u.planner + " " + u.checker + " " +
-         sequence(u.budget_indices);
+         sequence(u.budget_indices) + (u.threads == 1 ? "" : " t" + std::to_string(u.threads));
 }
 
 WorkUnit workUnitFromString(const std::string& text) {
@@ -56,6 +56,13 @@ WorkUnit workUnitFromString(const std::string& text) {
         u.budget_indices.push_back(static_cast<std::size_t>(std::stoul(item)));
       }
     }
+    std::string threads;
+    if (in >> threads) {
+      const std::string digits = threads.size() > 1 && threads[0] == 't' ? threads.substr(1) : "";
+      if (digits.empty() || digits.size() > 4 || digits.find_first_not_of("0123456789") != std::string::npos) throw bad();
+      u.threads = static_cast<unsigned int>(std::stoul(digits));
+      if (u.threads < 2) throw bad();
+    }
   } else {
     throw bad();
   }
@@ -74,10 +81,11 @@ std::string runWorkUnit(const MonteCarloProtocol& protocol, const WorkUnit& u) {
     if (i >= protocol.budgets.size()) throw InputError("<argument>", "work unit", "budget index out of range");
   }
   if (std::find(protocol.planners.begin(), protocol.planners.end(), u.planner) == protocol.planners.end() ||
-      std::find(protocol.checkers.begin(), protocol.checkers.end(), u.checker) == protocol.checkers.end()) {
-    throw InputError("<argument>", "work unit", "planner or checker not in the protocol");
+      std::find(protocol.checkers.begin(), protocol.checkers.end(), u.checker) == protocol.checkers.end() ||
+      std::find(protocol.threads.begin(), protocol.threads.end(), u.threads) == protocol.threads.end()) {
+    throw InputError("<argument>", "work unit", "planner, checker or thread count not in the protocol");
   }
-  return trialToJsonLine(runTrial(protocol, {u.zones, u.scenario, u.planner, u.checker}, u.budget_indices));
+  return trialToJsonLine(runTrial(protocol, {u.zones, u.scenario, u.planner, u.checker, u.threads}, u.budget_indices));
 }
 
 WorkExecutor childProcessExecutor(const std::string& program, const std::vector<std::string>& prefix_args) {

@@ -4,7 +4,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -264,4 +268,88 @@ TEST(MonteCarloStudy, AnySolvedFeasibilityKeepsScenariosTheReferenceRunMissed) {
   EXPECT_EQ(protocolFromJson(text, "protocol").feasibility, Feasibility::kReference);
   text.insert(text.size() - 1, ",\"feasibility\":\"sometimes\"");
   EXPECT_THROW(protocolFromJson(text, "protocol"), InputError);
+}
+
+TEST(MonteCarloStudy, ThreadCountsRunSideBySideAndResumeOnlyUnchanged) {
+  const std::string dir = tempDir("threads");
+  MonteCarloProtocol p = smallProtocol();
+  p.zones = {4};
+  p.scenarios = 2;
+  p.budgets = parseBudgets("200", p.unit);
+  p.planners = {"rrtconnect"};
+  p.filter_planner = "rrtconnect";
+  p.feasibility = Feasibility::kAnySolved;
+  p.threads = {1, 2};
+  StudyOptions o;
+  o.dir = dir;
+  o.executor = inProcessExecutor(p);
+  const StudyReport r = runStudy(p, o);
+  EXPECT_EQ(r.trials_run, 4u);
+  const StudyRecords records = readStudyRecords(dir);
+  ASSERT_EQ(records.trials.size(), 4u);
+  std::size_t two = 0;
+  for (const auto& t : records.trials) two += t.key.threads == 2 ? 1 : 0;
+  EXPECT_EQ(two, 2u);
+  EXPECT_NE(readFile(dir + "/protocol.json").find("\"threads\""), std::string::npos);
+  EXPECT_EQ(readStudyDirectory(dir).first.threads, p.threads);
+  const StudySummary s = summarizeStudy(p, records.trials, records.filters, Shard{});
+  EXPECT_EQ(s.trials_expected, 4u);
+  ASSERT_EQ(s.rows.size(), 2u);  // threads 1 and 2 side by side
+  EXPECT_EQ(s.rows[0].threads, 1u);
+  EXPECT_EQ(s.rows[1].threads, 2u);
+  EXPECT_EQ(s.rows[0].feasible, 2u);
+  EXPECT_EQ(s.rows[1].feasible, 2u);
+  EXPECT_EQ(s.rows[1].solved, 2u);  // rrtconnect finds these at 200 iterations, 2 searches or 1
+  EXPECT_NE(summaryTable(s).find("rrtconnect:t2"), std::string::npos);
+  EXPECT_NE(summaryCsv(s).find("\n4,rrtconnect:t2,analytic,200,"), std::string::npos) << summaryCsv(s);
+  bool named = false;
+  for (const auto& [name, text] : omplBenchmarkLogs(s, records.trials, "h")) named = named || text.find("rrtconnect_t2_analytic\n") != std::string::npos;
+  EXPECT_TRUE(named);
+  EXPECT_EQ(runStudy(p, o).trials_run, 0u);  // same threads: nothing to do
+  MonteCarloProtocol q = p;
+  q.threads = {1};
+  try {
+    runStudy(q, o);
+    FAIL() << "resumed with other thread counts";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("threads"), std::string::npos) << e.what();
+  }
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+TEST(MonteCarloStudy, AKThreadTrialTakesKOfTheJobs) {
+  const std::string dir = tempDir("thread_cores");
+  MonteCarloProtocol p = smallProtocol();  // budgets 100, 300
+  p.zones = {4};
+  p.scenarios = 3;
+  p.planners = {"rrtconnect"};
+  p.threads = {1, 2};
+  std::mutex m;
+  unsigned int in_flight = 0, most = 0;
+  StudyOptions o;
+  o.dir = dir;
+  o.jobs = 2;
+  o.executor = [&](const WorkUnit& u) -> std::string {
+    const unsigned int cores = u.kind == WorkUnit::Kind::kTrial ? u.threads : 1;
+    {
+      std::lock_guard<std::mutex> lk(m);
+      in_flight += cores;
+      most = std::max(most, in_flight);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    std::string line;
+    if (u.kind == WorkUnit::Kind::kFilter) {
+      line = filterToJsonLine(validFilter(p, u.zones, u.scenario, true));
+    } else {
+      TrialRecord t = validTrial(p, u.zones, u.scenario, u.planner, true);
+      t.key.threads = u.threads;
+      line = trialToJsonLine(t);
+    }
+    std::lock_guard<std::mutex> lk(m);
+    in_flight -= cores;
+    return line;
+  };
+  EXPECT_EQ(runStudy(p, o).trials_run, 6u);
+  EXPECT_EQ(most, 2u);  // never more cores than --jobs: a 2-thread trial runs alone
+  std::system(("rm -rf '" + dir + "'").c_str());
 }

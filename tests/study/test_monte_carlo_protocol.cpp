@@ -132,3 +132,67 @@ TEST(MonteCarloProtocol, ShardsPartitionTheScenariosDeterministically) {
   ASSERT_EQ(trials.size(), 12u);
   EXPECT_EQ(trialKeyString(trials[1]), "4/0/rrtstar+discrete/analytic");
 }
+
+TEST(MonteCarloProtocol, ThreadCountsAreAStudyDimension) {
+  EXPECT_EQ(parseThreadCounts("1,2"), (std::vector<unsigned int>{1, 2}));
+  EXPECT_EQ(parseThreadCounts("256"), (std::vector<unsigned int>{256}));
+  const std::vector<unsigned int> all = parseThreadCounts("0");  // resolved here, stored resolved
+  ASSERT_EQ(all.size(), 1u);
+  EXPECT_GE(all.front(), 1u);
+  EXPECT_LE(all.front(), kMaxPlanThreads);
+  for (const char* bad : {"", "-1", "257", "x", "1,1", "1,", "2.5", " 2", "99999"}) {
+    try {
+      parseThreadCounts(bad);
+      FAIL() << "accepted '" << bad << "'";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "--threads") << bad;
+    }
+  }
+  // K > 1 only with the portfolio planners; refused up front naming both flags.
+  MonteCarloProtocol p = smallProtocol();  // rrtstar, rrtstar+discrete
+  p.threads = {1, 2};
+  try {
+    validateProtocol(p);
+    FAIL() << "threads 2 accepted with rrtstar";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "--threads");
+    EXPECT_NE(e.reason().find("--planners has 'rrtstar'"), std::string::npos) << e.reason();
+  }
+  p.planners = {"rrtconnect", "connect-rrtstar+discrete"};
+  EXPECT_NO_THROW(validateProtocol(p));
+  p.threads = {2, 2};
+  EXPECT_THROW(validateProtocol(p), InputError);
+  p.threads = {};
+  EXPECT_THROW(validateProtocol(p), InputError);
+  p.threads = {0};
+  EXPECT_THROW(validateProtocol(p), InputError);
+  p.threads = {1, 2};
+  // protocol.json: "threads" only when not [1]; round trip; a different list differs in "threads".
+  MonteCarloProtocol one = p;
+  one.threads = {1};
+  EXPECT_EQ(protocolToJson(one).find("threads"), std::string::npos);
+  EXPECT_EQ(protocolToJson(smallProtocol()).find("threads"), std::string::npos);  // older studies' files unchanged
+  EXPECT_EQ(protocolFromJson(protocolToJson(one), "x.json").threads, (std::vector<unsigned int>{1}));
+  const std::string j = protocolToJson(p);
+  EXPECT_NE(j.find("\"threads\":[1,2]"), std::string::npos) << j;
+  EXPECT_EQ(protocolFromJson(j, "x.json").threads, p.threads);
+  EXPECT_EQ(protocolDifference(p, one), "threads");
+  EXPECT_EQ(protocolDifference(one, p), "threads");
+  for (const char* bad : {"[1]", "[0,2]", "[2,2]", "[]", "\"2\"", "[300]", "[2.5]"}) {
+    std::string b = j;
+    b.replace(b.find("[1,2]"), 5, bad);
+    EXPECT_THROW(protocolFromJson(b, "x.json"), InputError) << bad;
+  }
+  std::string rrt = j;
+  rrt.replace(rrt.find("\"rrtconnect\""), 12, "\"rrtstar\"");
+  EXPECT_THROW(protocolFromJson(rrt, "x.json"), InputError);
+  // Trials: scenario, planner, checker, threads; keys of threads 1 as before.
+  p.zones = {4};
+  p.scenarios = 2;
+  const std::vector<TrialKey> t = studyTrials(p, studyScenarios(p));
+  ASSERT_EQ(t.size(), 8u);
+  EXPECT_EQ(trialKeyString(t[0]), "4/0/rrtconnect/analytic");
+  EXPECT_EQ(trialKeyString(t[1]), "4/0/rrtconnect/analytic/t2");
+  EXPECT_EQ(t[1].threads, 2u);
+  EXPECT_FALSE(t[0] == t[1]);
+}

@@ -9,6 +9,7 @@
 #include "ezlift/io/input_error.h"
 #include "ezlift/geometry/analytic_checker.h"
 #include "ezlift/geometry/dubins.h"
+#include "ezlift/study/monte_carlo_records.h"
 #include "ezlift/study/monte_carlo_study.h"
 #include "ezlift/study/monte_carlo_trial.h"
 #include "study/monte_carlo_test_support.h"
@@ -121,4 +122,52 @@ TEST(MonteCarloTrial, CombinedPerBudgetRunsKeepEachBudgetsOwnResult) {
   EXPECT_EQ(c.runs, 2);
   EXPECT_DOUBLE_EQ(*c.first_solution_s, 0.2);
   EXPECT_TRUE(c.verified);
+}
+
+TEST(MonteCarloTrial, ThreadCountInRecordsAndWorkUnits) {
+  TrialRecord t;
+  t.key = {4, 1, "rrtconnect", "analytic"};
+  t.budgets = {{"100", {false, std::nullopt}}};
+  const std::string one = trialToJsonLine(t);
+  EXPECT_EQ(one.find("threads"), std::string::npos) << one;  // threads 1: the line of older studies
+  EXPECT_EQ(trialFromJsonLine(one, "t").key.threads, 1u);     // older lines read as 1
+  t.key.threads = 2;
+  const std::string two = trialToJsonLine(t);
+  EXPECT_NE(two.find("\"threads\":2"), std::string::npos) << two;
+  const TrialRecord u = trialFromJsonLine(two, "t");
+  EXPECT_EQ(u.key.threads, 2u);
+  EXPECT_EQ(trialToJsonLine(u), two);
+  for (const char* bad : {"1", "0", "-2", "257", "2.5", "\"2\"", "null"}) {
+    std::string b = two;
+    b.replace(b.find("\"threads\":2"), 11, std::string("\"threads\":") + bad);
+    try {
+      trialFromJsonLine(b, "t");
+      FAIL() << "accepted threads " << bad;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "threads") << bad;
+    }
+  }
+  // The record must carry one of the protocol's thread counts.
+  MonteCarloProtocol p = smallProtocol();
+  p.planners = {"rrtconnect"};
+  TrialRecord r = validTrial(p, 4, 0, "rrtconnect", true);
+  EXPECT_NO_THROW(checkTrialRecord(p, Shard{}, r, "t"));
+  r.key.threads = 2;
+  EXPECT_THROW(checkTrialRecord(p, Shard{}, r, "t"), InputError);
+  p.threads = {1, 2};
+  EXPECT_NO_THROW(checkTrialRecord(p, Shard{}, r, "t"));
+  // Work units carry the count (" tK" only when K != 1) and the worker refuses one not in the protocol.
+  WorkUnit w{WorkUnit::Kind::kTrial, 4, 0, "rrtconnect", "analytic", {}, 2};
+  EXPECT_EQ(workUnitToString(w), "trial 4 0 rrtconnect analytic all t2");
+  EXPECT_EQ(workUnitFromString("trial 4 0 rrtconnect analytic all t2").threads, 2u);
+  EXPECT_EQ(workUnitFromString("trial 4 0 rrtconnect analytic all").threads, 1u);
+  for (const char* bad : {"t1", "t", "2", "tx", "t99999"}) {
+    EXPECT_THROW(workUnitFromString(std::string("trial 4 0 rrtconnect analytic all ") + bad), InputError) << bad;
+  }
+  MonteCarloProtocol q = p;
+  q.threads = {1};
+  EXPECT_THROW(runWorkUnit(q, w), InputError);
+  // studyPlanOptions passes the count to planPath.
+  EXPECT_EQ(studyPlanOptions(p, parsePlannerVariant("rrtconnect"), 100, 7, 2).threads, 2u);
+  EXPECT_EQ(studyPlanOptions(p, parsePlannerVariant("rrtconnect"), 100, 7).threads, 1u);
 }

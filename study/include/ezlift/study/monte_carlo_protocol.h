@@ -10,7 +10,7 @@
 /// generator options); every run on it (filter and trials, all planners and checkers) uses the
 /// OMPL seed plannerSeed(...), so comparisons between configurations are paired. Order: by N as
 /// listed, then k; shard i/n owns the scenarios at positions p with p mod n == i, with all their
-/// trials; trials are ordered scenario, planner, checker, as listed (docs/montecarlo.md).
+/// trials; trials are ordered scenario, planner, checker, threads, as listed (docs/montecarlo.md).
 ///
 /// Errors and threads: bad parameters throw ezlift::InputError naming the field (the CLI's flag
 /// for arguments, the JSON key for protocol.json); every function is pure and thread-safe.
@@ -87,6 +87,11 @@ struct MonteCarloProtocol {
   double pursuer_range = 0.1;   ///< bez: R (LU), > 0
   double speed_ratio = 0.5;     ///< bez: μ ∈ (0, 1)
   double capture_radius = 0.0;  ///< bez: r (LU), ≥ 0
+  /// Thread counts of the trials (planner::PlanOptions::threads), a study dimension like the
+  /// planners: each in [1, planner::kMaxPlanThreads], distinct, as listed; any K > 1 requires
+  /// every planner to be connect-rrtstar or rrtconnect. protocol.json holds "threads" only when
+  /// it is not [1] (older studies' files unchanged). The filter run always uses 1 thread.
+  std::vector<unsigned int> threads{1};
 
   /// The largest budget value.
   double maxBudget() const;
@@ -96,6 +101,15 @@ struct MonteCarloProtocol {
 /// InputError("<argument>", field, ...) for an empty list, a value that is not a finite number
 /// > 0 (an integer >= 1 for iterations), or two entries with the same value.
 std::vector<Budget> parseBudgets(const std::string& text, BudgetUnit unit, const std::string& field = "--budgets");
+
+/// Parses a comma-separated thread-count list ("1,2"); 0 is resolved here to this machine's
+/// hardware threads (std::thread::hardware_concurrency, at most planner::kMaxPlanThreads), so
+/// the protocol stores the resolved count. Throws InputError("<argument>", field, ...) for an
+/// empty list, an entry that is not an integer in [0, kMaxPlanThreads], or two equal counts.
+std::vector<unsigned int> parseThreadCounts(const std::string& text, const std::string& field = "--threads");
+
+/// True when the planner variant runs on K > 1 threads (connect-rrtstar and rrtconnect).
+bool runsOnThreads(const std::string& planner_variant);
 
 /// Throws InputError("<argument>", "--FIELD", reason) unless the protocol is complete and valid
 /// (planners known, checkers analytic|mesh, no duplicates, budgets as parseBudgets requires).
@@ -146,18 +160,19 @@ geometry::Scenario makeScenario(const MonteCarloProtocol& protocol, const Scenar
 /// The protocol's zone model: nullptr for "cardioid" (the generator's default), else a BezRange.
 std::shared_ptr<const geometry::RangeModel> protocolZoneRange(const MonteCarloProtocol& protocol);
 
-/// Identifies a trial: one planner with one checker on one scenario.
+/// Identifies a trial: one planner with one checker and one thread count on one scenario.
 struct TrialKey {
   int zones = 0;        ///< N
   int scenario = 0;     ///< k, 0-based
   std::string planner;  ///< variant as written
   std::string checker;  ///< "analytic" or "mesh"
+  unsigned int threads = 1;  ///< one of the protocol's thread counts
   /// Field-wise equality.
   bool operator==(const TrialKey& o) const {
-    return zones == o.zones && scenario == o.scenario && planner == o.planner && checker == o.checker;
+    return zones == o.zones && scenario == o.scenario && planner == o.planner && checker == o.checker && threads == o.threads;
   }
 };
-/// "N/k/planner/checker": unique within a study.
+/// "N/k/planner/checker", with "/tK" appended when threads K != 1: unique within a study.
 std::string trialKeyString(const TrialKey& key);
 
 /// The trials of the given scenarios, in study order.

@@ -37,8 +37,10 @@ struct WorkUnit {
   std::string planner;   ///< trials: planner variant as written
   std::string checker;   ///< trials: "analytic" or "mesh"
   std::vector<std::size_t> budget_indices;  ///< trials: indices into protocol.budgets; empty = all
+  unsigned int threads = 1;  ///< trials: thread count (PlanOptions::threads)
 };
-/// "filter N k" / "trial N k PLANNER CHECKER all|i,j,..." and back (InputError on bad text).
+/// "filter N k" / "trial N k PLANNER CHECKER all|i,j,... [tK]" (tK when threads K != 1) and
+/// back (InputError on bad text).
 std::string workUnitToString(const WorkUnit& unit);
 /// Parses workUnitToString's output.
 WorkUnit workUnitFromString(const std::string& text);

@@ -25,11 +25,12 @@
 
 namespace ezlift::study {
 
-/// One line of the summary: one (N, planner, checker, budget).
+/// One line of the summary: one (N, planner, checker, threads, budget).
 struct SummaryRow {
   int zones = 0;         ///< N
   std::string planner;   ///< planner variant as written
   std::string checker;   ///< "analytic" or "mesh"
+  unsigned int threads = 1;  ///< the trials' thread count (PlanOptions::threads)
   Budget budget;         ///< the budget
   std::size_t feasible = 0;  ///< feasible trials present
   std::size_t solved = 0;    ///< of them solved within the budget
@@ -63,6 +64,10 @@ struct StudySummary {
   std::size_t trials_present = 0;   ///< trial records summarised
   std::size_t trials_expected = 0;  ///< trials of the protocol's shard (the whole protocol for shard 0/1)
 };
+
+/// The planner column of the table, CSV and OMPL logs: the variant as written, with ":tK"
+/// appended for thread count K != 1 ("rrtconnect:t2"), so studies with threads [1] read as before.
+std::string configurationLabel(const std::string& planner, unsigned int threads);
 
 /// Student's t quantile t(0.975, dof), dof >= 1 (table to 30, Cornish–Fisher expansion beyond;
 /// |error| < 1e-4).

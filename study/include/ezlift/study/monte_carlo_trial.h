@@ -32,7 +32,7 @@ struct BudgetOutcome {
 
 /// A trial line (field meanings: docs/montecarlo.md, "Record lines").
 struct TrialRecord {
-  TrialKey key;                     ///< zones, scenario, planner, checker
+  TrialKey key;                     ///< zones, scenario, planner, checker, threads ("threads" only when != 1)
   std::uint64_t scenario_seed = 0;  ///< generator seed
   std::uint32_t seed = 1;           ///< OMPL seed
   bool feasible = true;             ///< the scenario's filter verdict
@@ -89,9 +89,9 @@ std::vector<BudgetOutcome> bestAcceptedByBudget(const planner::PlanResult& resul
                                                 double run_budget, int* rejected = nullptr);
 
 /// The PlanOptions of a study run: planner variant, budget value in the protocol's unit, seed,
-/// intermediate paths kept.
+/// intermediate paths kept, `threads` (PlanOptions::threads, the trial's thread count).
 planner::PlanOptions studyPlanOptions(const MonteCarloProtocol& protocol, const PlannerVariant& variant, double budget,
-                             std::uint32_t seed);
+                             std::uint32_t seed, unsigned int threads = 1);
 
 /// Runs the feasibility reference run of a scenario in this process: the filter planner with
 /// the analytic checker and sound motion checks, ended at its first accepted solution (a
