@@ -57,6 +57,55 @@ grep -q "2 of 2 decided scenarios feasible" "$TMP/out" && ok || bad "any-solved 
 run bad-feasibility 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 10 --iterations --planners rrtstar \
   --checkers analytic --feasibility sometimes --out "$TMP/badf"
 
+# ---- --threads: a study dimension (1 and 2 searches per trial side by side), resume, refusals ----
+THR=(--zones 4 --scenarios 2 --budgets 200,400 --iterations --filter-budget 300 --filter-planner rrtconnect
+     --planners rrtconnect,connect-rrtstar --checkers analytic)
+run threads-study 0 "$EZ" montecarlo "${THR[@]}" --threads 1,2 --out "$TMP/thr" --jobs 2 --quiet
+python3 - "$TMP/thr" <<'EOF' && ok || bad "threads-study: records or protocol.json"
+import json, sys
+d = sys.argv[1]
+assert json.load(open(d + "/protocol.json"))["protocol"]["threads"] == [1, 2]
+lines = [json.loads(l) for l in open(d + "/trials.jsonl")]
+assert len(lines) == 8, len(lines)
+assert sorted(j.get("threads", 1) for j in lines) == [1] * 4 + [2] * 4, lines
+assert all(j["error"] == "" for j in lines), lines
+EOF
+run threads-resume-same 0 "$EZ" montecarlo "${THR[@]}" --threads 1,2 --out "$TMP/thr"
+grep -q "(0 now, 8 from earlier runs" "$TMP/err" && ok || bad "threads-resume-same: $(cat "$TMP/err")"
+run threads-resume-other 2 "$EZ" montecarlo "${THR[@]}" --threads 2 --out "$TMP/thr"
+grep -q "threads" "$TMP/err" && ok || bad "threads-resume-other message: $(cat "$TMP/err")"
+run threads-resume-default 2 "$EZ" montecarlo "${THR[@]}" --out "$TMP/thr"
+run threads-summary 0 "$EZ" montecarlo summary "$TMP/thr"
+grep -q "^rrtconnect:t2 " "$TMP/out" && grep -q "^rrtconnect  " "$TMP/out" && ok || bad "threads-summary table: $(cat "$TMP/out")"
+grep -q "^4,rrtconnect:t2,analytic,200," "$TMP/thr/summary.csv" && grep -q "^4,connect-rrtstar,analytic,400," "$TMP/thr/summary.csv" &&
+  ok || bad "threads-summary csv"
+grep -q "^rrtconnect_t2_analytic$" "$TMP/thr/ompl/N4_budget200.log" && ok || bad "threads: OMPL log does not name the thread count"
+# A study made before --threads existed (no key, no field) resumes unchanged with --threads 1 only.
+grep -q threads "$TMP/any/protocol.json" "$TMP/any/trials.jsonl" && bad "threads written for a 1-thread study" || ok
+run threads-old-resume 0 "$EZ" montecarlo --zones 4 --scenarios 2 --budgets 2000 --iterations --filter-budget 1 \
+  --planners connect-rrtstar --checkers analytic --threads 1 --out "$TMP/any"
+grep -q "(0 now, 2 from earlier runs" "$TMP/err" && ok || bad "threads-old-resume: $(cat "$TMP/err")"
+run threads-old-other 2 "$EZ" montecarlo --zones 4 --scenarios 2 --budgets 2000 --iterations --filter-budget 1 \
+  --planners connect-rrtstar --checkers analytic --threads 1,2 --out "$TMP/any"
+# 0 = all hardware threads, resolved when the study is created (protocol.json and records hold the count).
+run threads-zero 0 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 100 --iterations --filter-budget 100 \
+  --planners rrtconnect --filter-planner rrtconnect --threads 0 --out "$TMP/thr0" --quiet
+python3 - "$TMP/thr0" <<'EOF' && ok || bad "threads-zero: not resolved"
+import json, sys
+d = sys.argv[1]
+k = json.load(open(d + "/protocol.json"))["protocol"].get("threads", [1])
+assert len(k) == 1 and k[0] >= 1, k
+assert all(json.loads(l).get("threads", 1) == k[0] for l in open(d + "/trials.jsonl"))
+EOF
+for v in -1 257 x "" 1,1 2.5; do
+  run "threads-bad-[$v]" 2 "$EZ" montecarlo "${THR[@]}" --threads "$v" --out "$TMP/thrbad"
+  grep -q -- "--threads" "$TMP/err" && ok || bad "threads-bad-[$v]: $(cat "$TMP/err")"
+done
+run threads-rrtstar 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 100 --iterations --planners rrtconnect,rrtstar \
+  --threads 1,2 --out "$TMP/thrbad"
+grep -q -- "--threads.*--planners has 'rrtstar'" "$TMP/err" && ok || bad "threads-rrtstar message: $(cat "$TMP/err")"
+[ -e "$TMP/thrbad" ] && bad "a refused --threads created its directory" || ok
+
 # ---- one anytime run == a separate run per budget (prefix property, same seed) ----
 python3 - "$TMP/a/trials.jsonl" >"$TMP/pick" <<'EOF'
 import json, sys

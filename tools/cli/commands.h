@@ -100,6 +100,7 @@ struct MonteCarloOptions {
   std::optional<std::string> filter_budget;  ///< default 10 (s) or 5000 (iterations)
   std::string filter_planner = "connect-rrtstar";
   std::string feasibility = "any-solved";  ///< or "reference"
+  std::string threads = "1";         ///< thread counts per trial, "1,2" (0: all hardware threads)
   bool iterations = false;           ///< budgets count iterations instead of seconds
   double max_error = 1e-3;
   std::string model = "cardioid";             ///< cardioid | bez

@@ -165,6 +165,10 @@ int main(int argc, char** argv) {
   mc_cmd->add_option("--feasibility", mc.feasibility,
                      "Which scenarios the success rates are over: any-solved (default: solved by the reference run or "
                      "by any trial; every trial is planned) or reference (solved by the reference run, the paper's)");
+  mc_cmd->add_option("--threads", mc.threads,
+                     "Thread counts per trial, comma-separated, a study dimension like --planners (default 1; 0 = all "
+                     "hardware threads, stored resolved; K > 1 only with connect-rrtstar and rrtconnect; a K-thread "
+                     "trial takes K of the --jobs cores)");
   mc_cmd->add_flag("--iterations", mc.iterations, "Budgets count planner iterations (deterministic) instead of seconds");
   mc_cmd->add_option("--max-error", mc.max_error, "Mesh tolerance in LU for the mesh checker (default 1e-3)");
   mc_cmd->add_option("--model", mc.model, "Zone model of the scenarios: cardioid (default, r_max 0.15) or bez");

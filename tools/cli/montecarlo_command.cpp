@@ -75,6 +75,7 @@ int runMonteCarlo(const MonteCarloOptions& o) {
     throw InputError("<argument>", "--feasibility", "must be any-solved or reference");
   }
   p.feasibility = o.feasibility == "reference" ? study::Feasibility::kReference : study::Feasibility::kAnySolved;
+  p.threads = study::parseThreadCounts(o.threads, "--threads");
   p.max_error = o.max_error;
   if (const auto bez = std::dynamic_pointer_cast<const geometry::BezRange>(
           zoneRangeFromOptions(o.model, o.pursuer_range, o.speed_ratio, o.capture_radius))) {
