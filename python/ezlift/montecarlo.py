@@ -19,13 +19,15 @@ Study.__doc__ = ("A study directory's checked records: protocol (dict), shard ('
 
 def protocol(zones, budgets, planners=("rrtstar",), checkers=("analytic",), scenarios=50, iterations=False,
              seed=1, filter_budget=None, filter_planner="connect-rrtstar", max_error=1e-3,
-             feasibility="any_solved"):
+             feasibility="any_solved", threads=(1,)):
     """A study protocol as a dict (the "protocol" object of DIR/protocol.json), with the
     defaults of `ezlift montecarlo`: budgets are seconds, or iterations with iterations=True
     (deterministic); the feasibility reference run gets 10 s or 5000 iterations unless
     filter_budget says otherwise. Budgets are kept as written (strings): they key the results.
     feasibility="any_solved" counts a scenario solved by the reference run or by any trial
-    (every trial is planned); "reference" only those the reference run solves (the paper's)."""
+    (every trial is planned); "reference" only those the reference run solves (the paper's).
+    threads: thread counts per trial (PlanOptions.threads, each >= 1; K > 1 only with
+    connect-rrtstar and rrtconnect), a study dimension like planners."""
     if feasibility not in ("any_solved", "reference"):
         raise ValueError('feasibility must be "any_solved" or "reference"')
     p = {
@@ -42,6 +44,8 @@ def protocol(zones, budgets, planners=("rrtstar",), checkers=("analytic",), scen
     }
     if feasibility == "any_solved":
         p["feasibility"] = "any_solved"
+    if [int(k) for k in threads] != [1]:
+        p["threads"] = [int(k) for k in threads]
     return p
 
 

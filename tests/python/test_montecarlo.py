@@ -31,3 +31,17 @@ def test_study_errors(tmp_path):
         mc.run(tmp_path / "x", mc.protocol(zones=[2], budgets=["1"]), jobs=2)
     with pytest.raises(ezlift.InputError):
         mc.load(tmp_path / "missing")
+
+
+def test_thread_counts_side_by_side(tmp_path):
+    p = mc.protocol(zones=[2], scenarios=1, budgets=["200"], iterations=True, filter_budget=400,
+                    planners=["rrtconnect"], filter_planner="rrtconnect", threads=(1, 2))
+    assert p["threads"] == [1, 2] and "threads" not in mc.protocol(zones=[2], budgets=["1"])
+    report = mc.run(tmp_path / "t", p)
+    assert report["trials_run"] == 2 and report["failed_units"] == 0
+    study = mc.load(tmp_path / "t")
+    assert study.protocol == p
+    assert sorted(t.get("threads", 1) for t in study.trials) == [1, 2]
+    assert "rrtconnect:t2" in study.summary_table
+    with pytest.raises(ezlift.InputError, match="threads"):
+        mc.run(tmp_path / "x", mc.protocol(zones=[2], budgets=["1"], threads=(2,)))  # rrtstar takes 1
