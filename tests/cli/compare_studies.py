@@ -10,7 +10,7 @@ def load(d):
             j = json.loads(l)
             for k in ("planning_s", "first_solution_s"):
                 j.pop(k, None)
-            key = (name, j["zones"], j["scenario"], j.get("planner"), j.get("checker"))
+            key = (name, j["zones"], j["scenario"], j.get("planner"), j.get("checker"), j.get("threads", 1))
             if key in out:
                 sys.exit("%s: %s appears twice" % (d, key))
             out[key] = j

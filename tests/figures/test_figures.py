@@ -358,6 +358,21 @@ class MonteCarloTest(unittest.TestCase):
         self.assertAlmostEqual(a8["mean_length"][1], 1.7)
         self.assertAlmostEqual(a8["mean_length"][2], 1.65)
         self.assertEqual(s[("rrtstar", "mesh", 4)]["success"], [100.0, 100.0, 100.0])
+        # A thread count K != 1 is its own configuration, "PLANNER:tK"; a bad count is refused.
+        t2 = dict(trials[0], threads=2)
+        s2 = montecarlo.summarize(trials + [t2])
+        self.assertEqual(s2[("rrtstar:t2", trials[0]["checker"], trials[0]["zones"])]["trials"], 1)
+        self.assertEqual(s2[("rrtstar", "analytic", 4)], a4)
+        tmp = tempfile.mkdtemp(prefix="ezlift-mctest-")
+        try:
+            for bad in (1, 0, "2", True):
+                path = os.path.join(tmp, "trials.jsonl")
+                with open(path, "w") as f:
+                    f.write(json.dumps(dict(trials[0], threads=bad)) + "\n")
+                with self.assertRaises(errors.FigureInputError):
+                    montecarlo.load_trials(path)
+        finally:
+            shutil.rmtree(tmp)
 
     def test_plot(self):
         tmp = tempfile.mkdtemp(prefix="ezlift-mctest-")

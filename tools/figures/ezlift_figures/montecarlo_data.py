@@ -78,6 +78,9 @@ def _check_trial(src, lineno, t):
         raise FigureInputError(src, f"{where}: feasible", "must be true or false")
     if not isinstance(t["budgets"], dict):
         raise FigureInputError(src, f"{where}: budgets", "must be an object")
+    threads = t.get("threads", 2)  # absent: 1 (ezlift montecarlo --threads); written only when K != 1
+    if isinstance(threads, bool) or not isinstance(threads, int) or not 2 <= threads <= 256:
+        raise FigureInputError(src, f"{where}: threads", "must be an integer in [2, 256] (absent: 1)")
     for b, r in t["budgets"].items():
         try:
             bv = float(b)
@@ -95,11 +98,13 @@ def _check_trial(src, lineno, t):
 
 
 def summarize(trials):
-    """{(planner, checker, N): {"budgets": [s...], "success": [%...], "mean_length": [LU or nan],
+    """{(planner or planner:tK, checker, N): {"budgets": [s...], "success": [%...], "mean_length": [LU or nan],
     "feasible": count}}: success over feasible trials, mean length over the solved ones."""
     groups = OrderedDict()
-    for t in sorted(trials, key=lambda t: (str(t["planner"]), str(t["checker"]), t["zones"])):
-        groups.setdefault((str(t["planner"]), str(t["checker"]), t["zones"]), []).append(t)
+    # A thread count K != 1 is a configuration of its own, "PLANNER:tK" (as in `ezlift montecarlo summary`).
+    label = lambda t: str(t["planner"]) + (f":t{t['threads']}" if t.get("threads", 1) != 1 else "")  # noqa: E731
+    for t in sorted(trials, key=lambda t: (label(t), str(t["checker"]), t["zones"])):
+        groups.setdefault((label(t), str(t["checker"]), t["zones"]), []).append(t)
     out = OrderedDict()
     for key, ts in groups.items():
         feasible = [t for t in ts if t["feasible"]]
