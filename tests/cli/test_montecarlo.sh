@@ -75,11 +75,8 @@ grep -q "(0 now, 8 from earlier runs" "$TMP/err" && ok || bad "threads-resume-sa
 run threads-resume-other 2 "$EZ" montecarlo "${THR[@]}" --threads 2 --out "$TMP/thr"
 grep -q "threads" "$TMP/err" && ok || bad "threads-resume-other message: $(cat "$TMP/err")"
 run threads-resume-default 2 "$EZ" montecarlo "${THR[@]}" --out "$TMP/thr"
-run threads-summary 0 "$EZ" montecarlo summary "$TMP/thr"
-grep -q "^rrtconnect:t2 " "$TMP/out" && grep -q "^rrtconnect  " "$TMP/out" && ok || bad "threads-summary table: $(cat "$TMP/out")"
-grep -q "^4,rrtconnect:t2,analytic,200," "$TMP/thr/summary.csv" && grep -q "^4,connect-rrtstar,analytic,400," "$TMP/thr/summary.csv" &&
-  ok || bad "threads-summary csv"
-grep -q "^rrtconnect_t2_analytic$" "$TMP/thr/ompl/N4_budget200.log" && ok || bad "threads: OMPL log does not name the thread count"
+# (The summary's PLANNER:tK rows, CSV and OMPL names: MonteCarloStudy.ThreadCountsRunSideBySide...;
+# a CLI summary here would add 2 s of plotting.)
 # A study made before --threads existed (no key, no field) resumes unchanged with --threads 1 only.
 grep -q threads "$TMP/any/protocol.json" "$TMP/any/trials.jsonl" && bad "threads written for a 1-thread study" || ok
 run threads-old-resume 0 "$EZ" montecarlo --zones 4 --scenarios 2 --budgets 2000 --iterations --filter-budget 1 \
