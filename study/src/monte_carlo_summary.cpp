@@ -61,6 +61,15 @@ bool countsAsFeasible(const std::set<std::string>& feasible, const TrialRecord& 
   return feasible.count(filterKeyString(t.key.zones, t.key.scenario)) > 0;
 }
 
+// The (checker, thread count) pairs of a planner's configurations, in protocol order.
+std::vector<std::pair<std::string, unsigned int>> checkersByThreads(const MonteCarloProtocol& p) {
+  std::vector<std::pair<std::string, unsigned int>> out;
+  for (const auto& checker : p.checkers) {
+    for (unsigned int threads : p.threads) out.emplace_back(checker, threads);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string configurationLabel(const std::string& planner, unsigned int threads) {
@@ -104,8 +113,7 @@ StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vecto
   const std::vector<Budget> budgets = budgetsByValue(protocol);
   for (int n : protocol.zones) {
     for (const auto& planner : protocol.planners) {
-      for (const auto& checker : protocol.checkers) {
-       for (unsigned int threads : protocol.threads) {
+      for (const auto& [checker, threads] : checkersByThreads(protocol)) {
         for (const auto& b : budgets) {
           SummaryRow row;
           row.zones = n;
@@ -154,7 +162,6 @@ StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vecto
           if (row.feasible > 0) row.mean_time_spent_s = spent_s / static_cast<double>(row.feasible);
           s.rows.push_back(row);
         }
-       }
       }
     }
   }
@@ -196,7 +203,8 @@ std::string summaryTable(const StudySummary& s) {
         length = fixed(*r.mean_length, 4);
         length += r.ci95_half_width ? " +- " + fixed(*r.ci95_half_width, 4) : " (n=1)";
       }
-      o << std::left << std::setw(22) << configurationLabel(r.planner, r.threads) << std::setw(10) << r.checker << std::setw(9) << r.budget.key
+      o << std::left << std::setw(22) << configurationLabel(r.planner, r.threads) << std::setw(10) << r.checker
+        << std::setw(9) << r.budget.key
         << std::setw(18) << success << std::setw(26) << length << std::setw(12)
         << (r.mean_first_solution_s ? fixed(*r.mean_first_solution_s, 3) + " s" : "-") << std::setw(11)
         << (r.mean_time_spent_s ? fixed(*r.mean_time_spent_s, 3) + " s" : "-") << std::setw(11)
@@ -242,8 +250,7 @@ std::vector<std::pair<std::string, std::string>> omplBenchmarkLogs(const StudySu
       std::ostringstream planners;
       double total_time = 0.0;
       for (const auto& planner : p.planners) {
-        for (const auto& checker : p.checkers) {
-         for (unsigned int threads : p.threads) {
+        for (const auto& [checker, threads] : checkersByThreads(p)) {
           std::vector<const TrialRecord*> runs;
           for (const auto& t : trials) {
             if (t.key.zones == n && t.key.planner == planner && t.key.checker == checker && t.key.threads == threads &&
@@ -267,7 +274,6 @@ std::vector<std::pair<std::string, std::string>> omplBenchmarkLogs(const StudySu
                      << "; " << logNumber(t->first_solution_s) << "; " << t->key.scenario << "; " << t->checks << "; \n";
           }
           planners << ".\n";
-         }
         }
       }
       std::ostringstream log;
