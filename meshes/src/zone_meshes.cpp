@@ -143,9 +143,24 @@ std::size_t estimateZoneMeshTriangles(const std::vector<geometry::EngagementZone
 
 std::size_t estimateMeshWorldTriangles(const std::vector<geometry::EngagementZone>& zones,
                                        const ZoneMeshOptions& options) {
-  if (zones.empty()) return 0;
-  const std::size_t per_zone = estimateZoneMeshTriangles(zones, options) / zones.size();
-  return per_zone * group(zones).representative.size();
+  // One mesh per distinct shape (meshZoneShapes), each sized at its farthest centre. Not the
+  // average zone's size times the shape count: a few large shapes among many identical small
+  // zones would be underestimated by the ratio of zones to large shapes.
+  const Grouping g = group(zones);
+  std::vector<std::size_t> farthest = g.representative;  // per shape: the zone of largest |centre|
+  const auto magnitude = [&zones](std::size_t i) {
+    return std::max(std::abs(zones[i].center().x()), std::abs(zones[i].center().y()));
+  };
+  for (std::size_t i = 0; i < zones.size(); ++i) {
+    std::size_t& f = farthest[g.shape_of_zone[i]];
+    if (magnitude(i) > magnitude(f)) f = i;
+  }
+  std::size_t total = 0;
+  for (std::size_t f : farthest) {
+    const std::size_t n = static_cast<std::size_t>(zoneMeshRingSize(zones[f], options));
+    total += 2 * n * (n + 3);
+  }
+  return total;
 }
 
 void requireMeshableWorld(const std::vector<geometry::EngagementZone>& zones, const ZoneMeshOptions& options,

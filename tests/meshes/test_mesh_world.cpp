@@ -267,6 +267,20 @@ TEST(MeshWorld, SizeGuardCountsDistinctShapes) {
   EXPECT_THROW(ezlift::meshes::requireMeshableZones(zones, opt, "s.json"), ezlift::InputError);
   zones.push_back(EngagementZone::cardioid({0.0, 1.0}, 0.15, 0.01));  // a second shape
   EXPECT_EQ(ezlift::meshes::groupZoneShapes(zones).back(), 1u);
+
+  // A few large distinct shapes among many identical small zones: the world holds the large
+  // meshes in full (regression: the guard once took the average zone's size times the shape
+  // count, passed 20 shapes of r_max 40 plus 2000 tiny zones, and the world ran out of memory).
+  std::vector<EngagementZone> large;
+  for (int i = 0; i < 20; ++i) large.push_back(EngagementZone::cardioid({5.0 + 4.5 * i, 50.0}, 40.0 - 0.01 * i));
+  const std::size_t large_only = ezlift::meshes::estimateMeshWorldTriangles(large, opt);
+  ASSERT_GT(large_only, ezlift::meshes::kMaxZoneMeshTriangles);
+  std::vector<EngagementZone> mixed = large;
+  for (int i = 0; i < 2000; ++i) mixed.push_back(EngagementZone::cardioid({1.0 + 0.045 * i, 99.0}, 0.01));
+  const std::vector<EngagementZone> one_tiny(mixed.begin() + 20, mixed.begin() + 21);
+  EXPECT_EQ(ezlift::meshes::estimateMeshWorldTriangles(mixed, opt),
+            large_only + ezlift::meshes::estimateMeshWorldTriangles(one_tiny, opt));
+  EXPECT_THROW(ezlift::meshes::requireMeshableWorld(mixed, opt, "s.json"), ezlift::InputError);
 }
 
 // The checker factory: each kind by name, and the world's memory guard before any meshing (the

@@ -62,8 +62,9 @@ std::size_t estimateZoneMeshTriangles(const std::vector<geometry::EngagementZone
 void requireMeshableZones(const std::vector<geometry::EngagementZone>& zones, const ZoneMeshOptions& options,
                           const std::string& source);
 
-/// Upper estimate of the triangles a MeshWorld over `zones` holds (one mesh per distinct
-/// shape): the widest zone's mesh size times the number of distinct shapes. Meshes one zone.
+/// The triangles a MeshWorld over `zones` holds (one mesh per distinct shape): the sum over
+/// the distinct shapes of each one's mesh size (zoneMeshRingSize at the shape's farthest
+/// centre; no mesh is built). Throws std::invalid_argument for bad options.
 std::size_t estimateMeshWorldTriangles(const std::vector<geometry::EngagementZone>& zones,
                                        const ZoneMeshOptions& options = {});
 
