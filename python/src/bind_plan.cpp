@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <sstream>
+#include <string>
 
 #include <pybind11/stl.h>
 
@@ -87,7 +88,7 @@ std::unique_ptr<Plan> runPlan(const geometry::Scenario& nominal, const std::stri
                               const py::object& checker, std::optional<double> time, std::optional<long long> iterations,
                               long long seed, const py::object& params, double max_error, bool baseline,
                               bool stop_at_first_solution, double range_scale, std::optional<double> max_risk,
-                              long long threads) {
+                              const py::object& threads_arg) {
   planner::PlanOptions opt;
   opt.planner = planner_name;
   opt.params = paramsArg(params);
@@ -111,7 +112,16 @@ std::unique_ptr<Plan> runPlan(const geometry::Scenario& nominal, const std::stri
   opt.seed = static_cast<std::uint32_t>(seed);
   opt.motion_validation = baseline ? planner::MotionValidation::kDiscrete : planner::MotionValidation::kPieces;
   opt.stop_at_first_solution = stop_at_first_solution;
-  if (threads < 0 || threads > static_cast<long long>(planner::kMaxPlanThreads)) {
+  // An integer, not a bool: threads=False would otherwise mean 0, all hardware threads.
+  if (PyBool_Check(threads_arg.ptr()) || !PyIndex_Check(threads_arg.ptr())) {
+    throw py::type_error(std::string("threads: must be an integer, got ") + Py_TYPE(threads_arg.ptr())->tp_name);
+  }
+  const py::object threads_int = py::reinterpret_steal<py::object>(PyNumber_Index(threads_arg.ptr()));
+  if (!threads_int) throw py::error_already_set();
+  int overflow = 0;  // 2**70: out of range, as -1 or 257
+  const long long threads = PyLong_AsLongLongAndOverflow(threads_int.ptr(), &overflow);
+  if (threads == -1 && PyErr_Occurred()) throw py::error_already_set();
+  if (overflow != 0 || threads < 0 || threads > static_cast<long long>(planner::kMaxPlanThreads)) {
     throw InputError("<argument>", "threads", "must be in [0, " + std::to_string(planner::kMaxPlanThreads) + "] (0: all hardware threads)");
   }
   opt.threads = static_cast<unsigned int>(threads);

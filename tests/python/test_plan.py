@@ -159,14 +159,15 @@ def test_plan_errors():
         ezlift.plan(s, seed=-1, time=0.1)
     with pytest.raises(ezlift.InputError, match="checker"):
         ezlift.plan(s, checker="exact", time=0.1)
-    for bad in (-1, 257, 10**9):
+    for bad in (-1, 257, 10**9, 2**70):
         with pytest.raises(ezlift.InputError, match="threads: must be in") as e:
             ezlift.plan(s, threads=bad, iterations=10)
         assert e.value.field == "threads"
     with pytest.raises(ezlift.InputError, match="threads: only connect-rrtstar and rrtconnect"):
         ezlift.plan(s, planner="rrtstar", threads=2, iterations=10)
-    with pytest.raises(TypeError):
-        ezlift.plan(s, threads=1.5, iterations=10)
+    for bad in (1.5, None, "2", True, False):  # False would have meant 0: all hardware threads
+        with pytest.raises(TypeError, match="threads"):
+            ezlift.plan(s, threads=bad, iterations=10)
     with pytest.raises(ezlift.InputError, match="no_such_param"):
         ezlift.plan(s, params={"no_such_param": 1}, time=0.1)
     inside = ezlift.default_scenario()
