@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "ezlift/io/input_error.h"
 #include "ezlift/planner/connect_then_rrtstar.h"
 #include "ezlift/planner/ompl_seed.h"
 #include "ezlift/planner/problem_setup.h"
@@ -116,7 +118,13 @@ PlanResult planPortfolio(const geometry::Scenario& scenario, const geometry::Col
     budgets.push_back(ob::plannerOrTerminationCondition(budgetCondition(options, m.run->iteration_count, found),
                                                         ob::PlannerTerminationCondition([&stop] { return stop.load(); })));
   }
-  runConcurrently(members.size(), [&](std::size_t i) { members[i].status = members[i].planner->solve(budgets[i]); }, stop);
+  try {
+    runConcurrently(members.size(), [&](std::size_t i) { members[i].status = members[i].planner->solve(budgets[i]); }, stop);
+  } catch (const ThreadStartError& e) {  // the count is too large for this system: the option's fault, not a bug
+    throw InputError("<argument>", "PlanOptions::threads",
+                     "could not start thread " + std::to_string(e.index + 1) + " of " + std::to_string(threads) + " (" +
+                         e.what() + "): use fewer threads");
+  }
   result.planning_s = seconds(t0);
 
   std::vector<std::pair<double, std::size_t>> candidates;  // (length, member)

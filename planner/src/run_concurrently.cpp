@@ -1,6 +1,8 @@
 #include "run_concurrently.h"
 
 #include <exception>
+#include <optional>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -18,12 +20,12 @@ void runConcurrently(std::size_t count, const std::function<void(std::size_t)>& 
   };
   std::vector<std::thread> threads;
   threads.reserve(count);
-  std::exception_ptr start_error;
+  std::optional<ThreadStartError> start_error;
   for (std::size_t i = 1; i < count; ++i) {
     try {
       threads.emplace_back(guarded, i);
-    } catch (...) {
-      start_error = std::current_exception();
+    } catch (const std::system_error& e) {
+      start_error.emplace(i, e.what());
       stop = true;
       break;
     }
@@ -33,7 +35,7 @@ void runConcurrently(std::size_t count, const std::function<void(std::size_t)>& 
   for (const std::exception_ptr& e : errors) {
     if (e) std::rethrow_exception(e);
   }
-  if (start_error) std::rethrow_exception(start_error);
+  if (start_error) throw *start_error;
 }
 
 }  // namespace ezlift::planner

@@ -141,5 +141,21 @@ for a in "-1" "1000000000" "1.5" "two" "257" "2 --planner rrtstar" "3 --planner 
   [ "$(wc -l <"$T/err")" -eq 1 ] && grep -q -- "--threads" "$T/err" || bad "--threads $a: not one line naming --threads: $(head -c 300 "$T/err")"
 done
 
+# Threads the system will not start (1 GiB stacks under a 3 GiB address-space cap: the fourth
+# fails) are the count's fault: exit 2 naming --threads, no path file (was exit 1, "internal
+# error: Resource temporarily unavailable"). Not under ASan (no address-space cap there).
+if [ "$SCALE" = 1 ]; then
+  (
+    ulimit -v "$memory_kb" && ulimit -s 1048576 || exit 99
+    exec timeout -s KILL 20 "$E" plan --iterations 50 --threads 8 -q --output "$T/nothreads.json"
+  ) 2>"$T/err"
+  code=$?
+  if [ "$code" -ne 99 ]; then
+    [ "$code" -eq 2 ] && [ "$(wc -l <"$T/err")" -eq 1 ] && grep -q -- "--threads: could not start thread" "$T/err" ||
+      bad "--threads beyond the system's limit: exit $code: $(head -c 300 "$T/err")"
+    [ ! -e "$T/nothreads.json" ] || bad "--threads beyond the system's limit left a path file"
+  fi
+fi
+
 echo "planners: $runs runs of $count planners"
 exit "$fail"
