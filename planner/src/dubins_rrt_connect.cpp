@@ -295,7 +295,19 @@ ob::PlannerStatus DubinsRRTConnect::solve(const ob::PlannerTerminationCondition&
     allowance_ = restart_after_;
     restart_at_ = allowance_;
   }
-  while (!ptc) {
+  // A start root that is a goal root (start == goal): the empty path. extend() never reports
+  // reaching the other tree's root itself, so the search would run out its budget.
+  for (Motion* s : start_nodes_) {
+    if (s->next != nullptr || start_end != nullptr) continue;
+    for (Motion* g : goal_nodes_) {
+      if (g->next == nullptr && si_->equalStates(s->state, g->state)) {
+        start_end = s;
+        goal_end = g;
+        break;
+      }
+    }
+  }
+  while (start_end == nullptr && !ptc) {
     const std::uint64_t iteration = ++iteration_;
     if (restart_after_ > 0 && iteration == restart_at_) {
       // RRT-Connect's time to a first path is heavy-tailed: trees that grew into dead ends

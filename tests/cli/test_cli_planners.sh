@@ -81,6 +81,13 @@ regression() {  # regression NAME LIMIT_S EXPECTED_CODES ARGS...: exit code in E
 # AIT* aborted on an OMPL assertion (SIGABRT, exit 134) on the default scenario.
 regression aitstar-assertion 10 "0 3" --planner aitstar --iterations 500 --seed 1
 regression aitstar-assertion-time 10 "0 3" --planner aitstar --time 0.2 --seed 1
+# Start == goal: rrtconnect's trees never "reached" each other's coinciding roots (exit 3 at the
+# budget), so a --threads portfolio ran out its whole budget for the empty path.
+sed 's/"goal": \[[^]]*\]/"goal": [0.0, 0.0, 0.0]/' "$DATA/default_scenario.json" >"$T/same.json"
+grep -q '"start": \[0.0, 0.0, 0.0\]' "$T/same.json" && grep -q '"goal": \[0.0, 0.0, 0.0\]' "$T/same.json" ||
+  bad "start-equals-goal: the scenario was not made: $(head -c 300 "$T/same.json")"
+regression start-equals-goal-rrtconnect 10 "0" --scenario "$T/same.json" --planner rrtconnect --iterations 5000
+regression start-equals-goal-portfolio 2 "0" --scenario "$T/same.json" --threads 2 --time 4
 # BIT* allocated a whole batch before looking at its budget (32 s, 6.8 GB): refused now.
 regression bitstar-huge-batch 10 "2" --planner bitstar --time 0.2 --param samples_per_batch=1000000000
 regression abitstar-huge-batch 10 "2" --planner abitstar --time 0.2 --param samples_per_batch=1000000000
