@@ -207,7 +207,8 @@ std::pair<int, ZoneMeshBound> chooseRingSize(const geometry::EngagementZone& zon
       const double needed = n * std::sqrt(bound.error_bound / max_error);
       std::ostringstream msg;
       msg << "meshZone: max_error " << max_error << " LU is too small for a zone of range "
-          << bounds.r_max << " LU: it would need about " << static_cast<long long>(std::ceil(needed))
+          << bounds.r_max << " LU: it would need "
+          << (needed < 1e15 ? "about " + std::to_string(static_cast<long long>(std::ceil(needed))) : "more than 1e15")
           << " vertices per ring (cap " << kMaxZoneMeshSteps << ", bound at the cap "
           << bound.error_bound << " LU)";
       throw std::invalid_argument(msg.str());
