@@ -231,6 +231,7 @@ for e in 0 -1 nan inf 1e-9; do
 done
 # A tolerance far too fine: the estimated ring size once overflowed to a negative count.
 run_case plan-max-error-1e-300 2 "$EZ" plan --checker mesh --max-error 1e-300 --iterations 100
+expect_in_err plan-max-error-1e-300 "ezlift: <argument>: --max-error: meshZone: max_error 1e-300 LU is too small"
 expect_in_err plan-max-error-1e-300 "would need more than 1e15 vertices per ring"
 # A mesh so coarse that it swallows the start: a clear error, not OMPL's multi-line one.
 run_case plan-max-error-huge 2 "$EZ" plan --checker mesh --max-error 1e9 --iterations 100

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 
 #include "commands.h"
 #include "ezlift/geometry/checker_kind.h"
@@ -107,8 +108,12 @@ int runPlan(const PlanCommandOptions& o) {
   // An export writes one mesh per zone (checked before the checker is built); the world holds one
   // per distinct zone shape (makeChecker's guard).
   if (o.mesh_output) meshes::requireMeshableZones(scenario.zones, {o.max_error}, source);
-  const std::unique_ptr<geometry::CollisionChecker> checker =
-      meshes::makeChecker(checker_kind, planning.zones, planning.domain, meshes::MeshWorldOptions{o.max_error}, source);
+  std::unique_ptr<geometry::CollisionChecker> checker;
+  try {
+    checker = meshes::makeChecker(checker_kind, planning.zones, planning.domain, meshes::MeshWorldOptions{o.max_error}, source);
+  } catch (const std::invalid_argument& e) {  // a tolerance the mesher refuses (as compare names it)
+    throw InputError("<argument>", "--max-error", e.what());
+  }
   const auto* world = dynamic_cast<const meshes::MeshWorld*>(checker.get());  // null unless kMesh
   const geometry::CollisionChecker& used = *checker;
   planner::PlanResult result = planner::planPathWithOptionNames(planning, used, opt, kPlanFlags);
