@@ -214,7 +214,9 @@ std::pair<int, ZoneMeshBound> chooseRingSize(const geometry::EngagementZone& zon
       throw std::invalid_argument(msg.str());
     }
     // Jump close to the answer (bound ~ 1/N²), then refine one step at a time.
-    const int guess = static_cast<int>(std::floor(n * std::sqrt(bound.error_bound / max_error) * 0.98));
+    // (Clamped as a double first: for a tiny max_error the jump exceeds int's range.)
+    const double jump = std::floor(n * std::sqrt(bound.error_bound / max_error) * 0.98);
+    const int guess = jump < kMaxZoneMeshSteps ? static_cast<int>(jump) : kMaxZoneMeshSteps;
     n = std::min(kMaxZoneMeshSteps, std::max(n + 1, guess));
     bound = boundAt(n);
   }
