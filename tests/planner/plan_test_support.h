@@ -1,5 +1,5 @@
 #pragma once
-// What the files of the test_plan program share (tests/CMakeLists.txt): the budget scales of
+// What the planner tests share (test_plan's files; test_hybrid_astar uses the goal check) (tests/CMakeLists.txt): the budget scales of
 // sanitizer builds, the small three-zone scenario, and the check that a path ends exactly at the
 // goal.
 #include <cmath>

@@ -25,9 +25,11 @@
 #include "ezlift/planner/plan.h"
 #include "ezlift/planner/robust_dubins_state_space.h"
 #include "ezlift/planner/zone_validity_checker.h"
+#include "planner/plan_test_support.h"
 
 using namespace ezlift;
 using namespace ezlift::geometry;
+using ezlift::plan_test::expectExactlyAtGoal;
 using namespace ezlift::planner;
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -52,15 +54,6 @@ Scenario generated(int zones, std::uint64_t seed) {
 /// left edge, in a corridor a few hundredths of a unit wide; RRT-Connect found it in 3 of 6
 /// ten-second runs, the 100-scenario study's connect-rrtstar only after 5.7 s.
 Scenario leftEdgeCorridorScenario() { return generated(24, 3637797554469299318ull); }
-
-void expectExactlyAtGoal(const PlanResult& r, const Scenario& s) {
-  const LiftedState e = r.path.end();
-  EXPECT_NEAR(e.x, s.goal.position.x(), 1e-9);
-  EXPECT_NEAR(e.y, s.goal.position.y(), 1e-9);
-  if (s.goal.heading) {
-    EXPECT_NEAR(std::abs(angleDifference(e.psi, *s.goal.heading)), 0.0, 1e-9);
-  }
-}
 
 PlanResult planAStar(const Scenario& s, const CollisionChecker& checker, std::vector<PlannerParam> params = {}) {
   PlanOptions opt;
