@@ -41,6 +41,18 @@ browse() {
 status_of() {  # the text of #ezlift-status in $TMP/dom
   sed -n 's/.*<span id="ezlift-status"[^>]*>\([^<]*\)<\/span>.*/\1/p' "$TMP/dom" | head -1
 }
+# browse, again (at most 3 runs) while the dumped DOM still holds the page's initial status: on a
+# loaded machine headless Chromium can dump the DOM before the page's module script has run,
+# although the screenshot of the same run shows the rendered scene (seen once in CI). A page whose
+# script never runs keeps that status in every run and still fails; a script that throws sets
+# "error: <message>", which is never retried.
+browse_ran() {
+  local attempt
+  for attempt in 1 2 3; do
+    browse "$@"
+    [ "$(status_of)" != "error: the viewer script did not run" ] && return
+  done
+}
 no_console() {  # NAME: no console message in the browser's log
   # SwiftShader's "GL Driver Message (OpenGL, Performance, ...): GPU stall due to ReadPixels" comes
   # from the headless browser reading the WebGL canvas back for its own compositing, not from the page.
@@ -69,7 +81,7 @@ check_status() {  # NAME EXPECTED: the status in $TMP/dom
   if [ "$got" = "$2" ]; then ok; else bad "$1: status '$got', expected '$2'"; grep -v '^$' "$TMP/log" | tail -5 | sed 's/^/  | /'; fi
 }
 expect_status() {  # NAME URL EXPECTED
-  browse --dump-dom "$2"
+  browse_ran --dump-dom "$2"
   check_status "$1" "$3"
   no_console "$1"
 }
@@ -94,7 +106,7 @@ esac
 # checked for its colours, and the page's status in the same run.
 shot() {  # NAME PAGE HASH STATUS COLOUR:MIN...
   local name="$1" page="$2" hash="$3" status="$4"; shift 4
-  browse --window-size=1000,750 --dump-dom --screenshot="$TMP/$name.png" "file://$TMP/$page#$hash"
+  browse_ran --window-size=1000,750 --dump-dom --screenshot="$TMP/$name.png" "file://$TMP/$page#$hash"
   check_status "$name" "$status"
   if [ ! -s "$TMP/$name.png" ]; then bad "$name: no screenshot"; grep -v '^$' "$TMP/log" | tail -5; return; fi
   if $PY "$HERE/check_screenshot.py" "$TMP/$name.png" "$@"; then ok; else bad "$name: colours"; fi
