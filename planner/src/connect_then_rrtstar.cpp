@@ -173,11 +173,11 @@ void ConnectThenRRTstar::seedOptimiser(std::vector<og::PathGeometric>& paths, co
   const ob::OptimizationObjectivePtr& objective = pdef_->getOptimizationObjective();
   for (og::PathGeometric& path : paths) {
     if (objective) {
-      shortcutPath(*si_, *objective, path);
+      shortcutPath(*si_, *objective, path, &ptc);
       if (perturbation_rounds_ > 0 && !ptc) {
         const double radius = dynamic_cast<const RobustDubinsStateSpace&>(*si_->getStateSpace()).turnRadius();
         if (perturbWaypoints(*si_, *objective, path, rng_, perturbation_rounds_, 0.5 * radius, radius, &ptc) > 0) {
-          shortcutPath(*si_, *objective, path);
+          shortcutPath(*si_, *objective, path, &ptc);
         }
       }
     }

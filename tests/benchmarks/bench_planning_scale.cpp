@@ -3,8 +3,9 @@
 // N = 24's zone density (side √(N/24)) or a third of it (side √(3N/24)), with the analytic and
 // the mesh checker, and one or more thread counts (PlanOptions::threads), connect-rrtstar.
 // Start (0, 0, 0), goal (side, side, 0). Each row: scenarios solved, first-path median and
-// slowest, mean length, the checker's build time; the first-path ratio to N = 24's row of the
-// same density, checker and threads is the goal's "within 10×".
+// slowest, mean length, the checker's build time and the slowest plan's wall time (a budget
+// overrun shows there); the first-path ratio to N = 24's row of the same density, checker and
+// threads is the goal's "within 10×".
 //   build/bin/bench_planning_scale [--sizes 24,100,400,1000,4000] [--seeds 5] [--time 1]
 //                                  [--threads 1,2] [--densities 1,3] [--checkers analytic,mesh]
 // Prints a Markdown table on stdout, one line per plan on stderr. Not a test: run by hand on a
@@ -66,7 +67,7 @@ double median(std::vector<double> v) {
 struct Row {
   int solved = 0, runs = 0;
   std::vector<double> first_ms, length;
-  double build_s = 0;
+  double build_s = 0, wall_max_s = 0;  // wall_max_s: the slowest planPath call, budget overruns included
 };
 
 }  // namespace
@@ -120,25 +121,29 @@ int main(int argc, char** argv) {
             opt.planner = "connect-rrtstar";
             opt.time_budget_s = time_s;
             opt.threads = static_cast<unsigned int>(k);
+            const auto p0 = std::chrono::steady_clock::now();
             const planner::PlanResult r = planner::planPath(scenario, *checker, opt);
+            const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
             Row& row = rows[{density, checker_name, static_cast<int>(k), n}];
             ++row.runs;
             row.build_s = std::max(row.build_s, build_s);
+            row.wall_max_s = std::max(row.wall_max_s, wall_s);
             if (r.solved) {
               ++row.solved;
               row.first_ms.push_back(1e3 * r.first_solution_s.value_or(r.planning_s));
               row.length.push_back(r.length);
             }
-            std::fprintf(stderr, "N=%d side=%.2f seed=%d %s threads=%d: %s first %.1f ms length %.4f\n", n, side, seed,
+            std::fprintf(stderr, "N=%d side=%.2f seed=%d %s threads=%d: %s first %.1f ms length %.4f wall %.2f s\n", n, side, seed,
                          checker_name.c_str(), static_cast<int>(k), r.solved ? "solved" : "unsolved",
-                         r.solved ? 1e3 * r.first_solution_s.value_or(r.planning_s) : NAN, r.solved ? r.length : NAN);
+                         r.solved ? 1e3 * r.first_solution_s.value_or(r.planning_s) : NAN, r.solved ? r.length : NAN, wall_s);
           }
         }
       }
     }
   }
   std::printf("| density | checker | threads | N | side | solved | first path median / max (ms) | ratio to N = 24 | "
-              "mean length at %.3g s | checker build (s) |\n|---|---|---|---|---|---|---|---|---|---|\n",
+              "mean length at %.3g s | checker build (s) | slowest plan, wall (s) |\n"
+              "|---|---|---|---|---|---|---|---|---|---|---|\n",
               time_s);
   for (const auto& [key, row] : rows) {
     const auto& [density, checker_name, k, n] = key;
@@ -147,10 +152,10 @@ int main(int argc, char** argv) {
     const double ratio = base != rows.end() && !base->second.first_ms.empty() ? m / median(base->second.first_ms) : NAN;
     double mean = 0;
     for (double l : row.length) mean += l / row.length.size();
-    std::printf("| 1/%g | %s | %d | %d | %.2f | %d / %d | %.1f / %.1f | %.2f | %.4f | %.3f |\n", density,
+    std::printf("| 1/%g | %s | %d | %d | %.2f | %d / %d | %.1f / %.1f | %.2f | %.4f | %.3f | %.2f |\n", density,
                 checker_name.c_str(), k, n, std::max(1.0, std::sqrt(density * n / 24.0)), row.solved, row.runs, m,
                 row.first_ms.empty() ? NAN : *std::max_element(row.first_ms.begin(), row.first_ms.end()), ratio,
-                row.length.empty() ? NAN : mean, row.build_s);
+                row.length.empty() ? NAN : mean, row.build_s, row.wall_max_s);
   }
   return 0;
 }

@@ -131,7 +131,7 @@ TEST(ConnectRrtStar, RestartsSeedRrtStarWithShortcutPaths) {
   // first RRT-Connect path is followed at once by its shortcut (the seed of RRT*'s tree).
   const Scenario s = guardedCornerScenario();
   const AnalyticChecker checker(s.zones, s.domain);
-  for (const char* restarts : {"0", "3", "16"}) {  // with and without perturbation (below)
+  for (const char* restarts : {"0", "3", "8"}) {  // with and without perturbation (below); 8 restarts leave RRT* some of the 3000 checks
     PlanOptions opt;
     opt.planner = "connect-rrtstar";
     opt.iterations = 3000;

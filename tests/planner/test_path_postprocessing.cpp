@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -77,6 +78,45 @@ TEST(PathShortcut, RemovesDetoursAndKeepsTheEnds) {
   EXPECT_TRUE(problem.everyMotionValid(p));
   // Two states or fewer: nothing to remove.
   EXPECT_EQ(shortcutPath(*problem.si, *problem.objective, p), 0u);
+}
+
+TEST(PathShortcut, StopsWhenItsTerminationConditionHoldsAndKeepsTheRest) {
+  // A budget that has run out: no motion is checked, nothing is removed. (At 4000 zones the
+  // unbounded pass once ran 11 s past a 1 s budget.)
+  const Problem problem({EngagementZone::cardioid({0.5, 0.5}, 0.3, 0.1)});
+  const std::vector<LiftedState> detour{{0, 0, 0}, {0.05, 0.45, 1.4}, {0.2, 0.8, 0.8}, {0.55, 0.95, 0.0}, {0.8, 1.0, 0.0}, {1, 1, 0}};
+  og::PathGeometric p = problem.path(detour);
+  ASSERT_TRUE(problem.everyMotionValid(p));
+  const ob::MotionValidatorPtr& mv = problem.si->getMotionValidator();
+  const auto checks = [&] { return mv->getValidMotionCount() + mv->getInvalidMotionCount(); };
+  unsigned int evaluations = 0;
+  const ob::PlannerTerminationCondition done([&] { ++evaluations; return true; });
+  const unsigned int before = checks();
+  EXPECT_EQ(shortcutPath(*problem.si, *problem.objective, p, &done), 0u);
+  EXPECT_EQ(checks(), before);
+  EXPECT_EQ(evaluations, 1u) << "the pass stops at its first evaluation";
+  EXPECT_EQ(p.getStateCount(), detour.size());
+  // A budget of k evaluations allows at most 16 k motion checks; the path stays valid, its ends
+  // unchanged, no longer than before and never shorter than after the full pass (which makes the
+  // same first decisions, then more).
+  const double full = [&] {
+    og::PathGeometric q = problem.path(detour);
+    shortcutPath(*problem.si, *problem.objective, q);
+    return q.cost(problem.objective).value();
+  }();
+  for (unsigned int k = 1; k <= 3; ++k) {
+    og::PathGeometric q = problem.path(detour);
+    unsigned int left = k;
+    const ob::PlannerTerminationCondition budget([&] { return left == 0 || (--left, false); });
+    const unsigned int at = checks();
+    shortcutPath(*problem.si, *problem.objective, q, &budget);
+    EXPECT_LE(checks() - at, 16 * k) << k;
+    EXPECT_TRUE(problem.everyMotionValid(q)) << k;
+    EXPECT_TRUE(problem.si->equalStates(q.getState(0), p.getState(0)));
+    EXPECT_TRUE(problem.si->equalStates(q.getState(q.getStateCount() - 1), p.getState(p.getStateCount() - 1)));
+    EXPECT_LE(q.cost(problem.objective).value(), p.cost(problem.objective).value() + 1e-12) << k;
+    EXPECT_GE(q.cost(problem.objective).value(), full - 1e-12) << k;
+  }
 }
 
 TEST(PathShortcut, NeverCutsThroughAZoneAndNeverLengthens) {
