@@ -174,8 +174,11 @@ std::pair<int, ZoneMeshBound> chooseRingSize(const geometry::EngagementZone& zon
   const double center_magnitude =
       std::max({std::abs(center.x()), std::abs(center.y()), options.center_allowance});
   // A floor on e keeps the tube non-degenerate for a zone of zero range; it never binds for a
-  // zone of non-trivial size (there e is of the order of max_error).
-  const double e_floor = 1e-3 * max_error;
+  // zone of non-trivial size (there e is of the order of max_error). A tolerance far above the
+  // zone's size (max_error 1e300) must not push the vertices out by max_error/1000 (their
+  // triangles' areas overflowed to a "degenerate" mesh): the floor is a thousandth of the
+  // tolerance or of the zone's size (at least 1 LU), whichever is smaller.
+  const double e_floor = 1e-3 * std::min(max_error, std::max(bounds.r_max, 1.0));
 
   // Smallest N whose proven bound meets the tolerance.
   int n = kMinSteps;

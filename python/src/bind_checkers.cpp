@@ -196,10 +196,7 @@ zones and domain (`--checker analytic`). Raises ezlift.InputError for an invalid
 The mesh checker (`--checker mesh`): every zone as a conservative triangle mesh (within
 max_error LU of its solid) in FCL BVHs. Building it meshes every zone (the GIL is released).)doc")
       .def(py::init([](const geometry::Scenario& s, double max_error) {
-             if (!std::isfinite(max_error) || max_error <= 0.0) {
-               throw InputError("<argument>", "max_error", "must be a finite number > 0");
-             }
-             geometry::validateScenario(s, "<scenario>");
+             geometry::validateScenario(s, "<scenario>");  // makeMeshWorld checks max_error
              py::gil_scoped_release release;
              return std::make_unique<Mesh>(s, max_error);
            }),

@@ -233,9 +233,12 @@ done
 run_case plan-max-error-1e-300 2 "$EZ" plan --checker mesh --max-error 1e-300 --iterations 100
 expect_in_err plan-max-error-1e-300 "ezlift: <argument>: --max-error: meshZone: max_error 1e-300 LU is too small"
 expect_in_err plan-max-error-1e-300 "would need more than 1e15 vertices per ring"
-# A mesh so coarse that it swallows the start: a clear error, not OMPL's multi-line one.
-run_case plan-max-error-huge 2 "$EZ" plan --checker mesh --max-error 1e9 --iterations 100
-expect_in_err plan-max-error-huge "start"
+# A tolerance far above the zones' size: the coarsest conservative mesh (8 vertices per ring),
+# which still plans. Its vertices once moved out by max_error/1000: 1e9 swallowed the start, and
+# 1e300 overflowed the triangles' areas ("triangle 0 is degenerate").
+for e in 1e9 1e300; do
+  run_case "plan-max-error-huge-$e" 0 "$EZ" plan --checker mesh --max-error "$e" --iterations 1500 -q
+done
 run_case plan-param-empty-name 2 "$EZ" plan --param =3 --iterations 100
 run_case plan-param-unknown 2 "$EZ" plan --param no_such_param=1 --iterations 100
 run_case plan-param-bad-value 2 "$EZ" plan --param range=abc --iterations 100

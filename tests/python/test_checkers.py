@@ -163,6 +163,11 @@ def test_checker_construction_errors():
         ezlift.MeshChecker(s, max_error=0)
     with pytest.raises(ezlift.InputError, match="max_error"):
         ezlift.MeshChecker(s, max_error=math.nan)
+    # Too small for the mesher's ring-size cap: an input error naming max_error (was ValueError).
+    with pytest.raises(ezlift.InputError, match="<argument>: max_error: .*too small"):
+        ezlift.MeshChecker(s, max_error=1e-300)
+    with pytest.raises(ezlift.InputError, match="<argument>: max_error: .*too small"):
+        ezlift.plan(s, checker="mesh", max_error=1e-300, iterations=10)
     s.domain.x_max = -1
     with pytest.raises(ezlift.InputError, match="<scenario>: domain"):
         ezlift.AnalyticChecker(s)

@@ -108,12 +108,8 @@ int runPlan(const PlanCommandOptions& o) {
   // An export writes one mesh per zone (checked before the checker is built); the world holds one
   // per distinct zone shape (makeChecker's guard).
   if (o.mesh_output) meshes::requireMeshableZones(scenario.zones, {o.max_error}, source);
-  std::unique_ptr<geometry::CollisionChecker> checker;
-  try {
-    checker = meshes::makeChecker(checker_kind, planning.zones, planning.domain, meshes::MeshWorldOptions{o.max_error}, source);
-  } catch (const std::invalid_argument& e) {  // a tolerance the mesher refuses (as compare names it)
-    throw InputError("<argument>", "--max-error", e.what());
-  }
+  const std::unique_ptr<geometry::CollisionChecker> checker = meshes::makeChecker(
+      checker_kind, planning.zones, planning.domain, meshes::MeshWorldOptions{o.max_error}, source, "--max-error");
   const auto* world = dynamic_cast<const meshes::MeshWorld*>(checker.get());  // null unless kMesh
   const geometry::CollisionChecker& used = *checker;
   planner::PlanResult result = planner::planPathWithOptionNames(planning, used, opt, kPlanFlags);

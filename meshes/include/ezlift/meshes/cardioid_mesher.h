@@ -66,7 +66,8 @@ inline constexpr int kMaxZoneMeshSteps = 1024;
 
 /// The proven quantities of the construction for a ring size N (N ≥ 8): the radial offset e that
 /// makes the mesh conservative and the resulting error bound (both LU), as meshZone uses them
-/// (meshZone also floors e at max_error/1000, which only matters for a zone of zero range).
+/// (meshZone also floors e at min(max_error, max(r_max, 1 LU))/1000, which only matters for a
+/// zone of zero range).
 /// Evaluates ρ at the N ring nodes. Exposed for tests and for choosing resolutions; see
 /// docs/mesh_error_bound.md.
 struct ZoneMeshBound {

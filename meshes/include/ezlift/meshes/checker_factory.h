@@ -20,19 +20,22 @@ namespace ezlift::meshes {
 /// A mesh world over `zones` and `domain` at `options` (MeshWorld's constructor), after
 /// requireMeshableWorld(zones, {options.max_error}, source): throws InputError(source, "zones",
 /// ...) when the world would exceed kMaxZoneMeshTriangles, before anything is meshed.
-/// Precondition: options as MeshWorld accepts them (std::invalid_argument otherwise; callers
-/// check max_error under their own option name first). Throws MeshError as MeshWorld.
-/// Thread-safe (builds a new world).
+/// A tolerance that is not finite and > 0, or that the mesher refuses (too small for a zone:
+/// more than kMaxZoneMeshSteps vertices per ring), throws InputError("<argument>",
+/// `tolerance_field`, reason): the caller names its option ("--max-error", "max_error").
+/// Throws MeshError as MeshWorld. Thread-safe (builds a new world).
 std::unique_ptr<MeshWorld> makeMeshWorld(const std::vector<geometry::EngagementZone>& zones,
                                          const geometry::Domain& domain, const MeshWorldOptions& options,
-                                         const std::string& source);
+                                         const std::string& source, const std::string& tolerance_field = "max_error");
 
 /// The checker of `kind` over `zones` and `domain`: geometry::AnalyticChecker for kAnalytic
-/// (`options` and `source` unused), makeMeshWorld(zones, domain, options, source) for kMesh
-/// (same errors). Its name() is checkerKindName(kind). Thread-safe.
+/// (`options`, `source` and `tolerance_field` unused), makeMeshWorld(zones, domain, options,
+/// source, tolerance_field) for kMesh (same errors). Its name() is checkerKindName(kind).
+/// Thread-safe.
 std::unique_ptr<geometry::CollisionChecker> makeChecker(geometry::CheckerKind kind,
                                                         const std::vector<geometry::EngagementZone>& zones,
                                                         const geometry::Domain& domain,
-                                                        const MeshWorldOptions& options, const std::string& source);
+                                                        const MeshWorldOptions& options, const std::string& source,
+                                                        const std::string& tolerance_field = "max_error");
 
 }  // namespace ezlift::meshes
