@@ -184,24 +184,8 @@ MeshWorldBuilder givenMeshWorlds(std::vector<meshes::NamedMesh> zone_meshes, std
   return [given, source = std::move(source)](const std::vector<geometry::EngagementZone>& zones,
                                              const geometry::Domain& domain, const meshes::MeshWorldOptions& options) {
     // Zone i's mesh is the one named zoneMeshName(i) ("ez_<i>"), as `ezlift mesh` names them.
-    std::vector<const meshes::NamedMesh*> of_zone(zones.size(), nullptr);
-    for (const auto& m : *given) {
-      const std::string digits = m.name.rfind("ez_", 0) == 0 ? m.name.substr(3) : std::string();
-      const bool number = !digits.empty() && digits.size() <= 9 && digits.find_first_not_of("0123456789") == std::string::npos;
-      const std::size_t i = number ? std::stoul(digits) : zones.size();
-      if (i >= zones.size() || m.name != meshes::zoneMeshName(i)) {
-        throw InputError(source, "<file>", "mesh '" + m.name + "' is not one of the scenario's " +
-                                               std::to_string(zones.size()) + " zone meshes (ez_<i>)");
-      }
-      if (of_zone[i]) throw InputError(source, "<file>", "mesh '" + m.name + "' appears twice");
-      of_zone[i] = &m;
-    }
-    for (std::size_t i = 0; i < zones.size(); ++i) {
-      if (!of_zone[i]) {
-        throw InputError(source, "<file>", "no mesh '" + meshes::zoneMeshName(i) + "' for zone " + std::to_string(i) +
-                                               " (the scenario has " + std::to_string(zones.size()) + " zones)");
-      }
-    }
+    const std::vector<const meshes::NamedMesh*> of_zone =
+        meshes::zoneMeshesByIndex(*given, zones.size(), source, "<file>", meshes::OtherMeshNames::kRefuse);
     auto world = std::make_unique<meshes::MeshWorld>(std::vector<geometry::EngagementZone>{}, domain, options);
     for (const meshes::NamedMesh* m : of_zone) world->addObstacle(m->name, m->mesh);
     return world;

@@ -3,20 +3,42 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <utility>
-
-#include "ezlift/io/input_error.h"
-
-#include <algorithm>
-#include <cmath>
-#include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "ezlift/io/input_error.h"
+
 namespace ezlift::meshes {
 
 std::string zoneMeshName(std::size_t index) { return "ez_" + std::to_string(index); }
+
+std::vector<const NamedMesh*> zoneMeshesByIndex(const std::vector<NamedMesh>& named, std::size_t zone_count,
+                                                const std::string& source, const std::string& field,
+                                                OtherMeshNames others) {
+  const std::string zones_text = std::to_string(zone_count) + (zone_count == 1 ? " zone" : " zones");
+  std::vector<const NamedMesh*> of_zone(zone_count, nullptr);
+  for (const NamedMesh& m : named) {
+    // ez_<i> with i in zoneMeshName's spelling (no sign, no leading zero, at most 9 digits).
+    const std::string digits = m.name.rfind("ez_", 0) == 0 ? m.name.substr(3) : std::string();
+    const bool number = !digits.empty() && digits.size() <= 9 && digits.find_first_not_of("0123456789") == std::string::npos;
+    const std::size_t i = number ? std::stoul(digits) : 0;
+    if (!number || m.name != zoneMeshName(i)) {
+      if (others == OtherMeshNames::kIgnore) continue;
+      throw InputError(source, field, "mesh '" + m.name + "' is not a zone mesh (ez_<i>; the scenario has " + zones_text + ")");
+    }
+    if (i >= zone_count) throw InputError(source, field, "mesh '" + m.name + "': the scenario has " + zones_text);
+    if (of_zone[i]) throw InputError(source, field, "mesh '" + m.name + "' appears twice");
+    of_zone[i] = &m;
+  }
+  for (std::size_t i = 0; i < zone_count; ++i) {
+    if (!of_zone[i]) {
+      throw InputError(source, field, "no mesh '" + zoneMeshName(i) + "' for zone " + std::to_string(i) + " (the scenario has " +
+                                          zones_text + ")");
+    }
+  }
+  return of_zone;
+}
 
 namespace {
 

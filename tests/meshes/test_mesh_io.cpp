@@ -208,6 +208,10 @@ struct FormatCase {
   std::set<std::string> files;  // files written for "scene" + ext
 };
 
+// GoogleTest prints a parameter into the ctest name ("# GetParam() = ..."): without this, the
+// struct's bytes, pointers included, so the names changed from build to build.
+void PrintTo(const FormatCase& fc, std::ostream* os) { *os << fc.ext; }
+
 class RoundTrip : public MeshIoTest, public ::testing::WithParamInterface<FormatCase> {};
 
 TEST_P(RoundTrip, SeveralMeshes) {

@@ -313,3 +313,60 @@ TEST(CheckerFactory, BuildsEachKindAndGuardsTheWorld) {
   // The analytic checker needs no meshing, so no guard.
   EXPECT_NO_THROW(ezlift::meshes::makeChecker(CheckerKind::kAnalytic, distinct, domain, MeshWorldOptions{1e-4}, "s.json"));
 }
+
+TEST(CheckerFactory, ToleranceErrorsNameTheCallersField) {
+  const Domain domain;
+  const std::vector<EngagementZone> zones = {EngagementZone::cardioid({0.5, 0.5}, 0.15)};
+  const double bads[] = {0.0, -1.0, NAN, INFINITY, 1e-300};  // 1e-300: past the ring-size cap
+  for (const double bad : bads) {
+    try {
+      (void)ezlift::meshes::makeChecker(CheckerKind::kMesh, zones, domain, MeshWorldOptions{bad}, "s.json", "--max-error");
+      ADD_FAILURE() << bad << ": no InputError";
+    } catch (const ezlift::InputError& e) {
+      EXPECT_EQ(e.file(), "<argument>") << bad;
+      EXPECT_EQ(e.field(), "--max-error") << bad;
+    }
+  }
+  // A tolerance far above the zone's size is the coarsest mesh, still conservative and bounded
+  // (its vertices once moved out by max_error/1000, and the triangles' areas overflowed).
+  for (const double huge : {1e9, 1e300}) {
+    const auto world = ezlift::meshes::makeMeshWorld(zones, domain, MeshWorldOptions{huge}, "s.json");
+    EXPECT_FALSE(world->checkState({0.5, 0.5, 0.0}).free) << huge;
+    EXPECT_TRUE(world->checkState({0.05, 0.05, 0.0}).free) << huge;
+    const ezlift::meshes::ZoneMesh m = ezlift::meshes::meshZone(zones[0], {huge});
+    EXPECT_LT(m.radial_offset, 0.15) << huge;
+    EXPECT_LE(m.error_bound, huge);
+  }
+}
+
+TEST(ZoneMeshNames, ZoneMeshesByIndexFindsEachZonesMesh) {
+  using ezlift::meshes::NamedMesh;
+  using ezlift::meshes::OtherMeshNames;
+  using ezlift::meshes::zoneMeshesByIndex;
+  const std::vector<EngagementZone> zones = {EngagementZone::cardioid({0.3, 0.3}, 0.15), EngagementZone::cardioid({0.7, 0.7}, 0.1)};
+  std::vector<NamedMesh> named = ezlift::meshes::meshZones(zones, {1e-2});
+  std::reverse(named.begin(), named.end());  // order does not matter, names do
+  named.push_back({"obstacle_0", named[0].mesh});
+  const auto of_zone = zoneMeshesByIndex(named, 2, "m.obj", "--mesh", OtherMeshNames::kIgnore);
+  ASSERT_EQ(of_zone.size(), 2u);
+  EXPECT_EQ(of_zone[0]->name, "ez_0");
+  EXPECT_EQ(of_zone[1]->name, "ez_1");
+  const auto refused = [&](std::vector<NamedMesh> meshes, std::size_t count, OtherMeshNames others, const std::string& part) {
+    try {
+      (void)zoneMeshesByIndex(meshes, count, "m.obj", "--mesh", others);
+      ADD_FAILURE() << part << ": no InputError";
+    } catch (const ezlift::InputError& e) {
+      EXPECT_EQ(e.file(), "m.obj");
+      EXPECT_EQ(e.field(), "--mesh");
+      EXPECT_NE(e.reason().find(part), std::string::npos) << e.what();
+    }
+  };
+  refused(named, 2, OtherMeshNames::kRefuse, "'obstacle_0' is not a zone mesh");
+  refused(named, 1, OtherMeshNames::kIgnore, "'ez_1': the scenario has 1 zone");
+  refused(named, 3, OtherMeshNames::kIgnore, "no mesh 'ez_2' for zone 2");
+  std::vector<NamedMesh> twice = named;
+  twice.push_back(named[1]);
+  refused(twice, 2, OtherMeshNames::kIgnore, "'" + named[1].name + "' appears twice");
+  std::vector<NamedMesh> padded = {{"ez_00", named[0].mesh}, named[1]};  // not zoneMeshName's spelling
+  refused(padded, 2, OtherMeshNames::kRefuse, "'ez_00' is not a zone mesh");
+}

@@ -165,18 +165,11 @@ void requireMeshesOfScenario(const std::string& copy, const std::string& source,
     if (what.rfind(copy, 0) == 0) what = what.substr(copy.size() + (what.size() > copy.size() + 1 ? 2 : 0));
     throw InputError(source, "--mesh", what);
   }
-  std::vector<bool> seen(scenario.zones.size(), false);
-  for (const auto& m : loaded) {
-    if (m.name.rfind("ez_", 0) != 0) continue;
-    const std::string digits = m.name.substr(3);
-    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
-    const std::size_t i = std::stoul(digits);
-    if (i >= scenario.zones.size()) {
-      throw InputError(source, "--mesh", "mesh '" + m.name + "': the scenario " + scenario_source + " has " +
-                                             std::to_string(scenario.zones.size()) + " zones");
-    }
-    if (seen[i]) throw InputError(source, "--mesh", "mesh '" + m.name + "' appears twice");
-    seen[i] = true;
+  // Zone i's mesh is ez_<i>; other meshes (obstacles) are drawn as they are.
+  const std::vector<const meshes::NamedMesh*> of_zone =
+      meshes::zoneMeshesByIndex(loaded, scenario.zones.size(), source, "--mesh", meshes::OtherMeshNames::kIgnore);
+  for (std::size_t i = 0; i < of_zone.size(); ++i) {
+    const meshes::NamedMesh& m = *of_zone[i];
     double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
     for (const auto& v : m.mesh.vertices) {
       x0 = std::min(x0, v.x());
@@ -188,12 +181,6 @@ void requireMeshesOfScenario(const std::string& copy, const std::string& source,
     if (!(c.x() >= x0 && c.x() <= x1 && c.y() >= y0 && c.y() <= y1)) {
       throw InputError(source, "--mesh", "mesh '" + m.name + "' is not about zone " + std::to_string(i) +
                                              "'s centre of " + scenario_source + ": the meshes of another scenario?");
-    }
-  }
-  for (std::size_t i = 0; i < seen.size(); ++i) {
-    if (!seen[i]) {
-      throw InputError(source, "--mesh", "no mesh 'ez_" + std::to_string(i) + "' for zone " + std::to_string(i) + " of " +
-                                             scenario_source + " (" + std::to_string(scenario.zones.size()) + " zones)");
     }
   }
 }

@@ -15,6 +15,20 @@ namespace ezlift::meshes {
 /// The name of zone `index` in exported files and reports: "ez_<index>".
 std::string zoneMeshName(std::size_t index);
 
+/// What zoneMeshesByIndex does with a mesh whose name is not zoneMeshName(i) for any i.
+enum class OtherMeshNames {
+  kIgnore,  ///< skip it (a file that also holds obstacles, e.g. `ezlift mesh --obstacle`)
+  kRefuse,  ///< an input error: the file must hold the zone meshes only
+};
+
+/// Zone i's mesh among `named`, for every i < zone_count: the one named zoneMeshName(i)
+/// (element i points into `named`). Throws InputError(source, field, reason) when a zone has no
+/// mesh, a zone's name appears twice, a name ez_<i> has i ≥ zone_count, or (kRefuse) a mesh has
+/// another name. Pure.
+std::vector<const NamedMesh*> zoneMeshesByIndex(const std::vector<NamedMesh>& named, std::size_t zone_count,
+                                                const std::string& source, const std::string& field,
+                                                OtherMeshNames others);
+
 /// The zones of a scenario grouped by shape: zones whose range functions are the same
 /// (geometry::sameRangeFunction) share one mesh, built once with its centre at the origin.
 struct ZoneShapes {
