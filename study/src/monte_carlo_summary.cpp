@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 namespace ezlift::study {
 
@@ -16,6 +17,8 @@ std::string fixed(double v, int digits) {
   o << std::fixed << std::setprecision(digits) << v;
   return o.str();
 }
+
+std::string seconds3(double v) { return std::isfinite(v) ? fixed(v, 3) + " s" : std::string("inf"); }
 
 std::string csvNumber(const std::optional<double>& v) {
   if (!v) return "";
@@ -59,6 +62,32 @@ std::set<std::string> feasibleScenarios(const std::vector<TrialRecord>& trials) 
 
 bool countsAsFeasible(const std::set<std::string>& feasible, const TrialRecord& t) {
   return feasible.count(filterKeyString(t.key.zones, t.key.scenario)) > 0;
+}
+
+/// The shortest length of each scenario ("N/k") in the records: any trial's budget, any
+/// reference run.
+std::map<std::string, double> bestLengths(const std::vector<TrialRecord>& trials, const std::vector<FilterRecord>& filters) {
+  std::map<std::string, double> best;
+  const auto offer = [&best](const std::string& key, double length) {
+    auto [it, inserted] = best.emplace(key, length);
+    if (!inserted) it->second = std::min(it->second, length);
+  };
+  for (const auto& t : trials) {
+    for (const auto& b : t.budgets) {
+      if (b.second.solved && b.second.length) offer(filterKeyString(t.key.zones, t.key.scenario), *b.second.length);
+    }
+  }
+  for (const auto& f : filters) {
+    if (f.feasible && f.length) offer(filterKeyString(f.zones, f.scenario), *f.length);
+  }
+  return best;
+}
+
+/// The value at rank ⌈q·n⌉ (1-based) of the sorted values, n ≥ 1.
+double nearestRank(const std::vector<double>& sorted, double q) {
+  const auto n = static_cast<double>(sorted.size());
+  const auto rank = static_cast<std::size_t>(std::max(1.0, std::ceil(q * n)));
+  return sorted[std::min(rank, sorted.size()) - 1];
 }
 
 // The (checker, thread count) pairs of a planner's configurations, in protocol order.
@@ -111,6 +140,7 @@ StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vecto
     s.per_zone_count.push_back(z);
   }
   const std::vector<Budget> budgets = budgetsByValue(protocol);
+  const std::map<std::string, double> best = bestLengths(trials, filters);
   for (int n : protocol.zones) {
     for (const auto& planner : protocol.planners) {
       for (const auto& [checker, threads] : checkersByThreads(protocol)) {
@@ -121,7 +151,8 @@ StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vecto
           row.checker = checker;
           row.threads = threads;
           row.budget = b;
-          std::vector<double> lengths;
+          std::vector<double> lengths, firsts_or_inf;
+          double excess_sum = 0.0;
           double first_sum = 0.0;
           std::size_t firsts = 0;
           double checks = 0.0, planning_s = 0.0, spent_s = 0.0;
@@ -133,7 +164,12 @@ StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vecto
             ++row.feasible;
             if (!t.error.empty()) ++row.failed;
             const BudgetOutcome* o = outcomeFor(t, b.key);
-            if (o && o->solved && o->length) lengths.push_back(*o->length);
+            if (o && o->solved && o->length) {
+              lengths.push_back(*o->length);
+              const auto b_it = best.find(filterKeyString(t.key.zones, t.key.scenario));  // present: o is in it
+              excess_sum += b_it->second > 0.0 ? *o->length / b_it->second - 1.0 : 0.0;
+            }
+            firsts_or_inf.push_back(t.first_solution_s.value_or(INFINITY));
             if (t.first_solution_s) {
               first_sum += *t.first_solution_s;
               ++firsts;
@@ -158,6 +194,13 @@ StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vecto
             }
           }
           if (firsts > 0) row.mean_first_solution_s = first_sum / static_cast<double>(firsts);
+          if (!firsts_or_inf.empty()) {
+            std::sort(firsts_or_inf.begin(), firsts_or_inf.end());
+            row.first_solution_p50_s = nearestRank(firsts_or_inf, 0.5);
+            row.first_solution_p99_s = nearestRank(firsts_or_inf, 0.99);
+            row.first_solution_max_s = firsts_or_inf.back();
+          }
+          if (!lengths.empty()) row.mean_excess_over_best = excess_sum / static_cast<double>(lengths.size());
           if (planning_s > 0.0) row.checks_per_second = checks / planning_s;
           if (row.feasible > 0) row.mean_time_spent_s = spent_s / static_cast<double>(row.feasible);
           s.rows.push_back(row);
@@ -165,6 +208,20 @@ StudySummary summarizeStudy(const MonteCarloProtocol& protocol, const std::vecto
       }
     }
   }
+  for (const auto& t : trials) {
+    if (!countsAsFeasible(feasible, t)) continue;
+    s.slowest.push_back({t.key.zones, t.key.scenario, t.scenario_seed, t.key.planner, t.key.checker, t.key.threads,
+                         t.first_solution_s});
+  }
+  const auto later = [](const SlowTrial& a, const SlowTrial& b) {
+    const double fa = a.first_solution_s.value_or(INFINITY), fb = b.first_solution_s.value_or(INFINITY);
+    if (fa != fb) return fa > fb;
+    return std::tie(a.zones, a.scenario, a.planner, a.checker, a.threads) <
+           std::tie(b.zones, b.scenario, b.planner, b.checker, b.threads);
+  };
+  const std::size_t keep = std::min(kSlowestTrials, s.slowest.size());
+  std::partial_sort(s.slowest.begin(), s.slowest.begin() + static_cast<std::ptrdiff_t>(keep), s.slowest.end(), later);
+  s.slowest.resize(keep);
   return s;
 }
 
@@ -189,7 +246,7 @@ std::string summaryTable(const StudySummary& s) {
     o << "\nN = " << z.zones << ": " << (z.scenarios_decided - z.infeasible) << " of " << z.scenarios_decided
       << " decided scenarios feasible (" << z.infeasible << " infeasible, recorded; " << s.protocol.scenarios << " in the protocol)\n";
     o << std::left << std::setw(22) << "planner" << std::setw(10) << "checker" << std::setw(9) << "budget" << std::setw(18)
-      << "success" << std::setw(26) << "mean length +- 95% CI" << std::setw(12) << "first sol" << std::setw(11)
+      << "success" << std::setw(26) << "mean length +- 95% CI" << std::setw(10) << "vs best" << std::setw(12) << "first sol" << std::setw(11)
       << "time spent" << std::setw(11) << "checks/s"
       << "paper success %\n";
     for (const auto& r : s.rows) {
@@ -205,10 +262,26 @@ std::string summaryTable(const StudySummary& s) {
       }
       o << std::left << std::setw(22) << configurationLabel(r.planner, r.threads) << std::setw(10) << r.checker
         << std::setw(9) << r.budget.key
-        << std::setw(18) << success << std::setw(26) << length << std::setw(12)
+        << std::setw(18) << success << std::setw(26) << length << std::setw(10)
+        << (r.mean_excess_over_best ? "+" + fixed(100.0 * *r.mean_excess_over_best, 2) + "%" : "-") << std::setw(12)
         << (r.mean_first_solution_s ? fixed(*r.mean_first_solution_s, 3) + " s" : "-") << std::setw(11)
         << (r.mean_time_spent_s ? fixed(*r.mean_time_spent_s, 3) + " s" : "-") << std::setw(11)
         << (r.checks_per_second ? fixed(*r.checks_per_second / 1000.0, 1) + "k" : "-") << paperSuccessColumn(r) << "\n";
+    }
+    // The tail, once per configuration (the same for each of its budgets).
+    for (const auto& r : s.rows) {
+      if (r.zones != z.zones || r.budget.key != s.rows.front().budget.key || !r.first_solution_p50_s) continue;
+      o << "  first path of " << configurationLabel(r.planner, r.threads) << " " << r.checker << ": p50 "
+        << seconds3(*r.first_solution_p50_s) << ", p99 " << seconds3(*r.first_solution_p99_s) << ", max "
+        << seconds3(*r.first_solution_max_s) << " (none found counts as inf)\n";
+    }
+  }
+  if (!s.slowest.empty()) {
+    o << "\nSlowest first paths (ezlift generate --zones N --seed SCENARIO_SEED rebuilds a scenario):\n";
+    for (const auto& t : s.slowest) {
+      o << "  N = " << t.zones << ", scenario " << t.scenario << " (seed " << t.scenario_seed << "), "
+        << configurationLabel(t.planner, t.threads) << " " << t.checker << ": "
+        << (t.first_solution_s ? seconds3(*t.first_solution_s) : std::string("no path")) << "\n";
     }
   }
   o << "\n" << paperReferenceText() << "\n";
@@ -222,7 +295,8 @@ std::string summaryTable(const StudySummary& s) {
 std::string summaryCsv(const StudySummary& s) {
   std::ostringstream o;
   o << "zones,planner,checker,budget,budget_unit,feasible,solved,failed,success_rate,mean_length,sd_length,ci95_low,"
-       "ci95_high,mean_first_solution_s,checks_per_second,paper_success\n";
+       "ci95_high,mean_first_solution_s,checks_per_second,paper_success,first_solution_p50_s,first_solution_p99_s,"
+       "first_solution_max_s,mean_excess_over_best\n";
   for (const auto& r : s.rows) {
     std::optional<double> lo, hi;
     if (r.mean_length && r.ci95_half_width) {
@@ -233,7 +307,9 @@ std::string summaryCsv(const StudySummary& s) {
       << (s.protocol.unit == BudgetUnit::kSeconds ? "s" : "iterations") << "," << r.feasible << "," << r.solved << ","
       << r.failed << "," << csvNumber(r.success_rate) << "," << csvNumber(r.mean_length) << "," << csvNumber(r.sd_length)
       << "," << csvNumber(lo) << "," << csvNumber(hi) << "," << csvNumber(r.mean_first_solution_s) << ","
-      << csvNumber(r.checks_per_second) << "," << paperSuccessColumn(r) << "\n";
+      << csvNumber(r.checks_per_second) << "," << paperSuccessColumn(r) << "," << csvNumber(r.first_solution_p50_s) << ","
+      << csvNumber(r.first_solution_p99_s) << "," << csvNumber(r.first_solution_max_s) << ","
+      << csvNumber(r.mean_excess_over_best) << "\n";
   }
   return o.str();
 }

@@ -66,13 +66,46 @@ TEST(MonteCarloSummary, StatisticsRecomputedByHand) {
   EXPECT_NEAR(*one.ci95_half_width, 3.1824 * std::sqrt(0.02) / 2.0, 1e-6);
   EXPECT_NEAR(*one.mean_first_solution_s, 0.3, 1e-12);            // (0.1 + 0.2 + 0.3 + 0.6) / 4
   EXPECT_NEAR(*one.checks_per_second, 3000.0, 1e-9);             // (1000 + 2000 + 3000 + 6000) / 4 s
+  // The tail: first paths 0.1, 0.2, 0.3, 0.6 s at nearest rank (p50 = 2nd, p99 = 4th).
+  for (const SummaryRow* r : {&half, &one}) {
+    EXPECT_DOUBLE_EQ(*r->first_solution_p50_s, 0.2);
+    EXPECT_DOUBLE_EQ(*r->first_solution_p99_s, 0.6);
+    EXPECT_DOUBLE_EQ(*r->first_solution_max_s, 0.6);
+  }
+  // Against each scenario's best length anywhere (1.5, 1.5, 1.6, 1.8): at 0.5 s 0, 1.6/1.5 − 1,
+  // 1.7/1.6 − 1; at 1 s every length is its scenario's best.
+  EXPECT_NEAR(*half.mean_excess_over_best, (0.0 + 1.6 / 1.5 - 1.0 + 1.7 / 1.6 - 1.0) / 3.0, 1e-12);
+  EXPECT_NEAR(*one.mean_excess_over_best, 0.0, 1e-12);
+  ASSERT_EQ(s.slowest.size(), 4u);  // the feasible trials, latest first path first
+  EXPECT_EQ(s.slowest[0].scenario, 3);
+  EXPECT_DOUBLE_EQ(*s.slowest[0].first_solution_s, 0.6);
+  EXPECT_EQ(s.slowest[3].scenario, 0);
+  {
+    // A feasible trial without a first path: p99 and max are infinite, and it leads the tail.
+    std::vector<TrialRecord> none = trials;
+    none[1].first_solution_s.reset();
+    const StudySummary t = summarizeStudy(p, none, filters);
+    EXPECT_DOUBLE_EQ(*t.rows[0].first_solution_p50_s, 0.3);  // 0.1, 0.3, 0.6, inf
+    EXPECT_TRUE(std::isinf(*t.rows[0].first_solution_p99_s));
+    EXPECT_EQ(t.slowest[0].scenario, 1);
+    EXPECT_FALSE(t.slowest[0].first_solution_s);
+    const std::string tail = summaryTable(t);
+    EXPECT_NE(tail.find("first path of rrtstar analytic: p50 0.300 s, p99 inf, max inf"), std::string::npos) << tail;
+    EXPECT_NE(tail.find("N = 4, scenario 1 (seed 1), rrtstar analytic: no path"), std::string::npos) << tail;
+  }
   const std::string table = summaryTable(s);
+  EXPECT_NE(table.find("first path of rrtstar analytic: p50 0.200 s, p99 0.600 s, max 0.600 s"), std::string::npos) << table;
+  EXPECT_NE(table.find("N = 4, scenario 3 (seed 1), rrtstar analytic: 0.600 s"), std::string::npos) << table;
+  EXPECT_NE(table.find("+4.31%"), std::string::npos) << table;
   EXPECT_NE(table.find("75.0% (3/4)"), std::string::npos) << table;
   EXPECT_NE(table.find("1.6000 +- 0.2484"), std::string::npos) << table;
   EXPECT_NE(table.find("85.4-99.0"), std::string::npos);
   EXPECT_NE(table.find("3.0k"), std::string::npos) << table;
   const std::string csv = summaryCsv(s);
   EXPECT_NE(csv.find("4,rrtstar,analytic,0.5,s,4,3,0,0.75,1.6,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",first_solution_p50_s,first_solution_p99_s,first_solution_max_s,mean_excess_over_best\n"),
+            std::string::npos) << csv;
+  EXPECT_NE(csv.find(",0.2,0.6,0.6,0.04305555556\n"), std::string::npos) << csv;
   const auto logs = omplBenchmarkLogs(s, trials, "host");
   ASSERT_EQ(logs.size(), 2u);
   EXPECT_EQ(logs[0].first, "N4_budget0.5.log");

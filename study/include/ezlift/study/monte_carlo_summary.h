@@ -15,6 +15,7 @@
 /// number of threads.
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -47,7 +48,32 @@ struct SummaryRow {
   /// Collision checks (state + motion + piece) per second of planning over the feasible trials
   /// (whole runs: the same for every budget of a configuration); absent without planning time.
   std::optional<double> checks_per_second;
+  /// First-path time (s, or iterations' seconds as recorded) over the feasible trials at the
+  /// nearest rank, a trial that found no path counting as +∞ (so p99 is finite only when at
+  /// least 99 % found one): the tail. The same for every budget of a configuration; absent
+  /// without feasible trials.
+  std::optional<double> first_solution_p50_s;  ///< s, median
+  std::optional<double> first_solution_p99_s;  ///< s, 99th percentile
+  std::optional<double> first_solution_max_s;  ///< s, the slowest
+  /// Mean over the solved trials of length / best − 1, where best is the scenario's shortest
+  /// length anywhere in the records (any configuration, any budget, the reference run): how far
+  /// this budget is from the best the study found. Absent without solved trials.
+  std::optional<double> mean_excess_over_best;
 };
+
+/// A trial of the tail: a feasible trial with one of the latest first paths (or none).
+struct SlowTrial {
+  int zones = 0;                    ///< N
+  int scenario = 0;                 ///< k
+  std::uint64_t scenario_seed = 0;  ///< `ezlift generate --zones N --seed scenario_seed` rebuilds it
+  std::string planner;              ///< variant as written
+  std::string checker;              ///< "analytic" or "mesh"
+  unsigned int threads = 1;         ///< PlanOptions::threads
+  std::optional<double> first_solution_s;  ///< absent: no path within the largest budget
+};
+
+/// How many trials StudySummary::slowest lists.
+inline constexpr std::size_t kSlowestTrials = 10;
 
 /// Feasibility verdicts for one N.
 struct ZoneCountSummary {
@@ -63,6 +89,9 @@ struct StudySummary {
   std::vector<SummaryRow> rows;  ///< N, planner, checker as listed; budgets in increasing value
   std::size_t trials_present = 0;   ///< trial records summarised
   std::size_t trials_expected = 0;  ///< trials of the protocol's shard (the whole protocol for shard 0/1)
+  /// The kSlowestTrials feasible trials with the latest first path, those that found none first
+  /// (then by N, scenario and configuration, so the list is deterministic).
+  std::vector<SlowTrial> slowest;
 };
 
 /// The planner column of the table, CSV and OMPL logs: the variant as written, with ":tK"
