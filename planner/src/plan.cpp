@@ -80,10 +80,10 @@ unsigned int planThreads(const PlanOptions& options) {
   }
   const PlannerKindInfo* kind = findPlannerKind(options.planner);
   if (kind == nullptr) return 1;
-  if (options.threads == 0) return detail::runsOnThreads(*kind) ? std::clamp(std::thread::hardware_concurrency(), 1u, kMaxPlanThreads) : 1;
-  if (options.threads > 1 && !detail::runsOnThreads(*kind)) {
+  if (options.threads == 0) return kind->portfolio ? std::clamp(std::thread::hardware_concurrency(), 1u, kMaxPlanThreads) : 1;
+  if (options.threads > 1 && !kind->portfolio) {
     throw InputError("<argument>", "PlanOptions::threads",
-                     "only connect-rrtstar and rrtconnect run on several threads; '" + options.planner + "' takes 1");
+                     "only " + portfolioPlannerNames() + " run on several threads; '" + options.planner + "' takes 1");
   }
   return options.threads;
 }

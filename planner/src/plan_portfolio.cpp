@@ -27,11 +27,6 @@ namespace ezlift::planner::detail {
 
 namespace ob = ompl::base;
 
-// The planners that run as a portfolio (PlanOptions::threads).
-bool runsOnThreads(const PlannerKindInfo& kind) {
-  return kind.kind == PlannerKind::kConnectRrtStar || kind.kind == PlannerKind::kRrtConnect;
-}
-
 namespace {
 
 // One planner of a portfolio (PlanOptions::threads > 1) with everything it records.

@@ -9,9 +9,6 @@
 
 namespace ezlift::planner::detail {
 
-/// True for the planners that run as a portfolio (connect-rrtstar, rrtconnect).
-bool runsOnThreads(const PlannerKindInfo& kind);
-
 /// K = `threads` members, each its own ProblemSetup and planner sharing `checker`, made and
 /// prepared on the calling thread in member order (OMPL's seed sequence is drawn in that order),
 /// solved on K threads (member 0 on this one; all joined before it returns, also when a member

@@ -6,18 +6,18 @@ namespace ezlift::planner {
 
 const std::vector<PlannerKindInfo>& plannerKinds() {
   static const std::vector<PlannerKindInfo> table = {
-      // kind, name, help, anytime, planar_cost_heuristic
-      {PlannerKind::kRrtStar, "rrtstar", "the paper's", true, false},
-      {PlannerKind::kInformedRrtStar, "informed-rrtstar", "", true, false},
-      {PlannerKind::kSorrtStar, "sorrtstar", "", true, true},
-      {PlannerKind::kBitStar, "bitstar", "", true, false},
-      {PlannerKind::kAbitStar, "abitstar", "", true, false},
-      {PlannerKind::kAitStar, "aitstar", "", true, true},
-      {PlannerKind::kFmtStar, "fmtstar", "", false, false},
-      {PlannerKind::kPrmStar, "prmstar", "", true, false},
-      {PlannerKind::kRrtConnect, "rrtconnect", "", false, false},
-      {PlannerKind::kConnectRrtStar, "connect-rrtstar", "default: RRT-Connect's first path, then informed RRT*", true, false},
-      {PlannerKind::kHybridAStar, "hybrid-astar", "", false, false},
+      // kind, name, help, anytime, planar_cost_heuristic, portfolio
+      {PlannerKind::kRrtStar, "rrtstar", "the paper's", true, false, false},
+      {PlannerKind::kInformedRrtStar, "informed-rrtstar", "", true, false, false},
+      {PlannerKind::kSorrtStar, "sorrtstar", "", true, true, false},
+      {PlannerKind::kBitStar, "bitstar", "", true, false, false},
+      {PlannerKind::kAbitStar, "abitstar", "", true, false, false},
+      {PlannerKind::kAitStar, "aitstar", "", true, true, false},
+      {PlannerKind::kFmtStar, "fmtstar", "", false, false, false},
+      {PlannerKind::kPrmStar, "prmstar", "", true, false, false},
+      {PlannerKind::kRrtConnect, "rrtconnect", "", false, false, true},
+      {PlannerKind::kConnectRrtStar, "connect-rrtstar", "default: RRT-Connect's first path, then informed RRT*", true, false, true},
+      {PlannerKind::kHybridAStar, "hybrid-astar", "", false, false, false},
   };
   return table;
 }
@@ -46,6 +46,19 @@ std::string plannerKindName(PlannerKind kind) { return plannerKindInfo(kind).nam
 std::string plannerNameList() {
   std::string out;
   for (const auto& row : plannerKinds()) out += (out.empty() ? "" : ", ") + std::string(row.name);
+  return out;
+}
+
+std::string portfolioPlannerNames() {
+  std::vector<std::string> names;  // the default first, as plannerHelp lists it
+  if (plannerKindInfo(kDefaultPlannerKind).portfolio) names.emplace_back(plannerKindName(kDefaultPlannerKind));
+  for (const auto& row : plannerKinds()) {
+    if (row.portfolio && row.kind != kDefaultPlannerKind) names.emplace_back(row.name);
+  }
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  }
   return out;
 }
 

@@ -18,6 +18,7 @@
 #include "ezlift/geometry/scenario_io.h"
 #include "ezlift/meshes/zone_meshes.h"
 #include "ezlift/planner/planner_factory.h"
+#include "ezlift/planner/planner_kind.h"
 
 namespace ezlift::study {
 
@@ -130,8 +131,8 @@ std::vector<unsigned int> parseThreadCounts(const std::string& text, const std::
 }
 
 bool runsOnThreads(const std::string& variant) {
-  const std::string name = parsePlannerVariant(variant).name;
-  return name == "connect-rrtstar" || name == "rrtconnect";  // planner::planPath's portfolio planners
+  const planner::PlannerKindInfo* kind = planner::findPlannerKind(parsePlannerVariant(variant).name);
+  return kind && kind->portfolio;
 }
 
 void validateProtocol(const MonteCarloProtocol& p) {
@@ -180,7 +181,7 @@ void validateProtocol(const MonteCarloProtocol& p) {
     if (k > 1) {
       for (const auto& pl : p.planners) {
         if (!runsOnThreads(pl)) {
-          fail("--threads", "thread count " + std::to_string(k) + " runs only connect-rrtstar and rrtconnect, but --planners has '" + pl + "'");
+          fail("--threads", "thread count " + std::to_string(k) + " runs only " + planner::portfolioPlannerNames() + ", but --planners has '" + pl + "'");
         }
       }
     }

@@ -14,6 +14,7 @@
 #include "ezlift/io/input_error.h"
 #include "ezlift/geometry/termination_cleanup.h"
 #include "ezlift/meshes/triangle_mesh.h"
+#include "ezlift/planner/planner_kind.h"
 
 #ifndef EZLIFT_VERSION
 #define EZLIFT_VERSION "unknown"
@@ -106,8 +107,8 @@ int main(int argc, char** argv) {
       ->excludes(plan_time);
   plan_cmd->add_option("--seed", plan.seed, "Random seed (default 1)")->check(unsignedUpTo(std::numeric_limits<std::uint32_t>::max()));
   plan_cmd->add_option("--threads", plan.threads,
-                       "Independent searches at once, for connect-rrtstar and rrtconnect (default 1; 0: all hardware "
-                       "threads; reproducible with --iterations for a fixed count)")
+                       "Independent searches at once, for " + planner::portfolioPlannerNames() +
+                           " (default 1; 0: all hardware threads; reproducible with --iterations for a fixed count)")
       ->check(unsignedUpTo(kMaxThreads));
   plan_cmd->add_option("--param", plan.params, "Planner parameter name=value, named as in OMPL (repeatable)");
   plan_cmd->add_option("--max-error", plan.max_error, "Mesh tolerance in LU for --checker mesh (default 1e-3)")->check(kNonEmpty);
@@ -167,8 +168,8 @@ int main(int argc, char** argv) {
                      "by any trial; every trial is planned) or reference (solved by the reference run, the paper's)");
   mc_cmd->add_option("--threads", mc.threads,
                      "Thread counts per trial, comma-separated, a study dimension like --planners (default 1; 0 = all "
-                     "hardware threads, stored resolved; K > 1 only with connect-rrtstar and rrtconnect; a K-thread "
-                     "trial takes K of the --jobs cores)");
+                     "hardware threads, stored resolved; K > 1 only with " + planner::portfolioPlannerNames() +
+                         "; a K-thread trial takes K of the --jobs cores)");
   mc_cmd->add_flag("--iterations", mc.iterations, "Budgets count planner iterations (deterministic) instead of seconds");
   mc_cmd->add_option("--max-error", mc.max_error, "Mesh tolerance in LU for the mesh checker (default 1e-3)");
   mc_cmd->add_option("--model", mc.model, "Zone model of the scenarios: cardioid (default, r_max 0.15) or bez");

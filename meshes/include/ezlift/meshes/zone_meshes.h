@@ -23,7 +23,7 @@ enum class OtherMeshNames {
 
 /// Zone i's mesh among `named`, for every i < zone_count: the one named zoneMeshName(i)
 /// (element i points into `named`). Throws InputError(source, field, reason) when a zone has no
-/// mesh, a zone's name appears twice, a name ez_<i> has i ≥ zone_count, or (kRefuse) a mesh has
+/// mesh, a zone's name appears twice, a name `ez_<i>` has i ≥ zone_count, or (kRefuse) a mesh has
 /// another name. Pure.
 std::vector<const NamedMesh*> zoneMeshesByIndex(const std::vector<NamedMesh>& named, std::size_t zone_count,
                                                 const std::string& source, const std::string& field,

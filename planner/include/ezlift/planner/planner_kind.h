@@ -34,7 +34,14 @@ struct PlannerKindInfo {
   /// sorrtstar; why: docs/planners.md). planPath gives them the objective of
   /// planner/src/planar_heuristic_path_length.h; the others get the exact forward Dubins length.
   bool planar_cost_heuristic;
+  /// Runs as a portfolio of independent searches when PlanOptions::threads > 1 (docs/planners.md,
+  /// "Threads"); the others take one thread.
+  bool portfolio;
 };
+
+/// The names of the portfolio planners, the default first, as a list for messages
+/// ("connect-rrtstar and rrtconnect").
+std::string portfolioPlannerNames();
 
 /// The planner of plan() and `ezlift plan` when none is named.
 inline constexpr PlannerKind kDefaultPlannerKind = PlannerKind::kConnectRrtStar;
