@@ -3,10 +3,14 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <iomanip>
 #include <optional>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,6 +21,7 @@
 
 #include "ezlift/io/input_error.h"
 #include "ezlift/planner/connect_then_rrtstar.h"
+#include "ezlift/planner/dubins_hybrid_astar.h"
 #include "ezlift/planner/ompl_seed.h"
 #include "ezlift/planner/problem_setup.h"
 #include "locally_seeded_sampler.h"
@@ -97,11 +102,17 @@ PlanResult planPortfolio(const geometry::Scenario& scenario, const geometry::Col
           run->recordSolution(states, cost);
           any_found = true;
         });
-    PlanOptions member = options;
-    // Odd members look for the first path with RRT-Connect alone (the faster search on most
-    // scenarios); hybrid A* draws no random numbers, so its copies would repeat member 0's.
-    if (connect_rrtstar && i % 2 == 1) member.params.emplace_back("hybrid_astar", "0");
-    m.planner = makeOptionsPlanner(*m.setup, member);
+    m.planner = makeOptionsPlanner(*m.setup, options);
+    // Hybrid A* draws no random numbers, so a copy would repeat member 0's search: member i's
+    // weighs its heuristic 2^i times member 0's (capped at kMaxWeight), a greedier search that
+    // gets through other narrow passages first (docs/planners.md, "Threads").
+    if (connect_rrtstar && i > 0) {
+      ob::ParamSet& params = m.planner->params();
+      const double weight0 = std::stod(params.getParams().at("astar.weight")->getValue());
+      std::ostringstream weight;
+      weight << std::setprecision(17) << std::min(DubinsHybridAStar::kMaxWeight, std::ldexp(weight0, static_cast<int>(std::min<std::size_t>(i, 16))));
+      if (!params.setParam("astar.weight", weight.str())) throw std::logic_error("planPortfolio: astar.weight refused");
+    }
     m.planner->setup();
     if (auto* c = dynamic_cast<ConnectThenRRTstar*>(m.planner.get())) c->allocateRandomGenerators();
   }

@@ -149,3 +149,27 @@ TEST(ConnectRrtStar, RestartsSeedRrtStarWithShortcutPaths) {
     for (const auto& p : r.intermediate_paths) EXPECT_TRUE(verifyPath(p.controls, s).valid) << restarts;
   }
 }
+
+// The portfolio's members are different searches: member 1's hybrid A* weighs its heuristic
+// twice as much as member 0's, and gets through a narrow passage of the Monte Carlo study's tail
+// (N = 32, scenario 15 of study seed 1) that member 0 alone misses within the same iterations.
+// (Before, member 1 searched with RRT-Connect alone and missed it too.)
+TEST(ConnectRrtStar, PortfolioMembersRunDifferentHybridAStarSearches) {
+  GeneratorOptions gen;
+  gen.zones = 32;
+  gen.seed = 12228674126931887138ull;  // `ezlift generate --zones 32 --seed 12228674126931887138`
+  const Scenario s = generateScenario(gen);
+  const AnalyticChecker checker(s.zones, s.domain);
+  PlanOptions opt;
+  opt.planner = "connect-rrtstar";
+  opt.iterations = 30000;  // per member
+  opt.seed = 1;
+  opt.stop_at_first_solution = true;
+  const PlanResult one = planPath(s, checker, opt);
+  EXPECT_FALSE(one.solved) << "member 0 alone now finds it: pick a harder scenario for this test";
+  opt.threads = 2;
+  const PlanResult two = planPath(s, checker, opt);
+  ASSERT_TRUE(two.solved) << two.message;
+  EXPECT_TRUE(verifyPath(two.path, s).valid);
+  expectExactlyAtGoal(two, s);
+}
