@@ -59,6 +59,8 @@ std::string checkPlannedPath(const ControlPath& path, const geometry::Scenario& 
   return recheckPiecesAndVerify(path.pieces(), path, scenario, checker, report);
 }
 
+unsigned int hardwarePlanThreads() { return std::clamp(std::thread::hardware_concurrency(), 1u, kMaxPlanThreads); }
+
 namespace {
 
 void requireValidBudget(const PlanOptions& options) {
@@ -70,7 +72,6 @@ void requireValidBudget(const PlanOptions& options) {
   }
 }
 
-
 // PlanOptions::threads checked and resolved (0: the hardware threads for a portfolio planner,
 // else 1). An unknown planner gets 1: makePlanner names the error.
 unsigned int planThreads(const PlanOptions& options) {
@@ -80,7 +81,7 @@ unsigned int planThreads(const PlanOptions& options) {
   }
   const PlannerKindInfo* kind = findPlannerKind(options.planner);
   if (kind == nullptr) return 1;
-  if (options.threads == 0) return kind->portfolio ? std::clamp(std::thread::hardware_concurrency(), 1u, kMaxPlanThreads) : 1;
+  if (options.threads == 0) return kind->portfolio ? hardwarePlanThreads() : 1;
   if (options.threads > 1 && !kind->portfolio) {
     throw InputError("<argument>", "PlanOptions::threads",
                      "only " + portfolioPlannerNames() + " run on several threads; '" + options.planner + "' takes 1");

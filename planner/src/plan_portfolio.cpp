@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <memory>
 #include <iomanip>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -109,8 +109,9 @@ PlanResult planPortfolio(const geometry::Scenario& scenario, const geometry::Col
     if (connect_rrtstar && i > 0) {
       ob::ParamSet& params = m.planner->params();
       const double weight0 = std::stod(params.getParams().at("astar.weight")->getValue());
+      const int doublings = static_cast<int>(std::min<std::size_t>(i, 16));  // 1.5 · 2^16 is past the cap
       std::ostringstream weight;
-      weight << std::setprecision(17) << std::min(DubinsHybridAStar::kMaxWeight, std::ldexp(weight0, static_cast<int>(std::min<std::size_t>(i, 16))));
+      weight << std::setprecision(17) << std::min(DubinsHybridAStar::kMaxWeight, std::ldexp(weight0, doublings));
       if (!params.setParam("astar.weight", weight.str())) throw std::logic_error("planPortfolio: astar.weight refused");
     }
     m.planner->setup();

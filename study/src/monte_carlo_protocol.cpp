@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <set>
 #include <sstream>
-#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -120,10 +119,10 @@ std::vector<unsigned int> parseThreadCounts(const std::string& text, const std::
       throw InputError("<argument>", field, "'" + item + "' is not " + range);
     }
     unsigned int k = static_cast<unsigned int>(std::stoul(item));
-    if (k == 0) k = std::clamp(std::thread::hardware_concurrency(), 1u, planner::kMaxPlanThreads);
+    if (k == 0) k = planner::hardwarePlanThreads();
     if (std::find(out.begin(), out.end(), k) != out.end()) {
       throw InputError("<argument>", field, "thread count " + std::to_string(k) + " is listed twice (0 resolves to " +
-                                                std::to_string(std::clamp(std::thread::hardware_concurrency(), 1u, planner::kMaxPlanThreads)) + " here)");
+                                                std::to_string(planner::hardwarePlanThreads()) + " here)");
     }
     out.push_back(k);
   }

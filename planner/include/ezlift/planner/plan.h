@@ -25,6 +25,10 @@ inline constexpr std::uint64_t kMaxPlanIterations = 10000000;
 /// Largest PlanOptions::threads accepted.
 inline constexpr unsigned int kMaxPlanThreads = 256;
 
+/// What PlanOptions::threads = 0 means for a portfolio planner: this machine's hardware threads
+/// (std::thread::hardware_concurrency), at least 1 and at most kMaxPlanThreads. Thread-safe.
+unsigned int hardwarePlanThreads();
+
 /// What planPath runs and for how long.
 struct PlanOptions {
   /// One of plannerNames() (see planner_factory.h). The default is the strongest configuration
