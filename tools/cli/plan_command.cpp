@@ -3,7 +3,6 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <stdexcept>
 
 #include "commands.h"
 #include "ezlift/geometry/checker_kind.h"
