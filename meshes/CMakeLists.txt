@@ -4,6 +4,7 @@ ezlift_add_module(meshes
   src/mesh_export.cpp
   src/mesh_import.cpp
   src/mesh_input_guards.cpp
+  src/ply_input_guard.cpp
   src/polyline_tube.cpp
   src/cardioid_mesher.cpp
   src/point_in_mesh.cpp

@@ -81,6 +81,7 @@ target_include_directories(test_geometry PRIVATE ${PROJECT_SOURCE_DIR}/geometry/
 # White-box: the mesh world's narrowphase and broadphase (meshes/src).
 ezlift_add_test(test_meshes
   meshes/test_mesh_io.cpp
+  meshes/test_ply_input_guard.cpp
   meshes/test_polyline_tube.cpp
   meshes/test_cardioid_mesher.cpp
   meshes/test_point_in_mesh.cpp

@@ -117,7 +117,7 @@ std::vector<NamedMesh> importMeshes(const std::string& path) {
     // assimp recognises PLY by its first token, whatever the extension.
     std::string magic = head.substr(0, 3);
     for (char& c : magic) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (magic == "ply") checkPlyHeader(path, head, fs::file_size(path, ec));
+    if (magic == "ply") checkPly(path, head, fs::file_size(path, ec));
     // assimp picks its OFF reader by the extension, or by an "off" keyword when the extension
     // is unknown: check both.
     std::string first;
