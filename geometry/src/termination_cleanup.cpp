@@ -28,6 +28,9 @@ struct Slot {
 };
 
 Slot g_slots[kMaxTerminationCleanupEntries];
+// Set by the handler before it touches a child: from then on the process is dying of a signal.
+std::atomic<bool> g_terminating{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "read and written in a signal handler");
 
 constexpr int kSignals[] = {SIGTERM, SIGINT, SIGHUP};
 
@@ -125,6 +128,7 @@ void terminateChildren() {
 
 void onTerminationSignal(int sig) {
   const int saved_errno = errno;
+  g_terminating.store(true);
   terminateChildren();
   for (auto& s : g_slots) {
     if (s.state.load() == kPath) removePath(s.path);
@@ -223,6 +227,9 @@ int waitChildProcess(pid_t pid) {
   while ((r = ::waitpid(pid, &status, 0)) < 0 && errno == EINTR) {
   }
   const int wait_errno = errno;
+  // The handler (on another thread) has stopped the child, or reaped it first (ECHILD here), and
+  // is about to end the process: what this caller would make of the status is not to be said.
+  while (g_terminating.load()) ::pause();
   for (auto& s : g_slots) {
     if (s.state.load() == kChild && s.pid == pid) {
       s.state.store(kFree);

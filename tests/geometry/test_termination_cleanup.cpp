@@ -7,7 +7,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -107,5 +109,43 @@ TEST(TerminationCleanup, SignalStopsChildrenAndKillNineTakesThemAlong) {
     EXPECT_TRUE(gone) << "child " << child << " survived signal " << sig;
     if (!gone) ::kill(child, SIGKILL);
   }
+  fs::remove_all(root);
+}
+
+TEST(TerminationCleanup, AWaiterOnAnotherThreadDoesNotReturnWhileTheProcessDies) {
+  // The Monte Carlo study's workers wait for their children on their own threads while the
+  // handler, on the main thread, stops and reaps the same children: a worker that got its
+  // child's SIGTERM status or ECHILD back used to report it ("waitpid: No child processes") on
+  // the way out. Here the marker file is written iff waitChildProcess returns.
+  const fs::path root = freshDir("waiter");
+  const fs::path pidfile = root / "child.pid";
+  const fs::path returned = root / "returned";
+  const pid_t pid = ::fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    installTerminationCleanup();
+    std::thread waiter([&] {
+      const pid_t child = forkChildProcess();
+      if (child == 0) {
+        ::execlp("sleep", "sleep", "60", static_cast<char*>(nullptr));
+        ::_exit(127);
+      }
+      std::ofstream(pidfile) << child;
+      const int status = waitChildProcess(child);
+      std::ofstream(returned) << status << " " << errno;
+    });
+    for (int i = 0; i < 500 && !fs::exists(pidfile); ++i) ::usleep(10000);
+    ::usleep(50000);
+    ::raise(SIGTERM);  // to this (the main) thread: the handler runs here
+    waiter.join();     // not reached
+    ::_exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM) << "status " << status;
+  EXPECT_TRUE(fs::exists(pidfile));
+  std::ifstream in(returned);
+  std::string what((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_FALSE(fs::exists(returned)) << "waitChildProcess returned during termination: status/errno " << what;
   fs::remove_all(root);
 }

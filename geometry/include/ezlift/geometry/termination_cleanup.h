@@ -60,7 +60,10 @@ void resetTerminationCleanupInChild();
 pid_t forkChildProcess();
 
 /// waitpid() for a child of forkChildProcess() (retrying on EINTR), then unregisters it.
-/// Returns the wait status; -1 with errno set on failure.
+/// Returns the wait status; -1 with errno set on failure. Once a termination signal is being
+/// handled it never returns: the handler stops (and may reap) the child, and the process then
+/// dies of the signal, so a caller never reports the child's SIGTERM or an ECHILD as its own
+/// failure on the way out.
 int waitChildProcess(pid_t pid);
 
 }  // namespace ezlift::geometry
