@@ -5,9 +5,52 @@
 #include <limits>
 
 #include "ezlift/geometry/angle.h"
+#include "fast_trig.h"
 
 namespace ezlift::geometry {
 namespace {
+
+/// Positions and heading directions along a piece for the certified loop below: MotionPiece::
+/// stateAt's half-angle form with one (fast, ~1 ulp) sine/cosine pair per arc state, and the
+/// heading's cosine and sine by angle addition instead of three more calls.
+class PieceTrace {
+ public:
+  explicit PieceTrace(const MotionPiece& piece)
+      : x0_(piece.start.x), y0_(piece.start.y), kappa_(piece.curvature()), straight_(piece.turn == Turn::Straight) {
+    detail::sinCos(piece.start.psi, s0_, c0_);
+  }
+  /// Position (x, y) and heading direction (c, s) = (cos ψ, sin ψ) at arc length `arc`.
+  void at(double arc, double& x, double& y, double& c, double& s) const {
+    if (straight_) {
+      x = x0_ + arc * c0_;
+      y = y0_ + arc * s0_;
+      c = c0_;
+      s = s0_;
+      return;
+    }
+    const double half = 0.5 * kappa_ * arc;
+    double sh, ch;
+    detail::sinCos(half, sh, ch);
+    const double chord = (half == 0.0) ? arc : 2.0 * sh / kappa_;
+    const double cm = c0_ * ch - s0_ * sh;  // cos, sin of ψ0 + half
+    const double sm = s0_ * ch + c0_ * sh;
+    x = x0_ + chord * cm;
+    y = y0_ + chord * sm;
+    c = cm * ch - sm * sh;  // ψ0 + 2·half
+    s = sm * ch + cm * sh;
+  }
+
+ private:
+  double x0_, y0_, kappa_;
+  bool straight_;
+  double c0_ = 1.0, s0_ = 0.0;
+};
+
+/// Distance (LU) from the zone's centre: a square root unless the squares could overflow.
+double distanceFrom(double dx, double dy) {
+  constexpr double kSquareSafe = 1e150;
+  return (std::abs(dx) < kSquareSafe && std::abs(dy) < kSquareSafe) ? std::sqrt(dx * dx + dy * dy) : std::hypot(dx, dy);
+}
 
 bool validPiece(const MotionPiece& piece) {
   return isFinite(piece.start) && std::isfinite(piece.length) && piece.length >= 0.0 &&
@@ -96,6 +139,11 @@ double firstThreatArcLength(const MotionPiece& piece, const EngagementZone& zone
   if (!validPiece(piece)) return 0.0;
   const double r_max = zone.maxRange();
   const double tol = std::max(options.tolerance, 0.0);
+  if (piece.turn != Turn::Straight) {
+    // Every point of the turning circle is at least |‖c − z‖ − R| from the zone's centre z.
+    const Eigen::Vector2d c = piece.turnCenter();
+    if (std::abs((c - zone.center()).norm() - piece.turn_radius) > r_max + tol) return -1.0;
+  }
   if (minDistanceToPoint(piece, zone.center()) > r_max + tol) return -1.0;
 
   const double slope = zone.range().slopeBound();
@@ -106,12 +154,23 @@ double firstThreatArcLength(const MotionPiece& piece, const EngagementZone& zone
   const double floor = tol * r_max;
   const double length = piece.length;
 
+  // G = d·(d − ρ(ψ − λ)) at each visited state, with cos and sin of ψ − λ from the heading
+  // direction and the line of sight (no atan2): EngagementZone::scaledClearance, unrolled.
+  const PieceTrace trace(piece);
+  const RangeModel& range = zone.range();
+  const double cx = zone.center().x(), cy = zone.center().y();
   double s = 0.0;
   for (int evaluations = 0; evaluations < options.max_evaluations; ++evaluations) {
-    const LiftedState st = piece.stateAt(s);
-    const double d = zone.distance(st);
-    const double g = d * (d - zone.threatRange(st));  // G
-    if (!(g > floor)) return s;                      // threatened, within tolerance, or NaN
+    double x, y, cos_psi, sin_psi;
+    trace.at(s, x, y, cos_psi, sin_psi);
+    const double dx = x - cx, dy = y - cy;
+    const double d = distanceFrom(dx, dy);
+    if (!(d > 0.0)) return s;  // at the centre (G = 0), or NaN
+    // α = ψ − λ with (cos λ, sin λ) = (dx, dy)/d.
+    const double cos_alpha = (cos_psi * dx + sin_psi * dy) / d;
+    const double sin_alpha = (sin_psi * dx - cos_psi * dy) / d;
+    const double g = d * (d - range.rangeAt(cos_alpha, sin_alpha));  // G
+    if (!(g > floor)) return s;  // threatened, within tolerance, or NaN
     if (s >= length) return -1.0;
     const double margin = g - floor;
     const double b = 2.0 * d + r_max + slope + kappa_abs * d * slope;
