@@ -74,27 +74,33 @@ double localMinimum(const MotionPiece& piece, const EngagementZone& zone, double
   return std::min({best, f1, f2});
 }
 
-/// Upper bound from a coarse sampling of the pieces refined around each piece's best sample.
-/// `near` is sorted by distance to the centre: a piece at distance δ has d/ρ ≥ δ/ρ_max there, so
-/// the scan stops at the first piece that cannot beat the bound found so far.
+/// Upper bound from a coarse sampling of the pieces, refined around the best sample. `near` is
+/// sorted by distance to the centre: a piece at distance δ has d/ρ ≥ δ/ρ_max there, so the scan
+/// stops at the first piece that cannot beat the bound found so far. Only the best sample is
+/// refined (a golden-section search per scanned piece cost ~3 ms per zone on a 33 LU path, 11 s
+/// of `ezlift plan` at 4000 zones); a minimum the sampling missed is found by zoneMargin's check,
+/// which refines around the hit it reports.
 double sampledUpperBound(const std::vector<PieceNearZone>& near, const EngagementZone& zone) {
   const double rho_max = zone.maxRange();
   double upper = kInf;
+  const MotionPiece* best_piece = nullptr;
+  int best_k = 0;
   for (const PieceNearZone& n : near) {
     if (n.min_distance / rho_max >= upper) break;
     const MotionPiece& p = *n.piece;
-    double best = kInf;
-    int best_k = 0;
     for (int k = 0; k <= kProbePointsPerPiece; ++k) {
       const double v = ratioAt(zone, p.stateAt(p.length * k / kProbePointsPerPiece));
-      if (v < best) { best = v; best_k = k; }
+      if (v < upper) {
+        upper = v;
+        best_piece = &p;
+        best_k = k;
+      }
     }
-    upper = std::min(upper, best);
-    if (std::isfinite(best) && p.length > 0.0) {
-      const double w = p.length / kProbePointsPerPiece;
-      upper = std::min(upper, localMinimum(p, zone, std::max(0.0, best_k * w - w),
-                                           std::min(p.length, best_k * w + w)));
-    }
+  }
+  if (best_piece != nullptr && std::isfinite(upper) && best_piece->length > 0.0) {
+    const double w = best_piece->length / kProbePointsPerPiece;
+    upper = std::min(upper, localMinimum(*best_piece, zone, std::max(0.0, best_k * w - w),
+                                         std::min(best_piece->length, best_k * w + w)));
   }
   return upper;
 }
