@@ -196,6 +196,8 @@ void resetTerminationCleanupInChild() {
 }
 
 pid_t forkChildProcess() {
+  // The process is dying of a signal: a child started now could miss the handler's SIGTERM.
+  while (g_terminating.load()) ::pause();
   const sigset_t block = terminationSignalSet();
   sigset_t old;
   ::pthread_sigmask(SIG_BLOCK, &block, &old);

@@ -76,6 +76,7 @@ StudyReport runStudy(const MonteCarloProtocol& protocol, const StudyOptions& opt
   report.filters_run = scheduler.filtersRun();
   report.failed_units = scheduler.failedUnits();
   report.trials_left = scheduler.trialsLeft();
+  report.trials_deferred = scheduler.trialsDeferred();
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return report;
 }

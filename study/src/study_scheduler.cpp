@@ -139,9 +139,12 @@ void StudyScheduler::work() {
     std::unique_lock<std::mutex> lk(mutex_);
     // A unit starts when its cores are free (a trial with K threads takes min(K, jobs)); with
     // nothing left to start and no filter in flight (which could release trials) this worker ends.
-    const auto trial_fits = [&] { return !ready_.empty() && cores_used_ + cores(ready_.front()) <= jobs_; };
+    const bool trials = !options_.reference_runs_only;
+    const auto trial_fits = [&] { return trials && !ready_.empty() && cores_used_ + cores(ready_.front()) <= jobs_; };
     const auto filter_fits = [&] { return !filter_queue_.empty() && cores_used_ + 1 <= jobs_; };
-    const auto all_started = [&] { return ready_.empty() && filter_queue_.empty() && filters_in_flight_ == 0; };
+    const auto all_started = [&] {
+      return (!trials || ready_.empty()) && filter_queue_.empty() && filters_in_flight_ == 0;
+    };
     changed_.wait(lk, [&] { return stop_ || trial_fits() || filter_fits() || all_started(); });
     if (stop_) return;
     if (trial_fits()) {

@@ -54,6 +54,11 @@ class StudyScheduler {
   std::size_t filtersRun() const { return filters_run_.load(); }
   std::size_t failedUnits() const { return failed_.load(); }
   std::size_t trialsLeft() const { return trials_left_.load(); }
+  /// After run(): trials ready but not started (StudyOptions::reference_runs_only).
+  std::size_t trialsDeferred() const {
+    const std::lock_guard<std::mutex> lk(mutex_);
+    return ready_.size();
+  }
 
  private:
   void work();

@@ -44,6 +44,14 @@ grep -q '"feasible":false' "$TMP/a/trials.jsonl" && ok || bad "no infeasible sce
 run study-resume-finished 0 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/a"
 grep -q "(0 now, 16 from earlier runs; 0 reference runs" "$TMP/err" && ok || bad "finished study re-ran trials: $(cat "$TMP/err")"
 
+# ---- --reference-runs-only: the reference runs now, the trials on a later run ----
+run study-references-only 0 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/ref" --reference-runs-only
+[ "$(wc -l <"$TMP/ref/filter.jsonl")" -eq 4 ] && ok || bad "references-only: expected 4 reference runs"
+grep -q "trials deferred (--reference-runs-only)" "$TMP/err" && ok || bad "references-only: no deferred line: $(cat "$TMP/err")"
+grep -q '"planned":true' "$TMP/ref/trials.jsonl" 2>/dev/null && bad "references-only: a trial was planned" || ok
+run study-references-then-trials 0 "$EZ" montecarlo "${PROTO[@]}" --out "$TMP/ref" --quiet
+python3 "$COMPARE" "$TMP/a" "$TMP/ref" >/dev/null && ok || bad "references-only then trials differs from one run"
+
 # ---- the default feasibility: a scenario any trial solves counts, though the reference run missed it ----
 run study-any-solved 0 "$EZ" montecarlo --zones 4 --scenarios 2 --budgets 2000 --iterations --filter-budget 1 \
   --planners connect-rrtstar --checkers analytic --out "$TMP/any" --quiet

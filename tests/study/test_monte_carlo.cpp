@@ -353,3 +353,50 @@ TEST(MonteCarloStudy, AKThreadTrialTakesKOfTheJobs) {
   EXPECT_EQ(most, 2u);  // never more cores than --jobs: a 2-thread trial runs alone
   std::system(("rm -rf '" + dir + "'").c_str());
 }
+
+TEST(MonteCarloStudy, ReferenceRunsOnlyDecidesFeasibilityAndLeavesTheTrials) {
+  const std::string dir = tempDir("reference_runs_only");
+  MonteCarloProtocol p = smallProtocol();  // budgets 100, 300
+  p.zones = {4};
+  p.scenarios = 3;
+  p.planners = {"rrtconnect"};
+  p.threads = {1, 2};
+  std::mutex m;
+  std::size_t filters = 0, trials = 0;
+  StudyOptions o;
+  o.dir = dir;
+  o.jobs = 2;
+  o.executor = [&](const WorkUnit& u) -> std::string {
+    std::lock_guard<std::mutex> lk(m);
+    if (u.kind == WorkUnit::Kind::kFilter) {
+      ++filters;
+      return filterToJsonLine(validFilter(p, u.zones, u.scenario, u.scenario != 1));
+    }
+    ++trials;
+    TrialRecord t = validTrial(p, u.zones, u.scenario, u.planner, true);
+    t.key.threads = u.threads;
+    return trialToJsonLine(t);
+  };
+  o.reference_runs_only = true;
+  StudyReport r = runStudy(p, o);
+  EXPECT_EQ(filters, 3u);
+  EXPECT_EQ(trials, 0u);
+  EXPECT_EQ(r.filters_run, 3u);
+  EXPECT_EQ(r.trials_total, 6u);
+  EXPECT_EQ(r.trials_run, 2u);       // scenario 1's two trials: recorded infeasible, not run
+  EXPECT_EQ(r.trials_deferred, 4u);
+  EXPECT_EQ(r.trials_left, 0u);
+  EXPECT_EQ(readStudyRecords(dir).filters.size(), 3u);
+  // A second run of the same kind has nothing to do; a run without the flag runs the trials only.
+  r = runStudy(p, o);
+  EXPECT_EQ(r.filters_run, 0u);
+  EXPECT_EQ(r.trials_deferred, 4u);
+  o.reference_runs_only = false;
+  r = runStudy(p, o);
+  EXPECT_EQ(filters, 3u);
+  EXPECT_EQ(r.filters_run, 0u);
+  EXPECT_EQ(r.trials_run, 4u);
+  EXPECT_EQ(r.trials_deferred, 0u);
+  EXPECT_EQ(readStudyRecords(dir).trials.size(), 6u);
+  std::system(("rm -rf '" + dir + "'").c_str());
+}

@@ -111,6 +111,7 @@ struct MonteCarloOptions {
   int jobs = 1;
   std::string shard = "0/1";
   bool dry_run = false;              ///< validate and report the study's size; run and write nothing
+  bool reference_runs_only = false;  ///< StudyOptions::reference_runs_only
   bool quiet = false;
 };
 int runMonteCarlo(const MonteCarloOptions& options);

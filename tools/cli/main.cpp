@@ -180,6 +180,9 @@ int main(int argc, char** argv) {
   mc_cmd->add_option("--jobs", mc.jobs, "Trials run at once, each in its own process (default 1)");
   mc_cmd->add_option("--shard", mc.shard, "Run the deterministic slice i/n of the scenarios (0 <= i < n; default 0/1)");
   mc_cmd->add_flag("--dry-run", mc.dry_run, "Check the arguments and print the study's size; run and write nothing");
+  mc_cmd->add_flag("--reference-runs-only", mc.reference_runs_only,
+                   "Run only the feasibility reference runs and leave the trials for a later run without this flag "
+                   "(decide feasibility on a busy machine, time the trials on an idle one)");
   addCommon(*mc_cmd, mc.quiet);
 
   cli::MonteCarloMergeOptions merge;

@@ -91,6 +91,7 @@ int runMonteCarlo(const MonteCarloOptions& o) {
   s.dir = o.out;
   s.jobs = o.jobs;
   s.shard = study::parseShard(o.shard);
+  s.reference_runs_only = o.reference_runs_only;
   if (o.jobs < 1 || o.jobs > 256) throw InputError("<argument>", "--jobs", "must be in [1, 256]");
   if (o.dry_run) {
     const auto scenarios = study::studyScenarios(p, s.shard);
@@ -111,6 +112,10 @@ int runMonteCarlo(const MonteCarloOptions& o) {
               << o.shard << " (" << r.trials_run << " now, " << r.trials_already_done << " from earlier runs; "
               << r.filters_run << " reference runs; " << r.infeasible_scenarios << " infeasible scenarios; "
               << r.failed_units << " failed) in " << r.wall_s << " s -> " << o.out << "/trials.jsonl\n";
+  }
+  if (r.trials_deferred > 0 && !o.quiet) {
+    std::cerr << "ezlift montecarlo: " << r.trials_deferred
+              << " trials deferred (--reference-runs-only); rerun without it to run them\n";
   }
   if (r.trials_left > 0) {
     std::cerr << "ezlift montecarlo: " << r.trials_left

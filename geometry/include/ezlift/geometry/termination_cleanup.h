@@ -56,7 +56,9 @@ void resetTerminationCleanupInChild();
 /// their defaults (resetTerminationCleanupInChild), sets PR_SET_PDEATHSIG(SIGKILL) and exits
 /// with status 127 if its parent died before that (getppid()). In the parent the child is
 /// registered, to be terminated on a termination signal, until waitChildProcess() reaps it.
-/// Returns as fork(): the pid in the parent, 0 in the child, -1 with errno set on failure.
+/// Returns as fork(): the pid in the parent, 0 in the child, -1 with errno set on failure. Once a
+/// termination signal is being handled it never returns (no child is started while the process
+/// dies).
 pid_t forkChildProcess();
 
 /// waitpid() for a child of forkChildProcess() (retrying on EINTR), then unregisters it.

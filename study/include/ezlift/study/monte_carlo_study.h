@@ -66,6 +66,11 @@ struct StudyOptions {
   std::ostream* progress = nullptr;  ///< progress lines (stderr); null: none
   bool progress_is_terminal = false; ///< rewrite one line in place (carriage return); else a plain line every progress_interval_s
   double progress_interval_s = 30.0;  ///< s between plain progress lines
+  /// Run only the feasibility filter's reference runs: the trials stay undone (counted in
+  /// StudyReport::trials_deferred) for a later run without it. Decides feasibility, whose long
+  /// reference runs tolerate a shared machine, apart from the timed trials, which need an
+  /// otherwise idle one.
+  bool reference_runs_only = false;
 };
 
 /// What runStudy did.
@@ -79,6 +84,8 @@ struct StudyReport {
   /// Trials left undone because their scenario's reference run failed (not recorded: a resumed
   /// run retries it).
   std::size_t trials_left = 0;
+  /// Trials not run because of StudyOptions::reference_runs_only (their scenarios decided or not).
+  std::size_t trials_deferred = 0;
   double wall_s = 0.0;                ///< s of wall-clock time of the call
 };
 
