@@ -49,14 +49,16 @@ def protocol(zones, budgets, planners=("rrtstar",), checkers=("analytic",), scen
     return p
 
 
-def run(dir, protocol, jobs=1, shard="0/1", program=None):
+def run(dir, protocol, jobs=1, shard="0/1", program=None, reference_runs_only=False):
     """Runs (or resumes) `protocol` (a dict as protocol() returns, or its JSON text)
     into the study directory `dir`, as `ezlift montecarlo` does. program=None runs every unit in
     this process (jobs=1; only the first plan of a process follows its seed); program = the path
     of the `ezlift` binary runs each unit in a fresh process (`jobs` at a time), reproducibly.
+    reference_runs_only=True runs only the feasibility reference runs and leaves the trials
+    (report["trials_deferred"]) for a later run without it, as `--reference-runs-only` does.
     Returns the run's report as a dict (trials_run, trials_already_done, failed_units, ...)."""
     text = protocol if isinstance(protocol, str) else _json.dumps(protocol)
-    return _ezlift._run_study(text, dir, jobs, shard, program)
+    return _ezlift._run_study(text, dir, jobs, shard, program, bool(reference_runs_only))
 
 
 def load(dir):

@@ -12,13 +12,14 @@ namespace ezlift::python {
 
 void bindMonteCarlo(py::module_& m) {
   m.def("_run_study", [](const std::string& protocol_json, const py::object& dir, int jobs, const std::string& shard,
-                         const py::object& program) {
+                         const py::object& program, bool reference_runs_only) {
         const study::MonteCarloProtocol protocol = study::protocolFromJson(protocol_json, "<argument>");
         study::StudyOptions s;
         s.dir = pathArg(dir, "dir");
         if (jobs < 1 || jobs > 256) throw InputError("<argument>", "jobs", "must be in [1, 256]");
         s.jobs = jobs;
         s.shard = study::parseShard(shard);
+        s.reference_runs_only = reference_runs_only;
         if (program.is_none()) {
           if (jobs != 1) throw InputError("<argument>", "jobs", "in-process runs (no program) take jobs=1");
           s.executor = study::inProcessExecutor(protocol);
@@ -38,9 +39,11 @@ void bindMonteCarlo(py::module_& m) {
         d["infeasible_scenarios"] = r.infeasible_scenarios;
         d["failed_units"] = r.failed_units;
         d["trials_left"] = r.trials_left;
+        d["trials_deferred"] = r.trials_deferred;
         d["wall_s"] = r.wall_s;
         return d;
-      }, py::arg("protocol_json"), py::arg("dir"), py::arg("jobs"), py::arg("shard"), py::arg("program"));
+      }, py::arg("protocol_json"), py::arg("dir"), py::arg("jobs"), py::arg("shard"), py::arg("program"),
+        py::arg("reference_runs_only"));
 
   m.def("_read_study", [](const py::object& dir) {
         const std::string d = pathArg(dir, "dir");

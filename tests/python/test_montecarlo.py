@@ -24,6 +24,15 @@ def test_tiny_study_in_process_and_with_worker_processes(tmp_path, ezlift_binary
     assert [t["zones"] for t in sorted(b.trials, key=key)] == [t["zones"] for t in sorted(study.trials, key=key)]
 
 
+def test_reference_runs_first_then_trials(tmp_path):
+    p = mc.protocol(zones=[2], scenarios=2, budgets=["200"], iterations=True, filter_budget=400)
+    first = mc.run(tmp_path / "r", p, reference_runs_only=True)
+    assert first["filters_run"] == 2 and first["trials_run"] == 0 and first["trials_deferred"] == 2
+    assert len(mc.load(tmp_path / "r").trials) == 0
+    then = mc.run(tmp_path / "r", p)
+    assert then["filters_run"] == 0 and then["trials_run"] == 2 and then["trials_deferred"] == 0
+
+
 def test_study_errors(tmp_path):
     with pytest.raises(ezlift.InputError, match="zones"):
         mc.run(tmp_path / "x", mc.protocol(zones=[], budgets=["1"]))
