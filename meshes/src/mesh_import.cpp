@@ -140,6 +140,7 @@ std::vector<NamedMesh> importMeshes(const std::string& path) {
   // fuzzing: tests/fuzz/corpus/mesh_import/regress_assimp_triangulate_assert). So: read and
   // validate (errors are exceptions inside assimp, a null scene here), make each mesh's
   // primitive-type flags exactly those of its faces, then post-process.
+  checkAReaderOfTheExtensionRecognisesIt(importer, path);
   const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
   if (scene == nullptr) {
     throw InputError(path, kFileField, "cannot parse: " + assimpMessage(importer.GetErrorString()));

@@ -16,7 +16,11 @@
 #include <system_error>
 #include <unordered_map>
 #include <utility>
+#include <set>
 #include <vector>
+
+#include <assimp/BaseImporter.h>
+#include <assimp/Importer.hpp>
 
 #include "ezlift/io/input_error.h"
 #include "mesh_io_detail.h"
@@ -93,6 +97,27 @@ void checkGlbHeader(const std::string& path, std::uintmax_t file_size) {
       bad("chunk at byte " + std::to_string(pos) + " declares " + std::to_string(length) + " bytes, past the end of the file");
     }
     pos += 8 + static_cast<std::uint64_t>(length);
+  }
+}
+
+void checkAReaderOfTheExtensionRecognisesIt(const Assimp::Importer& importer, const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  if (ext.size() < 2) return;  // no extension: assimp sniffs the content (documented)
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  ext.erase(0, 1);
+  std::vector<Assimp::BaseImporter*> claimants;
+  for (std::size_t i = 0; i < importer.GetImporterCount(); ++i) {
+    Assimp::BaseImporter* reader = importer.GetImporter(i);
+    std::set<std::string> extensions;
+    reader->GetExtensionList(extensions);
+    if (extensions.count(ext) > 0) claimants.push_back(reader);
+  }
+  if (claimants.size() < 2) return;  // one reader (assimp uses it, whatever the content) or none
+  const bool recognised = std::any_of(claimants.begin(), claimants.end(), [&](const Assimp::BaseImporter* reader) {
+    return reader->CanRead(path, importer.GetIOHandler(), true);
+  });
+  if (!recognised) {
+    throw InputError(path, kFileField, "not a ." + ext + " file: none of the readers of ." + ext + " recognises it");
   }
 }
 

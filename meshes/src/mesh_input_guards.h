@@ -8,6 +8,10 @@
 #include <cstdint>
 #include <string>
 
+namespace Assimp {
+class Importer;
+}
+
 namespace ezlift::meshes::detail {
 
 /// The run of decimal digits starting at `begin` in `text`, read as a count the way assimp reads
@@ -34,6 +38,11 @@ void checkPly(const std::string& path, const std::string& head, std::uintmax_t f
 void checkOffHeader(const std::string& path, const std::string& head, std::uintmax_t file_size);
 /// GLB: every chunk's declared length lies inside the file.
 void checkGlbHeader(const std::string& path, std::uintmax_t file_size);
+/// When several of `importer`'s readers claim the path's extension (.gltf and .glb: glTF 1 and
+/// glTF 2), one of them must recognise the content. Otherwise assimp tries every reader it has
+/// on the file (found by fuzzing: a .glb holding "OFF5555…" went to the OFF reader, which asked
+/// for 18 GB), so the file is refused.
+void checkAReaderOfTheExtensionRecognisesIt(const Assimp::Importer& importer, const std::string& path);
 /// The path's extension is .off (any case).
 bool endsWithOffExtension(const std::string& path);
 

@@ -461,10 +461,20 @@ TEST_F(MeshIoTest, ImportRejectsBadFiles) {
   expectInputError([&] { importMeshes(file("empty.obj")); }, file("empty.obj"), "<file>", "empty file");
   std::string garbage;
   for (int i = 0; i < 3000; ++i) garbage.push_back(static_cast<char>((i * 7919 + 13) % 256));
-  for (const char* name : {"garbage.stl", "garbage.glb", "garbage.ply", "garbage.gltf", "garbage.xyz"}) {
+  for (const char* name : {"garbage.stl", "garbage.ply", "garbage.xyz"}) {
     write(name, garbage);
     expectInputError([&] { importMeshes(file(name)); }, file(name), "<file>", "cannot parse");
   }
+  // Two readers claim .gltf and .glb (glTF 1 and 2); when neither recognises the file, assimp
+  // would try every reader it has (found by fuzzing: a .glb holding an OFF header with a
+  // 15-digit count went to the OFF reader, which asked for 18 GB). Refused before that.
+  for (const char* name : {"garbage.glb", "garbage.gltf"}) {
+    write(name, garbage);
+    expectInputError([&] { importMeshes(file(name)); }, file(name), "<file>", "none of the readers of");
+  }
+  write("off_inside.glb", "\nOFF555555555555555\n8 12 0\n0 0 0\n1 0 0\n");
+  expectInputError([&] { importMeshes(file("off_inside.glb")); }, file("off_inside.glb"), "<file>",
+                   "not a .glb file: none of the readers of .glb recognises it");
   write("text.obj", "hello world\nthis is not a mesh\n");
   expectInputError([&] { importMeshes(file("text.obj")); }, file("text.obj"), "<file>", "cannot parse");
   write("lines.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nl 1 2 3\n");
