@@ -124,7 +124,9 @@ std::vector<NamedMesh> importMeshes(const std::string& path) {
     for (std::size_t i = head.find_first_not_of(" \t\r\n"); i < head.size() && !std::isspace(static_cast<unsigned char>(head[i])); ++i) {
       first += static_cast<char>(std::toupper(static_cast<unsigned char>(head[i])));
     }
-    if (endsWithOffExtension(path) || (first.size() >= 3 && first.compare(first.size() - 3, 3, "OFF") == 0)) {
+    // The keyword may have digits glued to it ("OFF555…": the fuzzer's .glb input renamed .xyz
+    // asked for 18 GB) or before it ("4OFF"): any first token holding "OFF" counts.
+    if (endsWithOffExtension(path) || first.find("OFF") != std::string::npos) {
       checkOffHeader(path, head, fs::file_size(path, ec));
     }
     // assimp recognises binary glTF by its magic "glTF", whatever the extension.

@@ -340,7 +340,10 @@ TEST_F(MeshIoTest, ImportsOffAndRefusesHeaderCountsBeyondTheFile) {
   write("digit_name.ply", "ply\nformat ascii 1.0\nelement 44444444444444444444vertex 8\nproperty float x\nend_header\n0\n");
   expectInputError([&] { importMeshes(file("digit_name.ply")); }, file("digit_name.ply"), "<file>",
                    "malformed PLY header: line 3");
-  // Recognised by its keyword whatever the extension (assimp's fallback for unknown ones).
+  // Recognised by its keyword whatever the extension (assimp's fallback for unknown ones), also
+  // with the count glued to it (found by fuzzing: a .xyz holding this asked for 18 GB).
+  write("glued.xyz", "OFF555555555555555\n8 12 0\n0 0 0\n");
+  expectInputError([&] { importMeshes(file("glued.xyz")); }, file("glued.xyz"), "<file>", "malformed OFF header");
   write("huge.mesh", "  off\n# comment\n8 99999999 0\n");
   expectInputError([&] { importMeshes(file("huge.mesh")); }, file("huge.mesh"), "<file>", "malformed OFF header");
 }
@@ -472,9 +475,10 @@ TEST_F(MeshIoTest, ImportRejectsBadFiles) {
     write(name, garbage);
     expectInputError([&] { importMeshes(file(name)); }, file(name), "<file>", "none of the readers of");
   }
+  // The fuzzer's file itself: its glued OFF count is refused first (any extension).
   write("off_inside.glb", "\nOFF555555555555555\n8 12 0\n0 0 0\n1 0 0\n");
   expectInputError([&] { importMeshes(file("off_inside.glb")); }, file("off_inside.glb"), "<file>",
-                   "not a .glb file: none of the readers of .glb recognises it");
+                   "malformed OFF header: the count '555555555555555'");
   write("text.obj", "hello world\nthis is not a mesh\n");
   expectInputError([&] { importMeshes(file("text.obj")); }, file("text.obj"), "<file>", "cannot parse");
   write("lines.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nl 1 2 3\n");
