@@ -140,7 +140,9 @@ double firstThreatArcLength(const MotionPiece& piece, const EngagementZone& zone
   const double r_max = zone.maxRange();
   const double tol = std::max(options.tolerance, 0.0);
   if (piece.turn != Turn::Straight) {
-    // Every point of the turning circle is at least |‖c − z‖ − R| from the zone's centre z.
+    // Every point of the turning circle is at least |‖c − z‖ − R| from the zone's centre z: a
+    // far zone is dismissed without minDistanceToPoint's atan2 (bench_collision AnalyticPiece,
+    // cardioid: N = 24 5020 → 4623 ns, N = 1000 6126 → 5320 ns with this test).
     const Eigen::Vector2d c = piece.turnCenter();
     if (std::abs((c - zone.center()).norm() - piece.turn_radius) > r_max + tol) return -1.0;
   }

@@ -3,20 +3,12 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
-#include <cmath>
 #include <cstdint>
-#include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <limits>
-#include <memory>
+#include <set>
 #include <string>
 #include <system_error>
-#include <unordered_map>
-#include <utility>
-#include <set>
 #include <vector>
 
 #include <assimp/BaseImporter.h>

@@ -317,13 +317,24 @@ TEST(MonteCarloStudy, ThreadCountsRunSideBySideAndResumeOnlyUnchanged) {
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 
-TEST(MonteCarloStudy, AKThreadTrialTakesKOfTheJobs) {
-  const std::string dir = tempDir("thread_cores");
-  MonteCarloProtocol p = smallProtocol();  // budgets 100, 300
+namespace {
+
+/// smallProtocol() (budgets 100, 300) cut to N = 4, three scenarios, rrtconnect with 1 and 2
+/// threads side by side.
+MonteCarloProtocol threeScenariosOneAndTwoThreads() {
+  MonteCarloProtocol p = smallProtocol();
   p.zones = {4};
   p.scenarios = 3;
   p.planners = {"rrtconnect"};
   p.threads = {1, 2};
+  return p;
+}
+
+}  // namespace
+
+TEST(MonteCarloStudy, AKThreadTrialTakesKOfTheJobs) {
+  const std::string dir = tempDir("thread_cores");
+  const MonteCarloProtocol p = threeScenariosOneAndTwoThreads();
   std::mutex m;
   unsigned int in_flight = 0, most = 0;
   StudyOptions o;
@@ -356,11 +367,7 @@ TEST(MonteCarloStudy, AKThreadTrialTakesKOfTheJobs) {
 
 TEST(MonteCarloStudy, ReferenceRunsOnlyDecidesFeasibilityAndLeavesTheTrials) {
   const std::string dir = tempDir("reference_runs_only");
-  MonteCarloProtocol p = smallProtocol();  // budgets 100, 300
-  p.zones = {4};
-  p.scenarios = 3;
-  p.planners = {"rrtconnect"};
-  p.threads = {1, 2};
+  const MonteCarloProtocol p = threeScenariosOneAndTwoThreads();
   std::mutex m;
   std::size_t filters = 0, trials = 0;
   StudyOptions o;
