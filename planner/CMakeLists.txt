@@ -6,6 +6,7 @@ ezlift_add_module(planner
   src/zone_validity_checker.cpp
   src/dubins_motion_validator.cpp
   src/dubins_hybrid_astar.cpp
+  src/lifted_cost_to_go.cpp
   src/dubins_rrt_connect.cpp
   src/connect_then_rrtstar.cpp
   src/publish_solution.cpp

@@ -91,13 +91,14 @@ ezlift_add_test(test_meshes
 target_include_directories(test_meshes PRIVATE ${PROJECT_SOURCE_DIR}/meshes/src)
 
 # ---- planner ----
-# White-box: the free-heading goal and the neighbour grid (planner/src).
+# White-box: the free-heading goal, the neighbour grid and the lifted cost-to-go (planner/src).
 ezlift_add_test(test_planner
   planner/test_planner_factory.cpp
   planner/test_planner_kind.cpp
   planner/test_free_heading_goal.cpp
   planner/test_path_postprocessing.cpp
   planner/test_hybrid_astar.cpp
+  planner/test_lifted_cost_to_go.cpp
   planner/test_risk_level.cpp
   planner/test_problem_setup.cpp
   LIBS ezlift::planner ezlift::meshes)

@@ -34,6 +34,10 @@ ConnectThenRRTstar::ConnectThenRRTstar(const ob::SpaceInformationPtr& si)
   // from RRT-Connect: first paths came up to 3x later on some N = 24 scenarios.
   astar_->setRefinements(1);
   astar_->setNearObstacleStates(1);
+  // And the obstacle-aware heuristic (astar.obstacle_heuristic; planner/src/lifted_cost_to_go.h):
+  // on 41 slow scenarios of the Monte Carlo study it brought 39 first paths under 0.1 s instead
+  // of 32 (docs/benchmarks.md). After such a first path the Dubins-heuristic search runs too.
+  astar_->setObstacleHeuristic(true);
   specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
   specs_.directed = true;
   specs_.optimizingPaths = true;
@@ -152,6 +156,18 @@ ob::PlannerStatus ConnectThenRRTstar::solve(const ob::PlannerTerminationConditio
   if (astar_live && !astar_found &&
       withAllowance([&](const auto& c) { return astar_->solve(c); }) == ob::PlannerStatus::EXACT_SOLUTION) {
     found.push_back(*astar_->lastSolutionPath());
+  }
+  if (astar_found && astar_->getObstacleHeuristic() && !ptc) {
+    // The obstacle-aware heuristic finds a first path much sooner in narrow passages, but keeps
+    // clear of the zones where the shortest paths graze them, and the optimiser rarely moves a
+    // path into another gap: the same search with the Dubins heuristic alone, for the allowance.
+    astar_->setObstacleHeuristic(false);
+    const std::uint64_t until = evaluations + kPlainAStarAllowanceFactor * allowance;
+    if (astar_->solve(ob::PlannerTerminationCondition([&] { return counted() || evaluations > until; })) ==
+        ob::PlannerStatus::EXACT_SOLUTION) {
+      found.push_back(*astar_->lastSolutionPath());
+    }
+    astar_->setObstacleHeuristic(true);
   }
   for (unsigned int r = 0; r < restarts_ && !ptc; ++r) {
     connect_->clear();

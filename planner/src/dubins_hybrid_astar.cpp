@@ -20,6 +20,7 @@
 #include "ezlift/geometry/angle.h"
 #include "ezlift/geometry/motion_piece.h"
 #include "ezlift/planner/robust_dubins_state_space.h"
+#include "lifted_cost_to_go.h"
 #include "publish_solution.h"
 
 namespace ezlift::planner {
@@ -54,6 +55,8 @@ DubinsHybridAStar::DubinsHybridAStar(const ob::SpaceInformationPtr& si) : ob::Pl
                              &DubinsHybridAStar::getNearObstacleStates, "1:1:16");
   declareParam<unsigned int>("shot_every", this, &DubinsHybridAStar::setShotEvery, &DubinsHybridAStar::getShotEvery,
                              "1:1:1000000");
+  declareParam<bool>("obstacle_heuristic", this, &DubinsHybridAStar::setObstacleHeuristic,
+                     &DubinsHybridAStar::getObstacleHeuristic, "0,1");
 }
 
 DubinsHybridAStar::~DubinsHybridAStar() { clear(); }
@@ -89,6 +92,12 @@ void DubinsHybridAStar::setShotEvery(unsigned int every) {
   shot_every_ = every;
 }
 
+void DubinsHybridAStar::setObstacleHeuristic(bool on) {
+  if (on == obstacle_heuristic_) return;
+  obstacle_heuristic_ = on;
+  freeNodes();  // a search under way is ordered by the other heuristic: the next solve() starts afresh
+}
+
 void DubinsHybridAStar::setRefinements(unsigned int refinements) {
   if (refinements > kMaxRefinements) {
     throw std::invalid_argument("refinements must be at most " + std::to_string(kMaxRefinements));
@@ -121,6 +130,7 @@ void DubinsHybridAStar::clear() {
   freeNodes();
   for (ob::State* g : goals_) si_->freeState(g);
   goals_.clear();
+  cost_to_go_.reset();
   if (start_ != nullptr) si_->freeState(start_);
   start_ = nullptr;
 }
@@ -147,6 +157,7 @@ double DubinsHybridAStar::heuristic(const ob::State* state, std::size_t* goal_in
       *goal_index = i;
     }
   }
+  if (obstacle_heuristic_ && cost_to_go_) best = std::max(best, cost_to_go_->at(RobustDubinsStateSpace::toLifted(state)));
   return best;
 }
 
@@ -162,6 +173,10 @@ bool DubinsHybridAStar::beginSearch(const ob::PlannerTerminationCondition& ptc) 
     }
   }
   if (goals_.empty()) return false;
+  if (obstacle_heuristic_ && !cost_to_go_) {
+    cost_to_go_ = std::make_shared<const LiftedCostToGo>(
+        *si_, std::vector<const ob::State*>(goals_.begin(), goals_.end()), 2.0 * cell_, headings_);
+  }
   expanded_ = 0;
   restartAt(0);
   return true;

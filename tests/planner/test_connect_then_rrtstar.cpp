@@ -152,8 +152,9 @@ TEST(ConnectRrtStar, RestartsSeedRrtStarWithShortcutPaths) {
 
 // The portfolio's members are different searches: member 1's hybrid A* weighs its heuristic
 // twice as much as member 0's, and gets through a narrow passage of the Monte Carlo study's tail
-// (N = 32, scenario 15 of study seed 1) that member 0 alone misses within the same iterations.
-// (Before, member 1 searched with RRT-Connect alone and missed it too.)
+// (N = 32, scenario 15 of study seed 1) that member 0 alone misses within the same iterations
+// when hybrid A* has the Dubins heuristic alone. (Before, member 1 searched with RRT-Connect
+// alone and missed it too.) With the obstacle-aware heuristic (the default) one member finds it.
 TEST(ConnectRrtStar, PortfolioMembersRunDifferentHybridAStarSearches) {
   GeneratorOptions gen;
   gen.zones = 32;
@@ -165,6 +166,7 @@ TEST(ConnectRrtStar, PortfolioMembersRunDifferentHybridAStarSearches) {
   opt.iterations = 30000;  // per member
   opt.seed = 1;
   opt.stop_at_first_solution = true;
+  opt.params = {{"astar.obstacle_heuristic", "0"}};
   const PlanResult one = planPath(s, checker, opt);
   EXPECT_FALSE(one.solved) << "member 0 alone now finds it: pick a harder scenario for this test";
   opt.threads = 2;
@@ -172,4 +174,10 @@ TEST(ConnectRrtStar, PortfolioMembersRunDifferentHybridAStarSearches) {
   ASSERT_TRUE(two.solved) << two.message;
   EXPECT_TRUE(verifyPath(two.path, s).valid);
   expectExactlyAtGoal(two, s);
+  opt.threads = 1;
+  opt.params.clear();
+  const PlanResult guided = planPath(s, checker, opt);
+  ASSERT_TRUE(guided.solved) << guided.message;
+  EXPECT_TRUE(verifyPath(guided.path, s).valid);
+  expectExactlyAtGoal(guided, s);
 }

@@ -19,8 +19,10 @@ namespace ezlift::planner {
 class SeededInformedRRTstar;
 
 /// `connect-rrtstar`: solve() runs a DubinsRRTConnect and (with `hybrid_astar`) a
-/// DubinsHybridAStar by turns in growing slices of termination checks until one finds a path,
-/// then `restarts` more RRT-Connect searches from fresh trees, then an OMPL informed RRT* on the
+/// DubinsHybridAStar (with its obstacle-aware heuristic, `astar.obstacle_heuristic`, on by
+/// default) by turns in growing slices of termination checks until one finds a path, then the
+/// other search (or, after hybrid A*'s path, hybrid A* with the Dubins heuristic alone) for an
+/// allowance, then `restarts` more RRT-Connect searches from fresh trees, then an OMPL informed RRT* on the
 /// same problem until the termination condition. Every path found is shortcut (shortcutPath),
 /// locally optimised (perturbWaypoints) and seeds RRT*'s tree. All solutions go to the problem
 /// definition, which keeps the cheapest; the intermediate-solution callback sees strictly
@@ -88,6 +90,10 @@ class ConnectThenRRTstar : public ompl::base::Planner {
 
   static constexpr std::uint64_t kRestartFactor = 2;
   static constexpr std::uint64_t kMinRestartEvaluations = 256;
+  // When hybrid A* found the first path with its obstacle-aware heuristic, the same search with
+  // the Dubins heuristic alone gets this many times the restarts' allowance (of 1 and 4, 4 gave
+  // the shorter paths at 1 s: docs/benchmarks.md).
+  static constexpr std::uint64_t kPlainAStarAllowanceFactor = 4;
   static constexpr std::uint64_t kFirstSlice = 64;
   // Hybrid A*'s slice is this many times RRT-Connect's, so hybrid A* gets about 4/5 of the
   // time (why 8: docs/design_notes.md).

@@ -16,11 +16,15 @@
 
 namespace ezlift::planner {
 
+class LiftedCostToGo;
+
 /// Weighted hybrid A* on a RobustDubinsStateSpace. Expands a node (a continuous state) by a
 /// left turn, a straight and a right turn at the maximum rate, each of arc length `step`; keeps a
 /// child when the motion validator accepts its motion (in its flying direction) and it is the
 /// cheapest state of its grid cell (`cell` LU in x and y, 2π / `headings` in ψ). Orders nodes by
 /// g + weight · h (g: LU flown, h: obstacle-free Dubins distance to the nearest goal state) and
+/// (with `obstacle_heuristic`: the larger of h and an obstacle-aware cost-to-go over the lifted
+/// space, planner/src/lifted_cost_to_go.h) and
 /// ends with the first free exact Dubins *shot* to a goal state, so every edge is a checked
 /// forward Dubins motion and the path ends exactly at a goal state. Deterministic (draws no
 /// random numbers). Resolution complete only: an exhausted grid is refined up to `refinements`
@@ -30,7 +34,7 @@ class DubinsHybridAStar : public ompl::base::Planner {
  public:
   /// The state space must be a RobustDubinsStateSpace (throws std::invalid_argument otherwise at
   /// setup()). Declares the parameters `step`, `cell`, `headings`, `weight`, `shot_every`,
-  /// `refinements` and `near_obstacle_states`.
+  /// `refinements`, `near_obstacle_states` and `obstacle_heuristic`.
   explicit DubinsHybridAStar(const ompl::base::SpaceInformationPtr& si);
   ~DubinsHybridAStar() override;
 
@@ -77,6 +81,13 @@ class DubinsHybridAStar : public ompl::base::Planner {
   void setShotEvery(unsigned int every);
   /// See setShotEvery.
   unsigned int getShotEvery() const { return shot_every_; }
+  /// Orders nodes by the larger of the Dubins distance and an obstacle-aware cost-to-go (a
+  /// Dijkstra over a grid of the lifted space with cells twice `cell`, built once per goal set
+  /// when a search begins and kept until clear(); default false). Changing it drops a search
+  /// under way: the next solve() starts afresh.
+  void setObstacleHeuristic(bool on);
+  /// See setObstacleHeuristic.
+  bool getObstacleHeuristic() const { return obstacle_heuristic_; }
 
   /// How many times an exhausted search starts over on a finer grid (default 4; see the class
   /// comment). Throws std::invalid_argument above kMaxRefinements.
@@ -168,6 +179,8 @@ class DubinsHybridAStar : public ompl::base::Planner {
   unsigned int level_capacity_ = 1;   // states per cell near obstacles at the current level
   std::uint64_t expanded_ = 0;
   std::shared_ptr<ompl::geometric::PathGeometric> last_path_;
+  bool obstacle_heuristic_ = false;
+  std::shared_ptr<const LiftedCostToGo> cost_to_go_;  // built for goals_ (obstacle_heuristic)
 };
 
 }  // namespace ezlift::planner
