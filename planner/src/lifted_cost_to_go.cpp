@@ -18,6 +18,12 @@ namespace ob = ompl::base;
 
 namespace {
 
+/// floor(t) clamped to [0, n - 1]; NaN gives 0 (an index into a grid axis of n > 0 cells).
+std::int64_t clampedIndex(double t, std::int64_t n) {
+  const double c = std::floor(t);
+  return static_cast<std::int64_t>(std::clamp(std::isnan(c) ? 0.0 : c, 0.0, static_cast<double>(n - 1)));
+}
+
 /// The neighbour offset (cells) whose direction is nearest to `theta` among the 24 cells within
 /// two of the centre; ties go to the shorter offset.
 std::array<int, 2> offsetNearest(double theta) {
@@ -145,22 +151,12 @@ std::size_t LiftedCostToGo::index(std::int64_t ix, std::int64_t iy, std::int64_t
   return static_cast<std::size_t>((ih * ny_ + iy) * nx_ + ix);
 }
 
-std::int64_t LiftedCostToGo::column(double x) const {
-  const double c = std::floor((x - x0_) / cell_);
-  return static_cast<std::int64_t>(std::clamp(std::isnan(c) ? 0.0 : c, 0.0, static_cast<double>(nx_ - 1)));
-}
+std::int64_t LiftedCostToGo::column(double x) const { return clampedIndex((x - x0_) / cell_, nx_); }
 
-std::int64_t LiftedCostToGo::row(double y) const {
-  const double c = std::floor((y - y0_) / cell_);
-  return static_cast<std::int64_t>(std::clamp(std::isnan(c) ? 0.0 : c, 0.0, static_cast<double>(ny_ - 1)));
-}
+std::int64_t LiftedCostToGo::row(double y) const { return clampedIndex((y - y0_) / cell_, ny_); }
 
 std::int64_t LiftedCostToGo::bin(double psi) const {
-  const double per_bin = geometry::kTwoPi / headings_;
-  const double b = std::floor(geometry::wrapToTwoPi(psi) / per_bin);
-  const auto h = static_cast<std::int64_t>(headings_);
-  const auto k = static_cast<std::int64_t>(std::clamp(std::isnan(b) ? 0.0 : b, 0.0, static_cast<double>(h - 1)));
-  return k;
+  return clampedIndex(geometry::wrapToTwoPi(psi) / (geometry::kTwoPi / headings_), static_cast<std::int64_t>(headings_));
 }
 
 double LiftedCostToGo::at(const geometry::LiftedState& state) const {
