@@ -1,9 +1,11 @@
 #include "ezlift/planner/connect_then_rrtstar.h"
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -27,6 +29,7 @@ ConnectThenRRTstar::ConnectThenRRTstar(const ob::SpaceInformationPtr& si)
     : ob::Planner(si, "ConnectThenRRTstar"),
       connect_(std::make_shared<DubinsRRTConnect>(si)),
       astar_(std::make_shared<DubinsHybridAStar>(si)),
+      coarse_astar_(std::make_shared<DubinsHybridAStar>(si)),
       optimiser_(std::make_shared<SeededInformedRRTstar>(si)) {
   // Its hybrid A* takes turns with RRT-Connect for the first path: one coarse grid and one state
   // per cell (astar.refinements 1, astar.near_obstacle_states 1). The standalone planner's deeper
@@ -38,6 +41,12 @@ ConnectThenRRTstar::ConnectThenRRTstar(const ob::SpaceInformationPtr& si)
   // on 41 slow scenarios of the Monte Carlo study it brought 39 first paths under 0.1 s instead
   // of 32 (docs/benchmarks.md). After such a first path the Dubins-heuristic search runs too.
   astar_->setObstacleHeuristic(true);
+  // The coarse hybrid A* (`coarse_astar`; its parameters follow astar_'s: syncCoarseAStar) has
+  // cells, primitives and heading bins kCoarseFactor times astar_'s, the Dubins heuristic alone
+  // and no refinement. Standalone, on the 53 scenarios of issue 19's Monte Carlo study with no
+  // first path by 0.1 s, it found 17 paths and exhausted its grid on the others, in 44 ms on
+  // average; taking turns here it brought 21 and 18 of them (seeds 1 and 2) under 0.1 s instead of
+  // 12 and 6 (docs/benchmarks.md).
   specs_.recognizedGoal = ob::GOAL_SAMPLEABLE_REGION;
   specs_.directed = true;
   specs_.optimizingPaths = true;
@@ -47,6 +56,7 @@ ConnectThenRRTstar::ConnectThenRRTstar(const ob::SpaceInformationPtr& si)
   params().include(connect_->params(), "connect");
   params().include(astar_->params(), "astar");
   declareParam<bool>("hybrid_astar", this, &ConnectThenRRTstar::setHybridAStar, &ConnectThenRRTstar::getHybridAStar, "0,1");
+  declareParam<bool>("coarse_astar", this, &ConnectThenRRTstar::setCoarseAStar, &ConnectThenRRTstar::getCoarseAStar, "0,1");
   declareParam<unsigned int>("restarts", this, &ConnectThenRRTstar::setRestarts, &ConnectThenRRTstar::getRestarts, "0:1:64");
   declareParam<unsigned int>("perturbation_rounds", this, &ConnectThenRRTstar::setPerturbationRounds,
                              &ConnectThenRRTstar::getPerturbationRounds, "0:10:1000");
@@ -68,6 +78,7 @@ void ConnectThenRRTstar::setProblemDefinition(const ob::ProblemDefinitionPtr& pd
   ob::Planner::setProblemDefinition(pdef);
   connect_->setProblemDefinition(pdef);
   astar_->setProblemDefinition(pdef);
+  coarse_astar_->setProblemDefinition(pdef);
   optimiser_->setProblemDefinition(pdef);
 }
 
@@ -78,7 +89,28 @@ void ConnectThenRRTstar::setup() {
   if (const auto grid = neighborGridFor(*si_)) optimiser_->setDubinsNeighbors(*grid);
   connect_->setup();
   astar_->setup();
+  syncCoarseAStar();
+  coarse_astar_->setup();
   optimiser_->setup();
+}
+
+void ConnectThenRRTstar::syncCoarseAStar() {
+  // The parameters that are not scaled: `astar.`'s values, set only where they differ (a setter
+  // may drop a search under way).
+  static const std::set<std::string> kOwn{"cell", "step", "headings", "refinements", "obstacle_heuristic"};
+  ob::ParamSet& coarse = coarse_astar_->params();
+  for (const auto& [name, param] : astar_->params().getParams()) {
+    if (kOwn.count(name) > 0) continue;
+    const std::string value = param->getValue();
+    if (coarse.getParams().at(name)->getValue() != value && !coarse.setParam(name, value)) {
+      throw std::logic_error("ConnectThenRRTstar: the coarse hybrid A* refused " + name + " = " + value);
+    }
+  }
+  coarse_astar_->setCell(kCoarseFactor * astar_->getCell());
+  coarse_astar_->setStep(kCoarseFactor * astar_->getStep());
+  coarse_astar_->setHeadings(std::max(1u, astar_->getHeadings() / kCoarseFactor));
+  coarse_astar_->setRefinements(kCoarseRefinements);
+  coarse_astar_->setObstacleHeuristic(false);
 }
 
 void ConnectThenRRTstar::allocateRandomGenerators() { optimiser_->allocateSampler(); }
@@ -87,11 +119,13 @@ void ConnectThenRRTstar::clear() {
   ob::Planner::clear();
   connect_->clear();
   astar_->clear();
+  coarse_astar_->clear();
   optimiser_->clear();
 }
 
 ob::PlannerStatus ConnectThenRRTstar::solve(const ob::PlannerTerminationCondition& ptc) {
   checkValidity();
+  syncCoarseAStar();  // `astar.` parameters set after setup()
   // The caller's callback sees a decreasing sequence of costs: the first path, then RRT*'s
   // solutions only where they improve on the best so far.
   const ob::ReportIntermediateSolutionFn report = pdef_->getIntermediateSolutionCallback();
@@ -115,14 +149,22 @@ ob::PlannerStatus ConnectThenRRTstar::solve(const ob::PlannerTerminationConditio
     ++evaluations;
     return ptc();
   });
-  // The first path: RRT-Connect and hybrid A* take turns, in slices of termination checks that
-  // double each round, until one finds a path. RRT-Connect is the faster of the two on most
+  // The first path: RRT-Connect and the hybrid A* searches take turns, in slices of termination
+  // checks that double each round, until one finds a path. RRT-Connect is the fastest on most
   // scenarios; hybrid A* gets through narrow passages (corridors along the domain edge) that
-  // random trees reach only by luck, and its path is usually the shorter. Each search resumes
-  // where its last slice stopped, so the pair costs at most about twice the faster one.
+  // random trees reach only by luck, and its path is usually the shorter. The coarse search
+  // finds wide-enough passages in a fraction of the fine one's time, or exhausts its grid soon
+  // and drops out. Each search resumes where its last slice stopped, so the turns cost at
+  // most a constant factor over the fastest.
+  struct AStarRun {
+    DubinsHybridAStar& planner;
+    std::uint64_t slice_factor;
+    bool live;  // false once it has exhausted its grids
+    bool found = false;
+  };
+  std::array<AStarRun, 2> searches{AStarRun{*astar_, kAStarSliceFactor, hybrid_astar_},
+                                   AStarRun{*coarse_astar_, kCoarseAStarSliceFactor, hybrid_astar_ && coarse_astar_on_}};
   std::vector<og::PathGeometric> found;
-  bool astar_live = hybrid_astar_;  // false once hybrid A* has exhausted its grid
-  bool astar_found = false;
   for (std::uint64_t slice = kFirstSlice; found.empty() && !ptc; slice = std::min(2 * slice, kMaxSlice)) {
     const std::uint64_t until = evaluations + slice;
     const ob::PlannerTerminationCondition capped([&] { return counted() || evaluations > until; });
@@ -132,38 +174,48 @@ ob::PlannerStatus ConnectThenRRTstar::solve(const ob::PlannerTerminationConditio
       break;
     }
     if (c != ob::PlannerStatus::TIMEOUT) return c;  // no valid start or goal state, or no known goal type
-    if (!astar_live || ptc) continue;
-    const std::uint64_t astar_until = evaluations + kAStarSliceFactor * slice;
-    const ob::PlannerTerminationCondition astar_capped([&] { return counted() || evaluations > astar_until; });
-    const ob::PlannerStatus a = astar_->solve(astar_capped);
-    if (a == ob::PlannerStatus::EXACT_SOLUTION) {
-      found.push_back(*astar_->lastSolutionPath());
-      astar_found = true;
-    } else if (a != ob::PlannerStatus::TIMEOUT) {
-      astar_live = false;
+    for (AStarRun& search : searches) {
+      if (!search.live || ptc) continue;
+      const std::uint64_t astar_until = evaluations + search.slice_factor * slice;
+      const ob::PlannerTerminationCondition astar_capped([&] { return counted() || evaluations > astar_until; });
+      const ob::PlannerStatus a = search.planner.solve(astar_capped);
+      if (a == ob::PlannerStatus::EXACT_SOLUTION) {
+        found.push_back(*search.planner.lastSolutionPath());
+        search.found = true;
+        break;
+      }
+      if (a != ob::PlannerStatus::TIMEOUT) search.live = false;
     }
   }
-  if (ptc || found.empty()) return found.empty() ? ob::PlannerStatus::TIMEOUT : ob::PlannerStatus::EXACT_SOLUTION;
+  if (found.empty()) return ob::PlannerStatus::TIMEOUT;
+  // The first path is shortcut, optimised and reported at once: the searches below may take
+  // the rest of a short budget.
+  seedOptimiser(found, ptc);
+  found.clear();
+  if (ptc) return ob::PlannerStatus::EXACT_SOLUTION;
   // More paths, in other homotopy classes, for the informed RRT* to refine side by side: the
-  // search that did not find the first path gets to finish, then `restarts` fresh RRT-Connect
+  // searches that did not find the first path get to finish, then `restarts` fresh RRT-Connect
   // searches; each is allowed kRestartFactor times the first path's effort (at least
   // kMinRestartEvaluations).
   const std::uint64_t allowance = std::max<std::uint64_t>(kMinRestartEvaluations, kRestartFactor * evaluations);
-  const auto withAllowance = [&](const std::function<ob::PlannerStatus(const ob::PlannerTerminationCondition&)>& run) {
-    const std::uint64_t until = evaluations + allowance;
+  const auto withAllowance = [&](std::uint64_t evaluations_allowed,
+                                 const std::function<ob::PlannerStatus(const ob::PlannerTerminationCondition&)>& run) {
+    const std::uint64_t until = evaluations + evaluations_allowed;
     return run(ob::PlannerTerminationCondition([&] { return counted() || evaluations > until; }));
   };
-  if (astar_live && !astar_found &&
-      withAllowance([&](const auto& c) { return astar_->solve(c); }) == ob::PlannerStatus::EXACT_SOLUTION) {
-    found.push_back(*astar_->lastSolutionPath());
+  for (AStarRun& search : searches) {
+    if (!search.live || search.found || ptc) continue;
+    if (withAllowance(allowance, [&](const auto& c) { return search.planner.solve(c); }) == ob::PlannerStatus::EXACT_SOLUTION) {
+      found.push_back(*search.planner.lastSolutionPath());
+    }
   }
-  if (astar_found && astar_->getObstacleHeuristic() && !ptc) {
+  if (searches[0].found && astar_->getObstacleHeuristic() && !ptc) {
     // The obstacle-aware heuristic finds a first path much sooner in narrow passages, but keeps
     // clear of the zones where the shortest paths graze them, and the optimiser rarely moves a
-    // path into another gap: the same search with the Dubins heuristic alone, for the allowance.
+    // path into another gap: the same search with the Dubins heuristic alone, for
+    // kPlainAStarAllowanceFactor times the allowance.
     astar_->setObstacleHeuristic(false);
-    const std::uint64_t until = evaluations + kPlainAStarAllowanceFactor * allowance;
-    if (astar_->solve(ob::PlannerTerminationCondition([&] { return counted() || evaluations > until; })) ==
+    if (withAllowance(kPlainAStarAllowanceFactor * allowance, [&](const auto& c) { return astar_->solve(c); }) ==
         ob::PlannerStatus::EXACT_SOLUTION) {
       found.push_back(*astar_->lastSolutionPath());
     }
@@ -171,7 +223,7 @@ ob::PlannerStatus ConnectThenRRTstar::solve(const ob::PlannerTerminationConditio
   }
   for (unsigned int r = 0; r < restarts_ && !ptc; ++r) {
     connect_->clear();
-    if (withAllowance([&](const auto& c) { return connect_->solve(c); }) == ob::PlannerStatus::EXACT_SOLUTION) {
+    if (withAllowance(allowance, [&](const auto& c) { return connect_->solve(c); }) == ob::PlannerStatus::EXACT_SOLUTION) {
       found.push_back(*connect_->lastSolutionPath());
     }
   }
@@ -209,6 +261,7 @@ void ConnectThenRRTstar::getPlannerData(ob::PlannerData& data) const {
   ob::Planner::getPlannerData(data);
   connect_->getPlannerData(data);
   astar_->getPlannerData(data);
+  coarse_astar_->getPlannerData(data);
   optimiser_->getPlannerData(data);
 }
 

@@ -1,6 +1,7 @@
 // connect-rrtstar (planner/connect_then_rrtstar.h) through planPath, with both checkers.
 // Part of the test_plan program (tests/CMakeLists.txt).
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
@@ -35,6 +36,23 @@ Scenario guardedCornerScenario() {
     s.zones.push_back(EngagementZone::cardioid(c, 0.15));
   }
   return s;
+}
+
+// A scenario of the Monte Carlo study (`ezlift generate --zones ZONES --seed SEED`).
+Scenario studyScenario(std::size_t zones, std::uint64_t seed) {
+  GeneratorOptions gen;
+  gen.zones = zones;
+  gen.seed = seed;
+  return generateScenario(gen);
+}
+
+// connect-rrtstar bounded by `iterations` (per member), seed 1.
+PlanOptions connectRrtStarFor(std::uint64_t iterations) {
+  PlanOptions opt;
+  opt.planner = "connect-rrtstar";
+  opt.iterations = iterations;
+  opt.seed = 1;
+  return opt;
 }
 
 }  // namespace
@@ -150,21 +168,32 @@ TEST(ConnectRrtStar, RestartsSeedRrtStarWithShortcutPaths) {
   }
 }
 
+// The coarse hybrid A* (cells, primitives and heading bins twice hybrid A*'s) finds the gap of
+// a Monte Carlo tail scenario (N = 24, scenario 187 of study seed 1) within iterations where
+// RRT-Connect and the fine hybrid A* have not; its path verifies and ends at the goal.
+TEST(ConnectRrtStar, CoarseHybridAStarFindsAWideEnoughGapSooner) {
+  const Scenario s = studyScenario(24, 15208308095255212238ull);
+  const AnalyticChecker checker(s.zones, s.domain);
+  PlanOptions opt = connectRrtStarFor(10000);
+  opt.params = {{"coarse_astar", "0"}};
+  const PlanResult fine = planPath(s, checker, opt);
+  EXPECT_FALSE(fine.solved) << "found without the coarse search: pick a harder scenario for this test";
+  opt.params.clear();
+  const PlanResult coarse = planPath(s, checker, opt);
+  ASSERT_TRUE(coarse.solved) << coarse.message;
+  EXPECT_TRUE(verifyPath(coarse.path, s).valid);
+  expectExactlyAtGoal(coarse, s);
+}
+
 // The portfolio's members are different searches: member 1's hybrid A* weighs its heuristic
 // twice as much as member 0's, and gets through a narrow passage of the Monte Carlo study's tail
 // (N = 32, scenario 15 of study seed 1) that member 0 alone misses within the same iterations
 // when hybrid A* has the Dubins heuristic alone. (Before, member 1 searched with RRT-Connect
 // alone and missed it too.) With the obstacle-aware heuristic (the default) one member finds it.
 TEST(ConnectRrtStar, PortfolioMembersRunDifferentHybridAStarSearches) {
-  GeneratorOptions gen;
-  gen.zones = 32;
-  gen.seed = 12228674126931887138ull;  // `ezlift generate --zones 32 --seed 12228674126931887138`
-  const Scenario s = generateScenario(gen);
+  const Scenario s = studyScenario(32, 12228674126931887138ull);
   const AnalyticChecker checker(s.zones, s.domain);
-  PlanOptions opt;
-  opt.planner = "connect-rrtstar";
-  opt.iterations = 30000;  // per member
-  opt.seed = 1;
+  PlanOptions opt = connectRrtStarFor(30000);
   opt.stop_at_first_solution = true;
   opt.params = {{"astar.obstacle_heuristic", "0"}};
   const PlanResult one = planPath(s, checker, opt);

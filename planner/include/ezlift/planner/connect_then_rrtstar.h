@@ -20,17 +20,18 @@ class SeededInformedRRTstar;
 
 /// `connect-rrtstar`: solve() runs a DubinsRRTConnect and (with `hybrid_astar`) a
 /// DubinsHybridAStar (with its obstacle-aware heuristic, `astar.obstacle_heuristic`, on by
-/// default) by turns in growing slices of termination checks until one finds a path, then the
-/// other search (or, after hybrid A*'s path, hybrid A* with the Dubins heuristic alone) for an
-/// allowance, then `restarts` more RRT-Connect searches from fresh trees, then an OMPL informed RRT* on the
-/// same problem until the termination condition. Every path found is shortcut (shortcutPath),
-/// locally optimised (perturbWaypoints) and seeds RRT*'s tree. All solutions go to the problem
-/// definition, which keeps the cheapest; the intermediate-solution callback sees strictly
-/// decreasing costs. Every edge is a forward Dubins motion checked in its flying direction.
+/// default) and a coarse one (`coarse_astar`) by turns in growing slices of termination checks
+/// until one finds a path, then the other searches (and, after hybrid A*'s path, hybrid A* with
+/// the Dubins heuristic alone) for an allowance, then `restarts` more RRT-Connect searches from
+/// fresh trees, then an OMPL informed RRT* on the same problem until the termination condition.
+/// Every path found is shortcut (shortcutPath), locally optimised (perturbWaypoints) and seeds
+/// RRT*'s tree. All solutions go to the problem definition, which keeps the cheapest; the
+/// intermediate-solution callback sees strictly decreasing costs. Every edge is a forward Dubins
+/// motion checked in its flying direction.
 ///
 /// Parameters: InformedRRTstar's OMPL names (ezlift's RRT* defaults apply), `restarts`,
-/// `perturbation_rounds`, `hybrid_astar`, RRT-Connect's with the prefix `connect.` and hybrid
-/// A*'s with the prefix `astar.`. The budget is the termination condition only, and every
+/// `perturbation_rounds`, `hybrid_astar`, `coarse_astar`, RRT-Connect's with the prefix
+/// `connect.` and hybrid A*'s with the prefix `astar.` (the coarse search's follow them). The budget is the termination condition only, and every
 /// allowance is counted in termination checks: an iteration-bounded run is deterministic, and a
 /// run with budget B passes through the state of a run with budget b < B. Not thread-safe (one
 /// solve at a time).
@@ -70,6 +71,16 @@ class ConnectThenRRTstar : public ompl::base::Planner {
   void setHybridAStar(bool use) { hybrid_astar_ = use; }
   /// See setHybridAStar.
   bool getHybridAStar() const { return hybrid_astar_; }
+  /// Whether a second, coarse hybrid A* takes turns too when `hybrid_astar` is on (default
+  /// true): cells, primitive length and heading bins kCoarseFactor times `astar.`'s (its other
+  /// parameters are `astar.`'s), the Dubins heuristic alone, no refinement. It finds a path
+  /// through passages wide enough for its grid in a fraction of the fine search's time, and
+  /// exhausts its grid soon where they are not.
+  void setCoarseAStar(bool use) { coarse_astar_on_ = use; }
+  /// See setCoarseAStar.
+  bool getCoarseAStar() const { return coarse_astar_on_; }
+  /// The coarse hybrid A*'s scale over `astar.`'s cell, step and heading bins.
+  static constexpr unsigned int kCoarseFactor = 2;
   /// Creates now the random generator solve() would otherwise create when its first path is
   /// found (informed RRT*'s sampler, whose seed comes from OMPL's process-wide sequence; see
   /// ompl_seed.h), so that planners made and prepared on one thread in a fixed order take their
@@ -87,6 +98,8 @@ class ConnectThenRRTstar : public ompl::base::Planner {
   // as a chain of its tree.
   void seedOptimiser(std::vector<ompl::geometric::PathGeometric>& paths,
                      const ompl::base::PlannerTerminationCondition& ptc);
+  // Gives the coarse hybrid A* astar_'s parameters, scaled (see setCoarseAStar).
+  void syncCoarseAStar();
 
   static constexpr std::uint64_t kRestartFactor = 2;
   static constexpr std::uint64_t kMinRestartEvaluations = 256;
@@ -98,14 +111,21 @@ class ConnectThenRRTstar : public ompl::base::Planner {
   // Hybrid A*'s slice is this many times RRT-Connect's, so hybrid A* gets about 4/5 of the
   // time (why 8: docs/design_notes.md).
   static constexpr std::uint64_t kAStarSliceFactor = 8;
+  // The coarse hybrid A*'s slice, in RRT-Connect's (of 4, 8 and 16, 8 brought the most first
+  // paths under 0.1 s) and its refinements (1 was slower: its finer grid took turns from the
+  // fine search).
+  static constexpr std::uint64_t kCoarseAStarSliceFactor = 8;
+  static constexpr unsigned int kCoarseRefinements = 0;
   static constexpr std::uint64_t kMaxSlice = std::uint64_t{1} << 40;
   bool hybrid_astar_ = true;
+  bool coarse_astar_on_ = true;
   unsigned int restarts_ = 3;
   unsigned int perturbation_rounds_ = 40;
   ompl::RNG rng_;
 
   std::shared_ptr<DubinsRRTConnect> connect_;
   std::shared_ptr<DubinsHybridAStar> astar_;
+  std::shared_ptr<DubinsHybridAStar> coarse_astar_;
   std::shared_ptr<SeededInformedRRTstar> optimiser_;
 };
 
