@@ -174,8 +174,9 @@ bool DubinsHybridAStar::beginSearch(const ob::PlannerTerminationCondition& ptc) 
   }
   if (goals_.empty()) return false;
   if (obstacle_heuristic_ && !cost_to_go_) {
-    cost_to_go_ = std::make_shared<const LiftedCostToGo>(
-        *si_, std::vector<const ob::State*>(goals_.begin(), goals_.end()), 2.0 * cell_, headings_);
+    // The field guides and proves nothing: fewer heading cells than it needs still get its bins.
+    cost_to_go_ = std::make_shared<const LiftedCostToGo>(*si_, std::vector<const ob::State*>(goals_.begin(), goals_.end()),
+                                                         2.0 * cell_, std::max(LiftedCostToGo::kMinHeadings, headings_));
   }
   expanded_ = 0;
   restartAt(0);

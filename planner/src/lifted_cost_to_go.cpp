@@ -7,6 +7,7 @@
 #include <limits>
 #include <queue>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "ezlift/geometry/angle.h"
@@ -53,7 +54,9 @@ LiftedCostToGo::LiftedCostToGo(const ob::SpaceInformation& si, const std::vector
   if (space == nullptr) throw std::invalid_argument("LiftedCostToGo needs a RobustDubinsStateSpace");
   if (goals.empty()) throw std::invalid_argument("LiftedCostToGo needs a goal state");
   if (!(std::isfinite(cell) && cell > 0.0)) throw std::invalid_argument("LiftedCostToGo: cell must be a finite length > 0");
-  if (headings < 4) throw std::invalid_argument("LiftedCostToGo: headings must be at least 4");
+  if (headings < kMinHeadings) {
+    throw std::invalid_argument("LiftedCostToGo: headings must be at least " + std::to_string(kMinHeadings));
+  }
   const ob::RealVectorBounds& b = space->getBounds();
   const double width = std::max(b.high[0] - b.low[0], 0.0), height = std::max(b.high[1] - b.low[1], 0.0);
   headings_ = static_cast<unsigned int>(std::min<std::size_t>(headings, kMaxCells));

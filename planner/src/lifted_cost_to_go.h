@@ -42,9 +42,11 @@ class LiftedCostToGo {
   static constexpr double kBlockedFactor = 4.0;
   /// The share of a turn's arc length that turning in place costs (0 and 1 were slower).
   static constexpr double kTurnWeight = 0.5;
+  /// The fewest heading bins accepted.
+  static constexpr unsigned int kMinHeadings = 4;
 
   /// Builds the field for the goal states `goals` (cost 0 in their cells) on the bounds of
-  /// `si`'s RobustDubinsStateSpace, with cells of at least `cell` LU and `headings` bins (≥ 4).
+  /// `si`'s RobustDubinsStateSpace, with cells of at least `cell` LU and `headings` bins (≥ kMinHeadings).
   /// Preconditions: `si` is set up, its space is a RobustDubinsStateSpace, `goals` is not empty,
   /// `cell` > 0. Throws std::invalid_argument otherwise.
   LiftedCostToGo(const ompl::base::SpaceInformation& si, const std::vector<const ompl::base::State*>& goals,

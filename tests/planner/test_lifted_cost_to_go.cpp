@@ -4,6 +4,7 @@
 // theatre; and hybrid A* with it returns verified paths after far fewer expansions.
 #include <cmath>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -118,4 +119,23 @@ TEST(LiftedCostToGo, HybridAStarWithItExpandsLessBehindTheWall) {
   // Measured: 18513 termination checks with the Dubins heuristic alone, 49 with the field (with
   // kBlockedFactor 8; the order of magnitude is what this asserts).
   EXPECT_LT(10 * expanded[1], expanded[0]);
+}
+
+// Every `headings` that hybrid A* accepts works with the field (which keeps at least
+// kMinHeadings bins); connect-rrtstar's coarse search halves it (1 stays 1).
+TEST(LiftedCostToGo, HybridAStarWithFewHeadingCellsStillPlans) {
+  const Scenario s = wallScenario(false);
+  const AnalyticChecker checker(s.zones, s.domain);
+  for (const char* planner : {"hybrid-astar", "connect-rrtstar"}) {
+    for (const char* headings : {"1", "2", "3"}) {
+      PlanOptions opt;
+      opt.planner = planner;
+      opt.iterations = 2000;  // connect-rrtstar: RRT-Connect's first path, then hybrid A*'s allowance
+      opt.params = {{std::string(planner) == "hybrid-astar" ? "headings" : "astar.headings", headings}};
+      if (std::string(planner) == "hybrid-astar") opt.params.push_back({"obstacle_heuristic", "1"});
+      const PlanResult r = planPath(s, checker, opt);
+      ASSERT_TRUE(r.solved) << planner << " headings " << headings << ": " << r.message;
+      EXPECT_TRUE(verifyPath(r.path, s).valid) << planner << " headings " << headings;
+    }
+  }
 }
