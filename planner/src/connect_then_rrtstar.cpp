@@ -31,10 +31,11 @@ ConnectThenRRTstar::ConnectThenRRTstar(const ob::SpaceInformationPtr& si)
       astar_(std::make_shared<DubinsHybridAStar>(si)),
       coarse_astar_(std::make_shared<DubinsHybridAStar>(si)),
       optimiser_(std::make_shared<SeededInformedRRTstar>(si)) {
-  // Its hybrid A* takes turns with RRT-Connect for the first path: one coarse grid and one state
-  // per cell (astar.refinements 1, astar.near_obstacle_states 1). The standalone planner's deeper
-  // refinement schedule kept hybrid A* searching where it used to give up, and so took slices
-  // from RRT-Connect: first paths came up to 3x later on some N = 24 scenarios.
+  // Its fine hybrid A* takes turns with RRT-Connect for the first path: its first grid, one
+  // refinement and one state per cell (astar.refinements 1, astar.near_obstacle_states 1). The
+  // standalone planner's deeper refinement schedule kept hybrid A* searching where it used to
+  // give up, and so took slices from RRT-Connect: first paths came up to 3x later on some N = 24
+  // scenarios.
   astar_->setRefinements(1);
   astar_->setNearObstacleStates(1);
   // And the obstacle-aware heuristic (astar.obstacle_heuristic; planner/src/lifted_cost_to_go.h):

@@ -75,7 +75,7 @@ class ConnectThenRRTstar : public ompl::base::Planner {
   /// true): cells, primitive length and heading bins kCoarseFactor times `astar.`'s (its other
   /// parameters are `astar.`'s), the Dubins heuristic alone, no refinement. It finds a path
   /// through passages wide enough for its grid in a fraction of the fine search's time, and
-  /// exhausts its grid soon where they are not.
+  /// exhausts its grid soon where no gap is wide enough.
   void setCoarseAStar(bool use) { coarse_astar_on_ = use; }
   /// See setCoarseAStar.
   bool getCoarseAStar() const { return coarse_astar_on_; }
