@@ -4,8 +4,10 @@
 #include <cmath>
 #include <cstdlib>
 #include <map>
+#include <memory>
 #include <stdexcept>
 
+#include <ompl/base/SpaceInformation.h>
 #include <ompl/geometric/planners/fmt/FMT.h>
 #include <ompl/geometric/planners/informedtrees/ABITstar.h>
 #include <ompl/geometric/planners/informedtrees/AITstar.h>
@@ -20,6 +22,7 @@
 #include "ezlift/planner/dubins_hybrid_astar.h"
 #include "ezlift/planner/dubins_rrt_connect.h"
 #include "ezlift/planner/planner_param_bounds.h"
+#include "ezlift/planner/robust_dubins_state_space.h"
 #include "dubins_nearest_neighbors.h"
 
 namespace ezlift::planner {
@@ -187,6 +190,17 @@ ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPt
     }
   }
   return planner;
+}
+
+void checkPlannerParams(const std::string& name, const std::vector<PlannerParam>& params) {
+  auto space = std::make_shared<RobustDubinsStateSpace>(0.1);
+  ob::RealVectorBounds bounds(2);
+  bounds.setLow(0.0);
+  bounds.setHigh(1.0);
+  space->setBounds(bounds);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([](const ob::State*) { return true; });
+  (void)makePlanner(name, si, params);
 }
 
 }  // namespace ezlift::planner

@@ -3,6 +3,7 @@
 #include "ezlift/geometry/bez_range.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -26,6 +27,7 @@ using Json = nlohmann::json;
 namespace {
 
 constexpr const char* kDiscreteSuffix = "+discrete";
+constexpr char kParamSeparator = ':';
 
 std::vector<std::string> splitList(const std::string& text) {
   std::vector<std::string> out;
@@ -70,13 +72,19 @@ const char* unitName(BudgetUnit u) { return u == BudgetUnit::kSeconds ? "seconds
 }  // namespace
 
 PlannerVariant parsePlannerVariant(const std::string& text, const std::string& field) {
+  if (std::any_of(text.begin(), text.end(), [](unsigned char c) { return std::isspace(c) || c == '/' || c == ','; })) {
+    throw InputError("<argument>", field, "planner variant '" + text + "' contains a space, '/' or ','");
+  }
+  // NAME[+discrete][:KEY=VALUE]...
+  const std::size_t colon = text.find(kParamSeparator);
+  const std::string head = text.substr(0, colon);
   PlannerVariant v;
-  v.name = text;
+  v.name = head;
   const std::string suffix = kDiscreteSuffix;
-  if (text.size() > suffix.size() && text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0) {
-    v.name = text.substr(0, text.size() - suffix.size());
+  if (head.size() > suffix.size() && head.compare(head.size() - suffix.size(), suffix.size(), suffix) == 0) {
+    v.name = head.substr(0, head.size() - suffix.size());
     v.validation = planner::MotionValidation::kDiscrete;
-  } else if (text.find('+') != std::string::npos) {
+  } else if (head.find('+') != std::string::npos) {
     throw InputError("<argument>", field, "unknown planner variant '" + text + "' (the only suffix is +discrete)");
   }
   const auto& names = planner::plannerNames();
@@ -84,6 +92,27 @@ PlannerVariant parsePlannerVariant(const std::string& text, const std::string& f
     std::string known;
     for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
     throw InputError("<argument>", field, "unknown planner '" + v.name + "' (known: " + known + ", each optionally +discrete)");
+  }
+  for (std::size_t at = colon; at != std::string::npos;) {
+    const std::size_t next = text.find(kParamSeparator, at + 1);
+    const std::string item = text.substr(at + 1, next == std::string::npos ? std::string::npos : next - at - 1);
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size()) {
+      throw InputError("<argument>", field, "planner variant '" + text + "': expected KEY=VALUE after ':', got '" + item + "'");
+    }
+    const std::string key = item.substr(0, eq);
+    for (const auto& p : v.params) {
+      if (p.first == key) throw InputError("<argument>", field, "planner variant '" + text + "' sets '" + key + "' twice");
+    }
+    v.params.emplace_back(key, item.substr(eq + 1));
+    at = next;
+  }
+  if (!v.params.empty()) {
+    try {
+      planner::checkPlannerParams(v.name, v.params);
+    } catch (const InputError& e) {
+      throw InputError("<argument>", field, "planner variant '" + text + "': " + e.reason());
+    }
   }
   return v;
 }

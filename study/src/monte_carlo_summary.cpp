@@ -242,10 +242,14 @@ std::string summaryTable(const StudySummary& s) {
     << (seconds ? "s" : "iterations") << "; feasibility: " << s.protocol.filter_planner << " (analytic) with budget "
     << s.protocol.filter_budget.key
     << (s.protocol.feasibility == Feasibility::kAnySolved ? ", or solved by any trial" : "") << "\n";
+  // The first column fits the longest configuration label (planner parameters make long ones).
+  std::size_t label_width = 22;
+  for (const auto& r : s.rows) label_width = std::max(label_width, configurationLabel(r.planner, r.threads).size() + 2);
+  const int label_w = static_cast<int>(label_width);
   for (const auto& z : s.per_zone_count) {
     o << "\nN = " << z.zones << ": " << (z.scenarios_decided - z.infeasible) << " of " << z.scenarios_decided
       << " decided scenarios feasible (" << z.infeasible << " infeasible, recorded; " << s.protocol.scenarios << " in the protocol)\n";
-    o << std::left << std::setw(22) << "planner" << std::setw(10) << "checker" << std::setw(9) << "budget" << std::setw(18)
+    o << std::left << std::setw(label_w) << "planner" << std::setw(10) << "checker" << std::setw(9) << "budget" << std::setw(18)
       << "success" << std::setw(26) << "mean length +- 95% CI" << std::setw(10) << "vs best" << std::setw(12) << "first sol" << std::setw(11)
       << "time spent" << std::setw(11) << "checks/s"
       << "paper success %\n";
@@ -260,7 +264,7 @@ std::string summaryTable(const StudySummary& s) {
         length = fixed(*r.mean_length, 4);
         length += r.ci95_half_width ? " +- " + fixed(*r.ci95_half_width, 4) : " (n=1)";
       }
-      o << std::left << std::setw(22) << configurationLabel(r.planner, r.threads) << std::setw(10) << r.checker
+      o << std::left << std::setw(label_w) << configurationLabel(r.planner, r.threads) << std::setw(10) << r.checker
         << std::setw(9) << r.budget.key
         << std::setw(18) << success << std::setw(26) << length << std::setw(10)
         << (r.mean_excess_over_best ? "+" + fixed(100.0 * *r.mean_excess_over_best, 2) + "%" : "-") << std::setw(12)

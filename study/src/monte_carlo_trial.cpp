@@ -238,6 +238,7 @@ planner::PlanOptions studyPlanOptions(const MonteCarloProtocol& protocol, const 
                              std::uint32_t seed, unsigned int threads) {
   planner::PlanOptions o;
   o.planner = variant.name;
+  o.params = variant.params;
   o.threads = threads;
   o.motion_validation = variant.validation;
   o.seed = seed;

@@ -171,6 +171,30 @@ if /usr/bin/python3 -c 'import matplotlib, numpy' 2>/dev/null; then
   [ -s "$TMP/a/figures/montecarlo.png" ] && [ -s "$TMP/a/figures/montecarlo.svg" ] && ok || bad "summary drew no Monte Carlo plots"
 fi
 
+# ---- planner configurations: NAME:KEY=VALUE, each trial planned as `ezlift plan --param` would ----
+run study-configurations 0 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 300 --iterations --filter-budget 300 \
+  --planners rrtconnect,rrtconnect:range=0.05:restart_after=0 --checkers analytic --out "$TMP/cfg" --quiet
+python3 - "$TMP/cfg/trials.jsonl" > "$TMP/cfg_seed" <<'EOF' && ok || bad "configurations: trial lines"
+import json, sys
+lines = {j["planner"]: j for j in map(json.loads, open(sys.argv[1]))}
+assert sorted(lines) == ["rrtconnect", "rrtconnect:range=0.05:restart_after=0"], lines
+print(lines["rrtconnect"]["scenario_seed"], lines["rrtconnect"]["seed"],
+      lines["rrtconnect:range=0.05:restart_after=0"]["budgets"]["300"].get("length", "none"))
+EOF
+read -r cfg_scen cfg_seed cfg_len < "$TMP/cfg_seed"
+"$EZ" generate --zones 4 --seed "$cfg_scen" --output "$TMP/cfg_scen.json" -q
+"$EZ" plan --scenario "$TMP/cfg_scen.json" --planner rrtconnect --param range=0.05 --param restart_after=0 \
+  --iterations 300 --seed "$cfg_seed" --output "$TMP/cfg_plan.json" -q
+cfg_plan_len=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1])).get("length", "none"))' "$TMP/cfg_plan.json" 2>/dev/null || echo none)
+[ "$cfg_len" = "$cfg_plan_len" ] && ok || bad "configuration trial length $cfg_len != plan --param's $cfg_plan_len"
+run summary-configurations 0 "$EZ" montecarlo summary "$TMP/cfg"
+grep -q "rrtconnect:range=0.05:restart_after=0" "$TMP/out" && ok || bad "summary has no row of the configuration"
+run bad-configuration-key 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 1 --planners rrtconnect:warp=1 --out "$TMP/x5"
+grep -q -- "--planners.*no parameter 'warp'" "$TMP/err" && ok || bad "bad-configuration-key message: $(cat "$TMP/err")"
+[ -e "$TMP/x5" ] && bad "bad-configuration-key created its directory" || ok
+run bad-configuration-value 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 1 --planners rrtconnect:range=-1 --out "$TMP/x5"
+run bad-configuration-form 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 1 --planners rrtconnect:range --out "$TMP/x5"
+
 # ---- bad input: one line, exit 2, nothing run ----
 run bad-planner 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 1 --planners rrtstar,warp --out "$TMP/x1"
 [ -e "$TMP/x1" ] && bad "bad-planner created its directory" || ok

@@ -69,6 +69,41 @@ TEST(MonteCarloProtocol, ValidationNamesTheField) {
   EXPECT_TRUE(budgetsFromOneRun("rrtstar"));
 }
 
+TEST(MonteCarloProtocol, PlannerConfigurationsCarryCheckedParameters) {
+  const PlannerVariant v = parsePlannerVariant("connect-rrtstar:coarse_astar=0:astar.weight=2");
+  EXPECT_EQ(v.name, "connect-rrtstar");
+  EXPECT_EQ(v.validation, MotionValidation::kPieces);
+  const std::vector<ezlift::planner::PlannerParam> want = {{"coarse_astar", "0"}, {"astar.weight", "2"}};
+  EXPECT_EQ(v.params, want);
+  const PlannerVariant d = parsePlannerVariant("rrtstar+discrete:range=0.2");
+  EXPECT_EQ(d.name, "rrtstar");
+  EXPECT_EQ(d.validation, MotionValidation::kDiscrete);
+  EXPECT_EQ(d.params, (std::vector<ezlift::planner::PlannerParam>{{"range", "0.2"}}));
+  EXPECT_TRUE(parsePlannerVariant("rrtstar").params.empty());
+  // Refused up front, naming the field: the form, the planner's own keys and ranges.
+  for (const char* bad : {"rrtstar:", "rrtstar:range", "rrtstar:=1", "rrtstar:range=", "rrtstar:range=0.2:", "rrtstar:bogus=1",
+                          "rrtstar:range=-1", "rrtstar:range=0.2:range=0.3", "rrtstar: range=1", "rrtstar:range=1/2",
+                          "connect-rrtstar:coarse_astar=maybe", "rrtstar:range=0.2+discrete", "warp:range=1"}) {
+    try {
+      parsePlannerVariant(bad, "planners");
+      FAIL() << "accepted " << bad;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "planners") << bad;
+    }
+  }
+  // A study of two configurations of one planner; its protocol.json keeps them as written.
+  MonteCarloProtocol p = smallProtocol();
+  p.planners = {"connect-rrtstar", "connect-rrtstar:coarse_astar=0"};
+  EXPECT_NO_THROW(validateProtocol(p));
+  EXPECT_EQ(protocolFromJson(protocolToJson(p), "x.json").planners, p.planners);
+  p.filter_planner = "connect-rrtstar:coarse_astar=0";
+  EXPECT_NO_THROW(validateProtocol(p));
+  EXPECT_EQ(studyPlanOptions(p, parsePlannerVariant(p.planners[1]), 1.0, 7).params,
+            (std::vector<ezlift::planner::PlannerParam>{{"coarse_astar", "0"}}));
+  p.planners = {"connect-rrtstar:restarts=99"};
+  EXPECT_THROW(validateProtocol(p), InputError);
+}
+
 TEST(MonteCarloProtocol, JsonRoundTripAndDifference) {
   const MonteCarloProtocol p = smallProtocol();
   const MonteCarloProtocol q = protocolFromJson(protocolToJson(p), "x.json");

@@ -158,7 +158,7 @@ int main(int argc, char** argv) {
   mc_cmd->add_option("--zones", mc.zones, "Zone counts N, comma-separated (e.g. 4,8,16,20,24)");
   mc_cmd->add_option("--scenarios", mc.scenarios, "Scenarios M per N (default 50)");
   mc_cmd->add_option("--budgets", mc.budgets, "Budgets, comma-separated, in s (or iterations with --iterations); results keyed as written");
-  mc_cmd->add_option("--planners", mc.planners, "Planners, comma-separated; NAME+discrete = OMPL's discrete motion validator (rrtstar+discrete: the paper's baseline)");
+  mc_cmd->add_option("--planners", mc.planners, "Planners, comma-separated; NAME+discrete = OMPL's discrete motion validator (rrtstar+discrete: the paper's baseline); NAME:KEY=VALUE[:KEY=VALUE...] = with planner parameters as plan --param takes them (connect-rrtstar:coarse_astar=0), to compare configurations side by side");
   mc_cmd->add_option("--checkers", mc.checkers, "Checkers, comma-separated: " + geometry::checkerNameList(", ", ", ") + " (default " + geometry::checkerKindName(geometry::kDefaultCheckerKind) + ")");
   mc_cmd->add_option("--seed", mc.seed, "Study seed (default 1): scenario k of size N is the same everywhere");
   mc_cmd->add_option("--filter-budget", mc.filter_budget, "Budget of the feasibility reference run (default 10 s, or 5000 iterations)");

@@ -40,4 +40,9 @@ bool needsPlanarCostHeuristic(const std::string& name);
 ompl::base::PlannerPtr makePlanner(const std::string& name, const ompl::base::SpaceInformationPtr& si,
                                    const std::vector<PlannerParam>& params = {});
 
+/// Throws what makePlanner(name, si, params) throws, for any problem: the planner is made on a
+/// throwaway Dubins space over the unit square (no problem, no setup()) and discarded. For
+/// checking a configuration before it is used, e.g. a Monte Carlo study's planner variants.
+void checkPlannerParams(const std::string& name, const std::vector<PlannerParam>& params);
+
 }  // namespace ezlift::planner

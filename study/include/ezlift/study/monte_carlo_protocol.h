@@ -37,16 +37,22 @@ struct Budget {
   double value = 0.0;  ///< seconds or iterations, > 0 (an integer for iterations)
 };
 
-/// A planner of the study: an ezlift planner name (planner_factory.h) and its motion validation.
-/// Written "NAME" (sound piece-wise motion checks) or "NAME+discrete" (OMPL's discrete motion
-/// validator, the paper's set-up; "rrtstar+discrete" is the paper-style baseline).
+/// A planner of the study: an ezlift planner name (planner_factory.h), its motion validation and
+/// its parameters. Written "NAME" (sound piece-wise motion checks) or "NAME+discrete" (OMPL's
+/// discrete motion validator, the paper's set-up; "rrtstar+discrete" is the paper-style
+/// baseline), then any number of ":KEY=VALUE" planner parameters as `ezlift plan --param` takes
+/// them ("connect-rrtstar:coarse_astar=0:astar.weight=2"), so that configurations of one planner
+/// are compared in one study, their trials side by side on the same scenarios and seeds.
 struct PlannerVariant {
   std::string name;  ///< one of planner::plannerNames()
   planner::MotionValidation validation = planner::MotionValidation::kPieces;  ///< kDiscrete for "NAME+discrete"
+  std::vector<planner::PlannerParam> params;  ///< the ":KEY=VALUE" parameters, in order (planner::PlanOptions::params)
 };
 
-/// Parses "NAME" or "NAME+discrete". Throws InputError("<argument>", field, ...) for an unknown
-/// planner or suffix.
+/// Parses "NAME[+discrete][:KEY=VALUE]...". Throws InputError("<argument>", field, ...) for an
+/// unknown planner or suffix, a space, '/' or ',' anywhere (the text is a study key and a list
+/// item), an entry that is not KEY=VALUE, a key set twice, or parameters the planner refuses
+/// (planner::checkPlannerParams, as `ezlift plan --param` would).
 PlannerVariant parsePlannerVariant(const std::string& text, const std::string& field = "--planners");
 
 /// True when one run at the largest budget gives every smaller budget's result as a prefix (see
