@@ -58,6 +58,8 @@ ConnectThenRRTstar::ConnectThenRRTstar(const ob::SpaceInformationPtr& si)
   params().include(astar_->params(), "astar");
   declareParam<bool>("hybrid_astar", this, &ConnectThenRRTstar::setHybridAStar, &ConnectThenRRTstar::getHybridAStar, "0,1");
   declareParam<bool>("coarse_astar", this, &ConnectThenRRTstar::setCoarseAStar, &ConnectThenRRTstar::getCoarseAStar, "0,1");
+  declareParam<unsigned int>("coarse_shifted_grids", this, &ConnectThenRRTstar::setCoarseShiftedGrids,
+                             &ConnectThenRRTstar::getCoarseShiftedGrids, "0:1:1000000");
   declareParam<unsigned int>("restarts", this, &ConnectThenRRTstar::setRestarts, &ConnectThenRRTstar::getRestarts, "0:1:64");
   declareParam<unsigned int>("perturbation_rounds", this, &ConnectThenRRTstar::setPerturbationRounds,
                              &ConnectThenRRTstar::getPerturbationRounds, "0:10:1000");
@@ -66,6 +68,13 @@ ConnectThenRRTstar::ConnectThenRRTstar(const ob::SpaceInformationPtr& si)
 void ConnectThenRRTstar::setRestarts(unsigned int restarts) {
   if (restarts > kMaxRestarts) throw std::invalid_argument("restarts must be at most " + std::to_string(kMaxRestarts));
   restarts_ = restarts;
+}
+
+void ConnectThenRRTstar::setCoarseShiftedGrids(unsigned int grids) {
+  if (grids > DubinsHybridAStar::kMaxShiftedGrids) {
+    throw std::invalid_argument("coarse_shifted_grids must be at most " + std::to_string(DubinsHybridAStar::kMaxShiftedGrids));
+  }
+  coarse_shifted_grids_ = grids;
 }
 
 void ConnectThenRRTstar::setPerturbationRounds(unsigned int rounds) {
@@ -98,7 +107,7 @@ void ConnectThenRRTstar::setup() {
 void ConnectThenRRTstar::syncCoarseAStar() {
   // The parameters that are not scaled: `astar.`'s values, set only where they differ (a setter
   // may drop a search under way).
-  static const std::set<std::string> kOwn{"cell", "step", "headings", "refinements", "obstacle_heuristic"};
+  static const std::set<std::string> kOwn{"cell", "step", "headings", "refinements", "obstacle_heuristic", "shifted_grids"};
   ob::ParamSet& coarse = coarse_astar_->params();
   for (const auto& [name, param] : astar_->params().getParams()) {
     if (kOwn.count(name) > 0) continue;
@@ -112,6 +121,7 @@ void ConnectThenRRTstar::syncCoarseAStar() {
   coarse_astar_->setHeadings(std::max(1u, astar_->getHeadings() / kCoarseFactor));
   coarse_astar_->setRefinements(kCoarseRefinements);
   coarse_astar_->setObstacleHeuristic(false);
+  coarse_astar_->setShiftedGrids(coarse_shifted_grids_);
 }
 
 void ConnectThenRRTstar::allocateRandomGenerators() { optimiser_->allocateSampler(); }

@@ -55,6 +55,8 @@ DubinsHybridAStar::DubinsHybridAStar(const ob::SpaceInformationPtr& si) : ob::Pl
                              &DubinsHybridAStar::getNearObstacleStates, "1:1:16");
   declareParam<unsigned int>("shot_every", this, &DubinsHybridAStar::setShotEvery, &DubinsHybridAStar::getShotEvery,
                              "1:1:1000000");
+  declareParam<unsigned int>("shifted_grids", this, &DubinsHybridAStar::setShiftedGrids,
+                             &DubinsHybridAStar::getShiftedGrids, "0:1:1000000");
   declareParam<bool>("obstacle_heuristic", this, &DubinsHybridAStar::setObstacleHeuristic,
                      &DubinsHybridAStar::getObstacleHeuristic, "0,1");
 }
@@ -112,6 +114,13 @@ void DubinsHybridAStar::setNearObstacleStates(unsigned int states) {
   near_obstacle_states_ = states;
 }
 
+void DubinsHybridAStar::setShiftedGrids(unsigned int grids) {
+  if (grids > kMaxShiftedGrids) {
+    throw std::invalid_argument("shifted_grids must be at most " + std::to_string(kMaxShiftedGrids));
+  }
+  shifted_grids_ = grids;
+}
+
 void DubinsHybridAStar::setup() {
   ob::Planner::setup();
   RobustDubinsStateSpace::of(si_, "DubinsHybridAStar");
@@ -143,9 +152,9 @@ DubinsHybridAStar::CellKey DubinsHybridAStar::cellKey(const ob::State* state) co
     return static_cast<std::int64_t>(std::clamp(std::floor((v - low) / level_cell_), -kLimit, kLimit));
   };
   const double per_cell = geometry::kTwoPi / level_headings_;
-  auto ih = static_cast<std::uint32_t>(std::floor(geometry::wrapToTwoPi(s.psi) / per_cell));
+  auto ih = static_cast<std::uint32_t>(std::floor(geometry::wrapToTwoPi(s.psi + shift_psi_ * per_cell) / per_cell));
   if (ih >= level_headings_) ih = 0;  // ψ rounding to 2π
-  return {index(s.x, bounds.low[0]), index(s.y, bounds.low[1]), ih};
+  return {index(s.x + shift_x_ * level_cell_, bounds.low[0]), index(s.y + shift_y_ * level_cell_, bounds.low[1]), ih};
 }
 
 double DubinsHybridAStar::heuristic(const ob::State* state, std::size_t* goal_index) const {
@@ -179,7 +188,7 @@ bool DubinsHybridAStar::beginSearch(const ob::PlannerTerminationCondition& ptc) 
                                                          2.0 * cell_, std::max(LiftedCostToGo::kMinHeadings, headings_));
   }
   expanded_ = 0;
-  restartAt(0);
+  shiftTo(0);
   return true;
 }
 
@@ -188,7 +197,7 @@ void DubinsHybridAStar::restartAt(unsigned int level) {
   freeNodes();
   level_ = level;
   const double scale = std::pow(kRefinementFactor, static_cast<double>(level));
-  level_cell_ = cell_ * scale;
+  level_cell_ = cell_ * grid_scale_ * scale;
   level_headings_ = static_cast<unsigned int>(
       std::min<double>(kMaxHeadings, std::ceil(headings_ / scale - 1e-9)));
   level_capacity_ = std::min<unsigned int>(near_obstacle_states_, 1u << std::min(level, 4u));
@@ -197,7 +206,27 @@ void DubinsHybridAStar::restartAt(unsigned int level) {
   expanded_ = expanded;
 }
 
-double DubinsHybridAStar::currentStep() const { return step_ * std::pow(kRefinementFactor, static_cast<double>(level_)); }
+void DubinsHybridAStar::shiftTo(unsigned int grid) {
+  grid_ = grid;
+  // Roberts' R4 sequence: point k is frac(1/2 + k / φ^i), i = 1 … 4, with φ the real root of
+  // x^5 = x + 1. Grid 0 is the unshifted one.
+  constexpr double kPhi = 1.1673039782614187;
+  const auto coordinate = [&](int i) {
+    if (grid == 0) return 0.5;
+    const double a = 1.0 / std::pow(kPhi, i);
+    const double v = 0.5 + static_cast<double>(grid) * a;
+    return v - std::floor(v);
+  };
+  shift_x_ = grid == 0 ? 0.0 : coordinate(1);
+  shift_y_ = grid == 0 ? 0.0 : coordinate(2);
+  shift_psi_ = grid == 0 ? 0.0 : coordinate(3);
+  grid_scale_ = std::pow(2.0, coordinate(4) - 0.5);
+  restartAt(0);
+}
+
+double DubinsHybridAStar::currentStep() const {
+  return step_ * grid_scale_ * std::pow(kRefinementFactor, static_cast<double>(level_));
+}
 
 bool DubinsHybridAStar::admits(const CellKey& key, double g, unsigned int capacity) const {
   const auto it = cells_.find(key);
@@ -274,10 +303,17 @@ ob::PlannerStatus DubinsHybridAStar::solve(const ob::PlannerTerminationCondition
     while (!next) {
       if (open_.empty()) {
         // The grid is exhausted. One state per cell can prune the only state that fits a narrow
-        // passage: search again with shorter primitives (finer in position and heading).
-        if (level_ >= refinements_) break;
-        restartAt(level_ + 1);
+        // passage: search again with shorter primitives (finer in position and heading), then
+        // on shifted grids.
+        if (level_ < refinements_) {
+          restartAt(level_ + 1);
+        } else if (grid_ < shifted_grids_) {
+          shiftTo(grid_ + 1);
+        } else {
+          break;
+        }
         step = currentStep();
+        continue;
       }
       const std::size_t top = open_.top().second;
       open_.pop();

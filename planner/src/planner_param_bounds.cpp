@@ -53,8 +53,10 @@ const std::map<std::string, PlannerParamBound>& bounds() {
       {"refinements", {0, 8, false, true}},
       {"near_obstacle_states", {1, 16, false, true}},
       {"shot_every", {1, 1000000, false, true}},
+      {"shifted_grids", {0, 1000000, false, true}},
       // ezlift's connect-rrtstar
       {"restarts", {0, 64, false, true}},
+      {"coarse_shifted_grids", {0, 1000000, false, true}},
       {"perturbation_rounds", {0, 1000, false, true}},
   };
   return table;

@@ -185,6 +185,22 @@ TEST(ConnectRrtStar, CoarseHybridAStarFindsAWideEnoughGapSooner) {
   expectExactlyAtGoal(coarse, s);
 }
 
+// coarse_shifted_grids reaches the coarse hybrid A* (its first grid is exhausted on N = 32
+// scenario 71, a shifted one gets through: HybridAStar.ShiftedGridsFindWhatTheFirstGridPruned),
+// and the path is verified as any other; out of range is refused.
+TEST(ConnectRrtStar, CoarseShiftedGridsPlanVerifiedPaths) {
+  const Scenario s = studyScenario(32, 16404741031934408464ull);
+  const AnalyticChecker checker(s.zones, s.domain);
+  PlanOptions opt = connectRrtStarFor(24000);
+  opt.params = {{"coarse_shifted_grids", "1000"}};
+  const PlanResult r = planPath(s, checker, opt);
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_TRUE(verifyPath(r.path, s).valid);
+  expectExactlyAtGoal(r, s);
+  opt.params = {{"coarse_shifted_grids", "1000001"}};
+  EXPECT_THROW(planPath(s, checker, opt), InputError);
+}
+
 // The portfolio's members are different searches: member 1's hybrid A* weighs its heuristic
 // twice as much as member 0's, and gets through a narrow passage of the Monte Carlo study's tail
 // (N = 32, scenario 15 of study seed 1) that member 0 alone misses within the same iterations

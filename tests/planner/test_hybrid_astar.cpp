@@ -250,6 +250,59 @@ TEST(HybridAStar, RefinementScheduleFindsTheNarrowPassageTheDefaultGridPrunes) {
   EXPECT_LE(*refined.first_solution_s, refined.planning_s + 1e-9);
 }
 
+TEST(HybridAStar, ShiftedGridsFindWhatTheFirstGridPruned) {
+  // Scenario 71 of N = 32 in issue 19's Monte Carlo study (study seed 1), on connect-rrtstar's
+  // coarse grid (0.03 LU cells, 0.04 LU primitives, 16 heading bins, no refinement): the first
+  // grid is exhausted; the same grid shifted by fractions of a cell and scaled keeps the states
+  // that get through.
+  const Scenario s = generated(32, 16404741031934408464ull);
+  const AnalyticChecker checker(s.zones, s.domain);
+  std::vector<PlannerParam> params{{"cell", "0.03"}, {"step", "0.04"}, {"headings", "16"}, {"refinements", "0"},
+                                   {"near_obstacle_states", "1"}};
+  const PlanResult first_grid = planAStar(s, checker, params);
+  EXPECT_FALSE(first_grid.solved);
+  params.emplace_back("shifted_grids", "1000");
+  const PlanResult r = planAStar(s, checker, params);
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_TRUE(verifyPath(r.path, s).valid);
+  EXPECT_TRUE(checkPlannedPath(PlannedPath{r.path, r.path_pieces}, s, checker).empty());
+  expectExactlyAtGoal(r, s);
+  // Deterministic: no random numbers.
+  const PlanResult again = planAStar(s, checker, params);
+  ASSERT_TRUE(again.solved);
+  EXPECT_EQ(again.length, r.length);
+  // Through the planner's API: every edge a checked forward motion, found on a shifted grid.
+  const HybridProblem problem(s);
+  const auto planner = problem.planner(0.04);
+  planner->setCell(0.03);
+  planner->setHeadings(16);
+  planner->setRefinements(0);
+  planner->setNearObstacleStates(1);
+  planner->setShiftedGrids(1000);
+  ASSERT_EQ(planner->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
+  EXPECT_GE(planner->shiftedGridsSearched(), 1u);
+  const og::PathGeometric& p = *planner->lastSolutionPath();
+  for (std::size_t i = 1; i < p.getStateCount(); ++i) EXPECT_TRUE(problem.si->checkMotion(p.getState(i - 1), p.getState(i)));
+}
+
+TEST(HybridAStar, EveryShiftedGridOfABoxedInStartExhausts) {
+  Scenario s;
+  for (int i = 0; i <= 12; ++i) {
+    const double a = i * kPi / 24;
+    s.zones.push_back(EngagementZone::cardioid({0.35 * std::cos(a), 0.35 * std::sin(a)}, 0.15, 0.149));
+  }
+  const HybridProblem problem(s);
+  const auto planner = problem.planner(0.04);
+  planner->setRefinements(0);
+  planner->setShiftedGrids(5);
+  EXPECT_EQ(planner->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::ABORT);
+  EXPECT_EQ(planner->shiftedGridsSearched(), 5u);
+  EXPECT_FALSE(problem.pdef->hasSolution());
+  // The next call searches afresh, from the unshifted grid.
+  EXPECT_EQ(planner->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::ABORT);
+  EXPECT_EQ(planner->shiftedGridsSearched(), 5u);
+}
+
 TEST(HybridAStar, Parameters) {
   const Scenario s = generated(24, 4);
   const AnalyticChecker checker(s.zones, s.domain);
@@ -257,7 +310,8 @@ TEST(HybridAStar, Parameters) {
                                                                    {{"headings", "64"}, {"weight", "1"}},
                                                                    {{"weight", "5"}, {"shot_every", "1"}},
                                                                    {{"refinements", "0"}},
-                                                                   {{"near_obstacle_states", "1"}}}) {
+                                                                   {{"near_obstacle_states", "1"}},
+                                                                   {{"shifted_grids", "3"}}}) {
     const PlanResult r = planAStar(s, checker, params);
     ASSERT_TRUE(r.solved) << params.front().first << ": " << r.message;
     EXPECT_TRUE(verifyPath(r.path, s).valid) << params.front().first;
@@ -274,6 +328,8 @@ TEST(HybridAStar, Parameters) {
                                                    {"refinements", "9"},
                                                    {"near_obstacle_states", "0"},
                                                    {"near_obstacle_states", "17"},
+                                                   {"shifted_grids", "1000001"},
+                                                   {"shifted_grids", "-1"},
                                                    {"range", "0.3"}}) {
     EXPECT_THROW(planAStar(s, checker, {bad}), InputError) << bad.first << "=" << bad.second;
   }

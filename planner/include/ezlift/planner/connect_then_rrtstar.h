@@ -79,6 +79,13 @@ class ConnectThenRRTstar : public ompl::base::Planner {
   void setCoarseAStar(bool use) { coarse_astar_on_ = use; }
   /// See setCoarseAStar.
   bool getCoarseAStar() const { return coarse_astar_on_; }
+  /// How many shifted grids the coarse hybrid A* searches after its first one is exhausted
+  /// (DubinsHybridAStar::setShiftedGrids; default 0). Each takes a few tens of milliseconds
+  /// where no gap is wide enough, and some find a passage that the first grid cut off. Throws
+  /// std::invalid_argument above DubinsHybridAStar::kMaxShiftedGrids.
+  void setCoarseShiftedGrids(unsigned int grids);
+  /// See setCoarseShiftedGrids.
+  unsigned int getCoarseShiftedGrids() const { return coarse_shifted_grids_; }
   /// The coarse hybrid A*'s scale over `astar.`'s cell, step and heading bins.
   static constexpr unsigned int kCoarseFactor = 2;
   /// Creates now the random generator solve() would otherwise create when its first path is
@@ -119,6 +126,7 @@ class ConnectThenRRTstar : public ompl::base::Planner {
   static constexpr std::uint64_t kMaxSlice = std::uint64_t{1} << 40;
   bool hybrid_astar_ = true;
   bool coarse_astar_on_ = true;
+  unsigned int coarse_shifted_grids_ = 0;
   unsigned int restarts_ = 3;
   unsigned int perturbation_rounds_ = 40;
   ompl::RNG rng_;

@@ -28,13 +28,13 @@ class LiftedCostToGo;
 /// ends with the first free exact Dubins *shot* to a goal state, so every edge is a checked
 /// forward Dubins motion and the path ends exactly at a goal state. Deterministic (draws no
 /// random numbers). Resolution complete only: an exhausted grid is refined up to `refinements`
-/// times, then solve() returns ABORT. Stops at the first solution (not anytime). Not
+/// times, then searched again on up to `shifted_grids` shifted grids, then solve() returns ABORT. Stops at the first solution (not anytime). Not
 /// thread-safe (one solve at a time).
 class DubinsHybridAStar : public ompl::base::Planner {
  public:
   /// The state space must be a RobustDubinsStateSpace (throws std::invalid_argument otherwise at
   /// setup()). Declares the parameters `step`, `cell`, `headings`, `weight`, `shot_every`,
-  /// `refinements`, `near_obstacle_states` and `obstacle_heuristic`.
+  /// `refinements`, `near_obstacle_states`, `shifted_grids` and `obstacle_heuristic`.
   explicit DubinsHybridAStar(const ompl::base::SpaceInformationPtr& si);
   ~DubinsHybridAStar() override;
 
@@ -99,6 +99,21 @@ class DubinsHybridAStar : public ompl::base::Planner {
   void setNearObstacleStates(unsigned int states);
   /// See setNearObstacleStates.
   unsigned int getNearObstacleStates() const { return near_obstacle_states_; }
+  /// How many times a search whose finest grid is exhausted starts over, at the first level, on
+  /// a shifted grid (default 0): its cells moved by fractions of a cell in x, y and ψ, and its
+  /// primitives and cells scaled by a factor in [2^−1/2, 2^1/2], each grid refined as the first.
+  /// Which states one state per cell prunes depends on where the cell borders fall, so a narrow
+  /// passage that one grid cuts off is often open on another (why: docs/design_notes.md,
+  /// "shifted grids"). The shifts and factors are the points k = 1, 2, … of an additive
+  /// recurrence in four dimensions (Roberts' R4 sequence): deterministic, well spread, no random
+  /// numbers. Throws std::invalid_argument above kMaxShiftedGrids.
+  void setShiftedGrids(unsigned int grids);
+  /// See setShiftedGrids.
+  unsigned int getShiftedGrids() const { return shifted_grids_; }
+  /// The largest accepted shifted_grids.
+  static constexpr unsigned int kMaxShiftedGrids = 1000000;
+  /// Shifted grids searched by the current (or last) search (0 … shifted_grids).
+  unsigned int shiftedGridsSearched() const { return grid_; }
   /// The largest accepted near_obstacle_states.
   static constexpr unsigned int kMaxNearObstacleStates = 16;
   /// Refinement levels of the current (or last) search beyond the first grid (0 … refinements).
@@ -153,6 +168,8 @@ class DubinsHybridAStar : public ompl::base::Planner {
   void push(ompl::base::State* state, std::size_t parent, double g, const CellKey& key, unsigned int capacity);
   /// Starts the search over at refinement level `level` (keeps the expansion count).
   void restartAt(unsigned int level);
+  /// Moves to shifted grid `grid` (0: the unshifted one) at the first level.
+  void shiftTo(unsigned int grid);
   void freeNodes();
   /// The primitive length at the current refinement level (LU).
   double currentStep() const;
@@ -173,6 +190,12 @@ class DubinsHybridAStar : public ompl::base::Planner {
   unsigned int shot_every_ = 16;
   unsigned int refinements_ = 4;
   unsigned int near_obstacle_states_ = 4;
+  unsigned int shifted_grids_ = 0;
+  unsigned int grid_ = 0;          // shifted grid of the current search (0: unshifted)
+  double grid_scale_ = 1.0;        // its factor of step_ and cell_
+  double shift_x_ = 0.0;           // its shifts, as fractions of a cell
+  double shift_y_ = 0.0;
+  double shift_psi_ = 0.0;
   unsigned int level_ = 0;  // refinements done in the current search
   double level_cell_ = 0.015;        // cell_ at the current level
   unsigned int level_headings_ = 32;  // headings_ at the current level
