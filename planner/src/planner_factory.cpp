@@ -163,7 +163,8 @@ ob::PlannerPtr makePlanner(const std::string& name, const ob::SpaceInformationPt
       std::vector<std::string> keys;
       planner->params().getParamNames(keys);
       for (const auto& k : keys) known += (known.empty() ? "" : ", ") + k;
-      throw InputError("<argument>", "--param", "planner '" + name + "' has no parameter '" + key + "' (has: " + known + ")");
+      throw InputError("<argument>", "--param",
+                       "planner '" + name + "' has no parameter '" + key + "' (" + (known.empty() ? "it has none" : "has: " + known) + ")");
     }
     // Every numeric parameter has a declared range (planner_param_bounds.h); OMPL's booleans
     // (range suggestion "0,1") read any text but "1"/"true" as false: no silent false.

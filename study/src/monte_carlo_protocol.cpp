@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -65,6 +66,29 @@ Budget parseOneBudget(const std::string& text, BudgetUnit unit, const std::strin
   }
   if (unit == BudgetUnit::kSeconds && v > 1e6) throw InputError("<argument>", field, "budget '" + text + "' exceeds 1e6 s");
   return {text, v};
+}
+
+// A configuration's identity: its name, motion validation and parameters sorted by key, with
+// numbers as the values they denote ("0.05" = "5e-2") and booleans as 0 / 1. A parameter set to
+// its default still differs from one left out (the defaults are the planner's, not known here).
+std::string canonicalConfiguration(const PlannerVariant& v) {
+  std::vector<planner::PlannerParam> params = v.params;
+  for (auto& [key, value] : params) {
+    if (value == "true") value = "1";
+    if (value == "false") value = "0";
+    char* end = nullptr;
+    const double x = std::strtod(value.c_str(), &end);
+    if (!value.empty() && end == value.c_str() + value.size()) {
+      std::ostringstream out;
+      out.precision(17);
+      out << x;
+      value = out.str();
+    }
+  }
+  std::sort(params.begin(), params.end());
+  std::string out = v.name + (v.validation == planner::MotionValidation::kDiscrete ? "+discrete" : "");
+  for (const auto& [key, value] : params) out += ":" + key + "=" + value;
+  return out;
 }
 
 const char* unitName(BudgetUnit u) { return u == BudgetUnit::kSeconds ? "seconds" : "iterations"; }
@@ -183,15 +207,18 @@ void validateProtocol(const MonteCarloProtocol& p) {
   }
   (void)parseOneBudget(p.filter_budget.key, p.unit, "--filter-budget");
   if (p.planners.empty()) fail("--planners", "expected at least one planner");
-  std::set<std::string> seen;
+  std::map<std::string, std::string> seen_configurations;  // canonical form → as written
   for (const auto& pl : p.planners) {
-    (void)parsePlannerVariant(pl, "--planners");
-    if (!seen.insert(pl).second) fail("--planners", "planner '" + pl + "' is listed twice");
+    const auto [it, fresh] = seen_configurations.try_emplace(canonicalConfiguration(parsePlannerVariant(pl, "--planners")), pl);
+    if (!fresh) {
+      fail("--planners", it->second == pl ? "planner '" + pl + "' is listed twice"
+                                          : "planner '" + pl + "' is the same configuration as '" + it->second + "'");
+    }
   }
   const PlannerVariant filter = parsePlannerVariant(p.filter_planner, "--filter-planner");
   if (filter.validation != planner::MotionValidation::kPieces) fail("--filter-planner", "the reference run must use sound motion checks (no +discrete)");
   if (p.checkers.empty()) fail("--checkers", "expected at least one checker");
-  seen.clear();
+  std::set<std::string> seen;
   for (const auto& c : p.checkers) {
     if (c != "analytic" && c != "mesh") fail("--checkers", "must be 'analytic' or 'mesh', got '" + c + "'");
     if (!seen.insert(c).second) fail("--checkers", "checker '" + c + "' is listed twice");

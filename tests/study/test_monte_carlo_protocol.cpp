@@ -102,6 +102,22 @@ TEST(MonteCarloProtocol, PlannerConfigurationsCarryCheckedParameters) {
             (std::vector<ezlift::planner::PlannerParam>{{"coarse_astar", "0"}}));
   p.planners = {"connect-rrtstar:restarts=99"};
   EXPECT_THROW(validateProtocol(p), InputError);
+  // One configuration written two ways is refused: parameter order, number spelling, booleans.
+  for (const auto& twice : std::vector<std::vector<std::string>>{
+           {"rrtconnect:range=0.05:restart_after=0", "rrtconnect:restart_after=0:range=0.05"},
+           {"rrtconnect:range=0.05", "rrtconnect:range=5e-2"},
+           {"connect-rrtstar:coarse_astar=0", "connect-rrtstar:coarse_astar=false"},
+           {"rrtstar", "rrtstar"}}) {
+    p.planners = twice;
+    try {
+      validateProtocol(p);
+      FAIL() << twice[0] << " and " << twice[1] << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "--planners");
+    }
+  }
+  p.planners = {"rrtconnect:range=0.05", "rrtconnect:range=0.06", "rrtconnect+discrete:range=0.05"};
+  EXPECT_NO_THROW(validateProtocol(p));
 }
 
 TEST(MonteCarloProtocol, JsonRoundTripAndDifference) {
