@@ -81,10 +81,20 @@ using namespace detail;
 void prepareStudyDirectory(const std::string& dir, const MonteCarloProtocol& protocol, const Shard& shard) {
   makeDirectory(dir);
   if (!exists(protocolPath(dir))) {
+    checkStudyDirectory(dir, protocol, shard);  // results without a protocol
+    io::writeFileAtomically(protocolPath(dir), directoryJson(protocol, shard));
+    return;
+  }
+  checkStudyDirectory(dir, protocol, shard);
+}
+
+void checkStudyDirectory(const std::string& dir, const MonteCarloProtocol& protocol, const Shard& shard) {
+  if (!exists(dir)) return;
+  if (!isDirectory(dir)) throw InputError(dir, "(directory)", "exists and is not a directory");
+  if (!exists(protocolPath(dir))) {
     if (exists(trialsPath(dir)) || exists(filterPath(dir))) {
       throw InputError(protocolPath(dir), "(file)", "missing, but the directory holds results: refusing to guess their protocol");
     }
-    io::writeFileAtomically(protocolPath(dir), directoryJson(protocol, shard));
     return;
   }
   const auto [stored, stored_shard] = readStudyDirectory(dir);

@@ -192,6 +192,12 @@ grep -q "rrtconnect:range=0.05:restart_after=0" "$TMP/out" && ok || bad "summary
 run bad-configuration-key 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 1 --planners rrtconnect:warp=1 --out "$TMP/x5"
 grep -q -- "--planners.*no parameter 'warp'" "$TMP/err" && ok || bad "bad-configuration-key message: $(cat "$TMP/err")"
 [ -e "$TMP/x5" ] && bad "bad-configuration-key created its directory" || ok
+# --dry-run refuses what the real run would refuse: another protocol in an existing study.
+run dry-run-other-protocol 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 300 --iterations --filter-budget 300 \
+  --planners rrtconnect --checkers analytic --out "$TMP/cfg" --dry-run
+grep -q "protocol.planners" "$TMP/err" && ok || bad "dry-run-other-protocol message: $(cat "$TMP/err")"
+run dry-run-same-protocol 0 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 300 --iterations --filter-budget 300 \
+  --planners rrtconnect,rrtconnect:range=0.05:restart_after=0 --checkers analytic --out "$TMP/cfg" --dry-run
 run bad-configuration-value 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 1 --planners rrtconnect:range=-1 --out "$TMP/x5"
 run bad-configuration-form 2 "$EZ" montecarlo --zones 4 --scenarios 1 --budgets 1 --planners rrtconnect:range --out "$TMP/x5"
 

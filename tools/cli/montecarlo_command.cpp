@@ -94,6 +94,7 @@ int runMonteCarlo(const MonteCarloOptions& o) {
   s.reference_runs_only = o.reference_runs_only;
   if (o.jobs < 1 || o.jobs > 256) throw InputError("<argument>", "--jobs", "must be in [1, 256]");
   if (o.dry_run) {
+    study::checkStudyDirectory(o.out, p, s.shard);  // a resume the real run would refuse
     const auto scenarios = study::studyScenarios(p, s.shard);
     if (!o.quiet) {
       std::cerr << "ezlift montecarlo: shard " << o.shard << ": " << scenarios.size() << " scenarios, "

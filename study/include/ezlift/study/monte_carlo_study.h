@@ -93,6 +93,11 @@ struct StudyReport {
 /// Throws InputError(DIR/protocol.json, field, reason) on a mismatch or a corrupt file. With
 /// other processes about, call it holding DirectoryLock(DIR) (trials_file.h) (runStudy does).
 void prepareStudyDirectory(const std::string& dir, const MonteCarloProtocol& protocol, const Shard& shard);
+/// What prepareStudyDirectory would refuse, checked without writing anything (`ezlift montecarlo
+/// --dry-run`): nothing when DIR does not exist or holds no protocol.json and no results (a new
+/// study); otherwise the same InputError for a mismatch, a corrupt file or results without a
+/// protocol.json.
+void checkStudyDirectory(const std::string& dir, const MonteCarloProtocol& protocol, const Shard& shard);
 /// Reads DIR/protocol.json. Throws InputError when it is missing or corrupt.
 std::pair<MonteCarloProtocol, Shard> readStudyDirectory(const std::string& dir);
 /// Parses the text of a protocol.json (`path` names it in errors). Pure.
