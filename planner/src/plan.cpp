@@ -134,7 +134,10 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
   result.piece_checks = setup.counters().pieces.load();
 
   if (status != ob::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution()) {
-    result.message = "no exact solution within the budget";
+    // ABORT: the planner gave up before the budget ended (hybrid A*: every grid exhausted).
+    result.message = status == ob::PlannerStatus::ABORT
+                         ? "no exact solution: the planner's search was exhausted before the budget ended"
+                         : "no exact solution within the budget";
     return result;
   }
   detail::acceptSolution(*pdef, scenario, checker, result);

@@ -167,7 +167,8 @@ TEST(HybridAStar, BoxedInStartExhaustsTheGrid) {
   // One refinement: every level of the default schedule exhausts too, only more slowly.
   const PlanResult r = planAStar(s, AnalyticChecker(s.zones, s.domain), {{"refinements", "1"}});
   EXPECT_FALSE(r.solved);
-  EXPECT_FALSE(r.message.empty());
+  // It says that it gave up, not that the budget ran out.
+  EXPECT_NE(r.message.find("exhausted"), std::string::npos) << r.message;
   // Through the planner's API: the open list empties long before the iteration bound.
   const HybridProblem problem(s);
   const auto planner = problem.planner();
