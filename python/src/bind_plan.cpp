@@ -253,7 +253,7 @@ path file `ezlift plan --output` writes.)doc")
         py::arg("time") = py::none(), py::arg("iterations") = py::none(), py::arg("seed") = 1,
         py::arg("params") = py::none(), py::arg("max_error") = 1e-3, py::arg("baseline") = false,
         py::arg("stop_at_first_solution") = false, py::arg("range_scale") = 1.0, py::arg("max_risk") = py::none(),
-        py::arg("threads") = 1, R"doc(
+        py::arg("threads") = 0, R"doc(
 Plans a minimum-time path from the scenario's start to exactly its goal, as `ezlift plan` does.
 
 planner: one of ezlift.planner_names(); checker: 'analytic', 'mesh' (built with max_error) or a
@@ -261,8 +261,9 @@ checker object built for this scenario; time (s, default 1) or iterations (deter
 seed); params: OMPL parameters {name: value}; baseline: OMPL's discrete motion validator (the
 paper's, not sound); range_scale: plan with every zone range scaled by it; max_risk: plan for an
 engagement probability <= max_risk (needs zones with range_sigma; docs/risk.md); threads:
-independent searches at once for connect-rrtstar and rrtconnect (default 1; 0: all hardware
-threads; docs/planners.md says what is then reproducible). The GIL is released while planning. OMPL seeds once per process: only the
+independent searches at once for connect-rrtstar and rrtconnect (default 0: all hardware
+threads; 1 plans on the calling thread, reproducible on every machine with iterations;
+docs/planners.md, "Threads"). The GIL is released while planning. OMPL seeds once per process: only the
 first plan of a process follows its seed (a RuntimeWarning says so for a later, different seed).
 Raises ezlift.InputError for bad options or scenarios, endpoints inside zones.)doc");
   m.def("planner_names", &planner::plannerNames, "The planner names plan() accepts.");

@@ -116,9 +116,9 @@ regression hybrid-offset-domain 20 "0" --scenario "$T/offset.json" --planner hyb
     --planner connect-rrtstar --time 0.1 --states 50 --motions 50 --max-error 0.02 --output "$T/cmp.json" -q
 ) 2>"$T/err" || bad "compare --plan with a free goal heading: exit $?: $(head -c 300 "$T/err")"
 
-# --threads (PlanOptions::threads): 1 is the plan without the flag; 2 with --iterations gives the
-# same path twice (one process each); 2 under a time budget a verified path; bad counts exit 2
-# with one line. The compared part of a path file: its length, checks and everything from
+# --threads (PlanOptions::threads): the plan without the flag is --threads 0, all hardware threads,
+# the count its file records ("threads", absent for 1); 2 with --iterations gives the same path
+# twice (one process each); 2 under a time budget a verified path; bad counts exit 2 with one line. The compared part of a path file: its length, checks and everything from
 # "segments" on (the cost history and first_solution_s hold wall-clock times).
 deterministic() { grep -E '^ "length"|"motions"|"states"' "$1"; sed -n '/"segments"/,$p' "$1"; }
 threads_run() {  # threads_run OUT ARGS...: plan within 20 s, exit 0
@@ -129,8 +129,13 @@ threads_run() {  # threads_run OUT ARGS...: plan within 20 s, exit 0
   [ "$code" -eq 0 ] || bad "plan $*: exit $code: $(head -c 300 "$T/err")"
 }
 threads_run "$T/t0.json" --iterations 400
-threads_run "$T/t1.json" --iterations 400 --threads 1
-[ "$(deterministic "$T/t0.json")" = "$(deterministic "$T/t1.json")" ] || bad "--threads 1 changed the path"
+threads_run "$T/tall.json" --iterations 400 --threads 0
+recorded_threads=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1])).get("threads", 1))' "$T/t0.json")
+threads_run "$T/tk.json" --iterations 400 --threads "$recorded_threads"
+[ "$(deterministic "$T/t0.json")" = "$(deterministic "$T/tall.json")" ] || bad "the default is not --threads 0"
+[ "$(deterministic "$T/t0.json")" = "$(deterministic "$T/tk.json")" ] || bad "the default is not --threads $recorded_threads"
+python3 -c 'import json,os,sys; sys.exit(0 if json.load(open(sys.argv[1])).get("threads", 1) == min(256, os.cpu_count()) else 1)' \
+  "$T/t0.json" || bad "the default ran $recorded_threads searches, not one per hardware thread"
 threads_run "$T/t2a.json" --iterations 400 --threads 2
 threads_run "$T/t2b.json" --iterations 400 --threads 2
 [ -n "$(deterministic "$T/t2a.json")" ] && [ "$(deterministic "$T/t2a.json")" = "$(deterministic "$T/t2b.json")" ] ||

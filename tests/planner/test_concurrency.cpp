@@ -8,6 +8,7 @@
 // thread (pieces with both checkers, the verifier) and must get the answers the planning thread
 // got; the query workloads are compared result by result, bit for bit.
 // (tests/meshes/test_mesh_world.cpp covers concurrent mesh queries alone.)
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstring>
@@ -228,6 +229,27 @@ TEST(Concurrency, PortfolioOfTwoThreadsReturnsAVerifiedPath) {
   }
   EXPECT_LE(by_iterations.iterations, 300u);
   EXPECT_LT(by_time.planning_s, 0.15 + 1.0);  // both threads stopped at the budget (slack for CI load)
+}
+
+// The default (PlanOptions::threads = 0) runs one connect-rrtstar search per hardware thread and
+// one for a planner that runs on one. (That it is the plan of the explicit count for a seed:
+// tests/cli/test_cli_planners.sh, one process per plan, as OMPL seeds once per process.)
+TEST(Concurrency, TheDefaultRunsOneSearchPerHardwareThread) {
+  const Scenario scenario = defaultScenario();
+  const AnalyticChecker analytic(scenario.zones, scenario.domain);
+  planner::PlanOptions opt;
+  EXPECT_EQ(opt.threads, 0u);
+  EXPECT_EQ(opt.planner, "connect-rrtstar");
+  opt.iterations = 300;
+  opt.seed = 11;
+  const planner::PlanResult by_default = planner::planPath(scenario, analytic, opt);
+  ASSERT_TRUE(by_default.solved) << by_default.message;
+  EXPECT_EQ(by_default.threads, planner::hardwarePlanThreads());
+  EXPECT_GE(planner::hardwarePlanThreads(), 1u);
+  EXPECT_LE(planner::hardwarePlanThreads(), std::max(1u, std::thread::hardware_concurrency()));
+  EXPECT_TRUE(verifyPath(by_default.path, scenario).valid);
+  opt.planner = "rrtstar";
+  EXPECT_EQ(planner::planPath(scenario, analytic, opt).threads, 1u);
 }
 
 // A worker's exception stops the others (which poll `stop`) and reaches the caller after every

@@ -52,6 +52,7 @@ PlanOptions connectRrtStarFor(std::uint64_t iterations) {
   opt.planner = "connect-rrtstar";
   opt.iterations = iterations;
   opt.seed = 1;
+  opt.threads = 1;  // one search (the default is all hardware threads)
   return opt;
 }
 

@@ -22,6 +22,7 @@ TEST(PathIo, RoundTripAndStrictness) {
   const AnalyticChecker checker(s.zones, s.domain);
   PlanOptions opt;
   opt.time_budget_s = 0.2 * kBudgetScale;
+  opt.threads = 1;  // one search: the record then has no "threads"
   const PlanResult r = planPath(s, checker, opt);
   ASSERT_TRUE(r.solved);
   const PathRecord rec = makePathRecord(r, s, opt);

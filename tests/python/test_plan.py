@@ -51,9 +51,11 @@ def run_python_plan(out, *args):
 
 @pytest.mark.parametrize("checker", ["analytic", "mesh"])
 def test_same_path_file_as_the_cli(tmp_path, ezlift_binary, checker):
-    assert run_python_plan(tmp_path / "py.json", {"iterations": 1500, "seed": 5, "checker": checker}) == 0
+    """One search (threads=1): the whole file but its wall-clock fields, cost history included."""
+    assert run_python_plan(tmp_path / "py.json", {"iterations": 1500, "seed": 5, "checker": checker,
+                                                  "threads": 1}) == 0
     subprocess.run([ezlift_binary, "plan", "--iterations", "1500", "--seed", "5", "--checker", checker,
-                    "--output", str(tmp_path / "cli.json"), "--quiet"], check=True)
+                    "--threads", "1", "--output", str(tmp_path / "cli.json"), "--quiet"], check=True)
     py_text = (tmp_path / "py.json").read_text()
     cli_text = (tmp_path / "cli.json").read_text()
     assert without_wall_clock(py_text) == without_wall_clock(cli_text)

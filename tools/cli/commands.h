@@ -51,7 +51,7 @@ struct PlanCommandOptions {
   double time_s = 1.0;
   std::optional<std::uint64_t> iterations;
   std::uint32_t seed = 1;
-  unsigned int threads = 1;             ///< PlanOptions::threads (0: all hardware threads)
+  unsigned int threads = 0;             ///< PlanOptions::threads (0, the default: all hardware threads)
   std::vector<std::string> params;      ///< "name=value"
   double max_error = 1e-3;              ///< mesh checker tolerance (LU)
   std::optional<std::string> output;    ///< path JSON

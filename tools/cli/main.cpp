@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
   plan_cmd->add_option("--seed", plan.seed, "Random seed (default 1)")->check(unsignedUpTo(std::numeric_limits<std::uint32_t>::max()));
   plan_cmd->add_option("--threads", plan.threads,
                        "Independent searches at once, for " + planner::portfolioPlannerNames() +
-                           " (default 1; 0: all hardware threads; reproducible with --iterations for a fixed count)")
+                           " (default 0: all hardware threads; 1 is reproducible on every machine with --iterations, K for the same K)")
       ->check(unsignedUpTo(kMaxThreads));
   plan_cmd->add_option("--param", plan.params, "Planner parameter name=value, named as in OMPL (repeatable)");
   plan_cmd->add_option("--max-error", plan.max_error, "Mesh tolerance in LU for --checker mesh (default 1e-3)")->check(kNonEmpty);
