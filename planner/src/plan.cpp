@@ -6,6 +6,10 @@
 #include <string>
 #include <thread>
 
+#ifdef __linux__
+#include <sched.h>
+#endif
+
 #include <ompl/base/ProblemDefinition.h>
 
 #include "ezlift/geometry/path_verifier.h"
@@ -59,7 +63,20 @@ std::string checkPlannedPath(const ControlPath& path, const geometry::Scenario& 
   return recheckPiecesAndVerify(path.pieces(), path, scenario, checker, report);
 }
 
-unsigned int hardwarePlanThreads() { return std::clamp(std::thread::hardware_concurrency(), 1u, kMaxPlanThreads); }
+unsigned int hardwarePlanThreads() {
+  unsigned int count = std::thread::hardware_concurrency();  // 0 when unknown
+#ifdef __linux__
+  // The CPUs this process may run on (taskset, a container's cpuset), as nproc counts them:
+  // more searches than those would only share them.
+  cpu_set_t allowed;
+  CPU_ZERO(&allowed);
+  if (sched_getaffinity(0, sizeof(allowed), &allowed) == 0) {
+    const int usable = CPU_COUNT(&allowed);
+    if (usable > 0 && (count == 0 || static_cast<unsigned int>(usable) < count)) count = static_cast<unsigned int>(usable);
+  }
+#endif
+  return std::clamp(count, 1u, kMaxPlanThreads);
+}
 
 namespace {
 

@@ -134,8 +134,15 @@ recorded_threads=$(python3 -c 'import json,sys; print(json.load(open(sys.argv[1]
 threads_run "$T/tk.json" --iterations 400 --threads "$recorded_threads"
 [ "$(deterministic "$T/t0.json")" = "$(deterministic "$T/tall.json")" ] || bad "the default is not --threads 0"
 [ "$(deterministic "$T/t0.json")" = "$(deterministic "$T/tk.json")" ] || bad "the default is not --threads $recorded_threads"
-python3 -c 'import json,os,sys; sys.exit(0 if json.load(open(sys.argv[1])).get("threads", 1) == min(256, os.cpu_count()) else 1)' \
-  "$T/t0.json" || bad "the default ran $recorded_threads searches, not one per hardware thread"
+python3 -c 'import json,os,sys; sys.exit(0 if json.load(open(sys.argv[1])).get("threads", 1) == min(256, len(os.sched_getaffinity(0))) else 1)' \
+  "$T/t0.json" || bad "the default ran $recorded_threads searches, not one per CPU it may use"
+# Under taskset to one CPU the default is one search (as --threads 1).
+if command -v taskset >/dev/null 2>&1; then
+  threads_run "$T/t1.json" --iterations 400 --threads 1
+  timeout -s KILL $((20 * SCALE)) taskset -c 0 "$E" plan --iterations 400 --seed 4 -q --output "$T/tset.json" 2>"$T/err" ||
+    bad "taskset -c 0 plan: exit $?: $(head -c 300 "$T/err")"
+  [ "$(deterministic "$T/tset.json")" = "$(deterministic "$T/t1.json")" ] || bad "taskset -c 0: not the one-search plan"
+fi
 threads_run "$T/t2a.json" --iterations 400 --threads 2
 threads_run "$T/t2b.json" --iterations 400 --threads 2
 [ -n "$(deterministic "$T/t2a.json")" ] && [ "$(deterministic "$T/t2a.json")" = "$(deterministic "$T/t2b.json")" ] ||

@@ -26,7 +26,9 @@ inline constexpr std::uint64_t kMaxPlanIterations = 10000000;
 inline constexpr unsigned int kMaxPlanThreads = 256;
 
 /// What PlanOptions::threads = 0 means for a portfolio planner: this machine's hardware threads
-/// (std::thread::hardware_concurrency), at least 1 and at most kMaxPlanThreads. Thread-safe.
+/// (std::thread::hardware_concurrency; on Linux at most the CPUs the process may run on, as
+/// `nproc` counts them under taskset or a container's cpuset), at least 1 and at most
+/// kMaxPlanThreads. Thread-safe.
 unsigned int hardwarePlanThreads();
 
 /// What planPath runs and for how long.
