@@ -60,6 +60,8 @@ ConnectThenRRTstar::ConnectThenRRTstar(const ob::SpaceInformationPtr& si)
   declareParam<bool>("coarse_astar", this, &ConnectThenRRTstar::setCoarseAStar, &ConnectThenRRTstar::getCoarseAStar, "0,1");
   declareParam<unsigned int>("coarse_shifted_grids", this, &ConnectThenRRTstar::setCoarseShiftedGrids,
                              &ConnectThenRRTstar::getCoarseShiftedGrids, "0:1:1000000");
+  declareParam<bool>("alternate_heuristics", this, &ConnectThenRRTstar::setAlternateHeuristics,
+                     &ConnectThenRRTstar::getAlternateHeuristics, "0,1");
   declareParam<unsigned int>("restarts", this, &ConnectThenRRTstar::setRestarts, &ConnectThenRRTstar::getRestarts, "0:1:64");
   declareParam<unsigned int>("perturbation_rounds", this, &ConnectThenRRTstar::setPerturbationRounds,
                              &ConnectThenRRTstar::getPerturbationRounds, "0:10:1000");

@@ -227,3 +227,28 @@ TEST(ConnectRrtStar, PortfolioMembersRunDifferentHybridAStarSearches) {
   EXPECT_TRUE(verifyPath(guided.path, s).valid);
   expectExactlyAtGoal(guided, s);
 }
+
+// alternate_heuristics (the default): member 1 of a two-thread portfolio searches with the
+// Dubins heuristic alone where member 0 takes the obstacle-aware one. On a Monte Carlo tail
+// scenario (N = 16, scenario 133 of study seed 1) the obstacle-aware search is led into a pocket
+// (hybrid A* alone: 285191 motion checks to its first path, against 14912 with the Dubins
+// heuristic), so within the same iterations only the portfolio whose members differ in their
+// heuristic finds a path, and it verifies.
+TEST(ConnectRrtStar, PortfolioMembersAlternateTheirHeuristic) {
+  const Scenario s = studyScenario(16, 11294964487437414503ull);
+  const AnalyticChecker checker(s.zones, s.domain);
+  PlanOptions opt = connectRrtStarFor(20000);
+  opt.stop_at_first_solution = true;
+  opt.threads = 2;
+  opt.params = {{"alternate_heuristics", "0"}};
+  const PlanResult same = planPath(s, checker, opt);
+  EXPECT_FALSE(same.solved) << "found with one heuristic: pick a harder scenario for this test";
+  opt.params.clear();
+  const PlanResult alternating = planPath(s, checker, opt);
+  ASSERT_TRUE(alternating.solved) << alternating.message;
+  EXPECT_EQ(alternating.threads, 2u);
+  EXPECT_TRUE(verifyPath(alternating.path, s).valid);
+  expectExactlyAtGoal(alternating, s);
+  opt.params = {{"alternate_heuristics", "2"}};
+  EXPECT_THROW(planPath(s, checker, opt), InputError);
+}

@@ -160,7 +160,9 @@ int runPlan(const PlanCommandOptions& o) {
       std::cerr << ", margin " << formatMargin(record.risk->margin);
       if (record.risk->engagement_probability) std::cerr << ", P " << *record.risk->engagement_probability;
     }
-    std::cerr << " (" << o.planner << ", " << used.name() << " checker, "
+    std::cerr << " (" << o.planner;
+    if (result.threads > 1) std::cerr << " on " << result.threads << " threads";  // the default: all hardware threads
+    std::cerr << ", " << used.name() << " checker, "
               // The time actually spent, then the budget (a planner may stop early: at its first
               // solution or an exhausted search).
               << std::to_string(result.planning_s) << " s spent of "

@@ -86,6 +86,14 @@ class ConnectThenRRTstar : public ompl::base::Planner {
   void setCoarseShiftedGrids(unsigned int grids);
   /// See setCoarseShiftedGrids.
   unsigned int getCoarseShiftedGrids() const { return coarse_shifted_grids_; }
+  /// How the members of a portfolio (planPath with PlanOptions::threads = K > 1) differ beyond
+  /// their random numbers (docs/planners.md, "Threads"). True (default): the odd members' fine
+  /// hybrid A* takes the other heuristic (astar.obstacle_heuristic flipped) and member i weighs
+  /// its heuristic 2^(i/2) times member 0's; false: every member keeps member 0's heuristic and
+  /// member i weighs it 2^i times. No effect on one thread. Read by planPath, not by solve().
+  void setAlternateHeuristics(bool alternate) { alternate_heuristics_ = alternate; }
+  /// See setAlternateHeuristics.
+  bool getAlternateHeuristics() const { return alternate_heuristics_; }
   /// The coarse hybrid A*'s scale over `astar.`'s cell, step and heading bins.
   static constexpr unsigned int kCoarseFactor = 2;
   /// Creates now the random generator solve() would otherwise create when its first path is
@@ -127,6 +135,7 @@ class ConnectThenRRTstar : public ompl::base::Planner {
   bool hybrid_astar_ = true;
   bool coarse_astar_on_ = true;
   unsigned int coarse_shifted_grids_ = 0;
+  bool alternate_heuristics_ = true;
   unsigned int restarts_ = 3;
   unsigned int perturbation_rounds_ = 40;
   ompl::RNG rng_;
