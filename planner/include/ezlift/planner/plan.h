@@ -55,18 +55,17 @@ struct PlanOptions {
   /// End the run at the first solution the planner reports (a feasibility check: the budget
   /// is then an upper bound, not spent in full by anytime planners).
   bool stop_at_first_solution = false;
-  /// Independent searches at once (docs/planners.md, "Threads"): 1 plans on the calling thread
-  /// (the reproducible set-up: same seed, same `iterations`, same path on every machine); K in
-  /// [2, kMaxPlanThreads] runs K members of
-  /// connect-rrtstar or rrtconnect on K threads, each with its own ProblemSetup (sharing
-  /// `checker`), random numbers and the whole budget (time, or `iterations` each), and returns
-  /// the cheapest path that passes the final re-check and verifier (ties: the lowest member);
-  /// the other planners refuse K > 1. 0 (the default): all hardware threads (hardwarePlanThreads)
-  /// for those two, 1 for the others. With `iterations`, the first plan of a process is
-  /// reproducible from (seed, K), so the default's path depends on the machine's hardware
-  /// threads (PlanResult::threads records K); with a time
-  /// budget and K > 1 it is not. stop_at_first_solution: under a time budget the first path of
-  /// any member ends all; under `iterations` each member stops at its own.
+  /// Independent searches at once (docs/planners.md, "Threads"). 0 (the default): one per
+  /// hardware thread (hardwarePlanThreads) for connect-rrtstar and rrtconnect, 1 for the others.
+  /// 1: plans on the calling thread, the reproducible set-up (with `iterations` and a seed, the
+  /// same path on every machine). K in [2, kMaxPlanThreads] runs K members of connect-rrtstar or
+  /// rrtconnect on K threads, each with its own ProblemSetup (sharing `checker`), random numbers
+  /// and the whole budget (time, or `iterations` each), and returns the cheapest path that passes
+  /// the final re-check and verifier (ties: the lowest member); the other planners refuse K > 1.
+  /// With `iterations`, the first plan of a process is reproducible from (seed, K), so the
+  /// default's path depends on the machine's hardware threads (PlanResult::threads records K);
+  /// with a time budget and K > 1 it is not. stop_at_first_solution: under a time budget the
+  /// first path of any member ends all; under `iterations` each member stops at its own.
   unsigned int threads = 0;
 };
 
