@@ -143,7 +143,7 @@ PlanResult planPath(const geometry::Scenario& scenario, const geometry::Collisio
       });
   const ob::PlannerPtr planner = detail::makeOptionsPlanner(setup, options);
   planner->setup();
-  const ob::PlannerStatus status = planner->solve(budgetCondition(options, run.iteration_count, run.found));
+  const ob::PlannerStatus status = planner->solve(budgetCondition(options, run.t0, run.iteration_count, run.found));
   result.planning_s = detail::seconds(run.t0);
   result.iterations = std::min<std::uint64_t>(run.iteration_count.load(), options.iterations.value_or(UINT64_MAX));
   result.state_checks = setup.counters().states.load();

@@ -134,7 +134,7 @@ PlanResult planPortfolio(const geometry::Scenario& scenario, const geometry::Col
     // With iterations, every member's budget depends on itself alone (reproducible); with a time
     // budget, the first path of any member ends all under stop_at_first_solution.
     const std::atomic<bool>& found = options.iterations ? m.run->found : any_found;
-    budgets.push_back(ob::plannerOrTerminationCondition(budgetCondition(options, m.run->iteration_count, found),
+    budgets.push_back(ob::plannerOrTerminationCondition(budgetCondition(options, t0, m.run->iteration_count, found),
                                                         ob::PlannerTerminationCondition([&stop] { return stop.load(); })));
   }
   try {

@@ -91,16 +91,19 @@ void RunRecorder::recordSolution(const std::vector<const ob::State*>& states, co
     result.intermediate_paths.push_back(plannedPathThrough(lifted, scenario));
   }
 }
-ob::PlannerTerminationCondition budgetCondition(const PlanOptions& options, std::atomic<std::uint64_t>& iteration_count,
-                                                const std::atomic<bool>& found) {
-  ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(options.time_budget_s);
+ob::PlannerTerminationCondition budgetCondition(const PlanOptions& options, std::chrono::steady_clock::time_point start,
+                                                std::atomic<std::uint64_t>& iteration_count, const std::atomic<bool>& found) {
+  ob::PlannerTerminationCondition ptc = ob::plannerNonTerminatingCondition();
   if (options.iterations) {
     const std::uint64_t limit = *options.iterations;
     ptc = ob::PlannerTerminationCondition([&iteration_count, limit] { return ++iteration_count > limit; });
   } else {
-    ptc = ob::PlannerTerminationCondition([&iteration_count, timed = ptc] {
+    // Budgets are at most 1e6 s (validated), far inside steady_clock's range.
+    const auto deadline = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                      std::chrono::duration<double>(options.time_budget_s));
+    ptc = ob::PlannerTerminationCondition([&iteration_count, deadline] {
       ++iteration_count;
-      return timed.eval();
+      return std::chrono::steady_clock::now() >= deadline;
     });
   }
   if (options.stop_at_first_solution) {

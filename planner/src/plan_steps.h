@@ -59,11 +59,14 @@ struct RunRecorder {
   std::mutex mutex;
 };
 
-/// The budget of `options` as a termination condition. Every evaluation is counted in
-/// `iteration_count` (the iteration budget's unit, and the `iteration` of each cost sample;
-/// PRM* evaluates it from two threads: atomic); with stop_at_first_solution it also ends once
-/// `found` is set. Both references must outlive the condition.
+/// The budget of `options` as a termination condition. A time budget ends at `start` +
+/// time_budget_s (the planning time's start: what a portfolio spends making its members counts
+/// against the budget). Every evaluation is counted in `iteration_count` (the iteration budget's
+/// unit, and the `iteration` of each cost sample; PRM* evaluates it from two threads: atomic);
+/// with stop_at_first_solution it also ends once `found` is set. Both references must outlive
+/// the condition.
 ompl::base::PlannerTerminationCondition budgetCondition(const PlanOptions& options,
+                                                        std::chrono::steady_clock::time_point start,
                                                         std::atomic<std::uint64_t>& iteration_count,
                                                         const std::atomic<bool>& found);
 
