@@ -223,6 +223,8 @@ path file `ezlift plan --output` writes.)doc")
       .def_property_readonly("piece_checks", [](const Plan& p) { return p.result.piece_checks; })
       .def_property_readonly("planner", [](const Plan& p) { return p.result.planner; })
       .def_property_readonly("checker", [](const Plan& p) { return p.result.checker; })
+      .def_property_readonly("threads", [](const Plan& p) { return p.result.threads; },
+                             "The searches that ran (threads=0 resolved: the CPUs this process may use).")
       .def_property_readonly("seed", [](const Plan& p) { return p.record.seed; })
       .def_property_readonly("message", [](const Plan& p) { return p.result.message; }, "Why not solved ('' when solved).")
       .def_property_readonly("verification", [](const Plan& p) { return p.result.verification; })

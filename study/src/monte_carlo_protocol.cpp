@@ -166,16 +166,20 @@ std::vector<unsigned int> parseThreadCounts(const std::string& text, const std::
   const std::string range = "an integer in [0, " + std::to_string(planner::kMaxPlanThreads) + "] (0: all hardware threads)";
   if (text.empty()) throw InputError("<argument>", field, "expected a comma-separated list of thread counts, each " + range);
   std::vector<unsigned int> out;
+  bool any_zero = false;
   for (const auto& item : splitList(text)) {
     const bool digits = !item.empty() && item.size() <= 4 && item.find_first_not_of("0123456789") == std::string::npos;
     if (!digits || std::stoul(item) > planner::kMaxPlanThreads) {
       throw InputError("<argument>", field, "'" + item + "' is not " + range);
     }
     unsigned int k = static_cast<unsigned int>(std::stoul(item));
-    if (k == 0) k = planner::hardwarePlanThreads();
+    if (k == 0) {
+      k = planner::hardwarePlanThreads();
+      any_zero = true;
+    }
     if (std::find(out.begin(), out.end(), k) != out.end()) {
-      throw InputError("<argument>", field, "thread count " + std::to_string(k) + " is listed twice (0 resolves to " +
-                                                std::to_string(planner::hardwarePlanThreads()) + " here)");
+      throw InputError("<argument>", field, "thread count " + std::to_string(k) + " is listed twice" +
+                                                (any_zero ? " (0 resolves to " + std::to_string(k) + " here)" : std::string()));
     }
     out.push_back(k);
   }

@@ -37,6 +37,9 @@ std::string planRunJob(const geometry::Scenario& scenario, const geometry::Colli
     plan_options.time_budget_s = options.time_s;
     plan_options.iterations = options.iterations;
     plan_options.seed = seed;
+    // One search per run: the report compares checkers, and its checks/s is one search's speed
+    // (the library default would run one search per CPU for connect-rrtstar and rrtconnect).
+    plan_options.threads = 1;
     const planner::PlanResult r = planner::planPath(scenario, checker, plan_options);
     const bool has_path = !r.path.segments.empty();
     bool verified = false;

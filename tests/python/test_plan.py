@@ -82,7 +82,9 @@ def test_plan_result():
     r = ezlift.plan(s, planner="rrtstar", iterations=1500, seed=5)
     assert r.solved and bool(r) and r.message == ""
     assert r.length == pytest.approx(r.path.length, abs=1e-12) and 1.4 < r.length < 2.5
-    assert r.planner == "rrtstar" and r.checker == "analytic" and r.seed == 5
+    assert r.planner == "rrtstar" and r.checker == "analytic" and r.seed == 5 and r.threads == 1
+    # The default threads=0: one connect-rrtstar search per CPU this process may use.
+    assert ezlift.plan(s, iterations=50).threads == min(256, len(os.sched_getaffinity(0)))
     assert r.segments == r.path.segments and r.state_checks > 0 and r.motion_checks > 0
     h = r.cost_history
     assert h.shape[1] == 3 and len(h) >= 1 and h[-1, 1] == pytest.approx(r.length)

@@ -199,6 +199,18 @@ TEST(MonteCarloProtocol, ThreadCountsAreAStudyDimension) {
       EXPECT_EQ(e.field(), "--threads") << bad;
     }
   }
+  // A repeated count names the resolution of 0 only when a 0 was given.
+  const auto reason = [](const std::string& text) {
+    try {
+      parseThreadCounts(text);
+    } catch (const InputError& e) {
+      return e.reason();
+    }
+    return std::string("(accepted)");
+  };
+  EXPECT_EQ(reason("1,1"), "thread count 1 is listed twice");
+  const std::string here = std::to_string(all.front());
+  EXPECT_EQ(reason("0," + here), "thread count " + here + " is listed twice (0 resolves to " + here + " here)");
   // K > 1 only with the portfolio planners; refused up front naming both flags.
   MonteCarloProtocol p = smallProtocol();  // rrtstar, rrtstar+discrete
   p.threads = {1, 2};
