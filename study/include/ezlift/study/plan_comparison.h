@@ -7,9 +7,9 @@
 /// Every run plans in a forked child process of its own (child_process.h, runForkedJob; why:
 /// docs/design_notes.md, "child_process.h"), inheriting the checker the caller built once. A run
 /// whose child dies is recorded as failed with the signal, not fatal. Every run is one search
-/// (PlanOptions::threads = 1) for every planner, so checks/s is one search's speed. With a time budget, runs
-/// with the same seed still differ by timing; with `iterations` they are reproducible. POSIX
-/// only; call from one thread (the children are forked, not exec'd).
+/// (PlanOptions::threads = 1) for every planner, so checks/s is one search's speed. With a time
+/// budget, runs with the same seed still differ by timing; with `iterations` they are
+/// reproducible. POSIX only; call from one thread (the children are forked, not exec'd).
 
 #include <optional>
 
