@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -127,6 +128,15 @@ void ConnectThenRRTstar::syncCoarseAStar() {
 }
 
 void ConnectThenRRTstar::allocateRandomGenerators() { optimiser_->allocateSampler(); }
+
+void ConnectThenRRTstar::becomePortfolioMember(unsigned int member) {
+  if (member == 0) return;
+  // With alternate heuristics the odd members take the other one: the obstacle-aware cost-to-go
+  // and the Dubins length alone get through different narrow passages first.
+  const unsigned int doublings = std::min(alternate_heuristics_ ? member / 2 : member, 16u);  // 1.5 · 2^16 is past the cap
+  astar_->setWeight(std::min(DubinsHybridAStar::kMaxWeight, std::ldexp(astar_->getWeight(), static_cast<int>(doublings))));
+  if (alternate_heuristics_ && member % 2 == 1) astar_->setObstacleHeuristic(!astar_->getObstacleHeuristic());
+}
 
 void ConnectThenRRTstar::clear() {
   ob::Planner::clear();

@@ -6,10 +6,8 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <iomanip>
 #include <memory>
 #include <optional>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -103,28 +101,12 @@ PlanResult planPortfolio(const geometry::Scenario& scenario, const geometry::Col
           any_found = true;
         });
     m.planner = makeOptionsPlanner(*m.setup, options);
-    // Hybrid A* draws no random numbers, so a copy would repeat member 0's search: with
-    // alternate_heuristics (the default) the odd members' fine hybrid A* takes the other
-    // heuristic (the obstacle-aware cost-to-go and the Dubins length alone get through different
-    // narrow passages first) and member i weighs it 2^(i/2) times member 0's; without, member i
-    // weighs member 0's heuristic 2^i times; capped at kMaxWeight (docs/planners.md, "Threads").
-    if (connect_rrtstar && i > 0) {
+    // Hybrid A* draws no random numbers: member i's differs from member 0's
+    // (ConnectThenRRTstar::becomePortfolioMember; docs/planners.md, "Threads").
+    if (connect_rrtstar) {
       auto* member = dynamic_cast<ConnectThenRRTstar*>(m.planner.get());
       if (member == nullptr) throw std::logic_error("planPortfolio: connect-rrtstar is not a ConnectThenRRTstar");
-      const bool alternate = member->getAlternateHeuristics();
-      ob::ParamSet& params = member->params();
-      const double weight0 = std::stod(params.getParams().at("astar.weight")->getValue());
-      const std::size_t doublings = std::min<std::size_t>(alternate ? i / 2 : i, 16);  // 1.5 · 2^16 is past the cap
-      std::ostringstream weight;
-      weight << std::setprecision(17) << std::min(DubinsHybridAStar::kMaxWeight, std::ldexp(weight0, static_cast<int>(doublings)));
-      if (!params.setParam("astar.weight", weight.str())) throw std::logic_error("planPortfolio: astar.weight refused");
-      if (alternate && i % 2 == 1) {
-        const std::string value0 = params.getParams().at("astar.obstacle_heuristic")->getValue();
-        const bool obstacle0 = value0 != "0" && value0 != "false";
-        if (!params.setParam("astar.obstacle_heuristic", obstacle0 ? "0" : "1")) {
-          throw std::logic_error("planPortfolio: astar.obstacle_heuristic refused");
-        }
-      }
+      member->becomePortfolioMember(static_cast<unsigned int>(i));
     }
     m.planner->setup();
     if (auto* c = dynamic_cast<ConnectThenRRTstar*>(m.planner.get())) c->allocateRandomGenerators();

@@ -90,10 +90,15 @@ class ConnectThenRRTstar : public ompl::base::Planner {
   /// their random numbers (docs/planners.md, "Threads"). True (default): the odd members' fine
   /// hybrid A* takes the other heuristic (astar.obstacle_heuristic flipped) and member i weighs
   /// its heuristic 2^(i/2) times member 0's; false: every member keeps member 0's heuristic and
-  /// member i weighs it 2^i times. No effect on one thread. Read by planPath, not by solve().
+  /// member i weighs it 2^i times. No effect on one thread (see becomePortfolioMember).
   void setAlternateHeuristics(bool alternate) { alternate_heuristics_ = alternate; }
   /// See setAlternateHeuristics.
   bool getAlternateHeuristics() const { return alternate_heuristics_; }
+  /// Makes this planner member `member` of a portfolio (planPath with PlanOptions::threads > 1),
+  /// configured as member 0 is: hybrid A* draws no random numbers, so its fine search is changed
+  /// as setAlternateHeuristics says (weight capped at DubinsHybridAStar::kMaxWeight). Member 0
+  /// is left as it is. Precondition: called once, before setup().
+  void becomePortfolioMember(unsigned int member);
   /// The coarse hybrid A*'s scale over `astar.`'s cell, step and heading bins.
   static constexpr unsigned int kCoarseFactor = 2;
   /// Creates now the random generator solve() would otherwise create when its first path is
