@@ -18,6 +18,7 @@
 #include <ompl/base/spaces/SE2StateSpace.h>
 
 #include "ezlift/geometry/angle.h"
+#include "ezlift/geometry/dubins.h"
 #include "ezlift/geometry/motion_piece.h"
 #include "ezlift/planner/robust_dubins_state_space.h"
 #include "lifted_cost_to_go.h"
@@ -32,6 +33,12 @@ namespace {
 
 // Goal states drawn from a goal region that gives many (a free-heading goal).
 constexpr unsigned int kMaxGoalStates = 16;
+
+/// `state` as an OMPL state holds it: ψ wrapped into [−π, π) (RobustDubinsStateSpace::fromLifted).
+geometry::LiftedState asStored(const geometry::LiftedState& state) {
+  const double yaw = geometry::wrapToPi(state.psi);
+  return {state.x, state.y, yaw >= geometry::kPi ? -geometry::kPi : yaw};
+}
 
 void requirePositiveLength(double value, const char* name) {
   if (!(std::isfinite(value) && value > 0.0)) {
@@ -127,7 +134,8 @@ void DubinsHybridAStar::setup() {
 }
 
 void DubinsHybridAStar::freeNodes() {
-  for (Node& n : nodes_) si_->freeState(n.state);
+  for (ob::State* s : data_states_) si_->freeState(s);
+  data_states_.clear();
   nodes_.clear();
   cells_.clear();
   open_ = {};
@@ -139,13 +147,17 @@ void DubinsHybridAStar::clear() {
   freeNodes();
   for (ob::State* g : goals_) si_->freeState(g);
   goals_.clear();
+  goal_states_.clear();
+  for (ob::State** s : {&from_, &to_}) {
+    if (*s != nullptr) si_->freeState(*s);
+    *s = nullptr;
+  }
   cost_to_go_.reset();
   if (start_ != nullptr) si_->freeState(start_);
   start_ = nullptr;
 }
 
-DubinsHybridAStar::CellKey DubinsHybridAStar::cellKey(const ob::State* state) const {
-  const geometry::LiftedState s = RobustDubinsStateSpace::toLifted(state);
+DubinsHybridAStar::CellKey DubinsHybridAStar::cellKey(const geometry::LiftedState& s) const {
   const ob::RealVectorBounds& bounds = si_->getStateSpace()->as<ob::SE2StateSpace>()->getBounds();
   constexpr double kLimit = 4.611686018427387904e18;  // 2^62
   const auto index = [&](double v, double low) {
@@ -157,17 +169,26 @@ DubinsHybridAStar::CellKey DubinsHybridAStar::cellKey(const ob::State* state) co
   return {index(s.x + shift_x_ * level_cell_, bounds.low[0]), index(s.y + shift_y_ * level_cell_, bounds.low[1]), ih};
 }
 
-double DubinsHybridAStar::heuristic(const ob::State* state, std::size_t* goal_index) const {
+double DubinsHybridAStar::heuristic(const geometry::LiftedState& state, std::size_t* goal_index, double* to_goal) const {
   double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0; i < goals_.size(); ++i) {
-    const double d = si_->distance(state, goals_[i]);
+  for (std::size_t i = 0; i < goal_states_.size(); ++i) {
+    const double d = geometry::shortestDubinsDistance(state, goal_states_[i], turn_radius_);
     if (d < best) {
       best = d;
       *goal_index = i;
     }
   }
-  if (obstacle_heuristic_ && cost_to_go_) best = std::max(best, cost_to_go_->at(RobustDubinsStateSpace::toLifted(state)));
+  *to_goal = best;
+  if (obstacle_heuristic_ && cost_to_go_) best = std::max(best, cost_to_go_->at(state));
   return best;
+}
+
+bool DubinsHybridAStar::checkMotion(const geometry::LiftedState& from, const geometry::LiftedState& to) {
+  if (from_ == nullptr) from_ = si_->allocState();
+  if (to_ == nullptr) to_ = si_->allocState();
+  RobustDubinsStateSpace::fromLifted(from, from_);
+  RobustDubinsStateSpace::fromLifted(to, to_);
+  return si_->checkMotion(from_, to_);
 }
 
 bool DubinsHybridAStar::beginSearch(const ob::PlannerTerminationCondition& ptc) {
@@ -182,6 +203,9 @@ bool DubinsHybridAStar::beginSearch(const ob::PlannerTerminationCondition& ptc) 
     }
   }
   if (goals_.empty()) return false;
+  turn_radius_ = RobustDubinsStateSpace::of(si_, "DubinsHybridAStar").turnRadius();
+  goal_states_.clear();
+  for (const ob::State* g : goals_) goal_states_.push_back(RobustDubinsStateSpace::toLifted(g));
   if (obstacle_heuristic_ && !cost_to_go_) {
     // The field guides and proves nothing: fewer heading cells than it needs still get its bins.
     cost_to_go_ = std::make_shared<const LiftedCostToGo>(*si_, std::vector<const ob::State*>(goals_.begin(), goals_.end()),
@@ -201,7 +225,8 @@ void DubinsHybridAStar::restartAt(unsigned int level) {
   level_headings_ = static_cast<unsigned int>(
       std::min<double>(kMaxHeadings, std::ceil(headings_ / scale - 1e-9)));
   level_capacity_ = std::min<unsigned int>(near_obstacle_states_, 1u << std::min(level, 4u));
-  push(si_->cloneState(start_), 0, 0.0, cellKey(start_), 1);
+  const geometry::LiftedState start = RobustDubinsStateSpace::toLifted(start_);
+  push(start, 0, 0.0, cellKey(start), 1);
   searching_ = true;
   expanded_ = expanded;
 }
@@ -241,12 +266,13 @@ bool DubinsHybridAStar::admits(const CellKey& key, double g, unsigned int capaci
   return false;
 }
 
-void DubinsHybridAStar::push(ob::State* state, std::size_t parent, double g, const CellKey& key,
+void DubinsHybridAStar::push(const geometry::LiftedState& state, std::size_t parent, double g, const CellKey& key,
                              unsigned int capacity) {
   std::size_t goal_index = 0;
-  const double h = heuristic(state, &goal_index);
+  double to_goal = 0.0;
+  const double h = heuristic(state, &goal_index, &to_goal);
   const std::size_t index = nodes_.size();
-  nodes_.push_back({state, parent, g, goal_index, true});
+  nodes_.push_back({state, parent, g, goal_index, to_goal, true});
   const auto [it, fresh] = cells_.try_emplace(key, Cell{index, {}});
   if (!fresh) {
     Cell& c = it->second;
@@ -292,7 +318,6 @@ ob::PlannerStatus DubinsHybridAStar::solve(const ob::PlannerTerminationCondition
 
   constexpr std::array<geometry::Turn, 3> kTurns{geometry::Turn::Left, geometry::Turn::Straight, geometry::Turn::Right};
   std::optional<std::size_t> reached;
-  ob::State* child = si_->allocState();
   double step = currentStep();
   bool exhausted = false;
   while (!ptc) {
@@ -325,48 +350,44 @@ ob::PlannerStatus DubinsHybridAStar::solve(const ob::PlannerTerminationCondition
     }
     const std::size_t i = *next;
     ++expanded_;
-    const ob::State* goal_state = goals_[nodes_[i].goal];
-    const bool near_goal = si_->distance(nodes_[i].state, goal_state) <= 3.0 * step;
-    if ((near_goal || (expanded_ - 1) % shot_every_ == 0) && si_->checkMotion(nodes_[i].state, goal_state)) {
+    const geometry::LiftedState state = nodes_[i].state;  // nodes_ may grow below
+    const double g_parent = nodes_[i].g;
+    if ((nodes_[i].to_goal <= 3.0 * step || (expanded_ - 1) % shot_every_ == 0) &&
+        checkMotion(state, goal_states_[nodes_[i].goal])) {
       reached = i;
       break;
     }
     geometry::MotionPiece piece;
-    piece.start = RobustDubinsStateSpace::toLifted(nodes_[i].state);
+    piece.start = state;
     piece.length = step;
     piece.turn_radius = space.turnRadius();
     // The three children that some cell would keep, checked; a blocked primitive marks the
     // node as near an obstacle, whose children may share cells (refined levels only).
-    std::array<ob::State*, 3> kept{nullptr, nullptr, nullptr};
+    std::array<bool, 3> kept{false, false, false};
+    std::array<geometry::LiftedState, 3> kept_state{};
     std::array<double, 3> kept_g{};
     std::array<CellKey, 3> kept_key{};
     bool blocked = false;
     for (std::size_t t = 0; t < kTurns.size(); ++t) {
       piece.turn = kTurns[t];
-      RobustDubinsStateSpace::fromLifted(piece.end(), child);
-      const double g = nodes_[i].g + si_->distance(nodes_[i].state, child);
+      const geometry::LiftedState child = asStored(piece.end());
+      const double g = g_parent + geometry::shortestDubinsDistance(state, child, space.turnRadius());
       const CellKey child_key = cellKey(child);
       if (!admits(child_key, g, level_capacity_)) continue;
-      if (!si_->checkMotion(nodes_[i].state, child)) {
+      if (!checkMotion(state, child)) {
         blocked = true;
         continue;
       }
-      kept[t] = child;
+      kept[t] = true;
+      kept_state[t] = child;
       kept_g[t] = g;
       kept_key[t] = child_key;
-      child = si_->allocState();
     }
     const unsigned int capacity = blocked ? level_capacity_ : 1;
     for (std::size_t t = 0; t < kTurns.size(); ++t) {
-      if (kept[t] == nullptr) continue;
-      if (admits(kept_key[t], kept_g[t], capacity)) {
-        push(kept[t], i, kept_g[t], kept_key[t], capacity);
-      } else {
-        si_->freeState(kept[t]);
-      }
+      if (kept[t] && admits(kept_key[t], kept_g[t], capacity)) push(kept_state[t], i, kept_g[t], kept_key[t], capacity);
     }
   }
-  si_->freeState(child);
   if (!reached) {
     if (!exhausted) return ob::PlannerStatus::TIMEOUT;  // the search resumes at the next call
     searching_ = false;
@@ -375,14 +396,20 @@ ob::PlannerStatus DubinsHybridAStar::solve(const ob::PlannerTerminationCondition
     return ob::PlannerStatus::ABORT;
   }
 
-  std::vector<const ob::State*> chain{goals_[nodes_[*reached].goal]};
+  std::vector<std::size_t> chain;
   for (std::size_t k = *reached;; k = nodes_[k].parent) {
-    chain.push_back(nodes_[k].state);
+    chain.push_back(k);
     if (k == 0) break;
   }
   std::reverse(chain.begin(), chain.end());
   auto path = std::make_shared<og::PathGeometric>(si_);
-  for (const ob::State* s : chain) path->append(s);
+  ob::State* s = si_->allocState();
+  for (const std::size_t k : chain) {
+    RobustDubinsStateSpace::fromLifted(nodes_[k].state, s);
+    path->append(s);  // copied
+  }
+  si_->freeState(s);
+  path->append(goals_[nodes_[*reached].goal]);
   last_path_ = path;
   open_ = {};
   searching_ = false;  // the next call searches afresh
@@ -393,9 +420,13 @@ ob::PlannerStatus DubinsHybridAStar::solve(const ob::PlannerTerminationCondition
 void DubinsHybridAStar::getPlannerData(ob::PlannerData& data) const {
   ob::Planner::getPlannerData(data);
   if (nodes_.empty()) return;
-  data.addStartVertex(ob::PlannerDataVertex(nodes_.front().state));
+  // One OMPL state per node (PlannerData tells vertices apart by their state's address), kept
+  // until the nodes go.
+  while (data_states_.size() < nodes_.size()) data_states_.push_back(si_->allocState());
+  for (std::size_t k = 0; k < nodes_.size(); ++k) RobustDubinsStateSpace::fromLifted(nodes_[k].state, data_states_[k]);
+  data.addStartVertex(ob::PlannerDataVertex(data_states_.front()));
   for (std::size_t k = 1; k < nodes_.size(); ++k) {
-    data.addEdge(ob::PlannerDataVertex(nodes_[nodes_[k].parent].state), ob::PlannerDataVertex(nodes_[k].state));
+    data.addEdge(ob::PlannerDataVertex(data_states_[nodes_[k].parent]), ob::PlannerDataVertex(data_states_[k]));
   }
 }
 

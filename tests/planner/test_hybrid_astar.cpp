@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/SpaceInformation.h>
@@ -214,6 +215,37 @@ TEST(HybridAStar, DeterministicAndResumesAcrossCalls) {
     const og::PathGeometric& p = *sliced->lastSolutionPath();
     for (std::size_t i = 1; i < p.getStateCount(); ++i) EXPECT_TRUE(again.si->checkMotion(p.getState(i - 1), p.getState(i)));
   }
+}
+
+TEST(HybridAStar, PlannerDataIsTheSearchTreeOfValidForwardMotions) {
+  // The nodes hold their states by value; the planner data gets one OMPL state per node, so its
+  // tree has a vertex per node, one start, and every edge a checked forward motion.
+  const HybridProblem problem(smallScenario());
+  const auto p = problem.planner();
+  ASSERT_EQ(p->solve(ob::PlannerTerminationCondition([] { return false; })), ob::PlannerStatus::EXACT_SOLUTION);
+  ob::PlannerData data(problem.si);
+  p->getPlannerData(data);
+  ASSERT_EQ(data.numStartVertices(), 1u);
+  EXPECT_GT(data.numVertices(), p->expandedNodes());
+  EXPECT_EQ(data.numEdges() + 1, data.numVertices());
+  const LiftedState start = RobustDubinsStateSpace::toLifted(data.getStartVertex(0).getState());
+  EXPECT_EQ(start.x, smallScenario().start.x);
+  EXPECT_EQ(start.y, smallScenario().start.y);
+  std::size_t edges = 0;
+  for (unsigned int v = 0; v < data.numVertices(); ++v) {
+    std::vector<unsigned int> out;
+    data.getEdges(v, out);
+    for (const unsigned int w : out) {
+      EXPECT_TRUE(problem.si->checkMotion(data.getVertex(v).getState(), data.getVertex(w).getState()));
+      ++edges;
+    }
+  }
+  EXPECT_EQ(edges, data.numEdges());
+  // A second call (the states are rewritten in place) gives the same tree.
+  ob::PlannerData again(problem.si);
+  p->getPlannerData(again);
+  EXPECT_EQ(again.numVertices(), data.numVertices());
+  EXPECT_EQ(again.numEdges(), data.numEdges());
 }
 
 TEST(HybridAStar, RefinedGridFindsWhatTheFirstGridPruned) {

@@ -14,6 +14,8 @@
 #include <ompl/base/Planner.h>
 #include <ompl/geometric/PathGeometric.h>
 
+#include "ezlift/geometry/lifted_state.h"
+
 namespace ezlift::planner {
 
 class LiftedCostToGo;
@@ -130,11 +132,15 @@ class DubinsHybridAStar : public ompl::base::Planner {
   static constexpr unsigned int kMaxShotEvery = 1000000;
 
  private:
+  /// A search node. Its state is held by value, as OMPL stores it (ψ in [−π, π)): an OMPL state
+  /// per node cost several allocations, and the same searches run 6–12 % faster without them
+  /// (five tail scenarios, docs/benchmarks.md, session 17).
   struct Node {
-    ompl::base::State* state = nullptr;
+    geometry::LiftedState state;
     std::size_t parent = 0;  // index into nodes_ (the start is its own parent)
-    double g = 0.0;          // LU flown from the start
+    double g = 0.0;          // LU flown from the start (primitive lengths)
     std::size_t goal = 0;    // index into goals_ of the goal state nearest to it
+    double to_goal = 0.0;    // Dubins distance to that goal (LU)
     bool alive = true;       // still kept by its cell (false: superseded, skipped when popped)
   };
   using Entry = std::pair<double, std::size_t>;  // (g + weight · h, node index); ties: lower index first
@@ -165,7 +171,7 @@ class DubinsHybridAStar : public ompl::base::Planner {
   /// Would a child of cost `g` be kept in cell `key` holding at most `capacity` states?
   bool admits(const CellKey& key, double g, unsigned int capacity) const;
   /// Adds a node (owning `state`) as the best of its cell and opens it.
-  void push(ompl::base::State* state, std::size_t parent, double g, const CellKey& key, unsigned int capacity);
+  void push(const geometry::LiftedState& state, std::size_t parent, double g, const CellKey& key, unsigned int capacity);
   /// Starts the search over at refinement level `level` (keeps the expansion count).
   void restartAt(unsigned int level);
   /// Moves to shifted grid `grid` (0: the unshifted one) at the first level.
@@ -173,9 +179,12 @@ class DubinsHybridAStar : public ompl::base::Planner {
   void freeNodes();
   /// The primitive length at the current refinement level (LU).
   double currentStep() const;
-  CellKey cellKey(const ompl::base::State* state) const;
-  /// min over the goal states of the Dubins distance state → goal (LU), and which goal.
-  double heuristic(const ompl::base::State* state, std::size_t* goal_index) const;
+  CellKey cellKey(const geometry::LiftedState& state) const;
+  /// The heuristic at `state`: at least the Dubins distance to the nearest goal state (LU),
+  /// which goes to `*to_goal`, that goal's index to `*goal_index`.
+  double heuristic(const geometry::LiftedState& state, std::size_t* goal_index, double* to_goal) const;
+  /// Is the Dubins path between two node states free? (The space information's motion check.)
+  bool checkMotion(const geometry::LiftedState& from, const geometry::LiftedState& to);
 
   std::vector<Node> nodes_;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open_;
@@ -183,6 +192,11 @@ class DubinsHybridAStar : public ompl::base::Planner {
   ompl::base::State* start_ = nullptr;
   std::unordered_map<CellKey, Cell, CellKeyHash> cells_;
   std::vector<ompl::base::State*> goals_;
+  std::vector<geometry::LiftedState> goal_states_;  // goals_, lifted
+  double turn_radius_ = 0.0;                        // the state space's, when a search begins
+  ompl::base::State* from_ = nullptr;  // scratch states for checkMotion
+  ompl::base::State* to_ = nullptr;
+  mutable std::vector<ompl::base::State*> data_states_;  // getPlannerData's, freed with the nodes
   double step_ = 0.02;
   double cell_ = 0.015;
   unsigned int headings_ = 32;
