@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <utility>
 
 #include "ezlift/geometry/angle.h"
@@ -11,6 +12,33 @@ namespace ezlift::geometry {
 namespace {
 
 constexpr int kMaxGridCellsPerAxis = 512;
+
+/// The planar bounding box of a piece: of a segment's ends, or of an arc's ends and the extreme
+/// points of its circle that it sweeps (the whole circle for a sweep of 2π or more).
+PlanarBox pieceBox(const MotionPiece& piece) {
+  const LiftedState e = piece.end();
+  PlanarBox box{std::min(piece.start.x, e.x), std::min(piece.start.y, e.y), std::max(piece.start.x, e.x),
+                std::max(piece.start.y, e.y)};
+  if (piece.turn == Turn::Straight) return box;
+  const Eigen::Vector2d c = piece.turnCenter();
+  const double r = piece.turn_radius;
+  const double sweep = piece.length / r;
+  if (!(sweep < 2.0 * kPi - 1e-9)) return {c.x() - r, c.y() - r, c.x() + r, c.y() + r};
+  // Angle of the start about the centre, then counter-clockwise (left) or clockwise (right).
+  const double a0 = std::atan2(piece.start.y - c.y(), piece.start.x - c.x());
+  const double dir = piece.turn == Turn::Left ? 1.0 : -1.0;
+  for (int k = 0; k < 4; ++k) {
+    const double axis = k * kPi / 2.0;  // +x, +y, -x, -y
+    // How far along the sweep the axis direction comes (in [0, 2π)).
+    const double along = wrapToTwoPi(dir * (axis - a0));
+    if (along > sweep + 1e-12) continue;
+    if (k == 0) box.x1 = c.x() + r;
+    if (k == 1) box.y1 = c.y() + r;
+    if (k == 2) box.x0 = c.x() - r;
+    if (k == 3) box.y0 = c.y() - r;
+  }
+  return box;
+}
 
 }  // namespace
 
@@ -57,52 +85,20 @@ void AnalyticChecker::forCandidates(double x_min, double x_max, double y_min, do
       for (const int* it = cells_.begin(c); it != cells_.end(c); ++it) {
         // Visit each zone once: only in the first query cell that its cells share.
         const PlanarCellRange& z = zone_cells_[static_cast<std::size_t>(*it)];
-        if (std::max(z.ix0, r.ix0) == cx && std::max(z.iy0, r.iy0) == cy) visit(*it);
+        if (std::max(z.ix0, r.ix0) != cx || std::max(z.iy0, r.iy0) != cy) continue;
+        if constexpr (std::is_same_v<decltype(visit(0)), bool>) {
+          if (!visit(*it)) return;
+        } else {
+          visit(*it);
+        }
       }
     }
   }
 }
 
 std::vector<int> AnalyticChecker::zonesNearPiece(const MotionPiece& piece, double margin) const {
-  double x0, x1, y0, y1;
-  if (piece.turn == Turn::Straight) {
-    const LiftedState e = piece.end();
-    x0 = std::min(piece.start.x, e.x);
-    x1 = std::max(piece.start.x, e.x);
-    y0 = std::min(piece.start.y, e.y);
-    y1 = std::max(piece.start.y, e.y);
-  } else {
-    // The arc's own box: its ends and the circle's extreme points it sweeps (the whole circle
-    // for a sweep of 2π or more).
-    const Eigen::Vector2d c = piece.turnCenter();
-    const double r = piece.turn_radius;
-    const double sweep = piece.length / r;
-    if (!(sweep < 2.0 * kPi - 1e-9)) {
-      x0 = c.x() - r;
-      x1 = c.x() + r;
-      y0 = c.y() - r;
-      y1 = c.y() + r;
-    } else {
-      const LiftedState e = piece.end();
-      x0 = std::min(piece.start.x, e.x);
-      x1 = std::max(piece.start.x, e.x);
-      y0 = std::min(piece.start.y, e.y);
-      y1 = std::max(piece.start.y, e.y);
-      // Angle of the start about the centre, then counter-clockwise (left) or clockwise (right).
-      const double a0 = std::atan2(piece.start.y - c.y(), piece.start.x - c.x());
-      const double dir = piece.turn == Turn::Left ? 1.0 : -1.0;
-      for (int k = 0; k < 4; ++k) {
-        const double axis = k * kPi / 2.0;  // +x, +y, -x, -y
-        // How far along the sweep the axis direction comes (in [0, 2π)).
-        const double along = wrapToTwoPi(dir * (axis - a0));
-        if (along > sweep + 1e-12) continue;
-        if (k == 0) x1 = c.x() + r;
-        if (k == 1) y1 = c.y() + r;
-        if (k == 2) x0 = c.x() - r;
-        if (k == 3) y0 = c.y() - r;
-      }
-    }
-  }
+  const PlanarBox box = pieceBox(piece);
+  const double x0 = box.x0, x1 = box.x1, y0 = box.y0, y1 = box.y1;
   std::vector<int> out;
   forCandidates(x0 - margin, x1 + margin, y0 - margin, y1 + margin, [&](int i) {
     const auto& z = zones_[i];
@@ -167,6 +163,21 @@ CollisionResult AnalyticChecker::checkPiece(const MotionPiece& piece) const {
     }
   });
   return result;
+}
+
+bool AnalyticChecker::isPieceFree(const MotionPiece& piece) const {
+  if (!isFinite(piece.start) || !std::isfinite(piece.length) || piece.length < 0.0 ||
+      (piece.turn != Turn::Straight && !(piece.turn_radius > 0.0 && std::isfinite(piece.turn_radius)))) {
+    return false;
+  }
+  if (firstDomainExitArcLength(piece, domain_) >= 0.0) return false;
+  const PlanarBox box = pieceBox(piece);
+  bool free = true;
+  forCandidates(box.x0, box.x1, box.y0, box.y1, [&](int i) {
+    free = pieceAvoidsZone(piece, zones_[static_cast<std::size_t>(i)], options_);
+    return free;
+  });
+  return free;
 }
 
 }  // namespace ezlift::geometry

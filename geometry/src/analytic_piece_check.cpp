@@ -134,8 +134,17 @@ double firstDomainExitArcLength(const MotionPiece& piece, const Domain& exact_do
   return best;
 }
 
-double firstThreatArcLength(const MotionPiece& piece, const EngagementZone& zone,
-                            const AnalyticCheckOptions& options) {
+namespace {
+
+/// The certified search of analytic_piece_check.h along `piece` against `zone`: −1 when the
+/// whole piece is certified free, otherwise the arc length of a visited point where G ≤ floor
+/// (or of the last visited point when the evaluation cap ends it). Without probes that point is
+/// the first one threatened (within tolerance) and every point before it is certified free.
+/// With probes (kProbe) a hit may be reported further on, at a point found by extrapolating G
+/// past the certified steps: it is threatened, but points before it need not be free. The
+/// verdict "free" rests on the certified steps alone either way.
+template <bool kProbe>
+double threatSearch(const MotionPiece& piece, const EngagementZone& zone, const AnalyticCheckOptions& options) {
   if (!validPiece(piece)) return 0.0;
   const double r_max = zone.maxRange();
   const double tol = std::max(options.tolerance, 0.0);
@@ -161,23 +170,47 @@ double firstThreatArcLength(const MotionPiece& piece, const EngagementZone& zone
   const PieceTrace trace(piece);
   const RangeModel& range = zone.range();
   const double cx = zone.center().x(), cy = zone.center().y();
-  double s = 0.0;
-  for (int evaluations = 0; evaluations < options.max_evaluations; ++evaluations) {
+  // G at arc length `at` (NaN at the centre, where G = 0: both read as "not above the floor").
+  const auto clearanceG = [&](double at, double* distance) {
     double x, y, cos_psi, sin_psi;
-    trace.at(s, x, y, cos_psi, sin_psi);
+    trace.at(at, x, y, cos_psi, sin_psi);
     const double dx = x - cx, dy = y - cy;
     const double d = distanceFrom(dx, dy);
-    if (!(d > 0.0)) return s;  // at the centre (G = 0), or NaN
+    *distance = d;
+    if (!(d > 0.0)) return std::numeric_limits<double>::quiet_NaN();
     // α = ψ − λ with (cos λ, sin λ) = (dx, dy)/d.
     const double cos_alpha = (cos_psi * dx + sin_psi * dy) / d;
     const double sin_alpha = (sin_psi * dx - cos_psi * dy) / d;
-    const double g = d * (d - range.rangeAt(cos_alpha, sin_alpha));  // G
-    if (!(g > floor)) return s;  // threatened, within tolerance, or NaN
+    return d * (d - range.rangeAt(cos_alpha, sin_alpha));
+  };
+  double s = 0.0;
+  double previous_s = 0.0, previous_g = std::numeric_limits<double>::quiet_NaN();
+  for (int evaluations = 0; evaluations < options.max_evaluations; ++evaluations) {
+    double d = 0.0;
+    const double g = clearanceG(s, &d);
+    if (!(g > floor)) return s;  // threatened, within tolerance, at the centre, or NaN
     if (s >= length) return -1.0;
     const double margin = g - floor;
     const double b = 2.0 * d + r_max + slope + kappa_abs * d * slope;
     double sigma = 2.0 * margin / (b + std::sqrt(b * b + 4.0 * margin * a));
     sigma = std::max(sigma, d - r_max - tol);  // cannot come within tol of the disc sooner
+    if constexpr (kProbe) {
+      // Where G falls towards the floor, the certified steps shrink with the margin and take
+      // hundreds of evaluations to reach a crossing (the slope bound b is loose). Extrapolate the
+      // last two values to the crossing and look a quarter past it: a point under the floor there
+      // is a hit found at once. A probe that lands on a free point proves nothing, and the
+      // certified steps go on.
+      if (evaluations >= 2 && g < previous_g && ++evaluations < options.max_evaluations) {
+        const double fall = (previous_g - g) / (s - previous_s);  // > 0
+        const double probe = s + 1.25 * margin / fall;
+        if (probe > s + sigma && probe <= length) {
+          double d_probe = 0.0;
+          if (!(clearanceG(probe, &d_probe) > floor)) return probe;
+        }
+      }
+      previous_s = s;
+      previous_g = g;
+    }
     const double next = std::min(length, s + sigma);
     // The certified step fell below the spacing of doubles: G sits within rounding of the floor,
     // the piece grazes the tolerance band here. Report it (conservative) instead of spinning.
@@ -185,6 +218,16 @@ double firstThreatArcLength(const MotionPiece& piece, const EngagementZone& zone
     s = next;
   }
   return s;  // evaluation cap reached: report a (conservative) hit
+}
+
+}  // namespace
+
+double firstThreatArcLength(const MotionPiece& piece, const EngagementZone& zone, const AnalyticCheckOptions& options) {
+  return threatSearch<false>(piece, zone, options);
+}
+
+bool pieceAvoidsZone(const MotionPiece& piece, const EngagementZone& zone, const AnalyticCheckOptions& options) {
+  return threatSearch<true>(piece, zone, options) < 0.0;
 }
 
 }  // namespace ezlift::geometry

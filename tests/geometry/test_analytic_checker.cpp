@@ -63,6 +63,37 @@ TEST(AnalyticPieceCheck, NeverMissesWhatDenseSamplingFinds) {
   EXPECT_GT(frees, ezlift::test::caseCount(3000));
 }
 
+TEST(AnalyticPieceCheck, YesNoAnswerAgreesWithTheFirstThreat) {
+  // pieceAvoidsZone reports a hit from a probe past the certified steps; its verdict must be
+  // firstThreatArcLength's on every piece: random ones, the short primitives of a hybrid A*
+  // search, and pieces that enter a zone at a shallow angle or graze it (where the certified
+  // steps shrink and the probes act).
+  std::mt19937_64 rng(12);
+  const std::vector<EngagementZone> zones = {EngagementZone::cardioid({0, 0}, 0.15),
+                                             EngagementZone::cardioid({0, 0}, 0.15, 0.05),
+                                             EngagementZone::cardioid({0, 0}, 0.3, 0.0)};
+  std::uniform_real_distribution<double> unit(0.0, 1.0), angle(-kPi, kPi);
+  int hits = 0, frees = 0;
+  for (int i = 0; i < ezlift::test::caseCount(60000); ++i) {
+    const EngagementZone& z = zones[static_cast<std::size_t>(i) % zones.size()];
+    MotionPiece p = randomPiece(rng, z.center(), 0.35);
+    if (i % 3 == 1) p.length = 0.005 + 0.025 * unit(rng);  // a primitive
+    if (i % 3 == 2) {
+      // Aimed past the zone at a distance near its range there: shallow entries and grazes.
+      const double lambda = angle(rng), d = z.maxRange() * (0.3 + 0.8 * unit(rng));
+      p.start = {d * std::cos(lambda), d * std::sin(lambda), lambda + 0.5 * kPi + 0.3 * angle(rng)};
+      p.start.x -= 0.2 * std::cos(p.start.psi);
+      p.start.y -= 0.2 * std::sin(p.start.psi);
+      p.length = 0.4 * unit(rng);
+    }
+    const bool threatened = firstThreatArcLength(p, z) >= 0.0;
+    ASSERT_EQ(pieceAvoidsZone(p, z), !threatened) << "case " << i;
+    (threatened ? hits : frees) += 1;
+  }
+  EXPECT_GT(hits, ezlift::test::caseCount(10000));
+  EXPECT_GT(frees, ezlift::test::caseCount(10000));
+}
+
 TEST(AnalyticPieceCheck, StraightTangentToCardioid) {
   // In the body frame the cardioid r = k(1 − cos u) reaches its largest lateral offset
   // r·sin u = (3√3/4)k at u = 2π/3. A straight line along the heading at that offset is tangent.
@@ -182,6 +213,35 @@ TEST(AnalyticChecker, GridMatchesBruteForce) {
     }
     ASSERT_EQ(r.free, best < 0 && exit < 0);
   }
+}
+
+TEST(AnalyticChecker, YesNoAnswerMatchesCheckPiece) {
+  // isPieceFree (each zone asked with pieceAvoidsZone, a turn's candidates from its arc's box,
+  // the first hit ends it) against checkPiece(...).free: random pieces over a field of zones
+  // and beyond the domain, full circles, zero lengths and invalid pieces.
+  std::mt19937_64 rng(19);
+  std::uniform_real_distribution<double> u(0.0, 2.0), unit(0.0, 1.0);
+  std::vector<EngagementZone> zones;
+  for (int i = 0; i < 60; ++i) zones.push_back(EngagementZone::cardioid({u(rng), u(rng)}, 0.15, i % 4 == 0 ? 0.03 : 0.0));
+  const AnalyticChecker checker(zones, Domain{0, 2, 0, 2});
+  int free = 0, blocked = 0;
+  for (int i = 0; i < ezlift::test::caseCount(40000); ++i) {
+    MotionPiece p = randomPiece(rng, {1, 1}, 1.1);
+    if (i % 4 == 1) p.length = 0.005 + 0.025 * unit(rng);
+    if (i % 50 == 2) p.length = (p.turn == Turn::Straight ? 1.0 : 2.0 * kPi * p.turn_radius) * (1.0 + unit(rng));
+    if (i % 97 == 3) p.length = 0.0;
+    const bool expected = checker.checkPiece(p).free;
+    ASSERT_EQ(checker.isPieceFree(p), expected) << "case " << i;
+    (expected ? free : blocked) += 1;
+  }
+  EXPECT_GT(free, ezlift::test::caseCount(4000));
+  EXPECT_GT(blocked, ezlift::test::caseCount(4000));
+  MotionPiece bad{{0.5, 0.5, 0.0}, Turn::Left, 0.1, -1.0};
+  EXPECT_FALSE(checker.isPieceFree(bad));
+  bad = {{std::nan(""), 0.5, 0.0}, Turn::Straight, 0.1, 0.1};
+  EXPECT_FALSE(checker.isPieceFree(bad));
+  bad = {{0.5, 0.5, 0.0}, Turn::Straight, -0.1, 0.1};
+  EXPECT_FALSE(checker.isPieceFree(bad));
 }
 
 TEST(AnalyticChecker, StateQueries) {

@@ -232,7 +232,7 @@ TEST(ZoneModels, SameRangeFunction) {
 
 TEST(ZoneModels, CertifiedMotionChecksNeverMissOnEveryModel) {
   // firstThreatArcLength uses only slopeBound (G = d² − dρ is Lipschitz whenever ρ is), so it is
-  // sound for the table's kinks. Dense sampling must never find a threat it missed, and every
+  // sound for the table's kinks; pieceAvoidsZone gives the same verdict. Dense sampling must never find a threat it missed, and every
   // reported hit must be within the tolerance of the zone.
   std::mt19937_64 rng(21);
   std::vector<EngagementZone> zones = {
@@ -253,6 +253,7 @@ TEST(ZoneModels, CertifiedMotionChecksNeverMissOnEveryModel) {
     p.length = len(rng);
     p.turn_radius = 0.1;
     const double certified = firstThreatArcLength(p, z);
+    ASSERT_EQ(pieceAvoidsZone(p, z), certified < 0.0) << z.range().name() << ": the yes/no answer differs";
     double sampled = -1.0;
     for (int k = 0; k <= 1500 && sampled < 0.0; ++k) {
       const double s = p.length * k / 1500;

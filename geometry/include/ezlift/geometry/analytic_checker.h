@@ -48,6 +48,10 @@ class AnalyticChecker final : public CollisionChecker {
   /// the zone whose threat begins earliest along the piece (domain exits take part in the same
   /// ordering).
   CollisionResult checkPiece(const MotionPiece& piece) const override;
+  /// checkPiece(piece).free, sooner: the first zone found to threaten the piece ends the query,
+  /// each zone is asked with pieceAvoidsZone, and a turn's candidates come from its arc's own
+  /// box instead of its whole turning circle's.
+  bool isPieceFree(const MotionPiece& piece) const override;
   std::string name() const override { return checkerKindName(CheckerKind::kAnalytic); }
 
   /// Indices (increasing) of every zone whose conservative disc comes within `margin` LU of the
@@ -56,6 +60,7 @@ class AnalyticChecker final : public CollisionChecker {
   std::vector<int> zonesNearPiece(const MotionPiece& piece, double margin) const;
 
  private:
+  /// Calls visit(i) once for every zone whose grid cells meet the box, while visit returns true.
   template <typename Visitor>
   void forCandidates(double x_min, double x_max, double y_min, double y_max, Visitor&& visit) const;
 

@@ -31,6 +31,14 @@ struct AnalyticCheckOptions {
 double firstThreatArcLength(const MotionPiece& piece, const EngagementZone& zone,
                             const AnalyticCheckOptions& options = {});
 
+/// The same certified check as a yes/no answer: true iff firstThreatArcLength would report the
+/// whole piece free (the same certificate; ties at exactly the floor aside, where this one is
+/// the more conservative). A hit is found sooner: where the clearance falls towards a crossing,
+/// a probe past the extrapolated crossing that lands in the zone ends the search, instead of
+/// the certified steps that shrink with the margin (hundreds of evaluations on a piece that
+/// enters a zone at a shallow angle). Preconditions as for firstThreatArcLength. Thread-safe.
+bool pieceAvoidsZone(const MotionPiece& piece, const EngagementZone& zone, const AnalyticCheckOptions& options = {});
+
 /// Rounding allowance (LU) of the domain check: positions computed in floating point may lie
 /// this far outside the closed domain (why: docs/design_notes.md, "analytic_piece_check.h").
 inline constexpr double kDomainRoundingTolerance = 1e-12;

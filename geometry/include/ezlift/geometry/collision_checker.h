@@ -21,6 +21,9 @@ class CollisionChecker {
   virtual CollisionResult checkState(const LiftedState& state) const = 0;
   /// Free = every point of the piece is free. Non-finite or negative-length pieces are not free.
   virtual CollisionResult checkPiece(const MotionPiece& piece) const = 0;
+  /// checkPiece(piece).free, for callers that need no more than the verdict: a checker may
+  /// answer it sooner (it need not find where a hit begins, nor which zone is hit first).
+  virtual bool isPieceFree(const MotionPiece& piece) const { return checkPiece(piece).free; }
   /// Short name for reports, e.g. "analytic" or "mesh".
   virtual std::string name() const = 0;
 };

@@ -23,7 +23,7 @@ class DubinsMotionValidator : public ompl::base::MotionValidator {
                         std::shared_ptr<CheckCounters> counters = nullptr);
 
   /// True iff every piece of the shortest forward Dubins path s1 → s2 is free (a zero-length
-  /// path: iff s2 is free).
+  /// path: iff s2 is free). Asks the checker for the verdict alone (CollisionChecker::isPieceFree).
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
   /// On failure, lastValid.first (if non-null) receives a state before the first hit and
   /// lastValid.second its fraction of the path length.
@@ -31,6 +31,10 @@ class DubinsMotionValidator : public ompl::base::MotionValidator {
                    std::pair<ompl::base::State*, double>& lastValid) const override;
 
  private:
+  /// Both checkMotion()s: with `lastValid` null, only the verdict is asked for.
+  bool checkPieces(const ompl::base::State* s1, const ompl::base::State* s2,
+                   std::pair<ompl::base::State*, double>* lastValid) const;
+
   const RobustDubinsStateSpace& space_;
   const geometry::CollisionChecker& checker_;
   std::shared_ptr<CheckCounters> counters_;
