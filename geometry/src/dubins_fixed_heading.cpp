@@ -211,6 +211,13 @@ class FixedSolver {
     }
   }
 
+  /// The least of the lower bounds (normalised length): no candidate built is shorter.
+  double leastBound() const {
+    double least = lb_[0];
+    for (int s = 1; s < kSlots; ++s) least = std::min(least, lb_[s]);
+    return least;
+  }
+
   /// The shortest candidate that passes the end-state check (or the least-missing one).
   Candidate shortest() {
     // Build in order of the bounds until no unbuilt bound is at or below the best built length
@@ -545,6 +552,18 @@ double shortestDubinsDistance(const LiftedState& from, const LiftedState& to,
   const FixedProblem f = setUp(from, to, turn_radius);
   const std::array<double, 3> l = worldLengths(FixedSolver(f).shortest(), turn_radius, from);
   return l[0] + l[1] + l[2];  // as DubinsPath::length()
+}
+
+double shortestDubinsDistanceBelow(const LiftedState& from, const LiftedState& to, double turn_radius,
+                                   double cutoff) {
+  checkInput(from, to.x, to.y, to.psi, turn_radius);
+  const FixedProblem f = setUp(from, to, turn_radius);
+  FixedSolver solver(f);
+  // Every candidate's length is at least its bound, and the bounds sit ~1e-9 (normalised) below
+  // the lengths, far more than the rounding of the scaling by R: the distance exceeds the cutoff.
+  if (solver.leastBound() * turn_radius > cutoff) return kInf;
+  const std::array<double, 3> l = worldLengths(solver.shortest(), turn_radius, from);
+  return l[0] + l[1] + l[2];  // as shortestDubinsDistance
 }
 
 }  // namespace ezlift::geometry

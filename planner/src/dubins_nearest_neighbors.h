@@ -15,6 +15,7 @@
 #include <ompl/datastructures/NearestNeighborsSqrtApprox.h>
 
 #include "ezlift/geometry/angle.h"
+#include "ezlift/geometry/dubins.h"
 #include "ezlift/geometry/planar_grid.h"
 #include "ezlift/planner/robust_dubins_state_space.h"
 
@@ -70,6 +71,16 @@ class DubinsNearestNeighborsImpl : public ompl::NearestNeighborsSqrtApprox<T> {
       : grid_(grid),
         layout_(geometry::PlanarGridLayout::fitted({grid.x_min, grid.y_min, grid.x_max, grid.y_max}, grid.cell, 512)),
         cells_(layout_.cellCount()) {}
+
+  /// Solve the candidates' distances with geometry::shortestDubinsDistanceBelow, cut off at
+  /// the query's current bound (the k-th best, the radius): a candidate that cannot win costs
+  /// the solver's lower bounds, not a path. Precondition: the distance function is the Dubins
+  /// length element → query (`reversed`: query → element) on this turn radius (LU), bitwise as
+  /// RobustDubinsStateSpace::distance computes it: the results stay an exhaustive scan's.
+  void setDubinsDistance(double turn_radius, bool reversed) {
+    dubins_radius_ = turn_radius;
+    reversed_ = reversed;
+  }
 
   void clear() override {
     Base::clear();
@@ -139,6 +150,28 @@ class DubinsNearestNeighborsImpl : public ompl::NearestNeighborsSqrtApprox<T> {
   static const ompl::base::SE2StateSpace::StateType& se2(const T& t) {
     return *t->state->template as<ompl::base::SE2StateSpace::StateType>();
   }
+  /// A lower bound (LU) of the Dubins length between the states, either way: max(Euclidean,
+  /// R·|Δψ|), less 1e-12 relative for its rounding. Squares instead of std::hypot and a fold of
+  /// the yaw difference instead of std::remainder (OMPL keeps yaws in [−π, π]): the two library
+  /// calls were an eighth of RRT-Connect's time.
+  double lowerBound(const ompl::base::SE2StateSpace::StateType& q, const ompl::base::SE2StateSpace::StateType& e) const {
+    const double dx = e.getX() - q.getX(), dy = e.getY() - q.getY();
+    constexpr double kSquareSafe = 1e150;
+    const double euclid = (std::abs(dx) < kSquareSafe && std::abs(dy) < kSquareSafe) ? std::sqrt(dx * dx + dy * dy)
+                                                                                        : std::hypot(dx, dy);
+    double dpsi = std::abs(q.getYaw() - e.getYaw());
+    if (!(dpsi <= geometry::kTwoPi)) dpsi = std::abs(std::remainder(dpsi, geometry::kTwoPi));  // yaws out of range
+    dpsi = std::min(dpsi, geometry::kTwoPi - dpsi);
+    return std::max(euclid, grid_.turn_radius * dpsi) * (1.0 - 1e-12);
+  }
+  /// distFun_(a, b) when that is at most `cutoff`; otherwise it or any value above the cutoff.
+  double distance(const T& a, const T& b, double cutoff) const {
+    if (!(dubins_radius_ > 0.0)) return this->distFun_(a, b);
+    const T& from = reversed_ ? b : a;
+    const T& to = reversed_ ? a : b;
+    return geometry::shortestDubinsDistanceBelow(RobustDubinsStateSpace::toLifted(from->state),
+                                                 RobustDubinsStateSpace::toLifted(to->state), dubins_radius_, cutoff);
+  }
   std::size_t cellIndex(const T& t) const {
     const auto& s = se2(t);
     return layout_.cellOf(s.getX(), s.getY());
@@ -166,14 +199,13 @@ class DubinsNearestNeighborsImpl : public ompl::NearestNeighborsSqrtApprox<T> {
         for (int x = qx - r; x <= qx + r; x += step) {
           if (x < 0 || x >= nx) continue;
           for (const T& e : cells_[layout_.cellIndex(x, y)]) {
-            const auto& es = se2(e);
-            const double dpsi = std::abs(std::remainder(q.getYaw() - es.getYaw(), geometry::kTwoPi));
-            const double lb = std::max(std::hypot(es.getX() - q.getX(), es.getY() - q.getY()), grid_.turn_radius * dpsi);
-            if (lb > bound()) continue;
+            const double lb = lowerBound(q, se2(e));
+            const double cutoff = bound();
+            if (lb > cutoff) continue;
             // Neighbours in either direction: RRT* picks parents (e → query) and rewires
-            // (query → e) from the same set.
-            const double forward = this->distFun_(e, query);
-            visit(two_way ? std::min(forward, this->distFun_(query, e)) : forward, e);
+            // (query → e) from the same set. The reverse one matters only below the forward one.
+            const double forward = distance(e, query, cutoff);
+            visit(two_way ? std::min(forward, distance(query, e, std::min(cutoff, forward))) : forward, e);
           }
         }
       }
@@ -181,6 +213,8 @@ class DubinsNearestNeighborsImpl : public ompl::NearestNeighborsSqrtApprox<T> {
   }
 
   NearestNeighborGrid grid_;
+  double dubins_radius_ = 0.0;  // > 0: distances through shortestDubinsDistanceBelow
+  bool reversed_ = false;
   geometry::PlanarGridLayout layout_;
   std::vector<std::vector<T>> cells_;
   mutable std::vector<std::pair<double, T>> scratch_;  // candidates of one query

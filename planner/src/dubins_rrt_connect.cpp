@@ -87,20 +87,24 @@ void DubinsRRTConnect::setPrimitive(double probability) {
 
 void DubinsRRTConnect::setup() {
   ob::Planner::setup();
-  RobustDubinsStateSpace::of(si_, "DubinsRRTConnect");
+  const RobustDubinsStateSpace& space = RobustDubinsStateSpace::of(si_, "DubinsRRTConnect");
   if (!sampler_) sampler_ = si_->allocStateSampler();
   if (scratch_ == nullptr) scratch_ = si_->allocState();
   const ob::SpaceInformation* si = si_.get();
   const NearestNeighborGrid grid = *neighborGridFor(*si);  // a RobustDubinsStateSpace (checked above)
   if (!start_tree_) {
-    start_tree_ = std::make_shared<ExactDubinsNearestNeighbors<Motion*>>(grid);
+    auto tree = std::make_shared<ExactDubinsNearestNeighbors<Motion*>>(grid);
     // nearest(query) minimises distFun(node, query) = d(node → query): the new edge starts at the node.
-    start_tree_->setDistanceFunction([si](const Motion* a, const Motion* b) { return si->distance(a->state, b->state); });
+    tree->setDistanceFunction([si](const Motion* a, const Motion* b) { return si->distance(a->state, b->state); });
+    tree->setDubinsDistance(space.turnRadius(), /*reversed=*/false);
+    start_tree_ = tree;
   }
   if (!goal_tree_) {
-    goal_tree_ = std::make_shared<ExactDubinsNearestNeighbors<Motion*>>(grid);
+    auto tree = std::make_shared<ExactDubinsNearestNeighbors<Motion*>>(grid);
     // Swapped: distFun(node, query) = d(query → node), the new edge ends at the node.
-    goal_tree_->setDistanceFunction([si](const Motion* a, const Motion* b) { return si->distance(b->state, a->state); });
+    tree->setDistanceFunction([si](const Motion* a, const Motion* b) { return si->distance(b->state, a->state); });
+    tree->setDubinsDistance(space.turnRadius(), /*reversed=*/true);
+    goal_tree_ = tree;
   }
 }
 

@@ -43,7 +43,10 @@ class WithDubinsNeighbors : public Base {
     if (!this->nn_) {
       if (const auto grid = neighborGridFor(*this->si_)) {
         Base::clear();
-        this->nn_ = std::make_shared<DubinsNearestNeighbors<typename Base::Motion*>>(*grid);
+        auto nn = std::make_shared<DubinsNearestNeighbors<typename Base::Motion*>>(*grid);
+        // OMPL's RRT* measures distanceFunction(a, b) = si->distance(a->state, b->state).
+        nn->setDubinsDistance(RobustDubinsStateSpace::of(this->si_, "RRT*").turnRadius(), /*reversed=*/false);
+        this->nn_ = nn;
       }
     }
     Base::setup();

@@ -38,7 +38,10 @@ class SeededInformedRRTstar : public ompl::geometric::InformedRRTstar {
   /// setNearestNeighbors() does (clears the planner, then runs setup()).
   void setDubinsNeighbors(const NearestNeighborGrid& grid) {
     clear();
-    nn_ = std::make_shared<DubinsNearestNeighbors<Motion*>>(grid);
+    auto nn = std::make_shared<DubinsNearestNeighbors<Motion*>>(grid);
+    // distanceFunction(a, b) = si_->distance(a->state, b->state), as in OMPL's RRT*.
+    nn->setDubinsDistance(RobustDubinsStateSpace::of(si_, "SeededInformedRRTstar").turnRadius(), /*reversed=*/false);
+    nn_ = nn;
     setup();
   }
 };

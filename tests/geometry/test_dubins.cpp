@@ -460,6 +460,40 @@ TEST(Dubins, DistanceEqualsPathLengthBitwise) {
   EXPECT_THROW(shortestDubinsDistance({0, 0, 0}, {1, 0, 0}, 1e-310), std::invalid_argument);
 }
 
+TEST(Dubins, DistanceBelowACutoffIsTheDistanceOrInfinity) {
+  // shortestDubinsDistanceBelow: bitwise the distance whenever that is at most the cutoff; above
+  // it, the distance or +infinity (pruned by the word bounds). A NaN or infinite cutoff prunes
+  // nothing, and pruning does happen well below the distance.
+  auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  int failures = 0, pruned = 0, cases = 0;
+  auto check = [&](const LiftedState& from, const LiftedState& to, double radius, const char* name) {
+    const double d = shortestDubinsDistance(from, to, radius);
+    for (const double cutoff : {inf, nan, d, std::nextafter(d, 0.0), d * (1.0 - 1e-7), 0.5 * d, 0.0, -1.0}) {
+      const double got = shortestDubinsDistanceBelow(from, to, radius, cutoff);
+      const bool ok = (std::isnan(cutoff) || d <= cutoff) ? same(got, d) : (same(got, d) || got == inf);
+      if (!ok && ++failures <= 10) {
+        ADD_FAILURE() << name << ": " << describe(from, to, radius) << ": cutoff " << cutoff << " gave " << got
+                      << " for the distance " << d;
+      }
+      pruned += got == inf && d < inf;
+      ++cases;
+    }
+  };
+  PairGenerator gen(4243u);
+  for (int i = 0; i < 50000; ++i) check(gen.randomState(), gen.randomState(), 0.1, "random R 0.1");
+  for (int i = 0; i < 50000; ++i) {
+    LiftedState from, to;
+    double radius = 1.0;
+    const char* name = gen.make(i % kCategories, from, to, radius);
+    check(from, to, radius, name);
+  }
+  EXPECT_EQ(failures, 0);
+  EXPECT_GT(pruned, cases / 4);
+  EXPECT_THROW(shortestDubinsDistanceBelow({nan, 0, 0}, {1, 0, 0}, 1.0, 5.0), std::invalid_argument);
+  EXPECT_THROW(shortestDubinsDistanceBelow({0, 0, 0}, {1, 0, 0}, 0.0, 5.0), std::invalid_argument);
+}
+
 TEST(Dubins, HugeDistancesGiveFiniteExactPaths) {
   // Distances / R beyond 1e150 would overflow when squared; the solver switches to hypot.
   for (double d : {1e100, 1e160, 1e200, 1e300}) {

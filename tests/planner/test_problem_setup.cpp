@@ -232,39 +232,56 @@ TEST(ProblemSetup, NeighbourGridIsTheSetupsDomain) {
     ob::State* state = nullptr;
   };
   const ob::SpaceInformationPtr& si = setup.spaceInformation();
-  planner::ExactDubinsNearestNeighbors<Motion*> nn(*grid);
-  nn.setDistanceFunction([&](const Motion* a, const Motion* b) { return si->distance(a->state, b->state); });
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> x(s.domain.x_min, s.domain.x_max), y(s.domain.y_min, s.domain.y_max), psi(-3.14, 3.14);
-  std::vector<Motion> motions(400);
-  for (auto& m : motions) {
-    m.state = si->allocState();
-    planner::RobustDubinsStateSpace::fromLifted({x(rng), y(rng), psi(rng)}, m.state);
-    nn.add(&m);
-  }
-  for (int q = 0; q < 60; ++q) {
-    Motion query;
-    query.state = si->allocState();
-    planner::RobustDubinsStateSpace::fromLifted({x(rng), y(rng), psi(rng)}, query.state);
-    // Exhaustive: the one-way nearest (element → query) and the 8 nearest by the two-way distance.
-    double best = INFINITY;
-    std::vector<double> two_way;
-    for (auto& m : motions) {
-      best = std::min(best, si->distance(m.state, query.state));
-      two_way.push_back(std::min(si->distance(m.state, query.state), si->distance(query.state, m.state)));
+  const double turn_radius = planner::RobustDubinsStateSpace::of(si, "test").turnRadius();
+  // Each way round (the goal tree's distance is query → element), with every distance solved in
+  // full or cut off at the query's bound (setDubinsDistance).
+  for (const bool reversed : {false, true}) {
+    for (const bool cut_off : {false, true}) {
+      SCOPED_TRACE(std::string(reversed ? "reversed" : "forward") + (cut_off ? ", cut off" : ", solved in full"));
+      const auto d = [&](const Motion* a, const Motion* b) {
+        return reversed ? si->distance(b->state, a->state) : si->distance(a->state, b->state);
+      };
+      planner::ExactDubinsNearestNeighbors<Motion*> nn(*grid);
+      nn.setDistanceFunction(d);
+      if (cut_off) nn.setDubinsDistance(turn_radius, reversed);
+      std::mt19937 rng(3);
+      std::uniform_real_distribution<double> x(s.domain.x_min, s.domain.x_max), y(s.domain.y_min, s.domain.y_max),
+          psi(-3.14, 3.14);
+      std::vector<Motion> motions(400);
+      for (auto& m : motions) {
+        m.state = si->allocState();
+        planner::RobustDubinsStateSpace::fromLifted({x(rng), y(rng), psi(rng)}, m.state);
+        nn.add(&m);
+      }
+      for (int q = 0; q < 60; ++q) {
+        Motion query;
+        query.state = si->allocState();
+        planner::RobustDubinsStateSpace::fromLifted({x(rng), y(rng), psi(rng)}, query.state);
+        // Exhaustive: the one-way nearest (distFun(element, query)), the 8 nearest by the two-way
+        // distance, and those within the 8th's.
+        double best = INFINITY;
+        std::vector<double> two_way;
+        for (auto& m : motions) {
+          best = std::min(best, d(&m, &query));
+          two_way.push_back(std::min(d(&m, &query), d(&query, &m)));
+        }
+        std::sort(two_way.begin(), two_way.end());
+        EXPECT_EQ(d(nn.nearest(&query), &query), best) << "query " << q;
+        std::vector<Motion*> k;
+        nn.nearestK(&query, 8, k);
+        ASSERT_EQ(k.size(), 8u);
+        for (std::size_t i = 0; i < k.size(); ++i) {
+          EXPECT_EQ(std::min(d(k[i], &query), d(&query, k[i])), two_way[i]) << "query " << q << ", neighbour " << i;
+        }
+        std::vector<Motion*> r;
+        nn.nearestR(&query, two_way[7], r);
+        const auto within = static_cast<std::size_t>(std::upper_bound(two_way.begin(), two_way.end(), two_way[7]) - two_way.begin());
+        EXPECT_EQ(r.size(), within) << "query " << q;
+        si->freeState(query.state);
+      }
+      for (auto& m : motions) si->freeState(m.state);
     }
-    std::sort(two_way.begin(), two_way.end());
-    EXPECT_EQ(si->distance(nn.nearest(&query)->state, query.state), best) << "query " << q;
-    std::vector<Motion*> k;
-    nn.nearestK(&query, 8, k);
-    ASSERT_EQ(k.size(), 8u);
-    for (std::size_t i = 0; i < k.size(); ++i) {
-      EXPECT_EQ(std::min(si->distance(k[i]->state, query.state), si->distance(query.state, k[i]->state)), two_way[i])
-          << "query " << q << ", neighbour " << i;
-    }
-    si->freeState(query.state);
   }
-  for (auto& m : motions) si->freeState(m.state);
 }
 
 // Planners made by the setup outside planPath solve on that domain, and the path passes the

@@ -79,6 +79,13 @@ DubinsPath shortestDubinsPath(const LiftedState& from, const LiftedState& to, do
 /// \throws std::invalid_argument as shortestDubinsPath.
 double shortestDubinsDistance(const LiftedState& from, const LiftedState& to, double turn_radius);
 
+/// shortestDubinsDistance(from, to, turn_radius) when that is at most `cutoff` (LU), bitwise;
+/// +infinity when the solver's lower bounds on every word already exceed `cutoff` (the distance
+/// is then above it), without building a path: for neighbour searches, where most candidates
+/// lose to the best one found so far. A NaN cutoff prunes nothing.
+/// \throws std::invalid_argument as shortestDubinsPath.
+double shortestDubinsDistanceBelow(const LiftedState& from, const LiftedState& to, double turn_radius, double cutoff);
+
 /// Every feasible word's path from `from` to `to` (for tests and alternatives), at most one per
 /// word (the shorter of the two CCC constructions), in the enum order of DubinsWord. LSL and RSR
 /// are always present; LSR/RSL need the opposite circles not to overlap, RLR/LRL need the
