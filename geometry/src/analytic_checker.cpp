@@ -152,7 +152,10 @@ CollisionResult AnalyticChecker::checkPiece(const MotionPiece& piece) const {
     y0 = c.y() - piece.turn_radius;
     y1 = c.y() + piece.turn_radius;
   }
-  forCandidates(x0, x1, y0, y1, [&](int i) {
+  // Widened by the tolerance: a piece within it of a zone's disc may be reported hit, so that
+  // zone must be asked (and isPieceFree asks the same zones' verdicts).
+  const double t = options_.tolerance > 0.0 ? options_.tolerance : 0.0;
+  forCandidates(x0 - t, x1 + t, y0 - t, y1 + t, [&](int i) {
     const double s = firstThreatArcLength(truncated, zones_[i], options_);
     if (s < 0.0) return;
     const bool earlier = result.free || s < result.arc_length ||
@@ -172,8 +175,9 @@ bool AnalyticChecker::isPieceFree(const MotionPiece& piece) const {
   }
   if (firstDomainExitArcLength(piece, domain_) >= 0.0) return false;
   const PlanarBox box = pieceBox(piece);
+  const double t = options_.tolerance > 0.0 ? options_.tolerance : 0.0;  // as in checkPiece
   bool free = true;
-  forCandidates(box.x0, box.x1, box.y0, box.y1, [&](int i) {
+  forCandidates(box.x0 - t, box.x1 + t, box.y0 - t, box.y1 + t, [&](int i) {
     free = pieceAvoidsZone(piece, zones_[static_cast<std::size_t>(i)], options_);
     return free;
   });

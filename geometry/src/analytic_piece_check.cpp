@@ -199,8 +199,9 @@ double threatSearch(const MotionPiece& piece, const EngagementZone& zone, const 
       // hundreds of evaluations to reach a crossing (the slope bound b is loose). Extrapolate the
       // last two values to the crossing and look a quarter past it: a point under the floor there
       // is a hit found at once. A probe that lands on a free point proves nothing, and the
-      // certified steps go on.
-      if (evaluations >= 2 && g < previous_g && ++evaluations < options.max_evaluations) {
+      // certified steps go on. Probes are not counted against max_evaluations (at most one per
+      // step, so the work stays bounded): the cap ends both searches at the same step.
+      if (evaluations >= 2 && g < previous_g) {
         const double fall = (previous_g - g) / (s - previous_s);  // > 0
         const double probe = s + 1.25 * margin / fall;
         if (probe > s + sigma && probe <= length) {

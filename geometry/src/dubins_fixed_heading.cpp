@@ -169,6 +169,7 @@ class FixedSolver {
     vy_ = {{l1y - l0y, r1y - r0y, r1y - l0y, l1y - r0y}};
     total_.fill(kInf);
     lb_.fill(0.0);
+    turn_lb_.fill(0.0);
     feasible_ = 3u;  // LSL, RSR always exist
     if (f.big) {
       bigBounds();
@@ -186,6 +187,7 @@ class FixedSolver {
           f.big ? std::nullopt : robustSqrt(4.0 - 0.25 * dist2_[v], 4.0);
       if (!h) {
         lb_[slot] = lb_[slot + 1] = kInf;
+        turn_lb_[slot] = turn_lb_[slot + 1] = kInf;
         continue;
       }
       feasible_ |= 3u << slot;
@@ -207,14 +209,17 @@ class FixedSolver {
                              turnLowerBound(e1x, e1y, e2x, e2y, -side) +
                              turnLowerBound(e2x, e2y, f.cos1, f.sin1, side);
         lb_[slot + j] = std::max(chord_bound, turns);
+        turn_lb_[slot + j] = turns;
       }
     }
   }
 
-  /// The least of the lower bounds (normalised length): no candidate built is shorter.
+  /// A lower bound (normalised length) on every candidate this solver can return, the safety
+  /// net's included: the CSC words' bounds, and the CCC words' turn bounds without the chord
+  /// bound (which holds only for a candidate that passes the end-state check).
   double leastBound() const {
-    double least = lb_[0];
-    for (int s = 1; s < kSlots; ++s) least = std::min(least, lb_[s]);
+    double least = std::min({lb_[0], lb_[1], lb_[2], lb_[3]});
+    for (int s = 4; s < kSlots; ++s) least = std::min(least, turn_lb_[s]);
     return least;
   }
 
@@ -521,6 +526,7 @@ class FixedSolver {
   std::array<double, kSlots> tangent_, second_, tx_, ty_, sx_, sy_;
   std::array<double, 2> h_;            ///< RLR, LRL middle-circle offsets
   std::array<double, kSlots> lb_;      ///< lower bounds on the lengths; kInf once built
+  std::array<double, kSlots> turn_lb_;  ///< CCC slots: the turns' part of lb_ (constructor only)
   std::array<std::array<double, 3>, kSlots> len_;
   std::array<double, kSlots> total_;   ///< kInf: not built or infeasible
   unsigned feasible_ = 0;  ///< per slot

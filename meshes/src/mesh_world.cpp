@@ -374,7 +374,11 @@ CollisionResult MeshWorld::checkState(const LiftedState& state) const {
   return i >= 0 ? CollisionResult::zoneHit(i, 0.0) : CollisionResult::clear();
 }
 
-CollisionResult MeshWorld::checkPiece(const MotionPiece& piece) const {
+CollisionResult MeshWorld::checkPiece(const MotionPiece& piece) const { return pieceQuery(piece, false); }
+
+bool MeshWorld::isPieceFree(const MotionPiece& piece) const { return pieceQuery(piece, true).free; }
+
+CollisionResult MeshWorld::pieceQuery(const MotionPiece& piece, bool verdict_only) const {
   if (!geometry::isFinite(piece.start) || !std::isfinite(piece.length) || piece.length < 0.0 ||
       (piece.turn != Turn::Straight && !(piece.turn_radius > 0.0 && std::isfinite(piece.turn_radius)))) {
     return CollisionResult::invalidInput();
@@ -382,6 +386,7 @@ CollisionResult MeshWorld::checkPiece(const MotionPiece& piece) const {
   CollisionResult result = CollisionResult::clear();
   const double exit_s = geometry::firstDomainExitArcLength(piece, impl_->domain);
   if (exit_s >= 0.0) result = CollisionResult::domainExit(exit_s);
+  if (verdict_only && !result.free) return result;
 
   thread_local std::vector<Segment> segments;
   segments.clear();
@@ -432,7 +437,7 @@ CollisionResult MeshWorld::checkPiece(const MotionPiece& piece) const {
         break;
       }
     }
-    return true;
+    return !(verdict_only && !result.free);  // the verdict is known at the first hit
   });
   return result;
 }

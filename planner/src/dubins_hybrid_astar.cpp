@@ -405,6 +405,10 @@ ob::PlannerStatus DubinsHybridAStar::solve(const ob::PlannerTerminationCondition
   auto path = std::make_shared<og::PathGeometric>(si_);
   ob::State* s = si_->allocState();
   for (const std::size_t k : chain) {
+    if (k == 0) {
+      path->append(start_);  // the problem's own start state (a yaw of π stays π)
+      continue;
+    }
     RobustDubinsStateSpace::fromLifted(nodes_[k].state, s);
     path->append(s);  // copied
   }

@@ -120,7 +120,7 @@ Sound: a state or motion reported free never enters a zone nor leaves the domain
             py::gil_scoped_release release;
             for (py::ssize_t i = 0; i < n; ++i) {
               const MotionPiece p{{r(i, 0), r(i, 1), r(i, 2)}, t[i], len.data()[i], radius};
-              o[i] = !ch.checkPiece(p).free;
+              o[i] = !ch.isPieceFree(p);
             }
             return out;
           }, py::arg("starts"), py::arg("turns"), py::arg("lengths"), py::arg("turn_radius") = py::none(),
@@ -144,7 +144,7 @@ Sound: a state or motion reported free never enters a zone nor leaves the domain
               bool hit = !ch.checkState(d.start).free;
               for (const auto& p : d.pieces()) {
                 if (hit) break;
-                hit = !ch.checkPiece(p).free;
+                hit = !ch.isPieceFree(p);
               }
               o[i] = hit;
             }
@@ -157,7 +157,7 @@ Sound: a state or motion reported free never enters a zone nor leaves the domain
             py::gil_scoped_release release;
             if (!ch.checkState(path.start).free) return true;
             for (const auto& p : path.pieces()) {
-              if (!ch.checkPiece(p).free) return true;
+              if (!ch.isPieceFree(p)) return true;
             }
             return false;
           }, py::arg("path"), "True when the ezlift.ControlPath enters a zone or leaves the domain (every piece checked).")
@@ -170,7 +170,7 @@ Sound: a state or motion reported free never enters a zone nor leaves the domain
               bool hit = !ch.checkState(paths[i].start).free;
               for (const auto& p : paths[i].pieces()) {
                 if (hit) break;
-                hit = !ch.checkPiece(p).free;
+                hit = !ch.isPieceFree(p);
               }
               o[i] = hit;
             }

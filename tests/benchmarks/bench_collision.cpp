@@ -30,6 +30,7 @@ struct Fixture {
   std::unique_ptr<meshes::MeshWorld> mesh;
   std::vector<LiftedState> states;
   std::vector<MotionPiece> pieces;
+  std::vector<MotionPiece> primitives;  // short pieces near zones, as a hybrid A* search checks them
   std::vector<LiftedState> million;  // 2^20 distinct states (the Python batch benchmark's pattern)
 };
 
@@ -63,9 +64,15 @@ Fixture& fixture(const benchmark::State& st) {
   f->mesh = std::make_unique<meshes::MeshWorld>(f->scenario.zones, f->scenario.domain);
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> u(0.0, side), h(0.0, kTwoPi), len(0.0, 0.2);
+  std::uniform_real_distribution<double> primitive(0.005, 0.03), near(0.0, 0.2);
   for (int i = 0; i < 4096; ++i) {
     f->states.push_back({u(rng), u(rng), h(rng)});
     f->pieces.push_back({{u(rng), u(rng), h(rng)}, static_cast<Turn>(i % 3), len(rng), 0.1});
+    // A search primitive (hybrid A*'s 0.01-0.02 LU) starting within 0.2 LU of a zone's centre.
+    const Eigen::Vector2d c = f->scenario.zones[static_cast<std::size_t>(i) % f->scenario.zones.size()].center();
+    const double a = h(rng), r = near(rng);
+    f->primitives.push_back({{c.x() + r * std::cos(a), c.y() + r * std::sin(a), h(rng)}, static_cast<Turn>(i % 3),
+                             primitive(rng), 0.1});
   }
   for (int i = 0; i < (1 << 20); ++i) f->million.push_back({u(rng), u(rng), h(rng)});
   return *f;
@@ -103,6 +110,27 @@ void AnalyticPiece(benchmark::State& st) {
   for (auto _ : st) benchmark::DoNotOptimize(f.analytic->checkPiece(f.pieces[i++ & 4095]));
 }
 
+// The verdict alone (CollisionChecker::isPieceFree: what OMPL's checkMotion asks for) on the same
+// pieces, and both queries on short primitives near zones, where a hit is found by a probe
+// instead of hundreds of certified steps (docs/design_notes.md, analytic_piece_check.h).
+void AnalyticPieceFree(benchmark::State& st) {
+  auto& f = fixture(st);
+  std::size_t i = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(f.analytic->isPieceFree(f.pieces[i++ & 4095]));
+}
+
+void AnalyticPrimitive(benchmark::State& st) {
+  auto& f = fixture(st);
+  std::size_t i = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(f.analytic->checkPiece(f.primitives[i++ & 4095]));
+}
+
+void AnalyticPrimitiveFree(benchmark::State& st) {
+  auto& f = fixture(st);
+  std::size_t i = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(f.analytic->isPieceFree(f.primitives[i++ & 4095]));
+}
+
 void MeshPiece(benchmark::State& st) {
   auto& f = fixture(st);
   std::size_t i = 0;
@@ -137,6 +165,9 @@ BENCHMARK(MeshState)->EZLIFT_ZONE_ARGS;
 BENCHMARK(AnalyticStateDistinct)->ArgNames({"N", "model"})->Args({24, 0});
 BENCHMARK(MeshStateDistinct)->ArgNames({"N", "model"})->Args({24, 0});
 BENCHMARK(AnalyticPiece)->EZLIFT_ZONE_ARGS;
+BENCHMARK(AnalyticPieceFree)->EZLIFT_ZONE_ARGS;
+BENCHMARK(AnalyticPrimitive)->EZLIFT_ZONE_ARGS;
+BENCHMARK(AnalyticPrimitiveFree)->EZLIFT_ZONE_ARGS;
 BENCHMARK(MeshPiece)->EZLIFT_ZONE_ARGS;
 BENCHMARK(MeshStraightSegment)->EZLIFT_ZONE_ARGS;
 BENCHMARK(Build)->EZLIFT_ZONE_ARGS->Args({100, 0})->Args({4000, 0})->Unit(benchmark::kMillisecond)->Iterations(1);

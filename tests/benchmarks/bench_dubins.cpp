@@ -50,6 +50,21 @@ void BM_ShortestDubinsDistance(benchmark::State& state) {
 }
 BENCHMARK(BM_ShortestDubinsDistance)->ArgName("Rx10")->Arg(1)->Arg(10);
 
+// The same pairs with a cutoff of 0.5 LU, as a neighbour search asks once it has a good
+// candidate: most pairs here are farther apart and cost only the solver's bounds.
+void BM_ShortestDubinsDistanceBelow(benchmark::State& state) {
+  const double radius = static_cast<double>(state.range(0)) / 10.0;
+  const std::vector<LiftedState> states = randomStates(1024);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto& a = states[i % states.size()];
+    const auto& b = states[(i * 7 + 3) % states.size()];
+    benchmark::DoNotOptimize(ezlift::geometry::shortestDubinsDistanceBelow(a, b, radius, 0.5));
+    ++i;
+  }
+}
+BENCHMARK(BM_ShortestDubinsDistanceBelow)->ArgName("Rx10")->Arg(1)->Arg(10);
+
 void BM_ShortestDubinsPathToPoint(benchmark::State& state) {
   const std::vector<LiftedState> states = randomStates(1024);
   std::size_t i = 0;

@@ -103,6 +103,9 @@ TEST(MeshWorld, PiecesAgreeWithAnalyticWithinTheErrorBand) {
   for (int i = 0; i < ezlift::test::caseCount(100000); ++i) {
     const MotionPiece p{randomStateNear(rng, zones), static_cast<Turn>(turn(rng)), len(rng), 0.1};
     const CollisionResult a = exact.checkPiece(p), m = world.checkPiece(p);
+    // The verdict-only queries (what OMPL's checkMotion asks) agree with the full ones.
+    ASSERT_EQ(world.isPieceFree(p), m.free) << "case " << i;
+    ASSERT_EQ(exact.isPieceFree(p), a.free) << "case " << i;
     ASSERT_FALSE(!a.free && m.free) << "mesh missed a piece: " << p.start.x << " " << p.start.y << " "
                                     << p.start.psi << " " << turnLetter(p.turn) << " " << p.length;
     if (!m.free && a.free) {

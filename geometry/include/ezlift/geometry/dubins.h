@@ -83,7 +83,8 @@ double shortestDubinsDistance(const LiftedState& from, const LiftedState& to, do
 /// +infinity when the solver's lower bounds on every word already exceed `cutoff` (the distance
 /// is then above it), without building a path: for neighbour searches, where most candidates
 /// lose to the best one found so far. A NaN cutoff prunes nothing.
-/// \throws std::invalid_argument as shortestDubinsPath.
+/// \throws std::invalid_argument as shortestDubinsPath, except that a path that would leave
+/// the range of a double is pruned (+infinity) rather than reported when it is above the cutoff.
 double shortestDubinsDistanceBelow(const LiftedState& from, const LiftedState& to, double turn_radius, double cutoff);
 
 /// Every feasible word's path from `from` to `to` (for tests and alternatives), at most one per

@@ -102,9 +102,15 @@ class MeshWorld final : public geometry::CollisionChecker {
   /// On a hit, `zone` is the obstacle hit by the earliest cover element (lowest index on ties)
   /// and `arc_length` that element's start.
   geometry::CollisionResult checkPiece(const geometry::MotionPiece& piece) const override;
+  /// checkPiece(piece).free, sooner: a domain exit or the first obstacle found touching the
+  /// cover ends the query (no search for the earliest hit).
+  bool isPieceFree(const geometry::MotionPiece& piece) const override;
   std::string name() const override { return geometry::checkerKindName(geometry::CheckerKind::kMesh); }
 
  private:
+  /// Both piece queries; with `verdict_only` the result says only whether the piece is free.
+  geometry::CollisionResult pieceQuery(const geometry::MotionPiece& piece, bool verdict_only) const;
+
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -196,7 +196,9 @@ class DubinsHybridAStar : public ompl::base::Planner {
   double turn_radius_ = 0.0;                        // the state space's, when a search begins
   ompl::base::State* from_ = nullptr;  // scratch states for checkMotion
   ompl::base::State* to_ = nullptr;
-  mutable std::vector<ompl::base::State*> data_states_;  // getPlannerData's, freed with the nodes
+  // getPlannerData's states, freed with the nodes; written by it (as OMPL planners, it is not to
+  // run concurrently with solve() or itself).
+  mutable std::vector<ompl::base::State*> data_states_;
   double step_ = 0.02;
   double cell_ = 0.015;
   unsigned int headings_ = 32;
