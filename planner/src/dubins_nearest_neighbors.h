@@ -52,7 +52,9 @@ inline std::optional<NearestNeighborGrid> neighborGridFor(const ompl::base::Spac
 /// ring's Euclidean distance — a lower bound of the Dubins length — exceeds the k-th (or r)
 /// best; a candidate whose lower bound max(Euclidean, R·|Δψ|) (a heading change of |Δψ| needs
 /// that much turning) cannot beat the current bound is not solved at all. Results equal an
-/// exhaustive scan. nearest() stays OMPL's approximate one: its
+/// exhaustive scan except in near-ties: where R is far larger than the distance between states,
+/// the solver's computed length can sit below that lower bound by ~1e-5 relative (session 17's
+/// attack; not yet covered by a margin). nearest() stays OMPL's approximate one: its
 /// randomness keeps RRT*'s goal samples from retrying one blocked connection forever (an exact
 /// nearest() did exactly that at the paper's corner goal). `T` is an OMPL motion pointer (has
 /// a `state` member holding an SE(2) state); distFun_(element, query) is the element → query
@@ -76,7 +78,8 @@ class DubinsNearestNeighborsImpl : public ompl::NearestNeighborsSqrtApprox<T> {
   /// the query's current bound (the k-th best, the radius): a candidate that cannot win costs
   /// the solver's lower bounds, not a path. Precondition: the distance function is the Dubins
   /// length element → query (`reversed`: query → element) on this turn radius (LU), bitwise as
-  /// RobustDubinsStateSpace::distance computes it: the results stay an exhaustive scan's.
+  /// RobustDubinsStateSpace::distance computes it: the results stay an exhaustive scan's, up to
+  /// near-ties (see the class comment).
   void setDubinsDistance(double turn_radius, bool reversed) {
     dubins_radius_ = turn_radius;
     reversed_ = reversed;
