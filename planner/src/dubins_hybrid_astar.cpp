@@ -34,12 +34,6 @@ namespace {
 // Goal states drawn from a goal region that gives many (a free-heading goal).
 constexpr unsigned int kMaxGoalStates = 16;
 
-/// `state` as an OMPL state holds it: ψ wrapped into [−π, π) (RobustDubinsStateSpace::fromLifted).
-geometry::LiftedState asStored(const geometry::LiftedState& state) {
-  const double yaw = geometry::wrapToPi(state.psi);
-  return {state.x, state.y, yaw >= geometry::kPi ? -geometry::kPi : yaw};
-}
-
 void requirePositiveLength(double value, const char* name) {
   if (!(std::isfinite(value) && value > 0.0)) {
     throw std::invalid_argument(std::string(name) + " must be a finite length > 0");  // setParam reports false
@@ -370,7 +364,7 @@ ob::PlannerStatus DubinsHybridAStar::solve(const ob::PlannerTerminationCondition
     bool blocked = false;
     for (std::size_t t = 0; t < kTurns.size(); ++t) {
       piece.turn = kTurns[t];
-      const geometry::LiftedState child = asStored(piece.end());
+      const geometry::LiftedState child = RobustDubinsStateSpace::asStored(piece.end());
       const double g = g_parent + geometry::shortestDubinsDistance(state, child, space.turnRadius());
       const CellKey child_key = cellKey(child);
       if (!admits(child_key, g, level_capacity_)) continue;

@@ -28,11 +28,16 @@ geometry::LiftedState RobustDubinsStateSpace::toLifted(const ob::State* state) {
 
 void RobustDubinsStateSpace::fromLifted(const geometry::LiftedState& lifted, ob::State* state) {
   auto* s = state->as<ob::SE2StateSpace::StateType>();
-  s->setXY(lifted.x, lifted.y);
+  const geometry::LiftedState stored = asStored(lifted);
+  s->setXY(stored.x, stored.y);
+  s->setYaw(stored.psi);
+}
+
+geometry::LiftedState RobustDubinsStateSpace::asStored(const geometry::LiftedState& lifted) {
   // OMPL's SO(2) range is [−π, π): wrapToPi gives (−π, π], and π itself is out of bounds
   // (a goal sample with heading π was skipped as "invalid bounds").
   const double yaw = geometry::wrapToPi(lifted.psi);
-  s->setYaw(yaw >= geometry::kPi ? -geometry::kPi : yaw);
+  return {lifted.x, lifted.y, yaw >= geometry::kPi ? -geometry::kPi : yaw};
 }
 
 const RobustDubinsStateSpace& RobustDubinsStateSpace::of(const ob::SpaceInformationPtr& si, const char* user) {

@@ -41,6 +41,8 @@ class RobustDubinsStateSpace : public ompl::base::DubinsStateSpace {
   /// Writes a lifted state into an SE(2) state of this space, yaw wrapped to [−π, π): OMPL's
   /// SO(2) bounds (SO2StateSpace::satisfiesBounds refuses a yaw of exactly π).
   static void fromLifted(const geometry::LiftedState& lifted, ompl::base::State* state);
+  /// `lifted` as fromLifted stores it: ψ wrapped into OMPL's [−π, π).
+  static geometry::LiftedState asStored(const geometry::LiftedState& lifted);
 
   /// The state space of `si` as a RobustDubinsStateSpace; throws std::invalid_argument("USER
   /// needs a RobustDubinsStateSpace") when it is another space.
